@@ -1,0 +1,76 @@
+cmake_minimum_required(VERSION 3.25)
+# C is enabled because FindHDF5 needs it to probe the C library.
+project(handforge VERSION 0.1.0 LANGUAGES C CXX
+        DESCRIPTION "Offline toolchain for depth-based 3D hand pose estimation")
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+set(HANDFORGE_ASSET_DIR "$ENV{HOME}/.cache/handforge/assets/webxr-input-profiles-assets-1.0.20"
+    CACHE PATH "Folder holding generic-hand/{left,right}.glb (filled by scripts/setup)")
+option(HANDFORGE_WERROR "Treat warnings in handforge's own targets as errors" ON)
+
+# ---- the seven chosen dependencies, all from Debian's packages -------------------------------
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs ml)
+find_package(PCL 1.13 REQUIRED COMPONENTS common kdtree search features segmentation filters)
+find_package(embree 3 REQUIRED)
+find_package(assimp REQUIRED)
+find_package(HDF5 REQUIRED COMPONENTS C CXX)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+# ---- small well-kept libraries ------------------------------------------------------------------
+find_package(GTest REQUIRED)
+find_package(benchmark REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(fmt REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
+pkg_check_modules(MATIO REQUIRED IMPORTED_TARGET matio)
+
+# HDF5's FindHDF5 gives variables; wrap them in one imported target.
+add_library(hf_hdf5 INTERFACE)
+target_include_directories(hf_hdf5 SYSTEM INTERFACE ${HDF5_INCLUDE_DIRS})
+target_link_libraries(hf_hdf5 INTERFACE ${HDF5_LIBRARIES} ${HDF5_CXX_LIBRARIES})
+target_compile_definitions(hf_hdf5 INTERFACE ${HDF5_DEFINITIONS})
+
+# PCL's variables likewise; only the few .cpp files that need PCL include its headers.
+add_library(hf_pcl INTERFACE)
+target_include_directories(hf_pcl SYSTEM INTERFACE ${PCL_INCLUDE_DIRS})
+# Only the components handforge uses, not the visualisation stack PCL_LIBRARIES drags in.
+target_link_libraries(hf_pcl INTERFACE ${PCL_COMMON_LIBRARIES} ${PCL_KDTREE_LIBRARIES} ${PCL_SEARCH_LIBRARIES}
+                      ${PCL_FEATURES_LIBRARIES} ${PCL_SEGMENTATION_LIBRARIES} ${PCL_FILTERS_LIBRARIES})
+target_compile_definitions(hf_pcl INTERFACE ${PCL_DEFINITIONS})
+
+# Warnings for our own targets only.
+function(handforge_target_options target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra)
+  if(HANDFORGE_WERROR)
+    target_compile_options(${target} PRIVATE -Werror)
+  endif()
+  target_include_directories(${target} PUBLIC ${PROJECT_SOURCE_DIR})
+endfunction()
+
+# hf-<name> executables: thin wrappers, all landing in build/bin.
+function(handforge_executable name)
+  add_executable(${name} ${ARGN})
+  handforge_target_options(${name})
+endfunction()
+
+enable_testing()
+include(GoogleTest)
+
+add_subdirectory(datasets)
+add_subdirectory(models)
+add_subdirectory(labeling)
+add_subdirectory(train)
+add_subdirectory(eval)
+add_subdirectory(scripts)
+add_subdirectory(tests)

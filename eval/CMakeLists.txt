@@ -1,0 +1,1 @@
+# eval/: see README.md for what lands here; targets are added as their issues arrive.

@@ -1,0 +1,1 @@
+# labeling/: see README.md for what lands here; targets are added as their issues arrive.

@@ -1,0 +1,2 @@
+# models/: one sub-folder per model family.
+add_subdirectory(hand)

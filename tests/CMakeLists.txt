@@ -1,12 +1,17 @@
-# tests/: unit and integration tests mirroring the library folders.
-add_executable(hf_tests
-  datasets/test_camera.cpp
-  datasets/test_depth_image.cpp
-  datasets/test_joint_layouts.cpp
-  datasets/test_hdf5_file.cpp
-  models/hand/test_hand_rig.cpp
-  models/hand/test_hand_kinematics.cpp)
-handforge_target_options(hf_tests)
-target_link_libraries(hf_tests PRIVATE hf_hand GTest::gtest_main hf_pcl)
-target_compile_definitions(hf_tests PRIVATE HANDFORGE_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data")
-gtest_discover_tests(hf_tests DISCOVERY_TIMEOUT 60)
+# tests/: one test executable per library folder, mirroring the source tree.
+set(HANDFORGE_SHARED_DATA "${PROJECT_SOURCE_DIR}/../shared/data")
+
+# handforge_test(<name> SOURCES ... LIBS ...): a GoogleTest executable registered test by test.
+function(handforge_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  handforge_target_options(${name})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE HANDFORGE_SHARED_DATA="${HANDFORGE_SHARED_DATA}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES TIMEOUT 600)
+endfunction()
+
+add_subdirectory(datasets)
+add_subdirectory(models)
+add_subdirectory(labeling)
+add_subdirectory(eval)

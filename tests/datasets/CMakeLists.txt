@@ -1,0 +1,3 @@
+handforge_test(hf_datasets_tests
+  SOURCES test_camera.cpp test_depth_image.cpp test_joint_layouts.cpp test_hdf5_file.cpp
+  LIBS hf_datasets hf_pcl)

@@ -1,0 +1,1 @@
+# Tests of eval/ are added with its targets.

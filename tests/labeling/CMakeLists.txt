@@ -1,0 +1,1 @@
+# Tests of labeling/ are added with its targets.

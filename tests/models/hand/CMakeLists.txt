@@ -1,0 +1,1 @@
+handforge_test(hf_hand_tests SOURCES test_hand_rig.cpp test_hand_kinematics.cpp LIBS hf_hand)

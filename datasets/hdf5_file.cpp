@@ -26,7 +26,10 @@ template <> H5::PredType type_of<double>() { return H5::PredType::NATIVE_DOUBLE;
 AtomicFile::AtomicFile(std::filesystem::path path) : path_(std::move(path)), tmp_(path_) {
   tmp_ += ".tmp";
   try {
-    file_ = H5::H5File(tmp_.string(), H5F_ACC_TRUNC);
+    // Groups created by the library carry no timestamps either (see write_dataset).
+    H5::FileCreatPropList fcpl;
+    H5Pset_obj_track_times(fcpl.getId(), false);
+    file_ = H5::H5File(tmp_.string(), H5F_ACC_TRUNC, fcpl);
   } catch (const H5::Exception& e) {
     throw Error(fmt::format("{}: cannot create HDF5 file ({})", tmp_.string(), e.getDetailMsg()));
   }
@@ -145,6 +148,7 @@ void write_dataset(H5::Group& group, const std::string& name, const std::vector<
                    const std::vector<hsize_t>& chunk, int deflate_level) {
   H5::DataSpace space(static_cast<int>(dims.size()), dims.data());
   H5::DSetCreatPropList props;
+  H5Pset_obj_track_times(props.getId(), false);  // no timestamps: the same inputs give the same bytes
   if (!chunk.empty()) {
     props.setChunk(static_cast<int>(chunk.size()), chunk.data());
     if (deflate_level > 0) {

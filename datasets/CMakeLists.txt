@@ -19,6 +19,7 @@ add_library(hf_datasets
   progress.cpp
   hdf5_file.cpp
   atomic_write.cpp
+  dataset_pack.cpp
   ${HF_VERSION_CPP})
 add_dependencies(hf_datasets hf_build_info)
 handforge_target_options(hf_datasets)

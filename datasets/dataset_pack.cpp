@@ -1,0 +1,357 @@
+#include "datasets/dataset_pack.hpp"
+
+#include "datasets/benchmark_layouts.hpp"
+#include "datasets/error.hpp"
+#include "datasets/hdf5_file.hpp"
+
+#include <fmt/format.h>
+#include <mutex>
+
+namespace hf {
+
+namespace {
+// The serial HDF5 library is not thread-safe: every call into it from a pack goes through this.
+std::mutex& hdf5_mutex() {
+  static std::mutex m;
+  return m;
+}
+
+// An extendible [0, dims...] dataset appended to one row at a time.
+class RowAppender {
+ public:
+  RowAppender() = default;
+  RowAppender(H5::Group& g, const std::string& name, const H5::PredType& type, std::vector<hsize_t> row_dims,
+              bool compress)
+      : type_(type), row_dims_(std::move(row_dims)) {
+    std::vector<hsize_t> dims = {0}, max = {H5S_UNLIMITED}, chunk = {compress ? 1u : 256u};
+    for (hsize_t d : row_dims_) {
+      dims.push_back(d);
+      max.push_back(d);
+      chunk.push_back(d);
+    }
+    H5::DSetCreatPropList props;
+    H5Pset_obj_track_times(props.getId(), false);
+    props.setChunk(static_cast<int>(chunk.size()), chunk.data());
+    if (compress) {
+      props.setShuffle();
+      props.setDeflate(4);
+    }
+    H5::DataSpace space(static_cast<int>(dims.size()), dims.data(), max.data());
+    ds_ = g.createDataSet(name, type, space, props);
+  }
+  void append(const void* row) {
+    std::vector<hsize_t> size = {rows_ + 1}, offset = {rows_}, count = {1};
+    for (hsize_t d : row_dims_) {
+      size.push_back(d);
+      offset.push_back(0);
+      count.push_back(d);
+    }
+    ds_.extend(size.data());
+    H5::DataSpace file_space = ds_.getSpace();
+    file_space.selectHyperslab(H5S_SELECT_SET, count.data(), offset.data());
+    H5::DataSpace mem_space(static_cast<int>(count.size()), count.data());
+    ds_.write(row, type_, mem_space, file_space);
+    ++rows_;
+  }
+  H5::DataSet& dataset() { return ds_; }
+
+ private:
+  H5::DataSet ds_;
+  H5::PredType type_ = H5::PredType::NATIVE_UINT8;
+  std::vector<hsize_t> row_dims_;
+  hsize_t rows_ = 0;
+};
+
+void write_joined(H5::Group& g, const std::string& name, const std::string& joined) {
+  const std::vector<hsize_t> dims = {joined.size()};
+  h5::write_dataset(g, name, dims, reinterpret_cast<const std::uint8_t*>(joined.data()),
+                    joined.empty() ? std::vector<hsize_t>{} : std::vector<hsize_t>{std::min<hsize_t>(joined.size(), 1 << 16)});
+}
+
+std::vector<std::string> read_joined(const H5::Group& g, const std::string& name, std::size_t n, const std::string& where) {
+  const std::vector<std::uint8_t> bytes = h5::read_dataset<std::uint8_t>(g, name, nullptr, where);
+  std::vector<std::string> out;
+  std::string cur;
+  for (std::uint8_t b : bytes) {
+    if (b == '\n') {
+      out.push_back(cur);
+      cur.clear();
+    } else {
+      cur.push_back(static_cast<char>(b));
+    }
+  }
+  if (n > 0) out.push_back(cur);
+  if (out.size() != n) throw Error(fmt::format("{}: '{}' holds {} names for {} frames", where, name, out.size(), n));
+  return out;
+}
+}  // namespace
+
+// ---------------------------------------------------------------------------------------------
+struct DatasetPackWriter::Impl {
+  PackHeader header;
+  const BenchmarkJoints* joints = nullptr;
+  h5::AtomicFile file;
+  RowAppender depth, parts, xyz, uvd, valid, canon_xyz, canon_valid, pose;
+  std::string ids, sequences;
+  std::size_t count = 0;
+  bool committed = false;
+  Impl(const std::filesystem::path& p, PackHeader h) : header(std::move(h)), file(p) {}
+};
+
+DatasetPackWriter::DatasetPackWriter(const std::filesystem::path& path, PackHeader header) {
+  std::lock_guard lock(hdf5_mutex());
+  impl_ = std::make_unique<Impl>(path, std::move(header));
+  Impl& m = *impl_;
+  m.joints = &benchmark_joints(m.header.joint_layout);
+  const Camera& c = m.header.camera;
+  if (c.width_px <= 0 || c.height_px <= 0) throw Error(fmt::format("{}: camera has no image size", path.string()));
+  H5::Group root = m.file.file().openGroup("/");
+  const hsize_t h = c.height_px, w = c.width_px, j = m.joints->layout.size();
+  m.depth = RowAppender(root, "depth_mm", H5::PredType::NATIVE_UINT16, {h, w}, true);
+  if (m.header.with_parts) m.parts = RowAppender(root, "parts", H5::PredType::NATIVE_UINT8, {h, w}, true);
+  m.xyz = RowAppender(root, "joints_xyz_mm", H5::PredType::NATIVE_FLOAT, {j, 3}, false);
+  m.uvd = RowAppender(root, "joints_uvd", H5::PredType::NATIVE_FLOAT, {j, 3}, false);
+  m.valid = RowAppender(root, "joints_valid", H5::PredType::NATIVE_UINT8, {j}, false);
+  m.canon_xyz = RowAppender(root, "canonical_xyz_mm", H5::PredType::NATIVE_FLOAT, {canonical::kCount, 3}, false);
+  m.canon_valid = RowAppender(root, "canonical_valid", H5::PredType::NATIVE_UINT8, {canonical::kCount}, false);
+  if (!m.header.pose_param_names.empty()) {
+    m.pose = RowAppender(root, "pose", H5::PredType::NATIVE_FLOAT, {m.header.pose_param_names.size()}, false);
+    h5::write_attribute(m.pose.dataset(), "names", nlohmann::json(m.header.pose_param_names).dump());
+  }
+}
+
+DatasetPackWriter::~DatasetPackWriter() {
+  std::lock_guard lock(hdf5_mutex());
+  impl_.reset();
+}
+
+std::size_t DatasetPackWriter::size() const { return impl_->count; }
+
+void DatasetPackWriter::append(const Frame& f, std::span<const double> pose_params) {
+  Impl& m = *impl_;
+  const Camera& c = m.header.camera;
+  const std::string where = m.file.path().string();
+  if (f.depth.width() != c.width_px || f.depth.height() != c.height_px)
+    throw Error(fmt::format("{}: frame '{}' is {}x{}, the pack's camera {}x{}", where, f.id, f.depth.width(),
+                            f.depth.height(), c.width_px, c.height_px));
+  const int nj = m.joints->layout.size();
+  if (f.joints.size() != nj)
+    throw Error(fmt::format("{}: frame '{}' has {} joints, layout {} has {}", where, f.id, f.joints.size(),
+                            m.header.joint_layout, nj));
+  if (m.header.with_parts && (!f.parts || f.parts->labels.size() != f.depth.size()))
+    throw Error(fmt::format("{}: frame '{}' has no part labels of the image's size", where, f.id));
+  if (pose_params.size() != m.header.pose_param_names.size())
+    throw Error(fmt::format("{}: frame '{}' has {} pose parameters, expected {}", where, f.id, pose_params.size(),
+                            m.header.pose_param_names.size()));
+  const std::vector<std::uint16_t> raw = f.depth.to_raw_mm(0);
+  std::vector<float> xyz(3 * nj), uvd(3 * nj), cxyz(3 * canonical::kCount);
+  for (int i = 0; i < nj; ++i) {
+    const Eigen::Vector3d p = f.joints.xyz_mm.col(i);
+    const Eigen::Vector3d q = f.joints.valid[i] ? c.xyz_to_uvd(p) : Eigen::Vector3d::Zero();
+    for (int k = 0; k < 3; ++k) {
+      xyz[3 * i + k] = static_cast<float>(p[k]);
+      uvd[3 * i + k] = static_cast<float>(q[k]);
+    }
+  }
+  const JointPositions canon = m.joints->to_canonical.apply(f.joints);
+  for (int i = 0; i < canonical::kCount; ++i)
+    for (int k = 0; k < 3; ++k) cxyz[3 * i + k] = static_cast<float>(canon.valid[i] ? canon.xyz_mm(k, i) : 0.0);
+  std::vector<float> pose(pose_params.begin(), pose_params.end());
+
+  std::lock_guard lock(hdf5_mutex());
+  m.depth.append(raw.data());
+  if (m.header.with_parts) m.parts.append(f.parts->labels.data());
+  m.xyz.append(xyz.data());
+  m.uvd.append(uvd.data());
+  m.valid.append(f.joints.valid.data());
+  m.canon_xyz.append(cxyz.data());
+  m.canon_valid.append(canon.valid.data());
+  if (!pose.empty()) m.pose.append(pose.data());
+  m.ids += (m.count ? "\n" : "") + f.id;
+  m.sequences += (m.count ? "\n" : "") + f.sequence;
+  ++m.count;
+}
+
+void DatasetPackWriter::commit() {
+  std::lock_guard lock(hdf5_mutex());
+  Impl& m = *impl_;
+  H5::Group root = m.file.file().openGroup("/");
+  write_joined(root, "frame_id", m.ids);
+  write_joined(root, "sequence", m.sequences);
+  const Camera& c = m.header.camera;
+  h5::write_attribute(root, "format", std::string(kPackFormat));
+  h5::write_attribute(root, "format_version", std::int64_t{kPackFormatVersion});
+  h5::write_attribute(root, "joint_layout", m.header.joint_layout);
+  h5::write_attribute(root, "camera_name", c.name);
+  h5::write_attribute(root, "camera_fx_px", c.fx_px);
+  h5::write_attribute(root, "camera_fy_px", c.fy_px);
+  h5::write_attribute(root, "camera_cx_px", c.cx_px);
+  h5::write_attribute(root, "camera_cy_px", c.cy_px);
+  h5::write_attribute(root, "camera_width_px", std::int64_t{c.width_px});
+  h5::write_attribute(root, "camera_height_px", std::int64_t{c.height_px});
+  h5::write_attribute(root, "camera_y_up", std::int64_t{c.y_up ? 1 : 0});
+  h5::write_attribute(root, "frame_count", static_cast<std::int64_t>(m.count));
+  h5::write_provenance(root, m.header.provenance);
+  root.close();
+  m.file.commit();
+}
+
+// ---------------------------------------------------------------------------------------------
+struct DatasetPack::Impl {
+  std::filesystem::path path;
+  PackHeader header;
+  const BenchmarkJoints* joints = nullptr;
+  std::size_t count = 0;
+  H5::H5File file;
+  H5::DataSet depth, parts, xyz, valid, canon_xyz, canon_valid, pose;
+  std::vector<std::string> ids, sequences;
+
+  // Reads row `i` of a [N, ...] dataset into `out`.
+  template <typename T>
+  void read_row(H5::DataSet& ds, std::size_t i, const H5::PredType& type, std::vector<T>& out) const {
+    H5::DataSpace space = ds.getSpace();
+    std::vector<hsize_t> dims(space.getSimpleExtentNdims());
+    space.getSimpleExtentDims(dims.data());
+    std::vector<hsize_t> offset(dims.size(), 0), count = dims;
+    offset[0] = i;
+    count[0] = 1;
+    std::size_t n = 1;
+    for (std::size_t k = 1; k < dims.size(); ++k) n *= dims[k];
+    out.resize(n);
+    space.selectHyperslab(H5S_SELECT_SET, count.data(), offset.data());
+    H5::DataSpace mem(static_cast<int>(count.size()), count.data());
+    ds.read(out.data(), type, mem, space);
+  }
+};
+
+DatasetPack::DatasetPack(const std::filesystem::path& path) : impl_(std::make_unique<Impl>()) {
+  Impl& m = *impl_;
+  m.path = path;
+  const std::string where = path.string();
+  std::lock_guard lock(hdf5_mutex());
+  m.file = h5::open_read(path);
+  try {
+    H5::Group root = m.file.openGroup("/");
+    if (!h5::has_attribute(root, "format") || h5::read_string_attribute(root, "format", where) != kPackFormat)
+      throw Error(fmt::format("{}: not a handforge dataset pack (attribute 'format' is not '{}')", where, kPackFormat));
+    const std::int64_t version = h5::read_int_attribute(root, "format_version", where);
+    if (version != kPackFormatVersion)
+      throw Error(fmt::format("{}: pack format version {} is not supported (this build reads version {})", where,
+                              version, kPackFormatVersion));
+    Camera& c = m.header.camera;
+    c.name = h5::read_string_attribute(root, "camera_name", where);
+    c.fx_px = h5::read_double_attribute(root, "camera_fx_px", where);
+    c.fy_px = h5::read_double_attribute(root, "camera_fy_px", where);
+    c.cx_px = h5::read_double_attribute(root, "camera_cx_px", where);
+    c.cy_px = h5::read_double_attribute(root, "camera_cy_px", where);
+    c.width_px = static_cast<int>(h5::read_int_attribute(root, "camera_width_px", where));
+    c.height_px = static_cast<int>(h5::read_int_attribute(root, "camera_height_px", where));
+    c.y_up = h5::read_int_attribute(root, "camera_y_up", where) != 0;
+    m.header.joint_layout = h5::read_string_attribute(root, "joint_layout", where);
+    m.header.provenance = h5::read_provenance(root, where);
+    m.joints = &benchmark_joints(m.header.joint_layout);
+    m.count = static_cast<std::size_t>(h5::read_int_attribute(root, "frame_count", where));
+    for (const char* name : {"depth_mm", "joints_xyz_mm", "joints_valid", "canonical_xyz_mm", "canonical_valid"})
+      if (!root.nameExists(name)) throw Error(fmt::format("{}: missing dataset '{}'", where, name));
+    m.depth = root.openDataSet("depth_mm");
+    m.xyz = root.openDataSet("joints_xyz_mm");
+    m.valid = root.openDataSet("joints_valid");
+    m.canon_xyz = root.openDataSet("canonical_xyz_mm");
+    m.canon_valid = root.openDataSet("canonical_valid");
+    m.header.with_parts = root.nameExists("parts");
+    if (m.header.with_parts) m.parts = root.openDataSet("parts");
+    if (root.nameExists("pose")) {
+      m.pose = root.openDataSet("pose");
+      m.header.pose_param_names =
+          nlohmann::json::parse(h5::read_string_attribute(m.pose, "names", where + ":/pose")).get<std::vector<std::string>>();
+    }
+    H5::DataSpace space = m.depth.getSpace();
+    std::array<hsize_t, 3> dims{};
+    if (space.getSimpleExtentNdims() != 3) throw Error(fmt::format("{}: 'depth_mm' is not [N, H, W]", where));
+    space.getSimpleExtentDims(dims.data());
+    if (dims[0] != m.count || dims[1] != static_cast<hsize_t>(c.height_px) || dims[2] != static_cast<hsize_t>(c.width_px))
+      throw Error(fmt::format("{}: 'depth_mm' is {}x{}x{}, the header says {} frames of {}x{}", where, dims[0], dims[1],
+                              dims[2], m.count, c.width_px, c.height_px));
+    m.ids = read_joined(root, "frame_id", m.count, where);
+    m.sequences = read_joined(root, "sequence", m.count, where);
+  } catch (const H5::Exception& e) {
+    throw Error(fmt::format("{}: malformed dataset pack ({})", where, e.getDetailMsg()));
+  } catch (const nlohmann::json::exception& e) {
+    throw Error(fmt::format("{}: malformed pose names ({})", where, e.what()));
+  }
+}
+
+DatasetPack::~DatasetPack() {
+  std::lock_guard lock(hdf5_mutex());
+  impl_.reset();
+}
+
+std::size_t DatasetPack::size() const { return impl_->count; }
+const JointLayout& DatasetPack::layout() const { return impl_->joints->layout; }
+Camera DatasetPack::camera() const { return impl_->header.camera; }
+std::string DatasetPack::name() const { return impl_->path.stem().string(); }
+const PackHeader& DatasetPack::header() const { return impl_->header; }
+bool DatasetPack::has_parts() const { return impl_->header.with_parts; }
+const std::filesystem::path& DatasetPack::path() const { return impl_->path; }
+
+Frame DatasetPack::load(std::size_t index) const {
+  Impl& m = *impl_;
+  if (index >= m.count) throw Error(fmt::format("{}: frame {} out of range ({} frames)", m.path.string(), index, m.count));
+  std::vector<std::uint16_t> raw;
+  std::vector<std::uint8_t> parts, valid;
+  std::vector<float> xyz;
+  {
+    std::lock_guard lock(hdf5_mutex());
+    try {
+      m.read_row(m.depth, index, H5::PredType::NATIVE_UINT16, raw);
+      if (m.header.with_parts) m.read_row(m.parts, index, H5::PredType::NATIVE_UINT8, parts);
+      m.read_row(m.xyz, index, H5::PredType::NATIVE_FLOAT, xyz);
+      m.read_row(m.valid, index, H5::PredType::NATIVE_UINT8, valid);
+    } catch (const H5::Exception& e) {
+      throw Error(fmt::format("{}: cannot read frame {} ({})", m.path.string(), index, e.getDetailMsg()));
+    }
+  }
+  const Camera& c = m.header.camera;
+  Frame f;
+  f.id = m.ids[index];
+  f.sequence = m.sequences[index];
+  f.camera = c;
+  f.depth = DepthImage::from_raw(raw, c.width_px, c.height_px, 1.0, {}, true);
+  f.layout = &m.joints->layout;
+  const int nj = m.joints->layout.size();
+  f.joints = JointPositions(nj);
+  for (int i = 0; i < nj; ++i) {
+    f.joints.xyz_mm.col(i) = Eigen::Vector3d(xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]);
+    f.joints.valid[i] = valid[i];
+  }
+  if (m.header.with_parts) f.parts = PartLabelImage{c.width_px, c.height_px, std::move(parts)};
+  return f;
+}
+
+std::vector<double> DatasetPack::pose(std::size_t index) const {
+  Impl& m = *impl_;
+  if (m.header.pose_param_names.empty()) return {};
+  std::vector<float> p;
+  std::lock_guard lock(hdf5_mutex());
+  m.read_row(m.pose, index, H5::PredType::NATIVE_FLOAT, p);
+  return {p.begin(), p.end()};
+}
+
+JointPositions DatasetPack::canonical_joints(std::size_t index) const {
+  Impl& m = *impl_;
+  std::vector<float> xyz;
+  std::vector<std::uint8_t> valid;
+  {
+    std::lock_guard lock(hdf5_mutex());
+    m.read_row(m.canon_xyz, index, H5::PredType::NATIVE_FLOAT, xyz);
+    m.read_row(m.canon_valid, index, H5::PredType::NATIVE_UINT8, valid);
+  }
+  JointPositions out(canonical::kCount);
+  for (int i = 0; i < canonical::kCount; ++i) {
+    out.xyz_mm.col(i) = Eigen::Vector3d(xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]);
+    out.valid[i] = valid[i];
+  }
+  return out;
+}
+
+}  // namespace hf

@@ -1,0 +1,85 @@
+#pragma once
+// The HDF5 dataset pack: the one on-disk format that hf-label synth writes, hf-data convert writes
+// from any loader, and every trainer reads. Schema (format "handforge-pack", version 1):
+//
+//   /                      attributes: format, format_version, joint_layout (benchmark joint-set
+//                          name), camera_name, camera_fx_px, camera_fy_px, camera_cx_px, camera_cy_px,
+//                          camera_width_px, camera_height_px, camera_y_up, frame_count, and the
+//                          provenance (tool, version, git_revision, seed, config as JSON text)
+//   /depth_mm              uint16 [N, H, W]; 0 = invalid; chunk [1, H, W], shuffle + deflate
+//   /parts                 uint8  [N, H, W] (optional); values of models/hand/hand_parts.hpp
+//   /joints_xyz_mm         float32 [N, J, 3] in the pack's joint layout, camera frame
+//   /joints_uvd            float32 [N, J, 3] (u px, v px, d mm) through the pack's camera
+//   /joints_valid          uint8  [N, J]
+//   /canonical_xyz_mm      float32 [N, 21, 3] the same joints mapped to the canonical layout
+//   /canonical_valid       uint8  [N, 21]
+//   /pose                  float32 [N, P] (optional); attribute `names` = JSON list of P names
+//   /frame_id, /sequence   uint8 [bytes]: the N strings joined by '\n'
+//
+// Writing streams frame by frame (memory bounded by one chunk) into `<out>.tmp`, renamed on commit().
+// Reading is lazy: frames are read on demand; load() may be called from several threads.
+#include "datasets/frame.hpp"
+#include "datasets/provenance.hpp"
+
+#include <filesystem>
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace hf {
+
+inline constexpr const char* kPackFormat = "handforge-pack";
+inline constexpr int kPackFormatVersion = 1;
+
+struct PackHeader {
+  Camera camera;
+  std::string joint_layout;                   // name understood by benchmark_joints()
+  std::vector<std::string> pose_param_names;  // empty: no /pose dataset
+  bool with_parts = false;
+  Provenance provenance;
+};
+
+class DatasetPackWriter {
+ public:
+  DatasetPackWriter(const std::filesystem::path& path, PackHeader header);
+  ~DatasetPackWriter();  // without commit() the temporary file is removed
+  DatasetPackWriter(const DatasetPackWriter&) = delete;
+  DatasetPackWriter& operator=(const DatasetPackWriter&) = delete;
+
+  // frame.depth must match the camera size; frame.joints the pack layout; frame.parts is required
+  // when with_parts. pose_params must have pose_param_names.size() values (or be empty when none).
+  void append(const Frame& frame, std::span<const double> pose_params = {});
+  std::size_t size() const;
+  void commit();
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+class DatasetPack : public FrameSource {
+ public:
+  explicit DatasetPack(const std::filesystem::path& path);  // throws hf::Error on a bad file
+  ~DatasetPack() override;
+
+  std::size_t size() const override;
+  Frame load(std::size_t index) const override;
+  const JointLayout& layout() const override;
+  Camera camera() const override;
+  std::string name() const override;
+
+  const PackHeader& header() const;
+  bool has_parts() const;
+  // Pose parameters of frame `index` (empty when the pack has none).
+  std::vector<double> pose(std::size_t index) const;
+  // Canonical-layout joints of frame `index` (stored, no mapping at read time).
+  JointPositions canonical_joints(std::size_t index) const;
+  const std::filesystem::path& path() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace hf

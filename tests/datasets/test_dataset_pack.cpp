@@ -1,0 +1,122 @@
+#include "datasets/benchmark_layouts.hpp"
+#include "datasets/dataset_pack.hpp"
+#include "datasets/error.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <gtest/gtest.h>
+#include <omp.h>
+#include <iterator>
+
+namespace hf {
+
+namespace fs = std::filesystem;
+
+namespace {
+Frame make_frame(int i, bool parts) {
+  Frame f;
+  f.id = "seq/" + std::to_string(i);
+  f.sequence = i < 2 ? "a" : "b";
+  f.camera = icvl_camera();
+  f.depth = DepthImage(320, 240);
+  for (int v = 100; v < 140; ++v)
+    for (int u = 150; u < 180; ++u) f.depth.set(u, v, 400.0f + i + u % 7);
+  f.layout = &benchmark_joints("icvl").layout;
+  f.joints = JointPositions(16);
+  for (int j = 0; j < 16; ++j) f.joints.set(j, Eigen::Vector3d(j - 8.0, 2.0 * j, 400 + i));
+  f.joints.valid[3] = 0;
+  if (parts) {
+    f.parts = PartLabelImage{320, 240, std::vector<std::uint8_t>(320 * 240, 17)};
+    f.parts->labels[120 * 320 + 160] = 5;
+  }
+  return f;
+}
+
+std::string read_bytes(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+
+void write_pack(const fs::path& path, int n) {
+  PackHeader h{icvl_camera(), "icvl", {"a", "b"}, true, Provenance{"test", "1", "rev", 7, {{"k", 1}}}};
+  DatasetPackWriter w(path, h);
+  for (int i = 0; i < n; ++i) {
+    const std::vector<double> pose = {0.5 * i, -1.0};
+    w.append(make_frame(i, true), pose);
+  }
+  w.commit();
+}
+}  // namespace
+
+TEST(DatasetPack, RoundTrip) {
+  const fs::path path = fs::temp_directory_path() / "hf_pack_roundtrip.h5";
+  write_pack(path, 4);
+  const DatasetPack pack(path);
+  ASSERT_EQ(pack.size(), 4u);
+  EXPECT_EQ(pack.camera(), icvl_camera());
+  EXPECT_EQ(pack.layout().name(), "icvl");
+  EXPECT_TRUE(pack.has_parts());
+  EXPECT_EQ(pack.header().provenance.seed, 7u);
+  EXPECT_EQ(pack.header().provenance.config["k"], 1);
+  const Frame f = pack.load(2);
+  const Frame expected = make_frame(2, true);
+  EXPECT_EQ(f.id, "seq/2");
+  EXPECT_EQ(f.sequence, "b");
+  EXPECT_EQ(f.depth.valid_count(), expected.depth.valid_count());
+  EXPECT_FLOAT_EQ(f.depth.depth_mm(160, 120), expected.depth.depth_mm(160, 120));
+  EXPECT_FALSE(f.depth.valid(0, 0));
+  EXPECT_EQ(f.joints.valid, expected.joints.valid);
+  EXPECT_NEAR((f.joints.xyz_mm.col(5) - expected.joints.xyz_mm.col(5)).norm(), 0.0, 1e-4);
+  EXPECT_EQ(f.parts->at(160, 120), 5);
+  EXPECT_EQ(pack.pose(3), (std::vector<double>{1.5, -1.0}));
+  const JointPositions c = pack.canonical_joints(1);
+  EXPECT_TRUE(c.valid[canonical::kIndexTip]);
+  EXPECT_FALSE(c.valid[canonical::kIndexDip]);
+  fs::remove(path);
+}
+
+TEST(DatasetPack, SameInputSameBytes) {
+  const fs::path a = fs::temp_directory_path() / "hf_pack_a.h5", b = fs::temp_directory_path() / "hf_pack_b.h5";
+  write_pack(a, 3);
+  write_pack(b, 3);
+  EXPECT_EQ(read_bytes(a), read_bytes(b));
+  fs::remove(a);
+  fs::remove(b);
+}
+
+TEST(DatasetPack, ParallelLoadsAgree) {
+  const fs::path path = fs::temp_directory_path() / "hf_pack_parallel.h5";
+  write_pack(path, 8);
+  const DatasetPack pack(path);
+  std::vector<std::size_t> valid(8);
+#pragma omp parallel for num_threads(2)
+  for (int i = 0; i < 8; ++i) valid[i] = pack.load(i).depth.valid_count();
+  for (int i = 0; i < 8; ++i) EXPECT_EQ(valid[i], make_frame(i, false).depth.valid_count());
+  fs::remove(path);
+}
+
+TEST(DatasetPack, ErrorsNameTheFile) {
+  const fs::path path = fs::temp_directory_path() / "hf_pack_errors.h5";
+  {
+    PackHeader h{icvl_camera(), "icvl", {}, true, {}};
+    DatasetPackWriter w(path, h);
+    Frame f = make_frame(0, false);
+    EXPECT_THROW(w.append(f), Error);  // parts missing
+    f = make_frame(0, true);
+    f.joints = JointPositions(21);
+    EXPECT_THROW(w.append(f), Error);  // wrong joint count
+    // destroyed without commit: nothing left behind
+  }
+  EXPECT_FALSE(fs::exists(path));
+  EXPECT_FALSE(fs::exists(fs::path(path.string() + ".tmp")));
+  std::ofstream(path) << "nope";
+  try {
+    DatasetPack p(path);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find(path.string()), std::string::npos);
+  }
+  fs::remove(path);
+}
+
+}  // namespace hf

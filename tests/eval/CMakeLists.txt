@@ -1,1 +1,3 @@
-# Tests of eval/ are added with its targets.
+handforge_test(hf_eval_tests
+  SOURCES test_published_icvl.cpp
+  LIBS hf_eval)

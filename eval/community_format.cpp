@@ -1,0 +1,108 @@
+#include "eval/community_format.hpp"
+
+#include "datasets/atomic_write.hpp"
+#include "datasets/error.hpp"
+
+#include <charconv>
+#include <fmt/format.h>
+#include <fstream>
+#include <iterator>
+#include <optional>
+#include <string_view>
+
+namespace hf::eval {
+
+namespace {
+bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\f' || c == '\v'; }
+
+// Splits one line into whitespace-separated tokens without allocating per token.
+void tokenize(std::string_view line, std::vector<std::string_view>& out) {
+  out.clear();
+  std::size_t i = 0;
+  while (i < line.size()) {
+    while (i < line.size() && is_space(line[i])) ++i;
+    const std::size_t start = i;
+    while (i < line.size() && !is_space(line[i])) ++i;
+    if (i > start) out.push_back(line.substr(start, i - start));
+  }
+}
+
+bool parse_number(std::string_view tok, double& value) {
+  if (!tok.empty() && tok.front() == '+') tok.remove_prefix(1);
+  const auto [ptr, ec] = std::from_chars(tok.data(), tok.data() + tok.size(), value);
+  return ec == std::errc() && ptr == tok.data() + tok.size();
+}
+}  // namespace
+
+UvdTable read_uvd_file(const std::filesystem::path& path, int joint_count) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error(fmt::format("{}: cannot open", path.string()));
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  UvdTable table;
+  table.joint_count = joint_count;
+  const std::size_t values = 3 * static_cast<std::size_t>(joint_count);
+  std::vector<std::string_view> tokens;
+  std::optional<std::size_t> header_count;
+  int line_no = 0;
+  bool first_content_line = true;
+  std::size_t pos = 0;
+  while (pos < text.size()) {
+    std::size_t nl = text.find('\n', pos);
+    if (nl == std::string::npos) nl = text.size();
+    const std::string_view line(text.data() + pos, nl - pos);
+    pos = nl + 1;
+    ++line_no;
+    tokenize(line, tokens);
+    if (tokens.empty()) continue;
+    double v = 0;
+    if (first_content_line && tokens.size() == 1) {
+      std::size_t n = 0;
+      const auto [ptr, ec] = std::from_chars(tokens[0].data(), tokens[0].data() + tokens[0].size(), n);
+      if (ec == std::errc() && ptr == tokens[0].data() + tokens[0].size()) {
+        header_count = n;
+        first_content_line = false;
+        continue;
+      }
+    }
+    first_content_line = false;
+    std::size_t first = 0;
+    std::string name;
+    if (!parse_number(tokens[0], v)) {  // a leading image name
+      name = std::string(tokens[0]);
+      first = 1;
+    }
+    if (tokens.size() - first != values)
+      throw Error(fmt::format("{}:{}: expected {} values ({} joints x u, v, d){}, found {}", path.string(), line_no,
+                              values, joint_count, first ? " after the image name" : "", tokens.size() - first));
+    for (std::size_t t = first; t < tokens.size(); ++t) {
+      if (!parse_number(tokens[t], v))
+        throw Error(fmt::format("{}:{}: value {} '{}' is not a number", path.string(), line_no, t - first + 1,
+                                tokens[t]));
+      table.uvd.push_back(v);
+    }
+    table.frame_names.push_back(std::move(name));
+    table.source_lines.push_back(line_no);
+  }
+  if (header_count && *header_count != table.size())
+    throw Error(fmt::format("{}:1: header says {} frames but the file holds {}", path.string(), *header_count,
+                            table.size()));
+  if (table.size() == 0) throw Error(fmt::format("{}: no frames", path.string()));
+  return table;
+}
+
+void write_uvd_file(const std::filesystem::path& path, const UvdTable& table) {
+  std::string out;
+  out.reserve(table.uvd.size() * 10);
+  for (std::size_t f = 0; f < table.size(); ++f) {
+    if (!table.frame_names[f].empty()) out += table.frame_names[f];
+    const double* p = table.frame(f);
+    for (int k = 0; k < 3 * table.joint_count; ++k) {
+      if (!out.empty() && out.back() != '\n') out += ' ';
+      out += fmt::format("{}", p[k]);
+    }
+    out += '\n';
+  }
+  write_file_atomically(path, out);
+}
+
+}  // namespace hf::eval

@@ -1,0 +1,32 @@
+#pragma once
+// The community text format for joint annotations and predictions: one frame per line,
+// J x (u, v, d) with u, v in pixels and d in millimetres, tokens separated by any whitespace
+// (ICVL's copies end lines with " \r\r\n"). A line may start with an image name
+// ("test_seq_1/image_0000.png", "./CVAR/P1/000000_depth.png"). A first line holding a single
+// integer is a frame-count header (CVAR's joint.txt) and must match the number of frame lines.
+// Values "nan" mark a missing prediction. Blank lines are ignored.
+#include <cstddef>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace hf::eval {
+
+struct UvdTable {
+  int joint_count = 0;
+  std::vector<std::string> frame_names;  // one per frame; empty strings when the file has none
+  std::vector<double> uvd;               // frame-major: [frame][joint][u, v, d]
+  std::vector<int> source_lines;         // 1-based line number of each frame in the file
+  std::size_t size() const { return frame_names.size(); }
+  const double* frame(std::size_t f) const { return uvd.data() + f * 3 * joint_count; }
+};
+
+// Reads a community-format file with `joint_count` joints per line. Throws hf::Error naming the
+// file and the line for a wrong value count, a token that is not a number, or a header mismatch.
+UvdTable read_uvd_file(const std::filesystem::path& path, int joint_count);
+
+// Writes the same format (frame names first when present, "%.6g"-style shortest round-trip
+// numbers, "\n" line ends), atomically.
+void write_uvd_file(const std::filesystem::path& path, const UvdTable& table);
+
+}  // namespace hf::eval

@@ -1,0 +1,58 @@
+#include "eval/fingertip_accuracy.hpp"
+
+#include "datasets/error.hpp"
+#include "eval/hungarian_assignment.hpp"
+
+#include <fmt/format.h>
+
+namespace hf::eval {
+
+FingertipMatch match_fingertips(const std::vector<Eigen::Vector3d>& gt, const std::vector<std::uint8_t>& visible,
+                                const std::vector<Eigen::Vector3d>& pred, double radius_mm,
+                                FingertipMatching matching) {
+  if (gt.size() != visible.size())
+    throw Error(fmt::format("fingertip matching: {} annotated tips but {} visibility flags", gt.size(), visible.size()));
+  if (!(radius_mm > 0)) throw Error(fmt::format("fingertip matching: radius_mm must be positive, got {}", radius_mm));
+  FingertipMatch out;
+  out.matched_prediction.assign(gt.size(), -1);
+  std::vector<int> rows;  // the visible tips
+  for (std::size_t i = 0; i < gt.size(); ++i)
+    if (visible[i]) rows.push_back(static_cast<int>(i));
+  out.visible = static_cast<int>(rows.size());
+  std::vector<int> cols;  // the predictions that exist
+  for (std::size_t k = 0; k < pred.size(); ++k)
+    if (pred[k].allFinite()) cols.push_back(static_cast<int>(k));
+
+  if (matching == FingertipMatching::kByIndex) {
+    if (pred.size() != gt.size())
+      throw Error(fmt::format("fingertip matching by index: {} annotated tips but {} predicted", gt.size(), pred.size()));
+    for (int i : rows)
+      if (pred[i].allFinite() && (pred[i] - gt[i]).norm() <= radius_mm) {
+        out.matched_prediction[i] = i;
+        ++out.correct;
+      }
+    return out;
+  }
+  if (rows.empty() || cols.empty()) return out;
+  // Columns padded with "no prediction" so that every visible tip can be assigned.
+  const int n = static_cast<int>(rows.size());
+  const int m = std::max(n, static_cast<int>(cols.size()));
+  const double miss = 1.0 + 2.0 * radius_mm * n;  // more than any sum of n in-radius distances
+  Eigen::MatrixXd cost = Eigen::MatrixXd::Constant(n, m, miss);
+  for (int r = 0; r < n; ++r)
+    for (std::size_t c = 0; c < cols.size(); ++c) {
+      const double d = (pred[cols[c]] - gt[rows[r]]).norm();
+      if (d <= radius_mm) cost(r, static_cast<int>(c)) = d;
+    }
+  const std::vector<int> col_of = hungarian_assignment(cost);
+  for (int r = 0; r < n; ++r) {
+    const int c = col_of[r];
+    if (c < static_cast<int>(cols.size()) && cost(r, c) <= radius_mm) {
+      out.matched_prediction[rows[r]] = cols[c];
+      ++out.correct;
+    }
+  }
+  return out;
+}
+
+}  // namespace hf::eval

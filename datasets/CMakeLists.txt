@@ -26,3 +26,25 @@ handforge_target_options(hf_datasets)
 target_link_libraries(hf_datasets
   PUBLIC Eigen3::Eigen hf_hdf5 nlohmann_json::nlohmann_json fmt::fmt OpenMP::OpenMP_CXX
   PRIVATE hf_pcl)
+
+# The benchmark loaders (each dataset read on its own layout), their text and MAT label parsers, PNG
+# decoding and the open_dataset() registry. Separate from hf_datasets so that OpenCV's codecs and
+# matio are linked only by what reads datasets.
+add_library(hf_loaders
+  label_text.cpp
+  icvl_labels.cpp
+  cvar_labels.cpp
+  dexter1_labels.cpp
+  mat_file.cpp
+  nyu_labels.cpp
+  image_io.cpp
+  depth_png.cpp
+  uvd_joints.cpp
+  icvl_loader.cpp
+  nyu_loader.cpp
+  cvar_loader.cpp
+  dexter1_loader.cpp
+  image_sequence_loader.cpp
+  dataset_registry.cpp)
+handforge_target_options(hf_loaders)
+target_link_libraries(hf_loaders PUBLIC hf_datasets PRIVATE opencv_core opencv_imgcodecs PkgConfig::MATIO)

@@ -7,7 +7,8 @@ add_library(hf_hand
   hand_pose.cpp
   joint_limits.cpp
   hand_kinematics.cpp
-  capsule_body.cpp)
+  capsule_body.cpp
+  hand_ik.cpp)
 handforge_target_options(hf_hand)
 target_compile_definitions(hf_hand PRIVATE HANDFORGE_ASSET_DIR="${HANDFORGE_ASSET_DIR}")
 target_link_libraries(hf_hand PUBLIC hf_datasets Eigen3::Eigen OpenMP::OpenMP_CXX PRIVATE assimp::assimp)

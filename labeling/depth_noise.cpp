@@ -1,0 +1,126 @@
+#include "labeling/depth_noise.hpp"
+
+#include "datasets/error.hpp"
+#include "models/hand/hand_parts.hpp"
+
+#include <cmath>
+#include <fmt/format.h>
+#include <numbers>
+
+namespace hf {
+
+DepthNoiseSettings DepthNoiseSettings::preset(const std::string& model) {
+  DepthNoiseSettings s;
+  s.model = model;
+  if (model == "tof" || model == "none") return s;
+  if (model == "structured_light") {
+    s.sigma_base_mm = 0.5;
+    s.sigma_quadratic_mm = 1.4;  // Khoshelham & Oude Elberink: about 1.4 mm at 1 m, growing with z^2
+    s.grazing_angle_deg = 75.0;
+    s.edge_drop_probability = 0.5;  // projector shadows at depth jumps
+    s.flying_pixel_probability = 0.05;
+    return s;
+  }
+  throw Error(fmt::format("noise: unknown model '{}' (known: tof, structured_light, none)", model));
+}
+
+std::string default_noise_model(const Camera& c) { return c.name == "nyu" ? "structured_light" : "tof"; }
+
+nlohmann::json DepthNoiseSettings::to_json() const {
+  return {{"model", model},
+          {"sigma_base_mm", sigma_base_mm},
+          {"sigma_quadratic_mm", sigma_quadratic_mm},
+          {"quantisation_mm", quantisation_mm},
+          {"disparity_step_px", disparity_step_px},
+          {"baseline_mm", baseline_mm},
+          {"grazing_angle_deg", grazing_angle_deg},
+          {"grazing_drop_probability", grazing_drop_probability},
+          {"edge_jump_mm", edge_jump_mm},
+          {"edge_drop_probability", edge_drop_probability},
+          {"flying_pixel_probability", flying_pixel_probability},
+          {"flying_pixel_spread_mm", flying_pixel_spread_mm},
+          {"dropout_probability", dropout_probability}};
+}
+
+void DepthNoiseSettings::validate() const {
+  preset(model);
+  auto prob = [](double p, const char* name) {
+    if (!(p >= 0 && p <= 1)) throw Error(fmt::format("noise: {} = {} is not a probability", name, p));
+  };
+  prob(grazing_drop_probability, "grazing_drop_probability");
+  prob(edge_drop_probability, "edge_drop_probability");
+  prob(flying_pixel_probability, "flying_pixel_probability");
+  prob(dropout_probability, "dropout_probability");
+  if (sigma_base_mm < 0 || sigma_quadratic_mm < 0) throw Error("noise: sigma_base_mm and sigma_quadratic_mm must be >= 0");
+  if (quantisation_mm < 0 || disparity_step_px < 0 || baseline_mm <= 0)
+    throw Error("noise: quantisation_mm and disparity_step_px must be >= 0 and baseline_mm > 0");
+  if (grazing_angle_deg <= 0 || grazing_angle_deg > 90) throw Error("noise: grazing_angle_deg must lie in (0, 90]");
+  if (edge_jump_mm <= 0) throw Error("noise: edge_jump_mm must be > 0");
+}
+
+void apply_depth_noise(const DepthNoiseSettings& s, const Camera& c, const std::vector<float>& normals, FrameRng& rng,
+                       DepthImage& depth, PartLabelImage* parts) {
+  if (s.model == "none") return;
+  const int w = depth.width(), h = depth.height();
+  const DepthImage clean = depth;  // edges and flying pixels are judged on the noise-free image
+  const bool sl = s.model == "structured_light";
+  const double cos_grazing = std::cos(s.grazing_angle_deg * std::numbers::pi / 180.0);
+  const bool grazing = !normals.empty();
+  auto relabel = [&](int u, int v, std::uint8_t l) {
+    if (parts) parts->labels[static_cast<std::size_t>(v) * w + u] = l;
+  };
+  for (int v = 0; v < h; ++v)
+    for (int u = 0; u < w; ++u) {
+      if (!clean.valid(u, v)) continue;
+      const float z = clean.depth_mm(u, v);
+      if (s.dropout_probability > 0 && rng.bernoulli(s.dropout_probability)) {
+        depth.invalidate(u, v);
+        relabel(u, v, kBackgroundLabel);
+        continue;
+      }
+      if (grazing) {
+        const std::size_t k = 3 * (static_cast<std::size_t>(v) * w + u);
+        const Eigen::Vector3d ray = c.ray_direction(u, v).normalized();
+        const double cosang = -(normals[k] * ray.x() + normals[k + 1] * ray.y() + normals[k + 2] * ray.z());
+        if (normals[k + 2] != 0.0f && cosang < cos_grazing && rng.bernoulli(s.grazing_drop_probability)) {
+          depth.invalidate(u, v);
+          relabel(u, v, kBackgroundLabel);
+          continue;
+        }
+      }
+      // Largest jump to a farther 4-neighbour (a missing neighbour counts as the far side).
+      float far_jump = 0;
+      bool far_missing = false;
+      constexpr int du[4] = {1, -1, 0, 0}, dv[4] = {0, 0, 1, -1};
+      for (int n = 0; n < 4; ++n) {
+        const int uu = u + du[n], vv = v + dv[n];
+        if (uu < 0 || vv < 0 || uu >= w || vv >= h) continue;
+        if (!clean.valid(uu, vv)) {
+          far_missing = true;
+          continue;
+        }
+        far_jump = std::max(far_jump, clean.depth_mm(uu, vv) - z);
+      }
+      float zn = z;
+      if (far_missing || far_jump > s.edge_jump_mm) {
+        if (rng.bernoulli(s.edge_drop_probability)) {
+          depth.invalidate(u, v);
+          relabel(u, v, kBackgroundLabel);
+          continue;
+        }
+        if (rng.bernoulli(s.flying_pixel_probability)) {
+          const float reach = far_jump > s.edge_jump_mm ? far_jump : static_cast<float>(s.flying_pixel_spread_mm);
+          zn = z + static_cast<float>(rng.uniform(0.15, 0.85)) * reach;
+          relabel(u, v, kUnlabelledLabel);
+        }
+      }
+      const double zm = zn / 1000.0;
+      zn += static_cast<float>(s.sigma_base_mm + s.sigma_quadratic_mm * zm * zm) * rng.fast_normal();
+      const double step = sl ? zn * zn * s.disparity_step_px / (c.fx_px * s.baseline_mm) : s.quantisation_mm;
+      if (step > 0) zn = static_cast<float>(std::round(zn / step) * step);
+      if (zn > 0) depth.set(u, v, zn);
+      else depth.invalidate(u, v);
+    }
+}
+
+}  // namespace hf

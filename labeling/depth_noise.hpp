@@ -1,0 +1,57 @@
+#pragma once
+// Depth sensor noise for synthetic frames, after the ToF and structured-light error models used for
+// hand data:
+//   - depth-dependent Gaussian noise, sigma(z) = sigma_base_mm + sigma_quadratic_mm * (z / 1 m)^2
+//     (Khoshelham & Oude Elberink, Sensors 2012, for structured light; ToF noise grows likewise);
+//   - quantisation: ToF to a fixed step; structured light to the depth step of one disparity step,
+//     dz = z^2 * disparity_step_px / (f_px * baseline_mm) (same paper, Eq. 10);
+//   - missing pixels at grazing angles (the normal more than grazing_angle_deg from the view ray)
+//     and at silhouette edges (a 4-neighbour is missing or lies more than edge_jump_mm away);
+//   - flying pixels at silhouette edges: the depth slides towards the far side of the jump;
+//   - random dropout.
+// Missing pixels become invalid (each dataset's own invalid sentinel is applied when it is written).
+// Dropped hand pixels are relabelled background (no measurement); flying pixels are relabelled
+// unlabelled, since they belong to no surface.
+#include "datasets/camera.hpp"
+#include "datasets/depth_image.hpp"
+#include "datasets/frame.hpp"
+#include "labeling/frame_rng.hpp"
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+namespace hf {
+
+struct DepthNoiseSettings {
+  std::string model = "tof";  // tof, structured_light, none
+  double sigma_base_mm = 1.0;
+  double sigma_quadratic_mm = 1.5;
+  double quantisation_mm = 1.0;       // tof: the depth step
+  double disparity_step_px = 0.125;   // structured light: 1/8 pixel sub-disparity
+  double baseline_mm = 75.0;          // structured light: projector-camera baseline
+  double grazing_angle_deg = 78.0;
+  double grazing_drop_probability = 0.7;
+  double edge_jump_mm = 25.0;
+  double edge_drop_probability = 0.25;
+  double flying_pixel_probability = 0.25;
+  double flying_pixel_spread_mm = 80.0;  // how far a flying pixel slides when the far side is empty
+  double dropout_probability = 0.002;
+
+  // The preset for a sensor model: "tof" (Creative / Intel ToF of ICVL, CVAR, Dexter1), or
+  // "structured_light" (PrimeSense of NYU), "none". Throws hf::Error for another name.
+  static DepthNoiseSettings preset(const std::string& model);
+  nlohmann::json to_json() const;
+  void validate() const;
+};
+
+// The noise model's choice for a camera preset: structured light for nyu, tof otherwise.
+std::string default_noise_model(const Camera& camera);
+
+// Applies the noise in place. `normals` (3 per pixel, unit, facing the camera) drive the grazing-angle
+// dropout and may be empty (then no grazing dropout). `parts` is relabelled as described above and may
+// be null. Pixels are visited in a fixed order, so the result depends only on the rng's stream.
+void apply_depth_noise(const DepthNoiseSettings& settings, const Camera& camera, const std::vector<float>& normals,
+                       FrameRng& rng, DepthImage& depth, PartLabelImage* parts);
+
+}  // namespace hf

@@ -1,0 +1,85 @@
+#pragma once
+// Renders the skinned hand for a Camera by ray casting: a depth image (z along the optical axis, mm),
+// a part-label image (models/hand/hand_parts.hpp values; background where no ray hits) and, on
+// request, per-pixel unit normals and hit triangle ids.
+//
+// One HandRenderer owns one RayScene: set_pose() skins the mesh straight into the scene's vertex
+// buffer and refits the BVH. Rays are cast only inside the hand's projected bounding box, in 4x4
+// pixel blocks (one 16-lane packet each), block rows spread over OpenMP threads. A renderer is used by
+// one thread at a time (inside an outer parallel region its own loop runs serially).
+#include "datasets/camera.hpp"
+#include "datasets/depth_image.hpp"
+#include "datasets/frame.hpp"
+#include "labeling/ray_scene.hpp"
+#include "models/hand/hand_kinematics.hpp"
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+namespace hf {
+
+// Half-open pixel rectangle [u0, u1) x [v0, v1).
+struct PixelBox {
+  int u0 = 0, v0 = 0, u1 = 0, v1 = 0;
+  bool empty() const { return u1 <= u0 || v1 <= v0; }
+  long long area() const { return empty() ? 0 : static_cast<long long>(u1 - u0) * (v1 - v0); }
+};
+
+struct RenderSettings {
+  PacketWidth packet_width = PacketWidth::k16;
+  bool normals = false;       // fill RenderedFrame::normals
+  bool triangle_ids = false;  // fill RenderedFrame::triangle_ids
+  bool restrict_to_hand_box = true;  // false casts every pixel (the baseline the benchmark compares with)
+  int box_margin_px = 1;
+  double max_depth_mm = 20000.0;
+};
+
+struct RenderedFrame {
+  DepthImage depth;                 // valid where a ray hit the hand
+  PartLabelImage parts;             // part per pixel, kBackgroundLabel where no hit
+  std::vector<float> normals;       // 3 per pixel (camera frame, unit, facing the camera); 0 where no hit
+  std::vector<std::int32_t> triangle_ids;  // hit triangle per pixel, -1 where no hit
+  PixelBox region;                  // the pixels rays were cast for
+  std::size_t rays_cast = 0;
+};
+
+class HandRenderer {
+ public:
+  explicit HandRenderer(std::shared_ptr<const HandKinematics> kinematics);
+
+  const HandKinematics& kinematics() const { return *kinematics_; }
+  const HandRig& rig() const { return kinematics_->rig(); }
+  // Poses the hand: forward kinematics, skinning into the vertex buffer, BVH refit.
+  void set_pose(const HandPose& pose);
+  const HandPose& pose() const { return pose_; }
+  const RigTransforms& joint_transforms() const { return world_; }
+  // Posed vertex v (mm).
+  Eigen::Vector3f vertex(int v) const;
+
+  // Bounding box of the posed mesh's projection, grown by margin_px and clipped to the image; the
+  // whole image when part of the mesh lies behind the camera.
+  PixelBox projected_box(const Camera& camera, int margin_px) const;
+  // Nearest and farthest posed vertex depth (mm).
+  std::pair<float, float> depth_range_mm() const;
+
+  RenderedFrame render(const Camera& camera, const RenderSettings& settings = {}) const;
+
+  // Traces the rays of `packet` through the posed hand.
+  void trace(RayPacket& packet, PacketWidth width) const { scene_.intersect(packet, width); }
+  std::uint8_t triangle_part(int triangle) const { return rig().mesh.triangle_part[triangle]; }
+  const RayScene& scene() const { return scene_; }
+
+ private:
+  std::shared_ptr<const HandKinematics> kinematics_;
+  RayScene scene_;
+  HandPose pose_;
+  RigTransforms world_, skin_;
+  bool posed_ = false;
+};
+
+// Fills a packet with the rays of a 4x4 pixel block at (u0, v0), clipped to `box`; lanes outside it
+// are inactive. Lane i is pixel (u0 + i % 4, v0 + i / 4). Returns the number of active lanes.
+int fill_block_packet(const Camera& camera, const PixelBox& box, int u0, int v0, float t_far, RayPacket& packet);
+
+}  // namespace hf

@@ -1,0 +1,71 @@
+#pragma once
+// The Embree adapter: the only header (with its .cpp) that knows about Embree. Embree 3 -> 4 changed
+// the intersect signatures; everything else in handforge talks to this small interface instead.
+//
+// One RayScene holds one triangle mesh whose vertices change every frame while its triangles stay
+// fixed (a skinned hand). The first commit() builds the BVH; later commits refit it in place
+// (dynamic scene, refit build quality), so posing a hand never rebuilds the scene. A RayScene is used
+// by one thread at a time; give each thread its own.
+#include <Eigen/Core>
+#include <cstdint>
+#include <memory>
+
+namespace hf {
+
+// A single ray result. triangle < 0 is a miss; t is in units of the direction's length (with a
+// direction whose z is 1, t is the depth along the optical axis).
+struct RayHit {
+  float t = 0;
+  int triangle = -1;
+  Eigen::Vector3f normal = Eigen::Vector3f::Zero();  // geometric normal, not normalised
+};
+
+// Up to 16 rays traced together (structure of arrays). `active[i]` != 0 marks lane i as in use;
+// results land in t, triangle and the normal arrays (triangle -1 = miss).
+struct alignas(64) RayPacket {
+  static constexpr int kLanes = 16;
+  float org_x[kLanes], org_y[kLanes], org_z[kLanes];
+  float dir_x[kLanes], dir_y[kLanes], dir_z[kLanes];
+  float t_far[kLanes];
+  int active[kLanes];
+  // results
+  float t[kLanes];
+  int triangle[kLanes];
+  float normal_x[kLanes], normal_y[kLanes], normal_z[kLanes];
+};
+
+// How many lanes a packet call traces at once: single rays in a loop, or Embree's 4-, 8- and 16-wide
+// packet kernels.
+enum class PacketWidth { k1 = 1, k4 = 4, k8 = 8, k16 = 16 };
+
+class RayScene {
+ public:
+  // vertex_count vertices (filled through vertices() before the first commit) and fixed triangles.
+  RayScene(int vertex_count, const Eigen::Matrix3Xi& triangles);
+  ~RayScene();
+  RayScene(const RayScene&) = delete;
+  RayScene& operator=(const RayScene&) = delete;
+
+  static constexpr int kVertexStride = 4;  // floats per vertex (x, y, z, pad), 16-byte aligned
+  // The vertex buffer, kVertexStride floats per vertex (plus Embree's required tail padding).
+  float* vertices();
+  const float* vertices() const;
+  int vertex_count() const;
+  int triangle_count() const;
+  // Publishes the vertex buffer: builds the BVH the first time, refits it afterwards.
+  void commit();
+  // How many commits were BVH builds and how many were refits (for tests and benchmarks).
+  int build_count() const;
+  int refit_count() const;
+
+  RayHit intersect(const Eigen::Vector3f& origin, const Eigen::Vector3f& direction, float t_far) const;
+  // Traces the packet's active lanes, `width` at a time (16 lanes = one 16-wide call, two 8-wide,
+  // four 4-wide or sixteen single rays).
+  void intersect(RayPacket& packet, PacketWidth width = PacketWidth::k8) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace hf

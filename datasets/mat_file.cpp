@@ -3,6 +3,7 @@
 #include "datasets/error.hpp"
 
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
 #include <fmt/format.h>
 #include <matio.h>
@@ -72,6 +73,49 @@ std::vector<std::string> char_rows(const matvar_t* v, const std::string& where) 
   return out;
 }
 
+// matio reads a cut-short compressed variable without complaint (it inflates what is there), so the
+// top-level element tags of a Level-5 file are walked first: each is (type, byte count) and must end
+// inside the file (MAT-File Format, "Level 5 MAT-File Format", data element tags).
+void check_level5_extent(const std::filesystem::path& path) {
+  std::FILE* f = std::fopen(path.string().c_str(), "rb");
+  if (!f) return;
+  unsigned char header[128];
+  const bool full_header = std::fread(header, 1, sizeof header, f) == sizeof header;
+  std::fseek(f, 0, SEEK_END);
+  const long size = std::ftell(f);
+  const bool level5 = (header[124] == 0x00 && header[125] == 0x01) || (header[124] == 0x01 && header[125] == 0x00);
+  if (!full_header || !level5) {
+    std::fclose(f);
+    return;  // not Level 5 (v7.3 is HDF5): matio decides
+  }
+  const bool little_endian = header[126] == 'I';  // the 16-bit 'MI' marker reads 'IM' when written little-endian
+  auto u32 = [&](const unsigned char* p) {
+    return little_endian ? std::uint32_t{p[0]} | std::uint32_t{p[1]} << 8 | std::uint32_t{p[2]} << 16 | std::uint32_t{p[3]} << 24
+                : std::uint32_t{p[3]} | std::uint32_t{p[2]} << 8 | std::uint32_t{p[1]} << 16 | std::uint32_t{p[0]} << 24;
+  };
+  long offset = 128;
+  int element = 0;
+  while (offset < size) {
+    unsigned char tag[8];
+    std::fseek(f, offset, SEEK_SET);
+    if (std::fread(tag, 1, 8, f) != 8) {
+      std::fclose(f);
+      throw Error(fmt::format("{}: MAT file is truncated (element {} has no complete tag)", path.string(), element));
+    }
+    const std::uint32_t type = u32(tag), bytes = u32(tag + 4);
+    long next = offset + 8 + static_cast<long>(bytes);
+    if (type != 15 && bytes % 8) next += 8 - bytes % 8;  // uncompressed elements are padded to 8 bytes
+    if (offset + 8 + static_cast<long>(bytes) > size) {
+      std::fclose(f);
+      throw Error(fmt::format("{}: MAT file is truncated (element {} needs {} bytes at offset {}, the file has {})",
+                              path.string(), element, bytes, offset + 8, size));
+    }
+    offset = next;
+    ++element;
+  }
+  std::fclose(f);
+}
+
 }  // namespace
 
 std::size_t MatArray::offset(const std::vector<std::size_t>& index) const {
@@ -105,6 +149,7 @@ MatFile::MatFile(const std::filesystem::path& path) : path_(path), handle_(std::
   install_matio_log();
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) throw Error(fmt::format("{}: cannot open (no such file)", path.string()));
+  check_level5_extent(path);
   handle_->mat = Mat_Open(path.string().c_str(), MAT_ACC_RDONLY);
   if (!handle_->mat) throw Error(fmt::format("{}: not a MAT file{}", path.string(), matio_detail()));
 }

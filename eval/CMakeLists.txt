@@ -10,6 +10,25 @@ add_library(hf_eval
   hungarian_assignment.cpp
   fingertip_accuracy.cpp
   fingertip_visibility.cpp
-  method_evaluation.cpp)
+  method_evaluation.cpp
+  prediction_file.cpp
+  benchmark_preset.cpp
+  frame_source_registry.cpp
+  ground_truth.cpp
+  method_spec.cpp
+  eval_config.cpp
+  eval_run.cpp
+  eval_summary.cpp
+  evaluation_csv.cpp
+  base64.cpp
+  gnuplot_plots.cpp
+  html_report.cpp
+  eval_outputs.cpp
+  eval_benchmark.cpp)
 handforge_target_options(hf_eval)
-target_link_libraries(hf_eval PUBLIC hf_datasets Eigen3::Eigen fmt::fmt nlohmann_json::nlohmann_json)
+target_link_libraries(hf_eval
+  PUBLIC hf_datasets Eigen3::Eigen fmt::fmt nlohmann_json::nlohmann_json
+  PRIVATE hf_hdf5 PkgConfig::TOMLPP)
+
+handforge_executable(hf-eval hf_eval_main.cpp)
+target_link_libraries(hf-eval PRIVATE hf_eval CLI11::CLI11)

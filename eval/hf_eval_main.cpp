@@ -1,0 +1,136 @@
+// hf-eval: score predictions against ground truth (summary.json, CSV curves, PNG/SVG plots, HTML),
+// `hf-eval report DIR` to (re)write the HTML page, `hf-eval bench` to time the evaluation.
+#include "datasets/atomic_write.hpp"
+#include "datasets/error.hpp"
+#include "datasets/provenance.hpp"
+#include "eval/eval_benchmark.hpp"
+#include "eval/eval_config.hpp"
+#include "eval/eval_outputs.hpp"
+#include "eval/eval_run.hpp"
+#include "eval/eval_summary.hpp"
+#include "eval/html_report.hpp"
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+#include <map>
+
+namespace {
+
+std::vector<std::string> split_commas(const std::string& s) {
+  std::vector<std::string> out;
+  std::size_t start = 0;
+  while (start <= s.size()) {
+    const std::size_t comma = std::min(s.find(',', start), s.size());
+    if (comma > start) out.push_back(s.substr(start, comma - start));
+    start = comma + 1;
+  }
+  return out;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"hf-eval: per-joint 3D error, success curves (max / mean / per-joint), per-frame and per-sequence "
+               "figures and fingertip accuracy for one or more methods; writes summary.json, CSV, PNG/SVG plots and "
+               "an HTML report"};
+  app.require_subcommand(0, 1);
+  std::string config_path, dataset, split, out, frames, joints, json_path;
+  std::vector<std::string> gt, preds, pred_sets, visibility;
+  std::optional<double> t_min, t_max, t_step, radius;
+  bool no_plots = false, no_html = false;
+  app.add_option("--config", config_path, "TOML file with every setting (see eval/eval_example.toml); flags override it");
+  app.add_option("--dataset", dataset, "benchmark preset: icvl, nyu, cvar, dexter1 (camera, joint set, label files)");
+  app.add_option("--gt", gt, "ground truth: community-format label file, dataset root or dataset pack (repeatable, joined in order)");
+  app.add_option("--split", split, "split for a dataset root (default test)");
+  app.add_option("--pred", preds, "NAME=FILE or NAME=FILE@BEGIN:END: community-format text or handforge HDF5 predictions (repeatable)");
+  app.add_option("--pred-joint-set", pred_sets, "NAME=SET: joint set of method NAME's text file when it is not the dataset's (e.g. canonical)");
+  app.add_option("--out", out, "output folder");
+  app.add_option("--frames", frames, "BEGIN:END ground-truth frames for methods without their own range (0-based, END exclusive)");
+  app.add_option("--joints", joints, "comma-separated joint names to evaluate ('fingertips' = the five tips); default all");
+  app.add_option("--threshold-min-mm", t_min, "first success-curve threshold (default 0)");
+  app.add_option("--threshold-max-mm", t_max, "last success-curve threshold (default 80)");
+  app.add_option("--threshold-step-mm", t_step, "threshold step (default 1)");
+  app.add_option("--visibility", visibility, "visible_fingertips.txt of a CVAR folder: enables fingertip detection accuracy (repeatable)");
+  app.add_option("--fingertip-radius-mm", radius, "a visible tip is detected when predicted within this distance (default 15)");
+  app.add_flag("--no-plots", no_plots, "skip the gnuplot figures");
+  app.add_flag("--no-html", no_html, "skip report.html");
+  app.add_option("--json", json_path, "also write the summary figures as JSON to this file");
+
+  CLI::App* report = app.add_subcommand("report", "write DIR/report.html from DIR/summary.json and the figures beside it");
+  std::string report_dir;
+  report->add_option("DIR", report_dir, "an hf-eval output folder")->required();
+
+  CLI::App* bench = app.add_subcommand("bench", "time the evaluation of 8,252 frames x 14 joints x 5 methods (every curve)");
+  hf::eval::EvalBenchmarkOptions bopt;
+  std::string bench_json;
+  bench->add_option("--frames", bopt.frames, "frames per method");
+  bench->add_option("--methods", bopt.methods, "methods");
+  bench->add_option("--repeats", bopt.repeats, "timed repeats (best and median are reported)");
+  bench->add_option("--seed", bopt.seed, "seed of the synthetic poses");
+  bench->add_option("--json", bench_json, "also write the timings as JSON to this file");
+  CLI11_PARSE(app, argc, argv);
+
+  try {
+    if (*report) {
+      const auto path = hf::eval::write_html_report(report_dir);
+      fmt::print("wrote {}\n", path.string());
+      return 0;
+    }
+    if (*bench) {
+      const auto r = hf::eval::run_eval_benchmark(bopt);
+      fmt::print("{:<10} {:>7} {:>8} {:>8} {:>12} {:>14}\n", "frames", "joints", "methods", "repeats", "best s",
+                 "median s");
+      fmt::print("{:<10} {:>7} {:>8} {:>8} {:>12.4f} {:>14.4f}\n", r.options.frames, r.joints, r.options.methods,
+                 r.options.repeats, r.best_seconds, r.median_seconds);
+      if (!bench_json.empty()) {
+        nlohmann::json j = hf::eval::to_json(r);
+        j["provenance"] = hf::Provenance{"hf-eval bench", hf::tool_version(), hf::git_revision(), bopt.seed,
+                                         hf::eval::to_json(r)}.to_json();
+        hf::write_file_atomically(bench_json, j.dump(2) + "\n");
+      }
+      return 0;
+    }
+
+    hf::eval::EvalConfig c = config_path.empty() ? hf::eval::EvalConfig{} : hf::eval::read_eval_config(config_path);
+    if (!dataset.empty()) c.dataset = dataset;
+    if (!gt.empty()) c.gt.assign(gt.begin(), gt.end());
+    if (!split.empty()) c.split = split;
+    if (!preds.empty()) {
+      c.methods.clear();
+      for (const std::string& p : preds) c.methods.push_back(hf::eval::parse_method_spec(p));
+    }
+    for (const std::string& ps : pred_sets) {
+      const auto eq = ps.find('=');
+      if (eq == std::string::npos) throw hf::Error(fmt::format("--pred-joint-set '{}': expected NAME=SET", ps));
+      bool found = false;
+      for (auto& m : c.methods)
+        if (m.name == ps.substr(0, eq)) {
+          m.joint_set = ps.substr(eq + 1);
+          found = true;
+        }
+      if (!found) throw hf::Error(fmt::format("--pred-joint-set '{}': no method named '{}'", ps, ps.substr(0, eq)));
+    }
+    if (!out.empty()) c.out = out;
+    if (!frames.empty()) c.frames = hf::eval::parse_frame_range(frames, "--frames");
+    if (!joints.empty()) c.joints = split_commas(joints);
+    if (t_min) c.thresholds.min_mm = *t_min;
+    if (t_max) c.thresholds.max_mm = *t_max;
+    if (t_step) c.thresholds.step_mm = *t_step;
+    if (!visibility.empty()) c.visibility.assign(visibility.begin(), visibility.end());
+    if (radius) c.fingertip_radius_mm = *radius;
+    if (no_plots) c.plots = false;
+    if (no_html) c.html = false;
+    if (c.out.empty()) throw hf::Error("no output folder: give --out DIR (or out = \"DIR\" in the config)");
+
+    const hf::eval::EvalRun run = hf::eval::run_evaluation(c);
+    const hf::Provenance prov{"hf-eval", hf::tool_version(), hf::git_revision(), 0, c.to_json()};
+    const hf::eval::EvalOutputs outputs = hf::eval::write_evaluation_outputs(run, prov, c.out);
+    fmt::print("{}", hf::eval::summary_table(outputs.summary));
+    fmt::print("\nwrote {} files to {}\n", outputs.files.size(), c.out.string());
+    if (!json_path.empty()) hf::write_file_atomically(json_path, outputs.summary.dump(2) + "\n");
+    return 0;
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "hf-eval: error: {}\n", e.what());
+    return 1;
+  }
+}

@@ -1,0 +1,115 @@
+#include "eval/html_report.hpp"
+
+#include "datasets/atomic_write.hpp"
+#include "datasets/error.hpp"
+#include "eval/base64.hpp"
+#include "eval/evaluation_csv.hpp"
+
+#include <fmt/format.h>
+#include <fstream>
+#include <iterator>
+
+namespace hf::eval {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+std::string escape(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+std::string num(const json& v, int digits) {
+  return v.is_number() ? fmt::format("{:.{}f}", v.get<double>(), digits) : std::string("&ndash;");
+}
+
+std::string figure(const fs::path& png, const std::string& caption) {
+  std::ifstream in(png, std::ios::binary);
+  if (!in) return "";
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  return fmt::format("<figure><img alt=\"{0}\" src=\"data:image/png;base64,{1}\"><figcaption>{0}</figcaption></figure>\n",
+                     escape(caption), base64_encode(bytes));
+}
+}  // namespace
+
+std::string html_report(const json& s, const fs::path& dir) {
+  std::string h;
+  const std::string title = fmt::format("hf-eval: {} ({})", s.value("dataset", ""), s.value("joint_set", ""));
+  h += fmt::format("<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n<title>{}</title>\n", escape(title));
+  h += "<style>body{font-family:sans-serif;max-width:1100px;margin:2em auto;color:#222}"
+       "table{border-collapse:collapse;margin:1em 0}th,td{padding:4px 10px;border-bottom:1px solid #ccc;text-align:right}"
+       "th:first-child,td:first-child{text-align:left}th{background:#f2f2f2}"
+       "figure{display:inline-block;width:48%;margin:0.5%;vertical-align:top}img{width:100%}"
+       "figcaption{font-size:90%;color:#555}code{background:#f5f5f5}</style></head><body>\n";
+  h += fmt::format("<h1>{}</h1>\n", escape(title));
+  h += fmt::format("<p>{} ground-truth frames from {}. Camera {} (fx {} px, fy {} px, cx {} px, cy {} px).</p>\n",
+                   s["ground_truth"].value("frame_count", 0),
+                   escape(fmt::format("{}", fmt::join(s["ground_truth"]["sources"].get<std::vector<std::string>>(), ", "))),
+                   escape(s["camera"].value("name", "")), s["camera"].value("fx_px", 0.0), s["camera"].value("fy_px", 0.0),
+                   s["camera"].value("cx_px", 0.0), s["camera"].value("cy_px", 0.0));
+  h += "<table><tr><th>method</th><th>frames</th><th>mean error (mm)</th><th>median (mm)</th><th>std (mm)</th>"
+       "<th>max error &le; 20 mm</th><th>max error &le; 40 mm</th><th>AUC max</th><th>AUC mean</th><th>AUC joints</th>"
+       "<th>failed joints</th></tr>\n";
+  for (const auto& name : s["method_order"]) {
+    const json& m = s["methods"][name.get<std::string>()];
+    const json& at = m["max_error_success_at_threshold_mm"];
+    h += fmt::format("<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td>"
+                     "<td>{}</td><td>{}</td><td>{}</td></tr>\n",
+                     escape(name.get<std::string>()), escape(m.value("frames", "")), num(m["mean_error_mm"], 3),
+                     num(m["median_error_mm"], 3), num(m["std_error_mm"], 3), num(at.value("20", json()), 4),
+                     num(at.value("40", json()), 4), num(m["area_under_curve"]["max_error_success"], 4),
+                     num(m["area_under_curve"]["mean_error_success"], 4), num(m["area_under_curve"]["joint_success"], 4),
+                     m.value("failed_joint_predictions", 0));
+  }
+  h += "</table>\n<h2>Per sequence</h2>\n<table><tr><th>method</th><th>sequence</th><th>frames</th>"
+       "<th>mean error (mm)</th><th>mean fingertip error (mm)</th><th>visible tips within radius</th></tr>\n";
+  for (const auto& name : s["method_order"])
+    for (const auto& [seq, v] : s["methods"][name.get<std::string>()]["per_sequence"].items())
+      h += fmt::format("<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
+                       escape(name.get<std::string>()), escape(seq), v.value("frame_count", 0),
+                       num(v["mean_error_mm"], 3), num(v["mean_fingertip_error_mm"], 3),
+                       v.contains("fingertip_detection") ? num(v["fingertip_detection"]["accuracy"], 4) : "&ndash;");
+  h += "</table>\n<h2>Figures</h2>\n";
+  h += figure(dir / "per_joint_error.png", "Per-joint mean error; the shaded group is the mean over all joints");
+  h += figure(dir / "max_error_success.png", "Fraction of frames whose largest joint error is within D (worst case)");
+  h += figure(dir / "mean_error_success.png", "Fraction of frames whose mean joint error is within D");
+  h += figure(dir / "joint_success.png", "Fraction of all joints whose error is within D");
+  for (const auto& name : s["method_order"])
+    h += figure(dir / fmt::format("per_frame_error_{}.png", file_name_part(name.get<std::string>())),
+                fmt::format("Per-frame mean error and its cumulative average: {}", name.get<std::string>()));
+  const json& p = s["provenance"];
+  h += fmt::format("<h2>Provenance</h2>\n<p>{} {} (git {}), seed {}</p>\n<pre>{}</pre>\n", escape(p.value("tool", "")),
+                   escape(p.value("version", "")), escape(p.value("git_revision", "")), p.value("seed", 0),
+                   escape(p.value("config", json::object()).dump(2)));
+  h += "</body></html>\n";
+  return h;
+}
+
+fs::path write_html_report(const fs::path& dir) {
+  const fs::path summary_path = dir / "summary.json";
+  std::ifstream in(summary_path);
+  if (!in) throw Error(fmt::format("{}: cannot open (run hf-eval with --out {} first)", summary_path.string(), dir.string()));
+  json s;
+  try {
+    s = json::parse(in);
+  } catch (const json::exception& e) {
+    throw Error(fmt::format("{}: not JSON ({})", summary_path.string(), e.what()));
+  }
+  if (!s.contains("methods") || !s.contains("method_order") || !s.contains("ground_truth"))
+    throw Error(fmt::format("{}: not an hf-eval summary (no methods, method_order or ground_truth)", summary_path.string()));
+  const fs::path out = dir / "report.html";
+  write_file_atomically(out, html_report(s, dir));
+  return out;
+}
+
+}  // namespace hf::eval

@@ -1,0 +1,53 @@
+#include "eval/method_spec.hpp"
+
+#include "datasets/benchmark_layouts.hpp"
+#include "datasets/error.hpp"
+#include "eval/community_format.hpp"
+#include "eval/ground_truth.hpp"
+#include "eval/prediction_file.hpp"
+
+#include <fmt/format.h>
+
+namespace hf::eval {
+
+MethodSpec parse_method_spec(std::string_view text) {
+  const auto eq = text.find('=');
+  if (eq == std::string_view::npos || eq == 0 || eq + 1 == text.size())
+    throw Error(fmt::format("--pred '{}': expected NAME=FILE or NAME=FILE@BEGIN:END", text));
+  MethodSpec spec;
+  spec.name = std::string(text.substr(0, eq));
+  std::string_view file = text.substr(eq + 1);
+  const auto at = file.rfind('@');
+  if (at != std::string_view::npos && file.substr(at + 1).find(':') != std::string_view::npos) {
+    spec.frames = parse_frame_range(file.substr(at + 1), fmt::format("--pred {}", spec.name));
+    file = file.substr(0, at);
+  }
+  spec.file = std::string(file);
+  return spec;
+}
+
+PoseSet load_method_predictions(const MethodSpec& spec, const Camera& camera, const std::string& default_joint_set,
+                                const std::string& target_joint_set) {
+  if (!std::filesystem::exists(spec.file))
+    throw Error(fmt::format("{}: no such prediction file (method '{}')", spec.file.string(), spec.name));
+  PoseSet poses;
+  if (is_hdf5_file(spec.file)) {
+    PredictionFile pf = read_predictions(spec.file);
+    poses = std::move(pf.poses);
+    // Errors are invariant to a consistent axis flip, not to a mixed one: bring y to the ground
+    // truth camera's convention.
+    if (pf.camera.y_up != camera.y_up)
+      for (std::size_t k = 1; k < poses.xyz_mm.size(); k += 3) poses.xyz_mm[k] = -poses.xyz_mm[k];
+  } else {
+    const std::string set = spec.joint_set.empty() ? default_joint_set : spec.joint_set;
+    const int joints = benchmark_joints(set).layout.size();
+    poses = pose_set_from_uvd(read_uvd_file(spec.file, joints), camera, set, spec.name, false);
+  }
+  try {
+    return to_joint_set(poses, target_joint_set);
+  } catch (const Error& e) {
+    throw Error(fmt::format("{}: {}", spec.file.string(), e.what()));
+  }
+}
+
+}  // namespace hf::eval

@@ -1,0 +1,42 @@
+#include "models/forest/frame_labelling.hpp"
+
+#include "models/forest/random_stream.hpp"
+#include "models/hand/hand_parts.hpp"
+
+#include <algorithm>
+
+namespace hf::forest {
+
+FrameLabelling label_frame(const HandPartForest& forest, const Frame& frame, const LabellingSettings& settings,
+                           std::uint64_t frame_index) {
+  const std::vector<std::uint8_t> mask = segment_hand(frame, settings.segmentation);
+  const ProbeImage image(frame.depth, mask, static_cast<std::uint16_t>(forest.settings.background_depth_mm));
+  FrameLabelling out;
+  out.width_px = frame.depth.width();
+  out.class_count = forest.class_count();
+  out.image = PartLabelImage{frame.depth.width(), frame.depth.height(),
+                             std::vector<std::uint8_t>(frame.depth.size(), kBackgroundLabel)};
+  for (std::size_t p = 0; p < mask.size(); ++p)
+    if (mask[p]) out.pixel.push_back(static_cast<std::uint32_t>(p)), out.image.labels[p] = kUnlabelledLabel;
+  if (settings.max_pixels > 0 && out.pixel.size() > static_cast<std::size_t>(settings.max_pixels)) {
+    // Partial Fisher-Yates: the first max_pixels entries become a uniform subset; kept in image order.
+    RandomStream rng = RandomStream::derive(settings.seed, 0, StreamPurpose::kInference, frame_index);
+    for (std::size_t i = 0; i < static_cast<std::size_t>(settings.max_pixels); ++i)
+      std::swap(out.pixel[i], out.pixel[i + rng.below(out.pixel.size() - i)]);
+    out.pixel.resize(settings.max_pixels);
+    std::sort(out.pixel.begin(), out.pixel.end());
+  }
+  const int C = out.class_count;
+  out.posterior.resize(out.pixel.size() * C);
+  out.label.resize(out.pixel.size());
+  for (std::size_t i = 0; i < out.pixel.size(); ++i) {
+    const int x = static_cast<int>(out.pixel[i] % out.width_px), y = static_cast<int>(out.pixel[i] / out.width_px);
+    float* p = out.posterior.data() + i * C;
+    forest.posterior(image, x, y, p);
+    out.label[i] = static_cast<std::uint8_t>(HandPartForest::argmax(p, C));
+    out.image.labels[out.pixel[i]] = out.label[i];
+  }
+  return out;
+}
+
+}  // namespace hf::forest

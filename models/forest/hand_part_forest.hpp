@@ -1,0 +1,50 @@
+#pragma once
+// The trained per-pixel hand-part classifier: trees of depth-difference tests over one shared
+// table of leaf class posteriors (the full posterior, not only its argmax), the settings it was
+// trained with, its per-depth training metrics and the part-to-joint regressor.
+#include "datasets/provenance.hpp"
+#include "models/forest/depth_difference_feature.hpp"
+#include "models/forest/part_joint_regressor.hpp"
+#include "models/forest/rdf_settings.hpp"
+#include "models/forest/tree_table.hpp"
+#include "models/forest/tree_trainer.hpp"
+
+#include <cstdint>
+#include <nlohmann/json.hpp>
+#include <vector>
+
+namespace hf::forest {
+
+struct HandPartForest {
+  RdfSettings settings;
+  std::vector<TreeTable<DepthDifferenceFeature>> trees;
+  std::vector<std::int32_t> leaf_offset;  // first row of tree t in leaf_posterior
+  std::vector<float> leaf_posterior;      // [leaves][class_count], each row sums to 1
+  std::vector<std::vector<LevelMetrics>> levels;  // per tree, per depth
+  PartJointRegressor joints = PartJointRegressor::skeleton_prior();
+  Provenance provenance;
+  nlohmann::json training_data = nlohmann::json::object();
+
+  int class_count() const { return settings.class_count(); }
+  std::size_t leaf_count() const { return leaf_posterior.size() / static_cast<std::size_t>(class_count()); }
+
+  // The shared-table leaf that tree t reaches at foreground pixel (x, y) of `image`.
+  std::int32_t leaf_at(std::size_t tree, const ProbeImage& image, int x, int y) const {
+    const float d = image.at(x, y);
+    return leaf_offset[tree] + trees[tree].find_leaf([&](const DepthDifferenceFeature& f) {
+             return depth_difference_mm(f, image, x, y, d);
+           });
+  }
+  // Eq. (4) of Shotton et al.: P(c | I, x) = 1/T sum_t P_t(c | I, x), written to out[class_count].
+  void posterior(const ProbeImage& image, int x, int y, float* out) const;
+  // Eq. (5): the most probable class (lowest label on ties).
+  static int argmax(const float* posterior, int class_count);
+
+  // Bytes held by the trees and the leaf table (what loading the model costs).
+  std::size_t memory_bytes() const;
+  bool operator==(const HandPartForest& o) const {
+    return trees == o.trees && leaf_offset == o.leaf_offset && leaf_posterior == o.leaf_posterior;
+  }
+};
+
+}  // namespace hf::forest

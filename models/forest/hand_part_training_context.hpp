@@ -1,0 +1,46 @@
+#pragma once
+// The per-pixel hand-part problem in the engine's terms (training_context.hpp): depth-difference
+// features, class histograms, (optionally class-weighted) Shannon information gain.
+#include "models/forest/class_histogram.hpp"
+#include "models/forest/depth_difference_feature.hpp"
+#include "models/forest/information_gain.hpp"
+#include "models/forest/pixel_training_set.hpp"
+
+#include <vector>
+
+namespace hf::forest {
+
+class HandPartTrainingContext {
+ public:
+  using Feature = DepthDifferenceFeature;
+  using Statistics = ClassHistogram;
+
+  // class_weights empty: unweighted gain.
+  HandPartTrainingContext(const PixelTrainingSet& set, int class_count, double offset_radius_px_m,
+                          std::vector<double> class_weights);
+
+  Feature draw_feature(RandomStream& rng) const { return draw_depth_difference_feature(rng, radius_px_m_); }
+  float response(const Feature& f, std::uint32_t s) const {
+    return depth_difference_mm(f, set_.images[set_.image_of[s]], set_.x_px[s], set_.y_px[s], centre_depth_mm_[s]);
+  }
+  Statistics empty_statistics() const { return {}; }
+  void accumulate(Statistics& h, std::uint32_t s) const { h.add(set_.label[s]); }
+  double gain(const Statistics& parent, const Statistics& left, const Statistics& right) const {
+    return information_gain_bits(parent, left, right, class_count_, weights_);
+  }
+  double impurity(const Statistics& h) const { return shannon_entropy_bits(h, class_count_, weights_); }
+
+  const std::vector<double>& class_weights() const { return weights_; }
+
+ private:
+  const PixelTrainingSet& set_;
+  int class_count_;
+  double radius_px_m_;
+  std::vector<double> weights_;
+  std::vector<float> centre_depth_mm_;  // I(x) per sample, read once
+};
+
+// Inverse-frequency weights normalised to mean 1 over the classes present (absent classes: 0).
+std::vector<double> inverse_frequency_weights(const std::vector<std::uint64_t>& class_counts);
+
+}  // namespace hf::forest

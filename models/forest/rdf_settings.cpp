@@ -1,0 +1,154 @@
+#include "models/forest/rdf_settings.hpp"
+
+#include "datasets/error.hpp"
+#include "models/hand/hand_parts.hpp"
+
+#include <fmt/format.h>
+#include <functional>
+#include <map>
+#include <toml++/toml.h>
+
+namespace hf::forest {
+
+int RdfSettings::class_count() const { return include_background ? kLabelledPartCount + 1 : kLabelledPartCount; }
+
+PixelSampling RdfSettings::pixel_sampling() const {
+  PixelSampling p;
+  p.pixels_per_image = pixels_per_image;
+  p.class_count = class_count();
+  p.background_depth_mm = static_cast<std::uint16_t>(background_depth_mm);
+  p.segmentation.radius_mm = segment_radius_mm;
+  return p;
+}
+
+void RdfSettings::validate(const std::string& where) const {
+  auto check = [&](bool ok, const char* key, const std::string& rule) {
+    if (!ok) throw Error(fmt::format("{}: setting '{}' must be {}", where, key, rule));
+  };
+  check(trees >= 1 && trees <= 1000, "forest.trees", "in [1, 1000]");
+  check(max_depth >= 0 && max_depth <= 40, "forest.max_depth", "in [0, 40]");
+  check(candidate_features >= 1, "forest.candidate_features", ">= 1");
+  check(candidate_thresholds >= 1 && candidate_thresholds <= 1000, "forest.candidate_thresholds", "in [1, 1000]");
+  check(min_samples_to_split >= 2, "forest.min_samples_to_split", ">= 2");
+  check(min_samples_per_child >= 1, "forest.min_samples_per_child", ">= 1");
+  check(min_gain_bits >= 0, "forest.min_gain_bits", ">= 0");
+  check(bag_fraction > 0 && bag_fraction <= 10, "forest.bag_fraction", "in (0, 10]");
+  check(offset_radius_px_m > 0 && offset_radius_px_m <= 1000, "feature.offset_radius_px_m", "in (0, 1000]");
+  check(background_depth_mm >= 1000 && background_depth_mm <= 65535, "feature.background_depth_mm", "in [1000, 65535]");
+  check(pixels_per_image >= 1, "pixels.pixels_per_image", ">= 1");
+  check(segment_radius_mm >= 0, "pixels.segment_radius_mm", ">= 0");
+}
+
+nlohmann::json RdfSettings::to_json() const {
+  return {{"seed", seed},
+          {"forest",
+           {{"trees", trees},
+            {"max_depth", max_depth},
+            {"candidate_features", candidate_features},
+            {"candidate_thresholds", candidate_thresholds},
+            {"min_samples_to_split", min_samples_to_split},
+            {"min_samples_per_child", min_samples_per_child},
+            {"min_gain_bits", min_gain_bits},
+            {"bag_fraction", bag_fraction}}},
+          {"feature", {{"offset_radius_px_m", offset_radius_px_m}, {"background_depth_mm", background_depth_mm}}},
+          {"pixels",
+           {{"pixels_per_image", pixels_per_image},
+            {"include_background", include_background},
+            {"balance_classes", balance_classes},
+            {"segment_radius_mm", segment_radius_mm}}}};
+}
+
+RdfSettings RdfSettings::from_json(const nlohmann::json& j, const std::string& where) {
+  RdfSettings s;
+  try {
+    s.seed = j.at("seed").get<std::uint64_t>();
+    const auto& f = j.at("forest");
+    s.trees = f.at("trees"), s.max_depth = f.at("max_depth"), s.candidate_features = f.at("candidate_features");
+    s.candidate_thresholds = f.at("candidate_thresholds"), s.min_samples_to_split = f.at("min_samples_to_split");
+    s.min_samples_per_child = f.at("min_samples_per_child"), s.min_gain_bits = f.at("min_gain_bits");
+    s.bag_fraction = f.at("bag_fraction");
+    const auto& fe = j.at("feature");
+    s.offset_radius_px_m = fe.at("offset_radius_px_m"), s.background_depth_mm = fe.at("background_depth_mm");
+    const auto& p = j.at("pixels");
+    s.pixels_per_image = p.at("pixels_per_image"), s.include_background = p.at("include_background");
+    s.balance_classes = p.at("balance_classes"), s.segment_radius_mm = p.at("segment_radius_mm");
+  } catch (const nlohmann::json::exception& e) {
+    throw Error(fmt::format("{}: settings are incomplete or mistyped ({})", where, e.what()));
+  }
+  s.validate(where);
+  return s;
+}
+
+namespace {
+// A setter per dotted key; each checks the TOML type of its node.
+using Setter = std::function<void(const toml::node&, const std::string& at)>;
+
+template <typename T>
+Setter integer_into(T& dst) {
+  return [&dst](const toml::node& n, const std::string& at) {
+    if (!n.is_integer()) throw Error(fmt::format("{}: expected an integer", at));
+    dst = static_cast<T>(n.as_integer()->get());
+  };
+}
+Setter real_into(double& dst) {
+  return [&dst](const toml::node& n, const std::string& at) {
+    if (n.is_integer())
+      dst = static_cast<double>(n.as_integer()->get());
+    else if (n.is_floating_point())
+      dst = n.as_floating_point()->get();
+    else
+      throw Error(fmt::format("{}: expected a number", at));
+  };
+}
+Setter bool_into(bool& dst) {
+  return [&dst](const toml::node& n, const std::string& at) {
+    if (!n.is_boolean()) throw Error(fmt::format("{}: expected true or false", at));
+    dst = n.as_boolean()->get();
+  };
+}
+}  // namespace
+
+RdfSettings load_rdf_settings(const std::filesystem::path& toml_path) {
+  RdfSettings s;
+  const std::map<std::string, Setter> setters = {
+      {"seed", integer_into(s.seed)},
+      {"forest.trees", integer_into(s.trees)},
+      {"forest.max_depth", integer_into(s.max_depth)},
+      {"forest.candidate_features", integer_into(s.candidate_features)},
+      {"forest.candidate_thresholds", integer_into(s.candidate_thresholds)},
+      {"forest.min_samples_to_split", integer_into(s.min_samples_to_split)},
+      {"forest.min_samples_per_child", integer_into(s.min_samples_per_child)},
+      {"forest.min_gain_bits", real_into(s.min_gain_bits)},
+      {"forest.bag_fraction", real_into(s.bag_fraction)},
+      {"feature.offset_radius_px_m", real_into(s.offset_radius_px_m)},
+      {"feature.background_depth_mm", integer_into(s.background_depth_mm)},
+      {"pixels.pixels_per_image", integer_into(s.pixels_per_image)},
+      {"pixels.include_background", bool_into(s.include_background)},
+      {"pixels.balance_classes", bool_into(s.balance_classes)},
+      {"pixels.segment_radius_mm", real_into(s.segment_radius_mm)},
+  };
+  toml::table root;
+  try {
+    root = toml::parse_file(toml_path.string());
+  } catch (const toml::parse_error& e) {
+    throw Error(fmt::format("{}:{}: {}", toml_path.string(), e.source().begin.line, e.description()));
+  }
+  std::function<void(const toml::table&, const std::string&)> walk = [&](const toml::table& t, const std::string& prefix) {
+    for (const auto& [key, node] : t) {
+      const std::string name = prefix.empty() ? std::string(key.str()) : prefix + "." + std::string(key.str());
+      const std::string at = fmt::format("{}:{}: setting '{}'", toml_path.string(), node.source().begin.line, name);
+      if (const toml::table* sub = node.as_table()) {
+        walk(*sub, name);
+        continue;
+      }
+      const auto it = setters.find(name);
+      if (it == setters.end()) throw Error(fmt::format("{} is not a known setting", at));
+      it->second(node, at);
+    }
+  };
+  walk(root, "");
+  s.validate(toml_path.string());
+  return s;
+}
+
+}  // namespace hf::forest

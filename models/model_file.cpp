@@ -1,0 +1,43 @@
+#include "models/model_file.hpp"
+
+#include "datasets/error.hpp"
+#include "datasets/hdf5_file.hpp"
+
+#include <algorithm>
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+namespace hf {
+
+void write_model_header(H5::H5Object& root, const ModelFileHeader& header) {
+  h5::write_attribute(root, "magic", std::string(kModelMagic));
+  h5::write_attribute(root, "kind", header.kind);
+  h5::write_attribute(root, "format_version", static_cast<std::int64_t>(header.format_version));
+  h5::write_provenance(root, header.provenance);
+  h5::write_attribute(root, "training_data", header.training_data.dump());
+}
+
+ModelFileHeader read_model_header(const H5::H5Object& root, const std::filesystem::path& path,
+                                  const std::string& expected_kind, const std::vector<int>& supported_versions) {
+  const std::string where = path.string();
+  if (!h5::has_attribute(root, "magic") || h5::read_string_attribute(root, "magic", where) != kModelMagic)
+    throw Error(fmt::format("{}: not a handforge model file (attribute 'magic' is not '{}')", where, kModelMagic));
+  ModelFileHeader h;
+  h.kind = h5::read_string_attribute(root, "kind", where);
+  if (h.kind != expected_kind)
+    throw Error(fmt::format("{}: model kind '{}' where '{}' was expected", where, h.kind, expected_kind));
+  h.format_version = static_cast<int>(h5::read_int_attribute(root, "format_version", where));
+  if (std::find(supported_versions.begin(), supported_versions.end(), h.format_version) == supported_versions.end())
+    throw Error(fmt::format("{}: {} format_version {} is not supported (this build reads {})", where, h.kind,
+                            h.format_version, fmt::join(supported_versions, ", ")));
+  h.provenance = h5::read_provenance(root, where);
+  const std::string td = h5::read_string_attribute(root, "training_data", where);
+  try {
+    h.training_data = nlohmann::json::parse(td);
+  } catch (const nlohmann::json::exception& e) {
+    throw Error(fmt::format("{}: attribute 'training_data' is not JSON ({})", where, e.what()));
+  }
+  return h;
+}
+
+}  // namespace hf

@@ -1,1 +1,3 @@
-# Tests of labeling/ are added with its targets.
+handforge_test(hf_labeling_tests
+  SOURCES test_renderer.cpp test_labeling.cpp test_synthesis.cpp
+  LIBS hf_labeling)

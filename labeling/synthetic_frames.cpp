@@ -1,0 +1,127 @@
+#include "labeling/synthetic_frames.hpp"
+
+#include "datasets/benchmark_layouts.hpp"
+#include "datasets/dataset_pack.hpp"
+#include "datasets/error.hpp"
+#include "labeling/frame_rng.hpp"
+#include "labeling/pose_params.hpp"
+
+#include <fmt/format.h>
+#include <omp.h>
+
+namespace hf {
+
+namespace {
+// Separate streams of one frame's generator: the sampler's draws never shift the noise's.
+constexpr std::uint64_t kPoseStream = 0, kSceneStream = 1, kNoiseStream = 2;
+std::uint64_t stream_of(std::size_t index, std::uint64_t part) { return 4 * static_cast<std::uint64_t>(index) + part; }
+}  // namespace
+
+nlohmann::json SynthSettings::to_json() const {
+  return {{"camera", camera},   {"frames", frames},       {"seed", seed},
+          {"forearm", forearm}, {"sampler", sampler.to_json()}, {"noise", noise.to_json()},
+          {"scene", scene.to_json()}, {"packet_width", static_cast<int>(packet_width)}};
+}
+
+void SynthSettings::validate() const {
+  camera_preset(camera);
+  if (frames == 0) throw Error("synth: frames must be > 0");
+  if (batch_frames == 0) throw Error("synth: batch_frames must be > 0");
+  sampler.validate();
+  if (!noise.model.empty()) noise.validate();
+  scene.validate();
+}
+
+SyntheticFrameGenerator::SyntheticFrameGenerator(SynthSettings settings) : settings_(std::move(settings)) {
+  settings_.validate();
+  camera_ = camera_preset(settings_.camera);
+  if (settings_.noise.model.empty()) {
+    // The camera's own sensor model, keeping any explicitly given settings other than the model.
+    const DepthNoiseSettings preset = DepthNoiseSettings::preset(default_noise_model(camera_));
+    noise_ = preset;
+    settings_.noise = preset;
+  } else {
+    noise_ = settings_.noise;
+  }
+  RigLoadOptions rig_options;
+  rig_options.add_forearm = settings_.forearm;
+  kinematics_ = std::make_shared<HandKinematics>(std::make_shared<HandRig>(load_default_hand_rig(Handedness::kRight, rig_options)));
+  sampler_ = std::make_unique<PoseSampler>(kinematics_, JointLimits::anatomical(), settings_.sampler, camera_);
+}
+
+std::unique_ptr<HandRenderer> SyntheticFrameGenerator::make_renderer() const { return std::make_unique<HandRenderer>(kinematics_); }
+
+SyntheticFrame SyntheticFrameGenerator::generate(std::size_t index, HandRenderer& renderer) const {
+  FrameRng pose_rng(settings_.seed, stream_of(index, kPoseStream));
+  SyntheticFrame out;
+  out.pose = sampler_->sample(pose_rng);
+  renderer.set_pose(out.pose);
+  RenderSettings rs;
+  rs.packet_width = settings_.packet_width;
+  rs.normals = noise_.model != "none" && noise_.grazing_drop_probability > 0;
+  RenderedFrame r = renderer.render(camera_, rs);
+  FrameRng scene_rng(settings_.seed, stream_of(index, kSceneStream));
+  add_scene_geometry(settings_.scene, camera_, renderer, scene_rng, r);
+  FrameRng noise_rng(settings_.seed, stream_of(index, kNoiseStream));
+  apply_depth_noise(noise_, camera_, r.normals, noise_rng, r.depth, &r.parts);
+  Frame& f = out.frame;
+  f.id = fmt::format("synth/{:07d}", index);
+  f.sequence = "synth";
+  f.depth = std::move(r.depth);
+  f.camera = camera_;
+  f.layout = &canonical_layout();
+  f.joints = HandKinematics::canonical_joints(renderer.joint_transforms());
+  f.parts = std::move(r.parts);
+  out.rays_cast = r.rays_cast;
+  return out;
+}
+
+void SyntheticFrameGenerator::generate_all(const std::function<void(SyntheticFrame&&)>& sink, Progress* progress) const {
+  const int threads = omp_get_max_threads();
+  std::vector<std::unique_ptr<HandRenderer>> renderers(static_cast<std::size_t>(threads));
+  for (auto& r : renderers) r = make_renderer();
+  const std::size_t n = settings_.frames, batch = settings_.batch_frames;
+  std::vector<SyntheticFrame> frames(batch);
+  for (std::size_t first = 0; first < n; first += batch) {
+    const std::size_t count = std::min(batch, n - first);
+    std::exception_ptr error;
+#pragma omp parallel for schedule(dynamic, 1)
+    for (std::size_t i = 0; i < count; ++i) {
+      try {
+        // The thread number picks scratch only (a renderer); the frame's content depends on its index.
+        frames[i] = generate(first + i, *renderers[static_cast<std::size_t>(omp_get_thread_num())]);
+      } catch (...) {
+#pragma omp critical(hf_synth_error)
+        if (!error) error = std::current_exception();
+      }
+      if (progress) progress->tick();
+    }
+    if (error) std::rethrow_exception(error);
+    for (std::size_t i = 0; i < count; ++i) sink(std::move(frames[i]));
+  }
+}
+
+std::size_t write_synthetic_pack(const SynthSettings& settings, const std::filesystem::path& out, const std::string& tool,
+                                 Progress* progress) {
+  const SyntheticFrameGenerator gen(settings);
+  PackHeader header;
+  header.camera = gen.camera();
+  header.joint_layout = "canonical";
+  header.pose_param_names = pose_param_names();
+  header.with_parts = true;
+  header.provenance.tool = tool;
+  header.provenance.seed = settings.seed;
+  header.provenance.config = gen.settings().to_json();
+  DatasetPackWriter writer(out, header);
+  std::size_t rays = 0;
+  gen.generate_all(
+      [&](SyntheticFrame&& f) {
+        rays += f.rays_cast;
+        writer.append(f.frame, pose_params(f.pose));
+      },
+      progress);
+  writer.commit();
+  return rays;
+}
+
+}  // namespace hf

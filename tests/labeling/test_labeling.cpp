@@ -1,0 +1,144 @@
+#include "datasets/benchmark_layouts.hpp"
+#include "datasets/error.hpp"
+#include "labeling/bone_segments.hpp"
+#include "labeling/hand_gestures.hpp"
+#include "labeling/hand_placement.hpp"
+#include "labeling/nearest_bone_labeler.hpp"
+#include "labeling/part_labeler.hpp"
+#include "labeling/synthetic_frames.hpp"
+#include "labeling_fixture.hpp"
+#include "models/hand/hand_ik.hpp"
+
+#include <gtest/gtest.h>
+
+namespace hf {
+namespace {
+
+int digit_of(std::uint8_t part) { return part >= 1 && part <= 15 ? (part - 1) / 3 : -1; }
+
+// A fist seen palm-on: the thumb and the curled fingers lie in front of each other.
+TEST(PartLabeler, FrontFingerTakesThePixelUnlikeTheNearestBoneLabeller) {
+  const Camera cam = icvl_camera();
+  const auto& k = *test::right_hand();
+  HandRenderer r(test::right_hand());
+  HandPose p = k.rest_pose();
+  apply_hand_shape(k, gesture_shape("fist"), p);
+  place_hand(k, facing_camera_rotation(k, cam), {0, 0, 300}, p);
+  r.set_pose(p);
+  const RenderedFrame truth = r.render(cam);
+  const LabelResult rays = label_by_ray_casting(r, truth.depth, cam);
+  std::vector<std::uint8_t> mask(truth.parts.labels.size());
+  for (std::size_t i = 0; i < mask.size(); ++i) mask[i] = truth.parts.labels[i] < kHandPartCount;
+  const PartLabelImage nearest = label_by_nearest_bone(bone_segments(r.rig(), r.joint_transforms()), truth.depth, cam, mask);
+  std::size_t hand = 0, ray_ok = 0, nearest_hidden_digit = 0;
+  for (std::size_t i = 0; i < mask.size(); ++i) {
+    if (!mask[i]) continue;
+    ++hand;
+    ray_ok += rays.parts.labels[i] == truth.parts.labels[i];
+    const int visible = digit_of(truth.parts.labels[i]), near = digit_of(nearest.labels[i]);
+    nearest_hidden_digit += visible >= 0 && near >= 0 && visible != near;
+  }
+  ASSERT_GT(hand, 3000u);
+  EXPECT_EQ(ray_ok, hand);  // every pixel takes the part of the surface the camera sees
+  EXPECT_GE(rays.stats.agree, hand);  // plus the forearm's pixels
+  // The nearest-bone labeller gives hundreds of visible finger pixels to a digit behind them.
+  EXPECT_GT(nearest_hidden_digit, 150u);
+  const LabelAgreement a = compare_labels(rays.parts, nearest);
+  EXPECT_LT(a.fraction(), 0.85);
+}
+
+TEST(PartLabeler, ReportsDisagreementAndMissedHandPixels) {
+  const Camera cam = icvl_camera();
+  const auto& k = *test::right_hand();
+  HandRenderer r(test::right_hand());
+  HandPose p = k.rest_pose();
+  place_hand(k, facing_camera_rotation(k, cam), {0, 0, 350}, p);
+  r.set_pose(p);
+  RenderedFrame f = r.render(cam);
+  DepthImage measured = f.depth;
+  int pushed = 0, added = 0;
+  for (int v = 0; v < cam.height_px; ++v)
+    for (int u = 0; u < cam.width_px; ++u) {
+      if (measured.valid(u, v) && (u + v) % 10 == 0) {
+        measured.set(u, v, measured.depth_mm(u, v) + 60.0f);  // the sensor sees 60 mm farther
+        ++pushed;
+      }
+    }
+  // A point 10 mm beside the index tip where the model has no surface: a missed hand pixel.
+  const Eigen::Vector3d tip = k.canonical_joints(p).xyz_mm.col(canonical::kIndexTip);
+  for (int dv = -40; dv < 0 && !added; ++dv) {
+    const Eigen::Vector3d uvd = cam.xyz_to_uvd(tip);
+    const int u = static_cast<int>(std::round(uvd.x())), v = static_cast<int>(std::round(uvd.y())) + dv;
+    if (!f.depth.valid(u, v)) {
+      measured.set(u, v, static_cast<float>(tip.z()));
+      if (nearest_segment(bone_segments(r.rig(), r.joint_transforms()), cam.uvd_to_xyz(Eigen::Vector3d(u, v, tip.z()))).second < 30) ++added;
+      else measured.invalidate(u, v);
+    }
+  }
+  ASSERT_EQ(added, 1);
+  const LabelResult l = label_by_ray_casting(r, measured, cam, {20.0, 30.0, PacketWidth::k8});
+  EXPECT_EQ(l.stats.measured_behind, static_cast<std::size_t>(pushed));
+  EXPECT_EQ(l.stats.missed_hand, 1u);
+  EXPECT_EQ(l.stats.measured_front, 0u);
+  EXPECT_NEAR(l.stats.unlabelled_fraction(), double(pushed + 1) / l.stats.hand_pixels(), 1e-12);
+}
+
+TEST(HandIk, RecoversASampledPoseFromItsJoints) {
+  const Camera cam = icvl_camera();
+  const auto k = test::right_hand();
+  PoseSampler sampler(k, JointLimits::anatomical(), {}, cam);
+  const HandIk ik(k, JointLimits::anatomical());
+  double worst_mean = 0;
+  for (int i = 0; i < 10; ++i) {
+    FrameRng rng(7, i);
+    const HandPose truth = sampler.sample(rng);
+    const HandIkResult fit = ik.fit(k->canonical_joints(truth));
+    EXPECT_EQ(fit.valid_joints, 21);
+    worst_mean = std::max(worst_mean, fit.mean_residual_mm);
+    EXPECT_TRUE(JointLimits::anatomical().contains(fit.pose));
+  }
+  EXPECT_LT(worst_mean, 1.0);
+}
+
+TEST(HandIk, FewerThanThreePalmJointsIsAnError) {
+  const HandIk ik(test::right_hand(), JointLimits::anatomical());
+  JointPositions j = test::right_hand()->canonical_joints(test::right_hand()->rest_pose());
+  j.valid[canonical::kWrist] = j.valid[canonical::kIndexMcp] = j.valid[canonical::kMiddleMcp] = j.valid[canonical::kRingMcp] = 0;
+  EXPECT_THROW(ik.fit(j), Error);
+}
+
+// The acceptance round trip: synthesise, keep only the joints, fit by IK, relabel by ray casting.
+TEST(RoundTrip, RelabellingSynthesisedJointsReproducesTheRenderersLabels) {
+  SynthSettings s;
+  s.camera = "icvl";
+  s.frames = 24;
+  s.seed = 11;
+  s.noise = DepthNoiseSettings::preset("none");
+  const SyntheticFrameGenerator gen(s);
+  auto renderer = gen.make_renderer();
+  HandRenderer fit_renderer(gen.kinematics());
+  const HandIk ik(gen.kinematics(), JointLimits::anatomical());
+  LabelAgreement total;
+  double joint_error_sum = 0;
+  int joints = 0;
+  for (std::size_t i = 0; i < s.frames; ++i) {
+    const SyntheticFrame f = gen.generate(i, *renderer);
+    const HandIkResult fit = ik.fit(f.frame.joints);
+    for (int c = 0; c < canonical::kCount; ++c) joint_error_sum += fit.residual_mm[c];
+    joints += canonical::kCount;
+    fit_renderer.set_pose(fit.pose);
+    const LabelResult l = label_by_ray_casting(fit_renderer, f.frame.depth, gen.camera());
+    total += compare_labels(*f.frame.parts, l.parts);
+    // Unlabelled pixels count against the agreement: compare over every rendered hand pixel.
+    for (std::size_t k = 0; k < l.parts.labels.size(); ++k)
+      if (f.frame.parts->labels[k] < kLabelledPartCount && l.parts.labels[k] >= kLabelledPartCount) ++total.compared;
+  }
+  const double mean_joint_error = joint_error_sum / joints;
+  EXPECT_LE(mean_joint_error, 3.0);
+  EXPECT_GE(total.fraction(), 0.97) << "agreement over " << total.compared << " hand pixels";
+  RecordProperty("mean_joint_error_mm", std::to_string(mean_joint_error));
+  RecordProperty("label_agreement", std::to_string(total.fraction()));
+}
+
+}  // namespace
+}  // namespace hf

@@ -1,0 +1,134 @@
+#include "datasets/benchmark_layouts.hpp"
+#include "labeling/hand_gestures.hpp"
+#include "labeling/hand_placement.hpp"
+#include "labeling/hand_renderer.hpp"
+#include "labeling_fixture.hpp"
+
+#include <gtest/gtest.h>
+#include <limits>
+
+namespace hf {
+namespace {
+
+HandPose facing_pose(const char* gesture, double yaw_deg, double depth_mm, const Camera& cam) {
+  const auto& k = *test::right_hand();
+  HandPose p = k.rest_pose();
+  apply_hand_shape(k, gesture_shape(gesture), p);
+  const Eigen::Matrix3d r =
+      Eigen::AngleAxisd(yaw_deg * M_PI / 180, Eigen::Vector3d::UnitY()).toRotationMatrix() * facing_camera_rotation(k, cam);
+  place_hand(k, r, {0, 0, depth_mm}, p);
+  return p;
+}
+
+// Moller-Trumbore in double precision: the ray parameter of the nearest hit, or +inf.
+double analytic_depth(const Eigen::Matrix3Xd& v, const Eigen::Matrix3Xi& tri, const Eigen::Vector3d& dir) {
+  double best = std::numeric_limits<double>::infinity();
+  for (int t = 0; t < tri.cols(); ++t) {
+    const Eigen::Vector3d a = v.col(tri(0, t)), e1 = v.col(tri(1, t)) - a, e2 = v.col(tri(2, t)) - a;
+    const Eigen::Vector3d pv = dir.cross(e2);
+    const double det = e1.dot(pv);
+    if (std::abs(det) < 1e-12) continue;
+    const Eigen::Vector3d tv = -a;
+    const double u = tv.dot(pv) / det;
+    if (u < 0 || u > 1) continue;
+    const Eigen::Vector3d qv = tv.cross(e1);
+    const double w = dir.dot(qv) / det;
+    if (w < 0 || u + w > 1) continue;
+    const double s = e2.dot(qv) / det;
+    if (s > 0 && s < best) best = s;
+  }
+  return best;
+}
+
+TEST(HandRenderer, DepthEqualsAnalyticRayMeshDistance) {
+  const Camera cam = icvl_camera();
+  HandRenderer r(test::right_hand());
+  const HandPose pose = facing_pose("pinch", 30, 320, cam);
+  r.set_pose(pose);
+  const RenderedFrame f = r.render(cam, {PacketWidth::k16, true, true});
+  Eigen::Matrix3Xd verts;
+  r.kinematics().skin(pose, verts, nullptr);
+  int hits = 0, checked = 0, edge_disagreements = 0;
+  for (int v = f.region.v0; v < f.region.v1; v += 3)
+    for (int u = f.region.u0; u < f.region.u1; u += 3) {
+      const double t = analytic_depth(verts, r.rig().mesh.triangles, cam.ray_direction(u, v));
+      ++checked;
+      // Rays grazing a triangle edge may go either way in float; they are rare.
+      if (std::isinf(t)) {
+        edge_disagreements += f.depth.valid(u, v);
+        continue;
+      }
+      ASSERT_TRUE(f.depth.valid(u, v)) << "pixel " << u << "," << v << " analytic " << t;
+      EXPECT_NEAR(f.depth.depth_mm(u, v), t, 0.02) << "pixel " << u << "," << v;
+      ++hits;
+    }
+  EXPECT_GT(hits, 500);
+  EXPECT_GT(checked, hits);
+  EXPECT_LE(edge_disagreements, 2);
+  // Normals face the camera and are unit length.
+  for (int v = f.region.v0; v < f.region.v1; ++v)
+    for (int u = f.region.u0; u < f.region.u1; ++u)
+      if (f.depth.valid(u, v)) {
+        const std::size_t k = 3 * (static_cast<std::size_t>(v) * cam.width_px + u);
+        const Eigen::Vector3f n(f.normals[k], f.normals[k + 1], f.normals[k + 2]);
+        ASSERT_NEAR(n.norm(), 1.0f, 1e-4f);
+        ASSERT_LE(n.dot(cam.ray_direction(u, v).cast<float>()), 0.0f);
+      }
+}
+
+TEST(HandRenderer, MissesOutsideTheMeshAreBackgroundAndEveryWidthAgrees) {
+  const Camera cam = icvl_camera();
+  HandRenderer r(test::right_hand());
+  r.set_pose(facing_pose("open", -20, 380, cam));
+  const RenderedFrame full = r.render(cam, {PacketWidth::k1, false, true, false});
+  EXPECT_EQ(full.rays_cast, static_cast<std::size_t>(cam.width_px * cam.height_px));
+  for (PacketWidth w : {PacketWidth::k4, PacketWidth::k8, PacketWidth::k16}) {
+    const RenderedFrame boxed = r.render(cam, {w, false, true, true});
+    EXPECT_LT(boxed.rays_cast, full.rays_cast / 2);  // the hand box is a fraction of the image
+    EXPECT_EQ(boxed.parts.labels, full.parts.labels);
+    EXPECT_EQ(boxed.triangle_ids, full.triangle_ids);
+    for (std::size_t k = 0; k < boxed.depth.size(); ++k)
+      ASSERT_EQ(boxed.depth.depth_mm()[k], full.depth.depth_mm()[k]);
+  }
+  std::size_t hand = 0;
+  for (std::size_t k = 0; k < full.parts.labels.size(); ++k) {
+    ASSERT_EQ(full.parts.labels[k] == kBackgroundLabel, full.triangle_ids[k] < 0);
+    ASSERT_EQ(full.parts.labels[k] == kBackgroundLabel, full.depth.valid_mask()[k] == 0);
+    hand += full.parts.labels[k] < kHandPartCount;
+  }
+  EXPECT_GT(hand, 3000u);
+}
+
+TEST(HandRenderer, PosingRefitsTheSceneInsteadOfRebuildingIt) {
+  const Camera cam = icvl_camera();
+  HandRenderer r(test::right_hand());
+  EXPECT_EQ(r.scene().build_count(), 1);
+  r.set_pose(facing_pose("fist", 0, 300, cam));
+  r.set_pose(facing_pose("open", 0, 300, cam));
+  EXPECT_EQ(r.scene().build_count(), 1);
+  EXPECT_EQ(r.scene().refit_count(), 2);
+  // After the refit the open hand renders exactly as a fresh renderer does.
+  HandRenderer fresh(test::right_hand());
+  fresh.set_pose(facing_pose("open", 0, 300, cam));
+  EXPECT_EQ(r.render(cam).parts.labels, fresh.render(cam).parts.labels);
+}
+
+TEST(HandPlacement, FacingHandHasFingersUpAndPalmTowardsTheCamera) {
+  const Camera cam = icvl_camera();
+  const auto& k = *test::right_hand();
+  HandPose p = k.rest_pose();
+  place_hand(k, facing_camera_rotation(k, cam), {0, 0, 400}, p);
+  const JointPositions j = k.canonical_joints(p);
+  const Eigen::Vector3d wrist = j.xyz_mm.col(canonical::kWrist), mid = j.xyz_mm.col(canonical::kMiddleMcp);
+  const Eigen::Vector3d palm = 0.5 * wrist + 0.125 * (j.xyz_mm.col(canonical::kIndexMcp) + mid +
+                                                      j.xyz_mm.col(canonical::kRingMcp) + j.xyz_mm.col(canonical::kPinkyMcp));
+  EXPECT_NEAR((palm - Eigen::Vector3d(0, 0, 400)).norm(), 0.0, 1e-9);
+  EXPECT_LT((mid - wrist).normalized().y(), -0.95);  // fingers up in the image (y down)
+  const Eigen::Vector3d dorsal = (k.forward(p)[rig::kWrist].linear() * Eigen::Vector3d::UnitY()).normalized();
+  EXPECT_GT(dorsal.z(), 0.9);  // the back of the hand faces away, the palm faces the camera
+  // A right hand seen palm-on has its thumb on the image's right.
+  EXPECT_GT(j.xyz_mm(0, canonical::kThumbTip), j.xyz_mm(0, canonical::kPinkyTip));
+}
+
+}  // namespace
+}  // namespace hf

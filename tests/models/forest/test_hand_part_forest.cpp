@@ -1,0 +1,150 @@
+#include "datasets/benchmark_layouts.hpp"
+#include "datasets/dataset_pack.hpp"
+#include "datasets/error.hpp"
+#include "models/forest/confusion_matrix.hpp"
+#include "models/forest/frame_labelling.hpp"
+#include "models/forest/hand_part_forest_trainer.hpp"
+#include "toy_hand_pack.hpp"
+
+#include <gtest/gtest.h>
+#include <omp.h>
+
+namespace hf::forest {
+
+namespace fs = std::filesystem;
+
+namespace {
+RdfSettings toy_settings() {
+  RdfSettings s;
+  s.trees = 2;
+  s.max_depth = 12;
+  s.candidate_features = 100;
+  s.pixels_per_image = 300;
+  s.offset_radius_px_m = 8;
+  s.seed = 5;
+  return s;
+}
+
+struct ToyPacks {
+  fs::path train = fs::temp_directory_path() / "hf_forest_toy_train.h5";
+  fs::path test = fs::temp_directory_path() / "hf_forest_toy_test.h5";
+  ToyPacks() {
+    testing::write_toy_hand_pack(train, 12, 1);
+    testing::write_toy_hand_pack(test, 4, 2);
+  }
+  ~ToyPacks() {
+    fs::remove(train);
+    fs::remove(test);
+  }
+};
+}  // namespace
+
+TEST(PixelTrainingSet, ReservoirSamplesLabelledHandPixels) {
+  const ToyPacks packs;
+  const DatasetPack pack(packs.train);
+  const RdfSettings s = toy_settings();
+  const PixelTrainingSet a = build_pixel_training_set(pack, s.pixel_sampling(), s.seed);
+  ASSERT_EQ(a.images.size(), 12u);
+  for (std::size_t i = 0; i < 12; ++i) EXPECT_EQ(a.first_sample[i + 1] - a.first_sample[i], 300u);
+  const Frame f = pack.load(3);
+  for (std::uint32_t k = a.first_sample[3]; k < a.first_sample[4]; ++k) {
+    EXPECT_EQ(a.label[k], f.parts->at(a.x_px[k], a.y_px[k]));
+    EXPECT_TRUE(f.depth.valid(a.x_px[k], a.y_px[k]));
+  }
+  const auto counts = a.class_counts(17);
+  EXPECT_GT(counts[0], 0u);
+  EXPECT_GT(counts[4], 0u);
+  EXPECT_GT(counts[16], 0u);
+  EXPECT_EQ(counts[0] + counts[4] + counts[16], a.sample_count());
+  // Same seed, same pixels; another seed, other pixels.
+  const PixelTrainingSet b = build_pixel_training_set(pack, s.pixel_sampling(), s.seed);
+  EXPECT_EQ(a.x_px, b.x_px);
+  EXPECT_EQ(a.content_fingerprint, b.content_fingerprint);
+  const PixelTrainingSet c = build_pixel_training_set(pack, s.pixel_sampling(), s.seed + 1);
+  EXPECT_NE(a.x_px, c.x_px);
+}
+
+TEST(HandPartForest, LearnsToyPartsFromDepthDifferences) {
+  const ToyPacks packs;
+  const DatasetPack train(packs.train), test(packs.test);
+  const RdfSettings s = toy_settings();
+  const PixelTrainingSet set = build_pixel_training_set(train, s.pixel_sampling(), s.seed);
+  RdfTrainingReport report;
+  const HandPartForest forest = train_hand_part_forest(set, s, &report);
+  ASSERT_EQ(forest.trees.size(), 2u);
+  EXPECT_EQ(report.samples, set.sample_count());
+  EXPECT_GT(report.peak_working_bytes, 0u);
+  EXPECT_EQ(report.model_bytes, forest.memory_bytes());
+  // Leaf posteriors are distributions.
+  for (std::size_t l = 0; l < forest.leaf_count(); ++l) {
+    double sum = 0;
+    for (int c = 0; c < forest.class_count(); ++c) sum += forest.leaf_posterior[l * forest.class_count() + c];
+    EXPECT_NEAR(sum, 1.0, 1e-5);
+  }
+  // Training pixels (each tree saw a bootstrap bag of the frames, so not all of them).
+  std::vector<float> p(forest.class_count());
+  ConfusionMatrix train_m(forest.class_count());
+  for (std::size_t k = 0; k < set.sample_count(); ++k) {
+    forest.posterior(set.images[set.image_of[k]], set.x_px[k], set.y_px[k], p.data());
+    train_m.add(set.label[k], HandPartForest::argmax(p.data(), forest.class_count()));
+  }
+  EXPECT_GE(train_m.mean_class_accuracy(), 0.98);
+  // Held-out frames of another seed: every hand pixel labelled, nearly all right.
+  ConfusionMatrix m(forest.class_count());
+  for (std::size_t i = 0; i < test.size(); ++i) {
+    const Frame f = test.load(i);
+    const FrameLabelling l = label_frame(forest, f, {}, i);
+    EXPECT_EQ(l.pixel.size(), f.depth.valid_count());
+    for (std::size_t k = 0; k < l.pixel.size(); ++k) m.add(f.parts->labels[l.pixel[k]], l.label[k]);
+  }
+  EXPECT_GT(m.total(), 3000u);
+  EXPECT_GE(m.mean_class_accuracy(), 0.94) << m.to_json().dump();
+  // A subset of 100 pixels per frame.
+  LabellingSettings subset;
+  subset.max_pixels = 100;
+  const FrameLabelling l = label_frame(forest, test.load(0), subset, 0);
+  EXPECT_EQ(l.pixel.size(), 100u);
+  EXPECT_TRUE(std::is_sorted(l.pixel.begin(), l.pixel.end()));
+}
+
+TEST(HandPartForest, SameSeedSameForestOnAnyThreadCount) {
+  const ToyPacks packs;
+  const DatasetPack train(packs.train);
+  RdfSettings s = toy_settings();
+  s.max_depth = 14;
+  s.balance_classes = false;
+  const int saved = omp_get_max_threads();
+  omp_set_num_threads(1);
+  const HandPartForest one = train_hand_part_forest(build_pixel_training_set(train, s.pixel_sampling(), s.seed), s);
+  omp_set_num_threads(3);
+  const HandPartForest three = train_hand_part_forest(build_pixel_training_set(train, s.pixel_sampling(), s.seed), s);
+  omp_set_num_threads(saved);
+  EXPECT_TRUE(one == three);
+  EXPECT_GT(one.trees[0].split_count(), 3u);
+}
+
+TEST(HandPartForest, FramesWithoutLabelsAreRejected) {
+  const fs::path path = fs::temp_directory_path() / "hf_forest_nolabels.h5";
+  {
+    const Camera cam = icvl_camera();
+    DatasetPackWriter w(path, PackHeader{cam, "icvl", {}, false, Provenance{"t"}});
+    Frame f;
+    f.id = "x/0";
+    f.camera = cam;
+    f.depth = DepthImage(cam.width_px, cam.height_px);
+    f.layout = &benchmark_joints("icvl").layout;
+    f.joints = JointPositions(16);
+    w.append(f);
+    w.commit();
+  }
+  const DatasetPack pack(path);
+  try {
+    build_pixel_training_set(pack, toy_settings().pixel_sampling(), 1);
+    ADD_FAILURE() << "no error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("no part labels"), std::string::npos) << e.what();
+  }
+  fs::remove(path);
+}
+
+}  // namespace hf::forest

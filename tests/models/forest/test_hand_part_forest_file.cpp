@@ -1,0 +1,121 @@
+#include "datasets/dataset_pack.hpp"
+#include "datasets/error.hpp"
+#include "datasets/hdf5_file.hpp"
+#include "models/forest/hand_part_forest_file.hpp"
+#include "models/forest/hand_part_forest_trainer.hpp"
+#include "toy_hand_pack.hpp"
+
+#include <fstream>
+#include <gtest/gtest.h>
+#include <iterator>
+
+namespace hf::forest {
+
+namespace fs = std::filesystem;
+
+namespace {
+HandPartForest toy_forest() {
+  const fs::path pack_path = fs::temp_directory_path() / "hf_forest_file_pack.h5";
+  testing::write_toy_hand_pack(pack_path, 6, 9);
+  RdfSettings s;
+  s.trees = 2, s.max_depth = 8, s.candidate_features = 20, s.pixels_per_image = 200, s.offset_radius_px_m = 20;
+  s.seed = 77;
+  const DatasetPack pack(pack_path);
+  HandPartForest f = train_hand_part_forest(build_pixel_training_set(pack, s.pixel_sampling(), s.seed), s);
+  f.provenance = Provenance{"test", "0.1.0", "abc", s.seed, s.to_json()};
+  f.training_data = {{"frames", 6}};
+  fs::remove(pack_path);
+  return f;
+}
+
+std::string read_bytes(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+
+std::string load_error(const fs::path& p) {
+  try {
+    load_hand_part_forest(p);
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// Rewrites one root attribute of an existing model file.
+template <typename T>
+void set_root_attribute(const fs::path& p, const std::string& name, T value) {
+  H5::H5File f(p.string(), H5F_ACC_RDWR);
+  H5::Group root = f.openGroup("/");
+  root.removeAttr(name);
+  h5::write_attribute(root, name, value);
+}
+}  // namespace
+
+TEST(HandPartForestFile, RoundTripVersion1) {
+  const HandPartForest f = toy_forest();
+  const fs::path p = fs::temp_directory_path() / "hf_forest_rt.h5";
+  save_hand_part_forest(p, f);
+  EXPECT_FALSE(fs::exists(p.string() + ".tmp"));
+  const HandPartForest g = load_hand_part_forest(p);
+  EXPECT_TRUE(g == f);
+  EXPECT_EQ(g.settings.to_json(), f.settings.to_json());
+  EXPECT_EQ(g.provenance.seed, 77u);
+  EXPECT_EQ(g.provenance.git_revision, "abc");
+  EXPECT_EQ(g.training_data["frames"], 6);
+  ASSERT_EQ(g.levels.size(), f.levels.size());
+  EXPECT_EQ(g.levels[0].size(), f.levels[0].size());
+  EXPECT_DOUBLE_EQ(g.levels[0][0].mean_impurity, f.levels[0][0].mean_impurity);
+  EXPECT_EQ(g.joints.part_a, f.joints.part_a);
+  EXPECT_EQ(g.joints.t, f.joints.t);
+  EXPECT_EQ(g.memory_bytes(), f.memory_bytes());
+  // Same forest, same bytes.
+  const fs::path q = fs::temp_directory_path() / "hf_forest_rt2.h5";
+  save_hand_part_forest(q, g);
+  EXPECT_EQ(read_bytes(p), read_bytes(q));
+  fs::remove(p);
+  fs::remove(q);
+}
+
+TEST(HandPartForestFile, WrongVersionKindOrMagicIsAClearError) {
+  const HandPartForest f = toy_forest();
+  const fs::path p = fs::temp_directory_path() / "hf_forest_bad.h5";
+  save_hand_part_forest(p, f);
+  set_root_attribute(p, "format_version", std::int64_t{99});
+  EXPECT_NE(load_error(p).find("format_version 99 is not supported"), std::string::npos) << load_error(p);
+  save_hand_part_forest(p, f);
+  set_root_attribute(p, "kind", std::string("lrf"));
+  EXPECT_NE(load_error(p).find("model kind 'lrf'"), std::string::npos) << load_error(p);
+  save_hand_part_forest(p, f);
+  set_root_attribute(p, "magic", std::string("nope"));
+  EXPECT_NE(load_error(p).find("not a handforge model file"), std::string::npos) << load_error(p);
+  fs::remove(p);
+}
+
+TEST(HandPartForestFile, CorruptFilesAreClearErrors) {
+  const HandPartForest f = toy_forest();
+  const fs::path p = fs::temp_directory_path() / "hf_forest_corrupt.h5";
+  save_hand_part_forest(p, f);
+  const std::string bytes = read_bytes(p);
+  {  // cut short
+    std::ofstream out(p, std::ios::binary | std::ios::trunc);
+    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size() / 2));
+  }
+  const std::string cut = load_error(p);
+  EXPECT_NE(cut.find(p.string()), std::string::npos) << cut;
+  {  // not HDF5 at all
+    std::ofstream out(p, std::ios::trunc);
+    out << "hello\n";
+  }
+  EXPECT_NE(load_error(p).find("not an HDF5 file"), std::string::npos) << load_error(p);
+  EXPECT_NE(load_error(p.string() + ".missing").find("no such file"), std::string::npos);
+  // A child reference pointing backwards (a cycle) is refused.
+  HandPartForest bad = f;
+  ASSERT_GT(bad.trees[0].split_count(), 1u);
+  bad.trees[0].left[1] = 0;
+  save_hand_part_forest(p, bad);
+  EXPECT_NE(load_error(p).find("'left' of node 1 is 0, out of range"), std::string::npos) << load_error(p);
+  fs::remove(p);
+}
+
+}  // namespace hf::forest

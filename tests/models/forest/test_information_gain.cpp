@@ -1,0 +1,67 @@
+#include "models/forest/confusion_matrix.hpp"
+#include "models/forest/information_gain.hpp"
+
+#include <cmath>
+#include <gtest/gtest.h>
+#include <vector>
+
+namespace hf::forest {
+
+namespace {
+ClassHistogram histogram(const std::vector<int>& counts) {
+  ClassHistogram h;
+  for (std::size_t c = 0; c < counts.size(); ++c)
+    for (int k = 0; k < counts[c]; ++k) h.add(static_cast<int>(c));
+  return h;
+}
+}  // namespace
+
+TEST(InformationGain, EntropyOfHandComputedHistograms) {
+  EXPECT_DOUBLE_EQ(shannon_entropy_bits(histogram({4, 4}), 2), 1.0);
+  EXPECT_DOUBLE_EQ(shannon_entropy_bits(histogram({8, 0}), 2), 0.0);
+  EXPECT_DOUBLE_EQ(shannon_entropy_bits(histogram({2, 2, 2, 2}), 4), 2.0);
+  // -(3/4 log2 3/4 + 1/4 log2 1/4) = 0.811278...
+  EXPECT_NEAR(shannon_entropy_bits(histogram({3, 1}), 2), 0.8112781244591328, 1e-12);
+  EXPECT_DOUBLE_EQ(shannon_entropy_bits(ClassHistogram{}, 2), 0.0);
+}
+
+TEST(InformationGain, GainOfHandComputedSplits) {
+  // A perfect split of a balanced two-class node gains one bit.
+  EXPECT_DOUBLE_EQ(information_gain_bits(histogram({4, 4}), histogram({4, 0}), histogram({0, 4}), 2), 1.0);
+  // [3,1] | [1,3]: 1 - 0.811278 = 0.188722.
+  EXPECT_NEAR(information_gain_bits(histogram({4, 4}), histogram({3, 1}), histogram({1, 3}), 2), 0.1887218755408672,
+              1e-12);
+  // A split that keeps the class ratio gains nothing.
+  EXPECT_NEAR(information_gain_bits(histogram({4, 4}), histogram({2, 2}), histogram({2, 2}), 2), 0.0, 1e-12);
+  // Unequal children: parent [6,2] (H = 0.811278) -> [6,0] and [0,2]: gain = H(parent).
+  EXPECT_NEAR(information_gain_bits(histogram({6, 2}), histogram({6, 0}), histogram({0, 2}), 2), 0.8112781244591328,
+              1e-12);
+}
+
+TEST(InformationGain, ClassWeightsActAsCounts) {
+  // Weights (1, 3) make [3,1] count as [3,3]: entropy one bit; the same as counting [3,3].
+  const std::vector<double> w = {1.0, 3.0};
+  EXPECT_DOUBLE_EQ(shannon_entropy_bits(histogram({3, 1}), 2, w), 1.0);
+  EXPECT_DOUBLE_EQ(weighted_count(histogram({3, 1}), 2, w), 6.0);
+  EXPECT_NEAR(information_gain_bits(histogram({3, 1}), histogram({3, 0}), histogram({0, 1}), 2, w), 1.0, 1e-12);
+}
+
+TEST(ConfusionMatrix, PerClassAndMeanAccuracy) {
+  ConfusionMatrix m(3);
+  for (int i = 0; i < 8; ++i) m.add(0, 0);
+  m.add(0, 1), m.add(0, 2);  // class 0: 8 / 10
+  m.add(1, 1), m.add(1, 0);  // class 1: 1 / 2
+  m.add(2, 7);               // class 2: predicted outside the classes: wrong
+  m.add(9, 0);               // truth outside: not scored
+  EXPECT_EQ(m.total(), 13u);
+  EXPECT_DOUBLE_EQ(m.class_accuracy(0), 0.8);
+  EXPECT_DOUBLE_EQ(m.class_accuracy(1), 0.5);
+  EXPECT_DOUBLE_EQ(m.class_accuracy(2), 0.0);
+  EXPECT_DOUBLE_EQ(m.mean_class_accuracy(), (0.8 + 0.5 + 0.0) / 3);
+  EXPECT_DOUBLE_EQ(m.pixel_accuracy(), 9.0 / 13);
+  EXPECT_EQ(m.to_json()["confusion_counts_truth_rows_predicted_columns"][0][1], 1);
+  ConfusionMatrix e(2);
+  EXPECT_TRUE(std::isnan(e.mean_class_accuracy()));
+}
+
+}  // namespace hf::forest

@@ -1,0 +1,48 @@
+#include "datasets/error.hpp"
+#include "models/forest/rdf_settings.hpp"
+
+#include <fstream>
+#include <gtest/gtest.h>
+
+namespace hf::forest {
+
+namespace fs = std::filesystem;
+
+namespace {
+fs::path write_toml(const std::string& text) {
+  const fs::path p = fs::temp_directory_path() / "hf_rdf_settings.toml";
+  std::ofstream(p) << text;
+  return p;
+}
+std::string error_of(const std::string& text) {
+  try {
+    load_rdf_settings(write_toml(text));
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "";
+}
+}  // namespace
+
+TEST(RdfSettings, TomlOverridesDefaultsAndRoundTripsThroughJson) {
+  const RdfSettings s = load_rdf_settings(write_toml("seed = 9\n[forest]\ntrees = 5\nmin_gain_bits = 0.01\n"
+                                                    "[pixels]\ninclude_background = true\n[feature]\noffset_radius_px_m = 45\n"));
+  EXPECT_EQ(s.seed, 9u);
+  EXPECT_EQ(s.trees, 5);
+  EXPECT_DOUBLE_EQ(s.min_gain_bits, 0.01);
+  EXPECT_DOUBLE_EQ(s.offset_radius_px_m, 45.0);
+  EXPECT_EQ(s.class_count(), 18);
+  EXPECT_EQ(s.max_depth, RdfSettings{}.max_depth);
+  EXPECT_EQ(RdfSettings::from_json(s.to_json(), "x").to_json(), s.to_json());
+}
+
+TEST(RdfSettings, BadFilesNameTheLineAndKey) {
+  EXPECT_NE(error_of("[forest]\n\ntress = 3\n").find(":3: setting 'forest.tress' is not a known setting"), std::string::npos)
+      << error_of("[forest]\n\ntress = 3\n");
+  EXPECT_NE(error_of("[forest]\ntrees = \"three\"\n").find(":2: setting 'forest.trees': expected an integer"),
+            std::string::npos);
+  EXPECT_NE(error_of("[forest]\ntrees = 0\n").find("'forest.trees' must be in [1, 1000]"), std::string::npos);
+  EXPECT_NE(error_of("[forest\n").find("hf_rdf_settings.toml:1:"), std::string::npos) << error_of("[forest\n");
+}
+
+}  // namespace hf::forest

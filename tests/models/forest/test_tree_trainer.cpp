@@ -1,0 +1,140 @@
+// The engine on toy problems that do not involve images: 2-D points with random linear features.
+#include "models/forest/class_histogram.hpp"
+#include "models/forest/information_gain.hpp"
+#include "models/forest/tree_trainer.hpp"
+
+#include <cmath>
+#include <gtest/gtest.h>
+#include <numeric>
+#include <omp.h>
+
+namespace hf::forest {
+
+namespace {
+struct Projection {
+  float a = 0, b = 0;
+  bool operator==(const Projection&) const = default;
+};
+
+// Points in the unit square; a feature is the projection a x + b y (axis-aligned when `axis_only`).
+struct PointContext {
+  using Feature = Projection;
+  using Statistics = ClassHistogram;
+  std::vector<float> x, y;
+  std::vector<int> label;
+  int classes = 2;
+  bool axis_only = true;
+
+  Feature draw_feature(RandomStream& rng) const {
+    if (axis_only) return rng.below(2) ? Projection{1, 0} : Projection{0, 1};
+    const double t = rng.uniform(0, 6.283185307179586);
+    return {static_cast<float>(std::cos(t)), static_cast<float>(std::sin(t))};
+  }
+  float response(const Feature& f, std::uint32_t s) const { return f.a * x[s] + f.b * y[s]; }
+  Statistics empty_statistics() const { return {}; }
+  void accumulate(Statistics& h, std::uint32_t s) const { h.add(label[s]); }
+  double gain(const Statistics& p, const Statistics& l, const Statistics& r) const {
+    return information_gain_bits(p, l, r, classes);
+  }
+  double impurity(const Statistics& h) const { return shannon_entropy_bits(h, classes); }
+};
+static_assert(TrainingContext<PointContext>);
+
+PointContext grid_points(int n, auto label_of, int classes, bool axis_only) {
+  PointContext c;
+  c.classes = classes;
+  c.axis_only = axis_only;
+  RandomStream rng(42);
+  for (int i = 0; i < n; ++i) {
+    const float px = static_cast<float>(rng.uniform()), py = static_cast<float>(rng.uniform());
+    c.x.push_back(px), c.y.push_back(py), c.label.push_back(label_of(px, py));
+  }
+  return c;
+}
+
+std::vector<std::uint32_t> all_samples(std::size_t n) {
+  std::vector<std::uint32_t> s(n);
+  std::iota(s.begin(), s.end(), 0u);
+  return s;
+}
+
+template <typename Tree>
+int predict(const Tree& t, const PointContext& c, std::uint32_t s) {
+  const int leaf = t.table.find_leaf([&](const Projection& f) { return c.response(f, s); });
+  const ClassHistogram& h = t.leaf_statistics[leaf];
+  int best = 0;
+  for (int k = 1; k < c.classes; ++k)
+    if (h.count(k) > h.count(best)) best = k;
+  return best;
+}
+}  // namespace
+
+TEST(TreeTrainer, SeparatesCheckerboardPerfectly) {
+  // XOR of the two halves: no single axis split gains much, two levels separate it exactly.
+  const PointContext c = grid_points(2000, [](float x, float y) { return (x < 0.5f) != (y < 0.5f) ? 1 : 0; }, 2, true);
+  TreeTrainerSettings s;
+  s.stop.max_depth = 10;
+  s.stop.min_samples_to_split = 2;
+  s.candidate_features = 4;
+  s.candidate_thresholds = 64;
+  s.seed = 3;
+  const auto tree = train_tree(c, all_samples(c.x.size()), s, 0);
+  int wrong = 0;
+  for (std::uint32_t i = 0; i < c.x.size(); ++i) wrong += predict(tree, c, i) != c.label[i];
+  EXPECT_EQ(wrong, 0);
+  // Every leaf is pure and the leaves partition the samples.
+  std::uint64_t total = 0;
+  for (const auto& h : tree.leaf_statistics) {
+    total += h.sample_count();
+    EXPECT_EQ(std::max(h.count(0), h.count(1)), h.sample_count());
+  }
+  EXPECT_EQ(total, c.x.size());
+  EXPECT_EQ(tree.table.leaf_count, static_cast<std::int32_t>(tree.leaf_statistics.size()));
+  EXPECT_EQ(tree.table.split_count() + 1, tree.leaf_statistics.size());  // a binary tree
+  EXPECT_LE(tree.table.depth(), 10);
+  ASSERT_FALSE(tree.levels.empty());
+  EXPECT_NEAR(tree.levels[0].mean_impurity, 1.0, 0.01);  // balanced classes at the root
+}
+
+TEST(TreeTrainer, StopRulesHold) {
+  const PointContext c = grid_points(3000, [](float x, float y) { return static_cast<int>(4 * x * y) % 3; }, 3, false);
+  TreeTrainerSettings s;
+  s.stop.max_depth = 5;
+  s.stop.min_samples_to_split = 50;
+  s.stop.min_samples_per_child = 10;
+  s.candidate_features = 20;
+  const auto tree = train_tree(c, all_samples(c.x.size()), s, 0);
+  EXPECT_LE(tree.table.depth(), 5);
+  for (const auto& h : tree.leaf_statistics) EXPECT_GE(h.sample_count(), 10u);
+  EXPECT_EQ(static_cast<int>(tree.levels.size()), tree.table.depth() + 1);
+  // A pure or single-sample set never splits.
+  const auto single = train_tree(c, {7}, s, 0);
+  EXPECT_TRUE(is_leaf(single.table.root));
+  EXPECT_EQ(single.leaf_statistics.size(), 1u);
+}
+
+TEST(TreeTrainer, SameSeedSameTreeOnAnyThreadCount) {
+  const PointContext c =
+      grid_points(20000, [](float x, float y) { return static_cast<int>(7 * std::hypot(x - 0.4f, y - 0.6f)) % 5; }, 5, false);
+  TreeTrainerSettings s;
+  s.stop.max_depth = 12;
+  s.candidate_features = 30;
+  s.chunk_samples = 512;  // many jobs per pair, so that chunk merging is exercised
+  s.max_jobs_per_batch = 64;
+  s.seed = 11;
+  const int saved = omp_get_max_threads();
+  std::vector<TreeTable<Projection>> tables;
+  for (int threads : {1, 2, 3}) {
+    omp_set_num_threads(threads);
+    tables.push_back(train_tree(c, all_samples(c.x.size()), s, 4).table);
+  }
+  omp_set_num_threads(saved);
+  EXPECT_GT(tables[0].split_count(), 100u);
+  EXPECT_TRUE(tables[0] == tables[1]);
+  EXPECT_TRUE(tables[0] == tables[2]);
+  // A different seed or tree index gives a different tree.
+  s.seed = 12;
+  EXPECT_FALSE(train_tree(c, all_samples(c.x.size()), s, 4).table == tables[0]);
+}
+
+}  // namespace hf::forest

@@ -30,6 +30,13 @@ std::string quoted(const std::string& s) {
   return out + "'";
 }
 
+// A string field of a datablock: gnuplot reads double quotes there (single quotes are literal).
+std::string data_label(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) out += c == '"' ? '\'' : c;
+  return out + "\"";
+}
+
 std::string pretty_joint(std::string s) {
   for (char& c : s)
     if (c == '_') c = ' ';
@@ -60,7 +67,7 @@ std::string success_plot(const EvalRun& run, const SuccessCurve MethodEvaluation
   s += "plot ";
   for (std::size_t k = 0; k < run.methods.size(); ++k) {
     const MethodEvaluation& m = run.methods[k];
-    s += fmt::format("{}$curves using 1:{} with lines lw 3 dt {} lc rgb '{}' title {}", k ? ", \\\n     " : "", k + 2,
+    s += fmt::format("{}$curves using 1:{} with lines lw 4 dt {} lc rgb '{}' title {}", k ? ", \\\n     " : "", k + 2,
                      kDashes[k % kDashes.size()], colour(k),
                      quoted(fmt::format("{} (AUC {:.3f})", m.name, (m.*curve).area_under_curve)));
   }
@@ -73,7 +80,7 @@ std::string per_joint_plot(const EvalRun& run) {
   const MethodEvaluation& first = run.methods.front();
   for (std::size_t j = 0; j <= first.joint_names.size(); ++j) {
     const bool mean_row = j == first.joint_names.size();
-    s += quoted(mean_row ? std::string("mean") : pretty_joint(first.joint_names[j]));
+    s += data_label(mean_row ? std::string("mean") : pretty_joint(first.joint_names[j]));
     for (const MethodEvaluation& m : run.methods) {
       const ErrorStatistics& st = mean_row ? m.frame_mean_error : m.per_joint[j];
       s += fmt::format(" {}", st.count ? value(st.mean_mm) : std::string("?"));
@@ -82,12 +89,13 @@ std::string per_joint_plot(const EvalRun& run) {
   }
   s += "EOD\n";
   s += "set style data histogram\nset style histogram cluster gap 1\nset style fill solid 0.85 border -1\n";
-  s += "set boxwidth 0.9\nset xtics noenhanced rotate by -50 left scale 0\nset yrange [0:*]\n";
-  s += "set ylabel 'Mean error (mm)'\nset xlabel 'Joint'\n";
-  s += fmt::format("set key top left box opaque {}\n", run.methods.size() > 3 ? "maxrows 3" : "");
-  // The overall mean group sits after a gap, shaded so it reads as a summary, not a joint.
+  s += "set boxwidth 0.9\nset xtics noenhanced rotate by -45 left scale 0 font ',20'\nset yrange [0:*]\n";
+  s += "set ylabel 'Mean error (mm)'\nunset xlabel\n";
+  s += "set key outside top center horizontal noautotitle samplen 1.5 width 1\n";
+  // The overall mean group sits at the end, shaded so it reads as a summary, not a joint.
   const double n = static_cast<double>(first.joint_names.size());
-  s += fmt::format("set object 1 rect from {:g},graph 0 to {:g},graph 1 behind fc rgb '#eeeeee' fs solid noborder\n",
+  s += fmt::format("set xrange [-0.6:{:g}]\n", n + 0.6);
+  s += fmt::format("set object 1 rect from {:g},graph 0 to {:g},graph 1 behind fc rgb '#e8e8e8' fs solid noborder\n",
                    n - 0.5, n + 0.5);
   s += "plot ";
   for (std::size_t k = 0; k < run.methods.size(); ++k)
@@ -110,8 +118,8 @@ std::string per_frame_plot(const MethodEvaluation& m) {
     const std::size_t x = m.frames.begin + f;
     if (f > 0)
       s += fmt::format("set arrow {} from {},graph 0 to {},graph 1 nohead dt 3 lw 1.5 lc rgb '#555555'\n", label, x, x);
-    s += fmt::format("set label {} {} at {},graph 0.96 offset 0.5,0 noenhanced font ',{}'\n", label,
-                     quoted(m.sequences[f]), x, 16);
+    s += fmt::format("set label {} {} at {},graph 0.95 offset 0.5,0 noenhanced\n", label,
+                     quoted(m.sequences[f]), x);
     ++label;
   }
   s += fmt::format("set xrange [{}:{}]\nset yrange [0:*]\n", m.frames.begin, m.frames.end - 1);
@@ -123,15 +131,16 @@ std::string per_frame_plot(const MethodEvaluation& m) {
   return s;
 }
 
+// SVG gets the PNG's size in pixels, so that both show the same proportions of text to plot.
 std::string terminal(bool png, bool cairo, const PlotStyle& st) {
   if (!png)
     return fmt::format("set terminal svg size {},{} dynamic enhanced font '{},{:g}' linewidth 1 background '#ffffff'\n",
-                       st.width_px * 2 / 3, st.height_px * 2 / 3, st.font, st.font_size_pt * 2 / 3);
+                       st.width_px, st.height_px, st.font, st.font_size_pt);
   if (cairo)
     return fmt::format("set terminal pngcairo size {},{} enhanced font '{},{:g}' linewidth 1 background '#ffffff'\n",
-                       st.width_px, st.height_px, st.font, st.font_size_pt * 0.75);
+                       st.width_px, st.height_px, st.font, st.font_size_pt);
   return fmt::format("set terminal png size {},{} enhanced font '{},{:g}' linewidth 2\n", st.width_px, st.height_px,
-                     st.font, st.font_size_pt * 0.75);
+                     st.font, st.font_size_pt);
 }
 
 // The figure drawn twice, PNG then SVG, into the given file names.

@@ -17,9 +17,10 @@
 namespace hf::eval {
 
 struct PlotStyle {
-  int width_px = 1200;   // PNG size; 1200 x 840 at a 22 pt font reads well at 3.3 in width
-  int height_px = 840;
-  double font_size_pt = 22;
+  // 1050 x 750 px with a 24 pt font: shrunk to a 3.3 in paper column the text is about 7.5 pt.
+  int width_px = 1050;
+  int height_px = 750;
+  double font_size_pt = 24;
   std::string font = "DejaVu Sans";
 };
 

@@ -1,0 +1,194 @@
+// hf-eval's run in-process: files in, summary/CSV/plots/HTML out, frame-count checks, config
+// files, same input -> same bytes, and the published ICVL figures through the whole pipeline.
+#include "datasets/error.hpp"
+#include "eval/community_format.hpp"
+#include "eval/eval_config.hpp"
+#include "eval/eval_outputs.hpp"
+#include "eval/eval_run.hpp"
+#include "eval/eval_summary.hpp"
+#include "eval/gnuplot_plots.hpp"
+#include "eval/html_report.hpp"
+
+#include <cmath>
+#include <fmt/format.h>
+#include <filesystem>
+#include <fstream>
+#include <gtest/gtest.h>
+#include <iterator>
+
+namespace hf::eval {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string bytes(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// Four ICVL-format frames; the prediction moves every joint 2 px in u at d = 240.99 mm, which is
+// 2 mm in x through the ICVL camera (fx 240.99).
+struct Fixture {
+  fs::path dir, gt, pred, short_pred;
+  Fixture() {
+    dir = fs::temp_directory_path() / "hf_eval_run";
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    UvdTable g, p;
+    g.joint_count = p.joint_count = 16;
+    for (int f = 0; f < 4; ++f) {
+      g.frame_names.push_back(fmt_name(f));
+      p.frame_names.push_back("");
+      for (int j = 0; j < 16; ++j) {
+        const double u = 100 + j, v = 80 + 2 * j, d = 240.99;
+        g.uvd.insert(g.uvd.end(), {u, v, d});
+        p.uvd.insert(p.uvd.end(), {u + 2, v, d});
+      }
+    }
+    g.source_lines = p.source_lines = {1, 2, 3, 4};
+    gt = dir / "labels.txt";
+    pred = dir / "pred.txt";
+    write_uvd_file(gt, g);
+    write_uvd_file(pred, p);
+    UvdTable s = p;
+    s.frame_names.resize(2);
+    s.uvd.resize(2 * 48);
+    short_pred = dir / "short.txt";
+    write_uvd_file(short_pred, s);
+  }
+  static std::string fmt_name(int f) {
+    return fmt::format("test_seq_{}/image_000{}.png", f < 2 ? 1 : 2, f);
+  }
+  EvalConfig config() const {
+    EvalConfig c;
+    c.dataset = "icvl";
+    c.gt = {gt};
+    c.methods = {MethodSpec{"mine", pred, std::nullopt, ""}};
+    c.out = dir / "out";
+    return c;
+  }
+};
+
+TEST(EvalRun, TwoMillimetresEverywhere) {
+  const Fixture fx;
+  const EvalRun run = run_evaluation(fx.config());
+  ASSERT_EQ(run.methods.size(), 1u);
+  EXPECT_NEAR(run.methods[0].frame_mean_error.mean_mm, 2.0, 1e-12);
+  EXPECT_EQ(run.methods[0].per_sequence.size(), 2u);
+  EXPECT_DOUBLE_EQ(run.methods[0].max_error_success.fraction_at(3.0), 1.0);  // 2 mm up to rounding
+  EXPECT_DOUBLE_EQ(run.methods[0].max_error_success.fraction_at(1.0), 0.0);
+}
+
+TEST(EvalRun, FrameCountMismatchIsAnErrorUnlessRestricted) {
+  const Fixture fx;
+  EvalConfig c = fx.config();
+  c.methods = {MethodSpec{"short", fx.short_pred, std::nullopt, ""}};
+  try {
+    run_evaluation(c);
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("2 predicted frames but 4 ground-truth frames"), std::string::npos) << msg;
+    EXPECT_NE(msg.find(fx.short_pred.string()), std::string::npos) << msg;
+    EXPECT_EQ(msg.find('\n'), std::string::npos);
+  }
+  c.methods[0].frames = parse_frame_range("2:4", "test");
+  const EvalRun run = run_evaluation(c);
+  EXPECT_EQ(run.methods[0].frames, (FrameRange{2, 4}));
+  ASSERT_EQ(run.methods[0].per_sequence.size(), 1u);
+  EXPECT_EQ(run.methods[0].per_sequence[0].name, "test_seq_2");
+  c.methods[0].frames = parse_frame_range("0:3", "test");
+  EXPECT_THROW(run_evaluation(c), Error);
+}
+
+TEST(EvalRun, MalformedPredictionLineNamesFileAndLine) {
+  const Fixture fx;
+  std::ofstream(fx.dir / "broken.txt") << bytes(fx.pred) << "1 2 3\n";
+  EvalConfig c = fx.config();
+  c.methods = {MethodSpec{"broken", fx.dir / "broken.txt", std::nullopt, ""}};
+  try {
+    run_evaluation(c);
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find((fx.dir / "broken.txt").string() + ":5:"), std::string::npos) << e.what();
+  }
+}
+
+TEST(EvalRun, OutputsAreCompleteAndReproducible) {
+  const Fixture fx;
+  EvalConfig c = fx.config();
+  c.plots = gnuplot_available();
+  const Provenance prov{"hf-eval", "0.1.0", "test", 0, c.to_json()};
+  const EvalOutputs a = write_evaluation_outputs(run_evaluation(c), prov, c.out);
+  for (const char* f : {"summary.json", "max_error_success.csv", "mean_error_success.csv", "joint_success.csv",
+                        "per_joint_mean_error.csv", "per_sequence.csv", "per_frame_error_mine.csv", "report.html"})
+    EXPECT_TRUE(fs::exists(c.out / f)) << f;
+  const nlohmann::json& s = a.summary;
+  const nlohmann::json& m = s["methods"]["mine"];
+  EXPECT_NEAR(m["mean_error_mm"].get<double>(), 2.0, 1e-12);
+  EXPECT_NEAR(m["per_joint_mean_mm"]["thumb_tip"].get<double>(), 2.0, 1e-12);
+  ASSERT_EQ(m["max_error_success"].size(), 81u);
+  EXPECT_EQ(m["max_error_success"][3], (nlohmann::json{3.0, 1.0}));
+  EXPECT_EQ(m["max_error_success"][1], (nlohmann::json{1.0, 0.0}));
+  EXPECT_EQ(s["provenance"]["tool"], "hf-eval");
+  const std::string summary = bytes(c.out / "summary.json"), curve = bytes(c.out / "max_error_success.csv");
+  write_evaluation_outputs(run_evaluation(c), prov, c.out);
+  EXPECT_EQ(bytes(c.out / "summary.json"), summary);
+  EXPECT_EQ(bytes(c.out / "max_error_success.csv"), curve);
+  const std::string html = bytes(c.out / "report.html");
+  EXPECT_NE(html.find("<td>mine</td>"), std::string::npos);
+  if (!c.plots) GTEST_SKIP() << "gnuplot is not installed: plots not checked";
+  for (const char* f : {"per_joint_error", "max_error_success", "mean_error_success", "joint_success", "per_frame_error_mine"}) {
+    const std::string png = bytes(c.out / (std::string(f) + ".png")), svg = bytes(c.out / (std::string(f) + ".svg"));
+    EXPECT_EQ(png.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8)) << f;
+    EXPECT_GT(png.size(), 5000u) << f;
+    EXPECT_NE(svg.find("<svg"), std::string::npos) << f;
+    EXPECT_FALSE(fs::exists(c.out / (std::string(f) + ".png.tmp")));
+  }
+  EXPECT_NE(html.find("data:image/png;base64,iVBORw0KGgo"), std::string::npos);  // PNGs embedded
+}
+
+TEST(EvalConfig, TomlWithFlagsLikeKeysAndErrors) {
+  const Fixture fx;
+  const fs::path toml = fx.dir / "eval.toml";
+  std::ofstream(toml) << "dataset = \"icvl\"\ngt = [\"labels.txt\"]\nout = \"o\"\nframes = \"0:4\"\n"
+                         "joints = [\"fingertips\", \"palm\"]\nplots = false\n[thresholds]\nmax_mm = 40\nstep_mm = 0.5\n"
+                         "[[method]]\nname = \"mine\"\nfile = \"pred.txt\"\nframes = \"0:4\"\n";
+  const EvalConfig c = read_eval_config(toml);
+  EXPECT_EQ(c.gt, std::vector<fs::path>{fx.dir / "labels.txt"});
+  EXPECT_EQ(c.out, fx.dir / "o");
+  EXPECT_EQ(c.thresholds.max_mm, 40.0);
+  EXPECT_EQ(c.thresholds.values_mm().size(), 81u);
+  ASSERT_EQ(c.methods.size(), 1u);
+  EXPECT_EQ(c.methods[0].file, fx.dir / "pred.txt");
+  const EvalRun run = run_evaluation(c);
+  EXPECT_EQ(run.methods[0].joint_names.size(), 6u);
+  std::ofstream(fx.dir / "typo.toml") << "dataset = \"icvl\"\nthreshold = 3\n";
+  try {
+    read_eval_config(fx.dir / "typo.toml");
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("key 'threshold': unknown key"), std::string::npos) << e.what();
+  }
+}
+
+TEST(EvalRun, PublishedIcvlThroughTheWholePipeline) {
+  const fs::path icvl = fs::path(HANDFORGE_SHARED_DATA) / "icvl";
+  if (!fs::exists(icvl / "test_seq_1.txt")) GTEST_SKIP() << "no shared ICVL data";
+  EvalConfig c;
+  c.dataset = "icvl";
+  c.gt = {icvl};  // the folder: test_seq_1.txt then test_seq_2.txt
+  c.methods = {parse_method_spec(fmt::format("LRF={}", (icvl / "results/CVPR14_LRF_Results.txt").string())),
+               parse_method_spec(fmt::format("DeepPrior={}@0:702", (icvl / "results/CVWW15_ICVL_Prior.txt").string()))};
+  const EvalRun run = run_evaluation(c);
+  const nlohmann::json s = summary_json(run, Provenance{});
+  EXPECT_EQ(std::round(s["methods"]["LRF"]["mean_error_mm"].get<double>() * 1000) / 1000, 12.578);
+  EXPECT_EQ(std::round(s["methods"]["LRF"]["max_error_success"][40][1].get<double>() * 1e4) / 1e4, 0.7086);
+  EXPECT_EQ(std::round(s["methods"]["DeepPrior"]["mean_error_mm"].get<double>() * 1000) / 1000, 10.427);
+  EXPECT_EQ(s["ground_truth"]["frame_count"], 1596);
+  c.methods[1].frames.reset();  // DeepPrior over both sequences: a clear mismatch error
+  EXPECT_THROW(run_evaluation(c), Error);
+}
+
+}  // namespace
+}  // namespace hf::eval

@@ -1,0 +1,83 @@
+// handforge HDF5 predictions: round trip, same bytes for the same input, one-line errors.
+#include "datasets/benchmark_layouts.hpp"
+#include "datasets/error.hpp"
+#include "datasets/hdf5_file.hpp"
+#include "eval/prediction_file.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <gtest/gtest.h>
+#include <iterator>
+
+namespace hf::eval {
+namespace {
+
+namespace fs = std::filesystem;
+
+PredictionFile sample() {
+  PredictionFile pf;
+  pf.method = "forest-v1";
+  pf.camera = icvl_camera();
+  pf.poses.joint_set = "icvl";
+  pf.poses.resize(3, 16);
+  for (std::size_t k = 0; k < pf.poses.xyz_mm.size(); ++k) pf.poses.xyz_mm[k] = 0.25 * static_cast<double>(k);
+  for (std::size_t k = 0; k < pf.poses.valid.size(); ++k) pf.poses.valid[k] = k % 7 ? 1 : 0;
+  pf.poses.frame_ids = {"test_seq_1/image_0000.png", "test_seq_1/image_0001.png", "test_seq_2/image_0000.png"};
+  pf.poses.sequences = {"test_seq_1", "test_seq_1", "test_seq_2"};
+  pf.provenance = Provenance{"hf-predict", "0.1.0", "abc", 7, {{"model", "m.h5"}}};
+  return pf;
+}
+
+std::string bytes(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+TEST(PredictionFile, RoundTrip) {
+  const fs::path p = fs::temp_directory_path() / "hf_eval_pred.h5";
+  const PredictionFile pf = sample();
+  write_predictions(p, pf);
+  EXPECT_TRUE(is_hdf5_file(p));
+  EXPECT_FALSE(fs::exists(p.string() + ".tmp"));
+  const PredictionFile r = read_predictions(p);
+  EXPECT_EQ(r.method, "forest-v1");
+  EXPECT_EQ(r.camera, pf.camera);
+  EXPECT_EQ(r.poses.joint_set, "icvl");
+  EXPECT_EQ(r.poses.joint_count, 16);
+  EXPECT_EQ(r.poses.xyz_mm, pf.poses.xyz_mm);  // quarter millimetres are exact in float32
+  EXPECT_EQ(r.poses.valid, pf.poses.valid);
+  EXPECT_EQ(r.poses.frame_ids, pf.poses.frame_ids);
+  EXPECT_EQ(r.poses.sequences, pf.poses.sequences);
+  EXPECT_EQ(r.provenance.seed, 7u);
+  EXPECT_EQ(r.provenance.config["model"], "m.h5");
+}
+
+TEST(PredictionFile, SameInputSameBytes) {
+  const fs::path a = fs::temp_directory_path() / "hf_eval_pred_a.h5", b = fs::temp_directory_path() / "hf_eval_pred_b.h5";
+  write_predictions(a, sample());
+  write_predictions(b, sample());
+  EXPECT_EQ(bytes(a), bytes(b));
+}
+
+TEST(PredictionFile, WrongJointCountAndForeignFilesAreErrors) {
+  PredictionFile pf = sample();
+  pf.poses.joint_set = "nyu14";
+  EXPECT_THROW(write_predictions(fs::temp_directory_path() / "hf_eval_bad.h5", pf), Error);
+  const fs::path other = fs::temp_directory_path() / "hf_eval_other.h5";
+  {
+    h5::AtomicFile f(other);
+    H5::Group root = f.file().openGroup("/");
+    h5::write_attribute(root, "format", std::string("handforge-pack"));
+    f.commit();
+  }
+  try {
+    read_predictions(other);
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("not a handforge predictions file"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(other.string()), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace hf::eval

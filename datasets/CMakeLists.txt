@@ -45,6 +45,13 @@ add_library(hf_loaders
   cvar_loader.cpp
   dexter1_loader.cpp
   image_sequence_loader.cpp
-  dataset_registry.cpp)
+  dataset_registry.cpp
+  dataset_config.cpp
+  pack_conversion.cpp
+  dataset_check.cpp
+  depth_statistics.cpp)
 handforge_target_options(hf_loaders)
-target_link_libraries(hf_loaders PUBLIC hf_datasets PRIVATE opencv_core opencv_imgcodecs PkgConfig::MATIO)
+target_link_libraries(hf_loaders PUBLIC hf_datasets PRIVATE opencv_core opencv_imgcodecs PkgConfig::MATIO PkgConfig::TOMLPP)
+
+handforge_executable(hf-data hf_data_main.cpp)
+target_link_libraries(hf-data PRIVATE hf_loaders CLI11::CLI11)

@@ -261,9 +261,11 @@ void write_mat_file(const std::filesystem::path& path, const std::vector<MatVari
       if (!v) fail(fmt::format("{}: cannot create cell variable '{}'", path.string(), var.name));
       for (std::size_t i = 0; i < var.strings.size(); ++i) {
         std::size_t char_dims[2] = {1, var.strings[i].size()};
-        // matio copies the characters (no MAT_F_DONT_COPY_DATA), and the cell owns the element.
-        matvar_t* s = Mat_VarCreate(nullptr, MAT_C_CHAR, MAT_T_UINT8, 2, char_dims,
-                                    const_cast<char*>(var.strings[i].data()), 0);
+        // UTF-16 as MATLAB writes chars: matio 1.5 reads back a compressed cell of 8-bit char
+        // elements wrongly (every cell after the first is lost). matio copies the characters and
+        // the cell owns the element.
+        std::vector<std::uint16_t> utf16(var.strings[i].begin(), var.strings[i].end());
+        matvar_t* s = Mat_VarCreate(nullptr, MAT_C_CHAR, MAT_T_UINT16, 2, char_dims, utf16.data(), 0);
         if (!s) fail(fmt::format("{}: cannot create string {} of '{}'", path.string(), i, var.name));
         Mat_VarSetCell(v.get(), static_cast<int>(i), s);
       }

@@ -1,0 +1,30 @@
+#pragma once
+// Any FrameSource -> the HDF5 dataset pack (datasets/dataset_pack.hpp). Frames are decoded in
+// parallel in batches (OpenMP over the frames of a batch) and appended in order, so memory stays
+// bounded by one batch and the output does not depend on the thread count; the pack is written to a
+// temporary name and renamed only when every frame is in (atomic).
+#include "datasets/frame.hpp"
+#include "datasets/progress.hpp"
+#include "datasets/provenance.hpp"
+
+#include <cstddef>
+#include <filesystem>
+
+namespace hf {
+
+struct PackConversionOptions {
+  std::size_t batch_frames = 64;
+  std::size_t limit = 0;     // convert only the first `limit` frames (0 = all)
+  std::size_t cycle_to = 0;  // benchmarking: repeat the source's frames until this many are written (0 = off)
+};
+
+struct PackConversionReport {
+  std::size_t frames_written = 0;
+  std::size_t frames_with_parts = 0;
+  double seconds = 0;  // wall time, reported only (never stored in the pack)
+};
+
+PackConversionReport convert_to_pack(const FrameSource& source, const std::filesystem::path& out, Provenance provenance,
+                                     const PackConversionOptions& options = {}, Progress* progress = nullptr);
+
+}  // namespace hf

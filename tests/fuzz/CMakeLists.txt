@@ -1,0 +1,38 @@
+# tests/fuzz/: libFuzzer targets for the text label parsers and MAT-file reading. The project builds
+# with g++, so these are built by clang++ directly (custom commands over the parser sources only, no
+# PCL or OpenCV) and only when clang++ is found; each runs for a bounded time as a ctest test.
+find_program(HF_CLANGXX NAMES clang++ clang++-16 clang++-15 clang++-14)
+if(NOT HF_CLANGXX)
+  message(STATUS "clang++ not found: fuzz targets are not built")
+  return()
+endif()
+set(HF_FUZZ_SECONDS 8 CACHE STRING "Time each fuzz target runs as a test")
+
+set(src ${PROJECT_SOURCE_DIR}/datasets)
+set(HF_FUZZ_FLAGS -std=c++20 -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
+    -I${PROJECT_SOURCE_DIR})
+foreach(dir ${EIGEN3_INCLUDE_DIRS})
+  list(APPEND HF_FUZZ_FLAGS -isystem ${dir})
+endforeach()
+
+# hf_fuzzer(<name> SOURCES ... LIBS ...): build/fuzz/fuzz_<name>, seeded from corpus/<name>.
+function(hf_fuzzer name)
+  cmake_parse_arguments(F "" "" "SOURCES;LIBS" ${ARGN})
+  set(out ${CMAKE_BINARY_DIR}/fuzz/fuzz_${name})
+  add_custom_command(OUTPUT ${out}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_BINARY_DIR}/fuzz/corpus_${name}
+    COMMAND ${HF_CLANGXX} ${HF_FUZZ_FLAGS} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_${name}.cpp ${F_SOURCES} -o ${out} ${F_LIBS}
+    DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_${name}.cpp ${F_SOURCES}
+    COMMENT "clang++ libFuzzer target fuzz_${name}" VERBATIM)
+  add_custom_target(fuzz_${name}_build ALL DEPENDS ${out})
+  add_test(NAME fuzz_${name}
+           COMMAND ${out} -max_total_time=${HF_FUZZ_SECONDS} -rss_limit_mb=2048 -timeout=10
+                   -artifact_prefix=${CMAKE_BINARY_DIR}/fuzz/ ${CMAKE_BINARY_DIR}/fuzz/corpus_${name}
+                   ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name})
+  set_tests_properties(fuzz_${name} PROPERTIES TIMEOUT 120 LABELS fuzz)
+endfunction()
+
+hf_fuzzer(icvl_labels SOURCES ${src}/icvl_labels.cpp ${src}/label_text.cpp LIBS -lfmt)
+hf_fuzzer(cvar_labels SOURCES ${src}/cvar_labels.cpp ${src}/label_text.cpp LIBS -lfmt)
+hf_fuzzer(dexter1_labels SOURCES ${src}/dexter1_labels.cpp ${src}/label_text.cpp LIBS -lfmt)
+hf_fuzzer(mat_file SOURCES ${src}/mat_file.cpp ${src}/nyu_labels.cpp ${src}/camera.cpp LIBS -lmatio -lfmt)

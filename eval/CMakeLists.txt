@@ -27,7 +27,7 @@ add_library(hf_eval
   eval_benchmark.cpp)
 handforge_target_options(hf_eval)
 target_link_libraries(hf_eval
-  PUBLIC hf_datasets Eigen3::Eigen fmt::fmt nlohmann_json::nlohmann_json
+  PUBLIC hf_datasets hf_loaders Eigen3::Eigen fmt::fmt nlohmann_json::nlohmann_json
   PRIVATE hf_hdf5 PkgConfig::TOMLPP)
 
 handforge_executable(hf-eval hf_eval_main.cpp)

@@ -15,7 +15,7 @@ namespace hf::eval {
 struct EvalConfig {
   std::string dataset = "icvl";               // benchmark preset: camera, joint set, label files
   std::vector<std::filesystem::path> gt;      // label files, dataset roots or dataset packs
-  std::string split = "test";
+  std::string split;                          // for a dataset root; "" = the loader's default
   std::vector<MethodSpec> methods;
   std::filesystem::path out;                  // output folder
   std::optional<FrameRangeSpec> frames;       // ground-truth frames for methods without their own

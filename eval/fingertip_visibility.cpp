@@ -9,8 +9,11 @@
 namespace hf::eval {
 
 namespace {
+// "<folder>/<frame number>": the image path of the annotation files ("./CVAR/P1/000000_depth.png")
+// and the CVAR loader's frame id ("P1/000000") give the same key.
 std::string key_of(const std::filesystem::path& image) {
-  return image.parent_path().filename().string() + "/" + image.filename().string();
+  const std::string name = image.filename().string();
+  return fmt::format("{}/{}", image.parent_path().filename().string(), name.substr(0, name.find_first_of("_.")));
 }
 }  // namespace
 
@@ -42,7 +45,7 @@ void read_fingertip_visibility(const std::filesystem::path& path, FingertipVisib
       throw Error(fmt::format("{}:{}: more than five visibility flags ('{}')", path.string(), line_no, extra));
     FingertipFlags thumb_first{};
     for (int k = 0; k < 5; ++k) thumb_first[k] = pinky_first[4 - k];
-    const std::string key = folder + "/" + std::filesystem::path(name).filename().string();
+    const std::string key = key_of(std::filesystem::path(folder) / name);
     if (!into.frames.emplace(key, thumb_first).second)
       throw Error(fmt::format("{}:{}: frame {} is listed twice", path.string(), line_no, key));
   }

@@ -14,10 +14,10 @@ namespace hf::eval {
 using FingertipFlags = std::array<std::uint8_t, 5>;  // thumb, index, middle, ring, pinky
 
 struct FingertipVisibility {
-  // Key: "<folder>/<image file name>", e.g. "P1/000000_depth.png", where folder is the name of
-  // the folder holding the annotation file.
+  // Key: "<folder>/<frame number>", e.g. "P1/000000", where folder is the name of the folder
+  // holding the annotation file.
   std::map<std::string, FingertipFlags> frames;
-  // Flags of a frame given its image path as the ground truth names it ("./CVAR/P1/000000_depth.png");
+  // Flags of a frame given its id or image path ("P1/000000", "./CVAR/P1/000000_depth.png");
   // nullptr when not annotated.
   const FingertipFlags* find(const std::string& frame_id) const;
 };

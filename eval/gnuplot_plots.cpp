@@ -123,11 +123,12 @@ std::string per_frame_plot(const MethodEvaluation& m) {
     ++label;
   }
   s += fmt::format("set xrange [{}:{}]\nset yrange [0:*]\n", m.frames.begin, m.frames.end - 1);
-  s += "set xlabel 'Frame'\nset ylabel 'Mean joint error (mm)'\nset key top right box opaque\n";
-  s += fmt::format("set title {} noenhanced\n", quoted(m.name));
-  s += fmt::format("plot $frames using 1:2 with lines lw 1 lc rgb '{}' title 'per frame', \\\n"
+  // Key above the plot and headroom above the highest frame, so that neither hides the sequence names.
+  s += "set xlabel 'Frame'\nset ylabel 'Mean joint error (mm)'\nset key outside top center horizontal samplen 2\n";
+  s += "set offsets 0, 0, graph 0.12, 0\n";
+  s += fmt::format("plot $frames using 1:2 with lines lw 1 lc rgb '{}' title {}, \\\n"
                    "     $frames using 1:3 with lines lw 4 lc rgb '{}' title 'cumulative average'\n",
-                   "#56B4E9", "#D55E00");
+                   "#56B4E9", quoted(m.name + ", per frame"), "#D55E00");
   return s;
 }
 

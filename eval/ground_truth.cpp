@@ -60,10 +60,12 @@ GroundTruth load_ground_truth(const GroundTruthSpec& spec) {
   for (const fs::path& path : spec.paths) {
     if (!fs::exists(path)) throw Error(fmt::format("{}: no such file or folder (--gt)", path.string()));
     if (fs::is_directory(path)) {
-      if (auto source = open_frame_source(spec.dataset, path, spec.split)) {
-        gt.camera = source->camera();
-        parts.push_back(pose_set_from_frames(*source, preset.joint_set));
-        gt.sources.push_back(fmt::format("{} loader: {} ({})", spec.dataset, path.string(), spec.split));
+      OpenedGroundTruth opened = open_frame_source(spec.dataset, path, spec.split);
+      if (opened.source) {
+        gt.camera = opened.source->camera();
+        parts.push_back(pose_set_from_frames(*opened.source, preset.joint_set));
+        gt.sources.push_back(fmt::format("{} loader: {}", spec.dataset, opened.config.dump()));
+        gt.notes.insert(gt.notes.end(), opened.notes.begin(), opened.notes.end());
         continue;
       }
       const std::vector<fs::path> files = label_files_under(preset, path);
@@ -75,9 +77,9 @@ GroundTruth load_ground_truth(const GroundTruthSpec& spec) {
         gt.sources.push_back(f.string());
       }
     } else if (is_hdf5_file(path)) {
-      auto source = open_frame_source("pack", path, spec.split);
-      gt.camera = source->camera();
-      parts.push_back(pose_set_from_frames(*source, preset.joint_set));
+      OpenedGroundTruth opened = open_frame_source("pack", path, "");
+      gt.camera = opened.source->camera();
+      parts.push_back(pose_set_from_frames(*opened.source, preset.joint_set));
       gt.sources.push_back(fmt::format("dataset pack: {}", path.string()));
     } else {
       parts.push_back(read_label_file(preset, path));

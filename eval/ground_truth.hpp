@@ -2,8 +2,8 @@
 // Ground truth for hf-eval, from community-format label files or from any FrameSource.
 //   - a file: read as community-format labels of the preset's joint set (one per --gt, joined in
 //     the order given); a file starting with the HDF5 signature is opened as a dataset pack;
-//   - a folder: the dataset's loader when one is built in (frame_source_registry.hpp), otherwise
-//     the preset's test label files under it (ICVL: test_seq_1.txt then test_seq_2.txt).
+//   - a folder: the dataset's loader (frame_source_registry.hpp), labels only; for a preset without
+//     a loader, the preset's test label files under it.
 #include "datasets/camera.hpp"
 #include "datasets/frame.hpp"
 #include "datasets/progress.hpp"
@@ -19,13 +19,14 @@ namespace hf::eval {
 struct GroundTruthSpec {
   std::string dataset;                       // preset name (benchmark_preset.hpp)
   std::vector<std::filesystem::path> paths;  // files or folders, joined in order
-  std::string split = "test";
+  std::string split;  // for a dataset root; "" keeps the loader's default (ICVL/NYU test, CVAR all)
 };
 
 struct GroundTruth {
   PoseSet poses;  // in the preset's joint set
   Camera camera;
   std::vector<std::string> sources;  // the label files or loaders read, in order
+  std::vector<std::string> notes;    // the loaders' notes, one line each
 };
 
 GroundTruth load_ground_truth(const GroundTruthSpec& spec);

@@ -41,7 +41,8 @@ int main(int argc, char** argv) {
   app.add_option("--config", config_path, "TOML file with every setting (see eval/eval_example.toml); flags override it");
   app.add_option("--dataset", dataset, "benchmark preset: icvl, nyu, cvar, dexter1 (camera, joint set, label files)");
   app.add_option("--gt", gt, "ground truth: community-format label file, dataset root or dataset pack (repeatable, joined in order)");
-  app.add_option("--split", split, "split for a dataset root (default test)");
+  app.add_option("--root", gt, "dataset root read by its loader (the same as --gt DIR)");
+  app.add_option("--split", split, "split for a dataset root (default: the loader's, test for ICVL and NYU)");
   app.add_option("--pred", preds, "NAME=FILE or NAME=FILE@BEGIN:END: community-format text or handforge HDF5 predictions (repeatable)");
   app.add_option("--pred-joint-set", pred_sets, "NAME=SET: joint set of method NAME's text file when it is not the dataset's (e.g. canonical)");
   app.add_option("--out", out, "output folder");
@@ -123,6 +124,7 @@ int main(int argc, char** argv) {
     if (c.out.empty()) throw hf::Error("no output folder: give --out DIR (or out = \"DIR\" in the config)");
 
     const hf::eval::EvalRun run = hf::eval::run_evaluation(c);
+    for (const std::string& note : run.gt.notes) fmt::print("note: {}\n", note);
     const hf::Provenance prov{"hf-eval", hf::tool_version(), hf::git_revision(), 0, c.to_json()};
     const hf::eval::EvalOutputs outputs = hf::eval::write_evaluation_outputs(run, prov, c.out);
     fmt::print("{}", hf::eval::summary_table(outputs.summary));

@@ -5,3 +5,4 @@ target_link_libraries(hf_model_file PUBLIC hf_datasets)
 
 add_subdirectory(hand)
 add_subdirectory(forest)
+add_subdirectory(fingertip)

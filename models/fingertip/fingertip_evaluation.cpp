@@ -1,0 +1,126 @@
+#include "models/fingertip/fingertip_evaluation.hpp"
+
+#include "datasets/error.hpp"
+#include "eval/fingertip_accuracy.hpp"
+
+#include <fmt/format.h>
+
+namespace hf::fingertip {
+
+std::optional<double> paper_fingertip_accuracy(const std::string& folder) {
+  // Table 1 of the AR-glasses paper (P2 is not in the public release).
+  static const std::map<std::string, double> table{{"P1", 0.987}, {"P2", 0.957}, {"P3", 0.941}, {"P4", 0.938},
+                                                   {"P5", 0.942}, {"P6", 0.862}, {"P7", 0.841}};
+  const auto it = table.find(folder);
+  if (it == table.end()) return std::nullopt;
+  return it->second;
+}
+
+nlohmann::json FolderFingertipAccuracy::to_json() const {
+  nlohmann::json j{{"folder", folder},
+                   {"frames", frames},
+                   {"frames_with_hand_found", frames_with_hand},
+                   {"visible_fingertips", visible_tips},
+                   {"correct_fingertips", correct_tips},
+                   {"accuracy_within_15mm", accuracy()},
+                   {"detected_fingertips", detected_tips},
+                   {"detected_fingertips_matched", detected_tips_matched},
+                   {"precision_of_detections", precision()},
+                   {"mean_error_of_correct_tips_mm", correct_tips ? tip_error_sum_mm / correct_tips : 0.0},
+                   {"missed_fingertips_by_stage", missed_by_stage},
+                   {"missed_fingertips_rejected_by_test", rejected_by_test}};
+  if (auto p = paper_fingertip_accuracy(folder)) j["paper_table1_accuracy"] = *p;
+  return j;
+}
+
+namespace {
+
+void add_frame(FolderFingertipAccuracy& a, const HandModel& model, const std::vector<Eigen::Vector3d>& gt,
+               const eval::FingertipFlags& visible_flags, const eval::FingertipMatch& match,
+               const std::vector<Eigen::Vector3d>& predicted) {
+  ++a.frames;
+  if (model.found) ++a.frames_with_hand;
+  a.visible_tips += match.visible;
+  a.correct_tips += match.correct;
+  a.detected_tips += predicted.size();
+  for (std::size_t t = 0; t < gt.size(); ++t) {
+    if (!visible_flags[t]) continue;
+    const int p = match.matched_prediction[t];
+    if (p >= 0) {
+      ++a.detected_tips_matched;
+      a.tip_error_sum_mm += (predicted[p] - gt[t]).norm();
+      continue;
+    }
+    // Which stage lost this tip.
+    std::string stage;
+    if (model.report.blobs_in_area_window == 0) stage = "no_hand_blob";
+    else if (!model.found) stage = "rejected_blob";
+    else {
+      const CandidateRecord* near_accepted = nullptr;
+      const CandidateRecord* near_rejected = nullptr;
+      for (const auto& c : model.report.candidate_records) {
+        if ((c.xyz_mm - gt[t]).norm() > eval::kFingertipRadiusMm) continue;
+        if (c.accepted) near_accepted = &c;
+        else if (!near_rejected) near_rejected = &c;
+      }
+      if (near_accepted) {
+        // Accepted near the truth: either its inset 3D tip is off, or it was merged away or capped.
+        bool kept = false;
+        for (const auto& q : predicted)
+          if ((q - near_accepted->xyz_mm).norm() < 25.0) kept = true;
+        stage = kept ? "localisation" : "merged_or_capped";
+      } else if (near_rejected) {
+        stage = "candidate_rejected";
+        ++a.rejected_by_test[near_rejected->rejected_by];
+      } else {
+        stage = "no_candidate";
+      }
+    }
+    ++a.missed_by_stage[stage];
+  }
+}
+
+}  // namespace
+
+FingertipEvaluation evaluate_fingertips(const FrameSource& source, const std::vector<int>& tip_joints,
+                                       const VisibilityLookup& visibility, const HandModelEstimator& estimator,
+                                       bool keep_frames, const std::function<void()>& on_frame) {
+  if (tip_joints.size() != 5) throw Error(fmt::format("fingertip evaluation: {} tip joints given, 5 needed", tip_joints.size()));
+  FingertipEvaluation out;
+  out.total.folder = "all";
+  std::map<std::string, std::size_t> folder_index;
+  for (std::size_t i = 0; i < source.size(); ++i) {
+    const Frame frame = source.load(i);
+    const eval::FingertipFlags* flags = visibility(i, frame);
+    if (flags) {
+      std::vector<Eigen::Vector3d> gt;
+      std::vector<std::uint8_t> visible(flags->begin(), flags->end());
+      for (int t = 0; t < 5; ++t) {
+        const int j = tip_joints[t];
+        if (j < 0 || j >= frame.joints.size())
+          throw Error(fmt::format("{}: frame {} has no joint {} (fingertip {})", source.name(), frame.id, j, t));
+        gt.push_back(frame.joints.xyz_mm.col(j));
+        if (!frame.joints.valid[j]) visible[t] = 0;
+      }
+      eval::FingertipFlags vis_flags{};
+      for (int t = 0; t < 5; ++t) vis_flags[t] = visible[t];
+      const HandModel model = estimator.estimate(frame.depth, frame.camera);
+      const std::vector<Eigen::Vector3d> predicted = model.detected_fingertips_mm();
+      const eval::FingertipMatch match = eval::match_fingertips(gt, visible, predicted, eval::kFingertipRadiusMm,
+                                                                eval::FingertipMatching::kHungarian);
+      const std::string folder = frame.sequence.empty() ? source.name() : frame.sequence;
+      auto [it, fresh] = folder_index.emplace(folder, out.folders.size());
+      if (fresh) {
+        out.folders.emplace_back();
+        out.folders.back().folder = folder;
+      }
+      add_frame(out.folders[it->second], model, gt, vis_flags, match, predicted);
+      add_frame(out.total, model, gt, vis_flags, match, predicted);
+      if (keep_frames) out.frames.push_back({frame.id, folder, model, match.visible, match.correct});
+    }
+    if (on_frame) on_frame();
+  }
+  return out;
+}
+
+}  // namespace hf::fingertip

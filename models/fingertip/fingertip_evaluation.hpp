@@ -1,0 +1,69 @@
+#pragma once
+// The AR-glasses paper's fingertip evaluation on any FrameSource with per-frame fingertip
+// visibility (CVAR's visible_fingertips.txt): a visible ground-truth tip (the tip joints of
+// joint.txt, in 3D) is correct when a detected fingertip lies within 15 mm. Detected tips carry no
+// finger identity, so they are matched one-to-one to the visible tips with the Hungarian
+// assignment of hf::eval::match_fingertips (most correct tips first, then least total distance).
+// Held (tracked, not seen) tips are not predictions here. Per folder, with the paper's Table 1.
+//
+// Each missed visible tip is attributed to the first stage that lost it (the error analysis):
+//   no_hand_blob      no cluster from the bottom edge in the area window (stage 2)
+//   rejected_blob     clusters found, all below the SVR threshold (stage 3)
+//   candidate_rejected a candidate within 15 mm was rejected by a threshold (stage 5; by test name)
+//   no_candidate      no hull/defect candidate within 15 mm (stage 5: the hull missed the finger)
+//   localisation      an accepted candidate within 15 mm, but the 3D tip after the inset is not
+//   merged_or_capped  an accepted candidate within 15 mm lost to merging or the five-tip cap
+#include "datasets/frame.hpp"
+#include "eval/fingertip_visibility.hpp"
+#include "models/fingertip/hand_model.hpp"
+#include "models/fingertip/hand_model_estimator.hpp"
+
+#include <functional>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace hf::fingertip {
+
+// Paper's Table 1 accuracy per CVAR folder (fraction), absent folders give nullopt.
+std::optional<double> paper_fingertip_accuracy(const std::string& folder);
+
+struct FolderFingertipAccuracy {
+  std::string folder;
+  std::size_t frames = 0;
+  std::size_t frames_with_hand = 0;
+  std::size_t visible_tips = 0;
+  std::size_t correct_tips = 0;
+  std::size_t detected_tips = 0;          // predictions (all frames)
+  std::size_t detected_tips_matched = 0;  // predictions that made a tip correct
+  double tip_error_sum_mm = 0;            // over correct tips
+  std::map<std::string, std::size_t> missed_by_stage;
+  std::map<std::string, std::size_t> rejected_by_test;  // candidate_rejected, per threshold
+  double accuracy() const { return visible_tips ? static_cast<double>(correct_tips) / visible_tips : 0.0; }
+  double precision() const { return detected_tips ? static_cast<double>(detected_tips_matched) / detected_tips : 0.0; }
+  nlohmann::json to_json() const;
+};
+
+struct FrameFingertipResult {
+  std::string frame_id;
+  std::string folder;
+  HandModel model;
+  int visible = 0, correct = 0;
+};
+
+struct FingertipEvaluation {
+  std::vector<FolderFingertipAccuracy> folders;  // in first-seen order
+  FolderFingertipAccuracy total;                 // all frames pooled (folder "all")
+  std::vector<FrameFingertipResult> frames;
+};
+
+// visibility(i, frame) gives frame i's flags thumb first, or nullptr to skip the frame
+// (unannotated); tip_joints are the indices of the five tips in the source's layout, thumb first
+// (BenchmarkJoints::fingertips). `on_frame` (may be empty) is called after each frame.
+using VisibilityLookup = std::function<const eval::FingertipFlags*(std::size_t, const Frame&)>;
+FingertipEvaluation evaluate_fingertips(const FrameSource& source, const std::vector<int>& tip_joints,
+                                        const VisibilityLookup& visibility, const HandModelEstimator& estimator,
+                                        bool keep_frames, const std::function<void()>& on_frame = {});
+
+}  // namespace hf::fingertip

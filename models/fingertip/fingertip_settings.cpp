@@ -1,0 +1,151 @@
+#include "models/fingertip/fingertip_settings.hpp"
+
+#include "datasets/error.hpp"
+
+#include <fmt/format.h>
+#include <toml++/toml.h>
+
+namespace hf::fingertip {
+
+namespace {
+
+// One table of settings as (name, pointer) pairs, so that to_json and from_json cannot disagree.
+template <typename F>
+void visit(EstimatorSettings& s, F&& f) {
+  auto& p = s.planes;
+  f("planes", "enabled", p.enabled);
+  f("planes", "normal_method", p.normal_method);
+  f("planes", "normal_step_px", p.normal_step_px);
+  f("planes", "grid_step_px", p.grid_step_px);
+  f("planes", "max_depth_jump_mm", p.max_depth_jump_mm);
+  f("planes", "normal_similarity_min", p.normal_similarity_min);
+  f("planes", "region_max_offset_mm", p.region_max_offset_mm);
+  f("planes", "min_plane_area_m2", p.min_plane_area_m2);
+  f("planes", "max_fit_rms_mm", p.max_fit_rms_mm);
+  f("planes", "removal_distance_mm", p.removal_distance_mm);
+  auto& b = s.blobs;
+  f("blobs", "seed_rows_px", b.seed_rows_px);
+  f("blobs", "max_depth_jump_mm", b.max_depth_jump_mm);
+  f("blobs", "max_depth_mm", b.max_depth_mm);
+  f("blobs", "min_area_m2", b.min_area_m2);
+  f("blobs", "max_area_m2", b.max_area_m2);
+  f("blobs", "max_arm_length_mm", b.max_arm_length_mm);
+  f("blobs", "min_pixels", b.min_pixels);
+  auto& c = s.classifier;
+  f("classifier", "ray_count", c.ray_count);
+  f("classifier", "ray_step_deg", c.ray_step_deg);
+  f("classifier", "confidence_threshold", c.confidence_threshold);
+  auto& w = s.wrist;
+  f("wrist", "wrist_distance_mm", w.wrist_distance_mm);
+  f("wrist", "bottom_margin_px", w.bottom_margin_px);
+  auto& t = s.fingertips;
+  f("fingertips", "median_window_px", t.median_window_px);
+  f("fingertips", "min_finger_length_mm", t.min_finger_length_mm);
+  f("fingertips", "max_finger_length_mm", t.max_finger_length_mm);
+  f("fingertips", "min_defect_to_palm_mm", t.min_defect_to_palm_mm);
+  f("fingertips", "max_defect_to_palm_mm", t.max_defect_to_palm_mm);
+  f("fingertips", "max_tip_slope_deg", t.max_tip_slope_deg);
+  f("fingertips", "max_defect_angle_deg", t.max_defect_angle_deg);
+  f("fingertips", "local_curvature_mm", t.local_curvature_mm);
+  f("fingertips", "max_local_angle_deg", t.max_local_angle_deg);
+  f("fingertips", "nonlocal_curvature_mm", t.nonlocal_curvature_mm);
+  f("fingertips", "max_nonlocal_angle_deg", t.max_nonlocal_angle_deg);
+  f("fingertips", "min_tip_to_palm_ratio", t.min_tip_to_palm_ratio);
+  f("fingertips", "min_angle_from_arm_deg", t.min_angle_from_arm_deg);
+  f("fingertips", "merge_distance_mm", t.merge_distance_mm);
+  f("fingertips", "tip_inset_mm", t.tip_inset_mm);
+  f("fingertips", "one_finger_curvature_mm", t.one_finger_curvature_mm);
+  f("fingertips", "one_finger_max_angle_deg", t.one_finger_max_angle_deg);
+  f("fingertips", "one_finger_width_arc_mm", t.one_finger_width_arc_mm);
+  f("fingertips", "one_finger_min_width_mm", t.one_finger_min_width_mm);
+  f("fingertips", "one_finger_max_width_mm", t.one_finger_max_width_mm);
+  f("fingertips", "max_fingertips", t.max_fingertips);
+  auto& k = s.tracker;
+  f("tracker", "gate_distance_mm", k.gate_distance_mm);
+  f("tracker", "max_missed_frames", k.max_missed_frames);
+}
+
+nlohmann::json toml_to_json(const toml::node& n, const std::string& where) {
+  if (auto t = n.as_table()) {
+    nlohmann::json j = nlohmann::json::object();
+    for (auto&& [k, v] : *t) j[std::string(k.str())] = toml_to_json(v, where);
+    return j;
+  }
+  if (auto v = n.as_boolean()) return v->get();
+  if (auto v = n.as_integer()) return v->get();
+  if (auto v = n.as_floating_point()) return v->get();
+  if (auto v = n.as_string()) return v->get();
+  throw Error(fmt::format("{}: line {}: unsupported TOML value (arrays and dates are not settings)", where,
+                          n.source().begin.line));
+}
+
+}  // namespace
+
+nlohmann::json EstimatorSettings::to_json() const {
+  nlohmann::json j = nlohmann::json::object();
+  EstimatorSettings copy = *this;
+  visit(copy, [&](const char* table, const char* key, auto& value) { j[table][key] = value; });
+  return j;
+}
+
+EstimatorSettings EstimatorSettings::from_json(const nlohmann::json& j, const std::string& where) {
+  EstimatorSettings s;
+  if (!j.is_object()) throw Error(fmt::format("{}: settings must be a table", where));
+  std::size_t known = 0;
+  visit(s, [&](const char* table, const char* key, auto& value) {
+    if (!j.contains(table) || !j[table].contains(key)) return;
+    ++known;
+    const auto& v = j[table][key];
+    using T = std::decay_t<decltype(value)>;
+    const std::string name = fmt::format("{}.{}", table, key);
+    if constexpr (std::is_same_v<T, bool>) {
+      if (!v.is_boolean()) throw Error(fmt::format("{}: {} must be true or false", where, name));
+      value = v.get<bool>();
+    } else if constexpr (std::is_same_v<T, std::string>) {
+      if (!v.is_string()) throw Error(fmt::format("{}: {} must be a string", where, name));
+      value = v.get<std::string>();
+    } else if constexpr (std::is_same_v<T, int>) {
+      if (!v.is_number_integer()) throw Error(fmt::format("{}: {} must be an integer", where, name));
+      value = v.get<int>();
+    } else {
+      if (!v.is_number()) throw Error(fmt::format("{}: {} must be a number", where, name));
+      value = v.get<double>();
+    }
+  });
+  std::size_t given = 0;
+  for (auto& [table, entries] : j.items()) {
+    if (!entries.is_object()) throw Error(fmt::format("{}: '{}' must be a table of settings", where, table));
+    given += entries.size();
+  }
+  if (given != known) {
+    // Name the first unknown key.
+    const nlohmann::json defaults = EstimatorSettings{}.to_json();
+    for (auto& [table, entries] : j.items())
+      for (auto& [key, _] : entries.items())
+        if (!defaults.contains(table) || !defaults[table].contains(key))
+          throw Error(fmt::format("{}: unknown setting {}.{}", where, table, key));
+  }
+  if (s.planes.normal_method != "cross" && s.planes.normal_method != "pcl_integral")
+    throw Error(fmt::format("{}: planes.normal_method must be \"cross\" or \"pcl_integral\", not \"{}\"", where,
+                            s.planes.normal_method));
+  if (s.planes.grid_step_px < 1 || s.planes.normal_step_px < 1)
+    throw Error(fmt::format("{}: planes.grid_step_px and planes.normal_step_px must be >= 1", where));
+  if (s.fingertips.median_window_px < 1 || s.fingertips.median_window_px % 2 == 0)
+    throw Error(fmt::format("{}: fingertips.median_window_px must be odd and >= 1", where));
+  if (s.classifier.ray_count < 1) throw Error(fmt::format("{}: classifier.ray_count must be >= 1", where));
+  if (s.blobs.min_area_m2 > s.blobs.max_area_m2)
+    throw Error(fmt::format("{}: blobs.min_area_m2 exceeds blobs.max_area_m2", where));
+  return s;
+}
+
+EstimatorSettings EstimatorSettings::from_toml_file(const std::filesystem::path& path) {
+  toml::table t;
+  try {
+    t = toml::parse_file(path.string());
+  } catch (const toml::parse_error& e) {
+    throw Error(fmt::format("{}: line {}: {}", path.string(), e.source().begin.line, e.description()));
+  }
+  return from_json(toml_to_json(t, path.string()), path.string());
+}
+
+}  // namespace hf::fingertip

@@ -1,0 +1,92 @@
+#pragma once
+// Every threshold of the AR-glasses hand model estimator (Real-Time Hand Model Estimation from
+// Depth Images for Wearable Augmented Reality Glasses), one struct per stage. Defaults: the paper's
+// stated values where it gives them (blob area 0.01-0.02 m^2, 48 rays at 7.5 deg, 5-pixel median,
+// one-finger width 1.5-2.1 cm, curvature over +/-0.05 m); the rest are averages of the features
+// measured on CVAR P1 and P3 only (P4 and P5 are held out), rounded; see models/fingertip/README.md.
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+
+namespace hf::fingertip {
+
+struct PlaneSettings {
+  bool enabled = true;
+  std::string normal_method = "cross";  // "cross" (two averaged neighbour vectors) or "pcl_integral"
+  int normal_step_px = 2;               // neighbour offset of the two difference vectors
+  int grid_step_px = 2;                 // normals and region growing on every n-th pixel (speed)
+  double max_depth_jump_mm = 30;        // neighbours further apart in depth are not on one surface
+  double normal_similarity_min = 0.97;  // cosine between neighbouring normals to grow a region
+  double region_max_offset_mm = 4;      // a neighbour this far off the tangent plane is not grown into
+  double min_plane_area_m2 = 0.02;      // regions smaller than this are not planes (a palm is ~0.008)
+  double max_fit_rms_mm = 6;            // OLS residual above this: curved surface, not a plane
+  double removal_distance_mm = 9;       // pixels this close to a fitted plane are removed
+};
+
+struct BlobSettings {
+  int seed_rows_px = 4;             // seeds: valid pixels in the bottom rows (egocentric wrist)
+  double max_depth_jump_mm = 25;    // flood fill stops at larger steps between 8-neighbours
+  double max_depth_mm = 1500;       // farther pixels are background
+  double min_area_m2 = 0.01;        // the paper's surface-area window for a hand cluster
+  double max_area_m2 = 0.02;
+  double max_arm_length_mm = 250;   // pixels farther than this from the blob's far end are cut (forearm)
+  int min_pixels = 200;
+};
+
+struct ClassifierSettings {
+  int ray_count = 48;                  // 48 rays ...
+  double ray_step_deg = 7.5;           // ... at 7.5 deg from the dominant direction
+  double confidence_threshold = 0.5;   // SVR output (hand 1, non-hand 0) above which a blob is a hand
+};
+
+struct WristSettings {
+  double wrist_distance_mm = 75;  // walk along the contour until this far from the palm centre
+  int bottom_margin_px = 2;       // contour points this close to the bottom edge meet the frame
+};
+
+struct FingertipSettings {
+  int median_window_px = 5;                  // median filter on the contour depth
+  double min_finger_length_mm = 25;          // tip to defect point
+  double max_finger_length_mm = 115;
+  double min_defect_to_palm_mm = 15;         // defect point to palm centre
+  double max_defect_to_palm_mm = 95;
+  double max_tip_slope_deg = 60;             // angle between palm->tip and defect->tip
+  double max_defect_angle_deg = 100;         // angle at the defect point between its two edges
+  double local_curvature_mm = 15;            // arc length either side for the local curvature
+  double max_local_angle_deg = 95;           // tip angle over +/-local_curvature_mm
+  double nonlocal_curvature_mm = 30;         // arc length either side for the non-local curvature
+  double max_nonlocal_angle_deg = 80;
+  double min_tip_to_palm_ratio = 1.6;        // tip farther than this many palm radii
+  double min_angle_from_arm_deg = 60;        // palm->tip at least this far from palm->arm
+  double merge_distance_mm = 18;             // candidates closer than this are one fingertip
+  double tip_inset_mm = 6;                   // the 3D tip is taken this far inside the contour
+  // One-finger special case: farthest hull point, curvature over +/-0.05 m, width 1.5-2.1 cm.
+  double one_finger_curvature_mm = 50;
+  double one_finger_max_angle_deg = 60;
+  double one_finger_width_arc_mm = 30;
+  double one_finger_min_width_mm = 15;
+  double one_finger_max_width_mm = 21;
+  int max_fingertips = 5;
+};
+
+struct TrackerSettings {
+  double gate_distance_mm = 40;  // a detection within this of a track continues it
+  int max_missed_frames = 10;    // an occluded tip is held at its last position this long
+};
+
+struct EstimatorSettings {
+  PlaneSettings planes;
+  BlobSettings blobs;
+  ClassifierSettings classifier;
+  WristSettings wrist;
+  FingertipSettings fingertips;
+  TrackerSettings tracker;
+
+  nlohmann::json to_json() const;
+  // Unknown keys are errors (a typo must not silently fall back to a default).
+  static EstimatorSettings from_json(const nlohmann::json& j, const std::string& where);
+  // TOML file with tables [planes], [blobs], [classifier], [wrist], [fingertips], [tracker].
+  static EstimatorSettings from_toml_file(const std::filesystem::path& path);
+};
+
+}  // namespace hf::fingertip

@@ -1,0 +1,110 @@
+#include "models/fingertip/hand_blobs.hpp"
+
+#include <opencv2/imgproc.hpp>
+#include <cmath>
+#include <deque>
+
+namespace hf::fingertip {
+
+namespace {
+
+constexpr int kNeighbours[8][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}, {1, 1}, {-1, -1}, {1, -1}, {-1, 1}};
+
+bool usable(const PixelCloud& c, int u, int v, const BlobSettings& s) {
+  return c.ok(u, v) && c.depth_mm(u, v) <= s.max_depth_mm;
+}
+
+}  // namespace
+
+BlobSearchResult find_hand_blobs(const PixelCloud& cloud, const Camera& camera, const BlobSettings& settings) {
+  BlobSearchResult result;
+  const int w = cloud.width_px, h = cloud.height_px;
+  std::vector<int> label(static_cast<std::size_t>(w) * h, -1);
+  std::vector<int> geodesic(label.size(), 0);
+  const float jump = static_cast<float>(settings.max_depth_jump_mm);
+  const double area_scale = 1e-6 / (camera.fx_px * camera.fy_px);
+  int next_label = 0;
+  std::vector<int> members;
+  std::deque<int> queue;
+  for (int v0 = h - 1; v0 >= std::max(0, h - settings.seed_rows_px); --v0)
+    for (int u0 = 0; u0 < w; ++u0) {
+      if (!usable(cloud, u0, v0, settings) || label[cloud.index(u0, v0)] >= 0) continue;
+      // Breadth-first so that `geodesic` is the pixel distance from the bottom seeds; every seed of
+      // the same cluster in the bottom rows starts at distance 0.
+      const int id = next_label++;
+      members.clear();
+      queue.clear();
+      const int start = static_cast<int>(cloud.index(u0, v0));
+      label[start] = id;
+      queue.push_back(start);
+      while (!queue.empty()) {
+        const int i = queue.front();
+        queue.pop_front();
+        members.push_back(i);
+        const int u = i % w, v = i / w;
+        const float d = cloud.xyz_mm[i].z();
+        for (const auto& o : kNeighbours) {
+          const int a = u + o[0], b = v + o[1];
+          if (!usable(cloud, a, b, settings)) continue;
+          const int k = static_cast<int>(cloud.index(a, b));
+          if (label[k] >= 0 || std::abs(cloud.xyz_mm[k].z() - d) > jump) continue;
+          label[k] = id;
+          geodesic[k] = b >= h - settings.seed_rows_px ? 0 : geodesic[i] + 1;
+          if (geodesic[k] == 0)
+            queue.push_front(k);
+          else
+            queue.push_back(k);
+        }
+      }
+      if (static_cast<int>(members.size()) < settings.min_pixels) continue;
+
+      int far = members.front();
+      for (int i : members)
+        if (geodesic[i] > geodesic[far]) far = i;
+      const Eigen::Vector3f far_p = cloud.xyz_mm[far];
+      HandBlob blob;
+      blob.mask = cv::Mat::zeros(h, w, CV_8U);
+      blob.base = cv::Mat::zeros(h, w, CV_8U);
+      blob.far_end_px = {far % w, far / w};
+      const float max_arm_sq = static_cast<float>(settings.max_arm_length_mm * settings.max_arm_length_mm);
+      int min_geo = geodesic[far];
+      for (int i : members) {
+        if (settings.max_arm_length_mm > 0 && (cloud.xyz_mm[i] - far_p).squaredNorm() > max_arm_sq) {
+          blob.arm_cut = true;
+          continue;
+        }
+        blob.mask.at<std::uint8_t>(i / w, i % w) = 255;
+        const float d = cloud.xyz_mm[i].z();
+        blob.area_m2 += d * d * area_scale;
+        ++blob.pixel_count;
+        min_geo = std::min(min_geo, geodesic[i]);
+      }
+      // The base: the band of kept pixels nearest the bottom seeds (the cut, or the bottom edge).
+      cv::Point2d anchor(0, 0);
+      int base_count = 0;
+      for (int i : members) {
+        const int u = i % w, v = i / w;
+        if (!blob.mask.at<std::uint8_t>(v, u) || geodesic[i] > min_geo + 2) continue;
+        blob.base.at<std::uint8_t>(v, u) = 255;
+        anchor += cv::Point2d(u, v);
+        ++base_count;
+      }
+      blob.arm_anchor_px = anchor / std::max(1, base_count);
+      if (blob.area_m2 < settings.min_area_m2 || blob.area_m2 > settings.max_area_m2 ||
+          blob.pixel_count < settings.min_pixels) {
+        result.rejected_area_m2.push_back(blob.area_m2);
+        continue;
+      }
+      std::vector<std::vector<cv::Point>> contours;
+      cv::findContours(blob.mask, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
+      if (contours.empty()) continue;
+      std::size_t best = 0;
+      for (std::size_t c = 1; c < contours.size(); ++c)
+        if (contours[c].size() > contours[best].size()) best = c;
+      blob.contour = std::move(contours[best]);
+      result.kept.push_back(std::move(blob));
+    }
+  return result;
+}
+
+}  // namespace hf::fingertip

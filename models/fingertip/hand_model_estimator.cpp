@@ -1,0 +1,141 @@
+#include "models/fingertip/hand_model_estimator.hpp"
+
+#include "datasets/error.hpp"
+#include "models/fingertip/blob_feature.hpp"
+#include "models/fingertip/contour_points.hpp"
+#include "models/fingertip/fingertip_candidates.hpp"
+#include "models/fingertip/palm_center.hpp"
+#include "models/fingertip/plane_removal.hpp"
+#include "models/fingertip/wrist_points.hpp"
+
+#include <cmath>
+#include <fmt/format.h>
+
+namespace hf::fingertip {
+
+namespace {
+
+Keypoint keypoint_at(const Eigen::Vector3f& xyz, const cv::Point& px) {
+  Keypoint k;
+  k.xyz_mm = xyz.cast<double>();
+  k.uv_px = {static_cast<double>(px.x), static_cast<double>(px.y)};
+  k.valid = xyz.z() > 0;
+  return k;
+}
+
+// The fingertip's 3D point is taken `tip_inset_mm` inside the silhouette, towards the palm centre:
+// the contour pixel itself lies on the finger's rim, where depths mix finger and background.
+Keypoint inset_tip(int index, const ContourPoints& contour, const PalmCircle& palm, const HandBlob& blob,
+                   const PixelCloud& cloud, const Camera& camera, double inset_mm) {
+  const cv::Point tip = contour.pixel(index);
+  Keypoint k = keypoint_at(contour.xyz_mm(index), tip);
+  const double d = contour.depth_mm(index);
+  if (inset_mm <= 0 || d <= 0) return k;
+  const cv::Point2d dir = cv::Point2d(palm.center_px) - cv::Point2d(tip);
+  const double len = std::hypot(dir.x, dir.y);
+  if (len <= 0) return k;
+  const double inset_px = inset_mm * camera.fx_px / d;
+  const cv::Point p(static_cast<int>(std::lround(tip.x + dir.x / len * inset_px)),
+                    static_cast<int>(std::lround(tip.y + dir.y / len * inset_px)));
+  if (!cloud.ok(p.x, p.y) || !blob.mask.at<std::uint8_t>(p.y, p.x)) return k;
+  return keypoint_at(cloud.at(p.x, p.y), p);
+}
+
+}  // namespace
+
+HandModelEstimator::HandModelEstimator(EstimatorSettings settings, std::optional<BlobClassifier> classifier)
+    : settings_(std::move(settings)), classifier_(std::move(classifier)) {
+  if (classifier_ && (classifier_->ray_count() != settings_.classifier.ray_count ||
+                      std::abs(classifier_->ray_step_deg() - settings_.classifier.ray_step_deg) > 1e-9))
+    throw Error(fmt::format("fingertip estimator: the SVR model was trained on {} rays at {} deg, the settings ask for "
+                            "{} at {} deg", classifier_->ray_count(), classifier_->ray_step_deg(),
+                            settings_.classifier.ray_count, settings_.classifier.ray_step_deg));
+}
+
+std::vector<HandModelEstimator::BlobWithFeature> HandModelEstimator::blob_features(const DepthImage& depth,
+                                                                                   const Camera& camera) const {
+  PixelCloud cloud(depth, camera);
+  remove_planes(cloud, camera, settings_.planes);
+  BlobSearchResult blobs = find_hand_blobs(cloud, camera, settings_.blobs);
+  std::vector<BlobWithFeature> out;
+  for (HandBlob& blob : blobs.kept) {
+    const ContourPoints contour(blob.contour, cloud, blob.mask, camera, settings_.fingertips.median_window_px);
+    const PalmCircle palm = find_palm_center(blob, cloud, camera);
+    const int dom = dominant_contour_point(blob, contour, palm, cloud.width_px, cloud.height_px);
+    out.push_back({std::move(blob), ray_distance_feature(contour, palm, dom, settings_.classifier), palm.center_px});
+  }
+  return out;
+}
+
+HandModel HandModelEstimator::estimate(const DepthImage& depth, const Camera& camera) const {
+  HandModel model;
+  PixelCloud cloud(depth, camera);
+  // Stage 1.
+  const PlaneRemovalResult planes = remove_planes(cloud, camera, settings_.planes);
+  model.report.planes_removed = static_cast<int>(planes.planes.size());
+  model.report.plane_pixels_removed = planes.removed_pixels;
+  // Stage 2.
+  BlobSearchResult blobs = find_hand_blobs(cloud, camera, settings_.blobs);
+  model.report.blobs_in_area_window = static_cast<int>(blobs.kept.size());
+  model.report.blob_areas_rejected_m2 = blobs.rejected_area_m2;
+  // Stage 3: palm centre, ray feature and the classifier's confidence per blob.
+  int chosen = -1;
+  double chosen_score = -1;
+  std::vector<PalmCircle> palms;
+  std::vector<ContourPoints> contours;
+  for (std::size_t b = 0; b < blobs.kept.size(); ++b) {
+    const HandBlob& blob = blobs.kept[b];
+    contours.emplace_back(blob.contour, cloud, blob.mask, camera, settings_.fingertips.median_window_px);
+    palms.push_back(find_palm_center(blob, cloud, camera));
+    double confidence = 1.0;
+    if (classifier_) {
+      const int dom = dominant_contour_point(blob, contours.back(), palms.back(), cloud.width_px, cloud.height_px);
+      confidence = classifier_->confidence(ray_distance_feature(contours.back(), palms.back(), dom, settings_.classifier));
+    }
+    model.report.blob_confidences.push_back(confidence);
+    if (classifier_ && confidence < settings_.classifier.confidence_threshold) continue;
+    const double score = classifier_ ? confidence : static_cast<double>(blob.pixel_count);
+    if (score > chosen_score) {
+      chosen_score = score;
+      chosen = static_cast<int>(b);
+    }
+  }
+  if (chosen < 0) return model;
+  const HandBlob& blob = blobs.kept[chosen];
+  const ContourPoints& contour = contours[chosen];
+  const PalmCircle& palm = palms[chosen];
+  model.found = true;
+  model.confidence = model.report.blob_confidences[chosen];
+  model.palm_center = keypoint_at(palm.center_mm, palm.center_px);
+  model.palm_radius_mm = palm.radius_mm;
+  // Stage 4.
+  const WristPoints wrist = find_wrist_points(blob, contour, palm, settings_.wrist, cloud.height_px);
+  if (wrist.found)
+    for (int k = 0; k < 2; ++k)
+      model.wrist[k] = keypoint_at(contour.xyz_mm(wrist.contour_index[k]), contour.pixel(wrist.contour_index[k]));
+  // Stage 5.
+  const FingertipDetection tips =
+      detect_fingertips(blob, contour, palm, settings_.fingertips, cloud.width_px, cloud.height_px);
+  model.report.candidates = static_cast<int>(tips.candidates.size());
+  for (const auto& c : tips.candidates) {
+    if (c.contour_index < 0) continue;
+    if (c.accepted) ++model.report.candidates_accepted;
+    model.report.candidate_records.push_back({contour.xyz_mm(c.contour_index).cast<double>(), c.accepted, c.rejected_by, c.features});
+  }
+  model.one_finger_case = tips.one_finger_case;
+  for (int i : tips.fingertips) {
+    if (model.detected_fingertips >= HandModel::kFingertips) break;
+    model.fingertips[model.detected_fingertips++] =
+        inset_tip(i, contour, palm, blob, cloud, camera, settings_.fingertips.tip_inset_mm);
+  }
+  return model;
+}
+
+HandModel HandModelEstimator::estimate_tracked(const DepthImage& depth, const Camera& camera,
+                                               FingertipTracker& tracker) const {
+  HandModel model = estimate(depth, camera);
+  tracker.update(model);
+  return model;
+}
+
+}  // namespace hf::fingertip

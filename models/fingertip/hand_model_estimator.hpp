@@ -1,0 +1,49 @@
+#pragma once
+// The AR-glasses hand model estimator, stage by stage (Real-Time Hand Model Estimation from Depth
+// Images for Wearable Augmented Reality Glasses):
+//   1 remove_planes        region growing on normals, OLS plane fit, removal of plane pixels
+//   2 find_hand_blobs      flood fill from the bottom edge, surface-area window, contour
+//   3 find_palm_center     largest inscribed circle; ray_distance_feature + BlobClassifier (SVR)
+//   4 find_wrist_points    contour walk from the base to a set distance from the palm
+//   5 detect_fingertips    hull defects, six thresholded features, the one-finger case
+//   6 FingertipTracker     occluded tips held at their last position (estimate_tracked only)
+// Single-threaded, CPU only; one estimator may be used from several threads for estimate().
+#include "datasets/camera.hpp"
+#include "datasets/depth_image.hpp"
+#include "models/fingertip/blob_classifier.hpp"
+#include "models/fingertip/fingertip_settings.hpp"
+#include "models/fingertip/fingertip_tracker.hpp"
+#include "models/fingertip/hand_blobs.hpp"
+#include "models/fingertip/hand_model.hpp"
+
+#include <optional>
+
+namespace hf::fingertip {
+
+class HandModelEstimator {
+ public:
+  // Without a classifier every blob in the area window is a hand candidate (confidence 1) and the
+  // largest wins; with one, the most confident blob above the threshold.
+  explicit HandModelEstimator(EstimatorSettings settings, std::optional<BlobClassifier> classifier = std::nullopt);
+
+  HandModel estimate(const DepthImage& depth, const Camera& camera) const;
+  // estimate() followed by the tracker: call in frame order.
+  HandModel estimate_tracked(const DepthImage& depth, const Camera& camera, FingertipTracker& tracker) const;
+
+  // The blobs of stage 2 with their ray features (stage 3), for classifier training.
+  struct BlobWithFeature {
+    HandBlob blob;
+    std::vector<float> feature;
+    cv::Point palm_center_px;
+  };
+  std::vector<BlobWithFeature> blob_features(const DepthImage& depth, const Camera& camera) const;
+
+  const EstimatorSettings& settings() const { return settings_; }
+  bool has_classifier() const { return classifier_.has_value(); }
+
+ private:
+  EstimatorSettings settings_;
+  std::optional<BlobClassifier> classifier_;
+};
+
+}  // namespace hf::fingertip

@@ -1,0 +1,45 @@
+#include "models/fingertip/speed_benchmark.hpp"
+
+#include "models/fingertip/synthetic_hand.hpp"
+
+#include <chrono>
+#include <random>
+
+namespace hf::fingertip {
+
+double paper_frames_per_second(const std::string& configuration) {
+  if (configuration == "hand") return 45;
+  if (configuration == "hand+clutter") return 42;
+  if (configuration == "hand+clutter+plane") return 36;
+  return 0;
+}
+
+std::vector<SpeedResult> run_speed_benchmark(const HandModelEstimator& estimator, const Camera& camera,
+                                             std::size_t frames_per_configuration, int repeats, std::uint64_t seed) {
+  std::vector<SpeedResult> out;
+  std::mt19937_64 rng(seed);
+  for (const std::string& config : benchmark_configurations()) {
+    std::vector<DepthImage> scenes;
+    for (std::size_t i = 0; i < frames_per_configuration; ++i) scenes.push_back(make_benchmark_scene(camera, config, rng));
+    SpeedResult r;
+    r.configuration = config;
+    r.paper_fps = paper_frames_per_second(config);
+    std::size_t found = 0, tips = 0;
+    const auto start = std::chrono::steady_clock::now();
+    for (int k = 0; k < repeats; ++k)
+      for (const DepthImage& d : scenes) {
+        const HandModel m = estimator.estimate(d, camera);
+        found += m.found;
+        tips += m.detected_fingertips;
+      }
+    r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    r.frames = scenes.size() * static_cast<std::size_t>(repeats);
+    r.frames_per_second = r.seconds > 0 ? r.frames / r.seconds : 0;
+    r.hand_found_fraction = r.frames ? static_cast<double>(found) / r.frames : 0;
+    r.mean_fingertips = r.frames ? static_cast<double>(tips) / r.frames : 0;
+    out.push_back(r);
+  }
+  return out;
+}
+
+}  // namespace hf::fingertip

@@ -1,5 +1,6 @@
 // hf-eval's run in-process: files in, summary/CSV/plots/HTML out, frame-count checks, config
 // files, same input -> same bytes, and the published ICVL figures through the whole pipeline.
+#include "datasets/benchmark_layouts.hpp"
 #include "datasets/error.hpp"
 #include "eval/community_format.hpp"
 #include "eval/eval_config.hpp"
@@ -8,6 +9,7 @@
 #include "eval/eval_summary.hpp"
 #include "eval/gnuplot_plots.hpp"
 #include "eval/html_report.hpp"
+#include "eval/prediction_file.hpp"
 
 #include <cmath>
 #include <fmt/format.h>
@@ -146,6 +148,40 @@ TEST(EvalRun, OutputsAreCompleteAndReproducible) {
     EXPECT_FALSE(fs::exists(c.out / (std::string(f) + ".png.tmp")));
   }
   EXPECT_NE(html.find("data:image/png;base64,iVBORw0KGgo"), std::string::npos);  // PNGs embedded
+}
+
+TEST(EvalRun, HdfPredictionsInTheirOwnAxisConventionAndJointSet) {
+  const Fixture fx;
+  const GroundTruth gt = load_ground_truth({"icvl", {fx.gt}, ""});
+  // The ground truth itself, stored y-up in the canonical 21-joint layout: after the y flip and
+  // the canonical -> icvl mapping the error must vanish on every joint ICVL can express.
+  PredictionFile pf;
+  pf.method = "oracle";
+  pf.camera = icvl_camera();
+  pf.camera.y_up = true;
+  PoseSet canon;
+  canon.joint_set = "canonical";
+  canon.resize(gt.poses.size(), 21);
+  const JointMapping to_canon = benchmark_joints("icvl").to_canonical;
+  for (std::size_t f = 0; f < gt.poses.size(); ++f) {
+    JointPositions j(16);
+    for (int k = 0; k < 16; ++k) j.set(k, gt.poses.joint(f, k));
+    const JointPositions c = to_canon.apply(j);
+    for (int k = 0; k < 21; ++k) {
+      Eigen::Map<Eigen::Vector3d>(canon.xyz_mm.data() + (f * 21 + k) * 3) = c.xyz_mm.col(k);
+      canon.xyz_mm[(f * 21 + k) * 3 + 1] *= -1;  // y-up
+      canon.valid[f * 21 + k] = c.valid[k];
+    }
+  }
+  canon.frame_ids = gt.poses.frame_ids;
+  canon.sequences = gt.poses.sequences;
+  pf.poses = canon;
+  write_predictions(fx.dir / "oracle.h5", pf);
+  EvalConfig c = fx.config();
+  c.methods = {MethodSpec{"oracle", fx.dir / "oracle.h5", std::nullopt, ""}};
+  const EvalRun run = run_evaluation(c);
+  EXPECT_EQ(run.methods[0].joint_error.failed, 0u);
+  EXPECT_NEAR(run.methods[0].frame_mean_error.mean_mm, 0.0, 1e-3);  // float32 storage
 }
 
 TEST(EvalConfig, TomlWithFlagsLikeKeysAndErrors) {

@@ -85,8 +85,9 @@ int main(int argc, char** argv) {
                  r.options.repeats, r.best_seconds, r.median_seconds);
       if (!bench_json.empty()) {
         nlohmann::json j = hf::eval::to_json(r);
-        j["provenance"] = hf::Provenance{"hf-eval bench", hf::tool_version(), hf::git_revision(), bopt.seed,
-                                         hf::eval::to_json(r)}.to_json();
+        const nlohmann::json config = {
+            {"frames", bopt.frames}, {"methods", bopt.methods}, {"repeats", bopt.repeats}, {"seed", bopt.seed}};
+        j["provenance"] = hf::Provenance{"hf-eval bench", hf::tool_version(), hf::git_revision(), bopt.seed, config}.to_json();
         hf::write_file_atomically(bench_json, j.dump(2) + "\n");
       }
       return 0;

@@ -25,6 +25,7 @@ find_package(embree 3 REQUIRED)
 find_package(assimp REQUIRED)
 find_package(HDF5 REQUIRED COMPONENTS C CXX)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(ZLIB REQUIRED)  # packs decode their deflated frame chunks in parallel (datasets/dataset_pack.cpp)
 # ---- small well-kept libraries ------------------------------------------------------------------
 find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)

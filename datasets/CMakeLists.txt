@@ -25,7 +25,7 @@ add_dependencies(hf_datasets hf_build_info)
 handforge_target_options(hf_datasets)
 target_link_libraries(hf_datasets
   PUBLIC Eigen3::Eigen hf_hdf5 nlohmann_json::nlohmann_json fmt::fmt OpenMP::OpenMP_CXX
-  PRIVATE hf_pcl)
+  PRIVATE hf_pcl ZLIB::ZLIB)
 
 # The benchmark loaders (each dataset read on its own layout), their text and MAT label parsers, PNG
 # decoding and the open_dataset() registry. Separate from hf_datasets so that OpenCV's codecs and

@@ -4,8 +4,10 @@
 #include "datasets/error.hpp"
 #include "datasets/hdf5_file.hpp"
 
+#include <cstring>
 #include <fmt/format.h>
 #include <mutex>
+#include <zlib.h>
 
 namespace hf {
 
@@ -60,6 +62,77 @@ class RowAppender {
   H5::PredType type_ = H5::PredType::NATIVE_UINT8;
   std::vector<hsize_t> row_dims_;
   hsize_t rows_ = 0;
+};
+
+// Per-frame image datasets are chunked one frame per chunk. Reading a chunk's stored bytes
+// (H5Dread_chunk) under the library lock and undoing the filters (deflate, then shuffle) outside
+// it lets several threads decode frames at once; any other layout falls back to a hyperslab read.
+class FrameChunks {
+ public:
+  FrameChunks() = default;
+  FrameChunks(H5::DataSet ds, std::size_t element_size, hsize_t h, hsize_t w)
+      : ds_(std::move(ds)), element_size_(element_size), pixels_(h * w) {
+    H5::DSetCreatPropList props = ds_.getCreatePlist();
+    if (props.getLayout() != H5D_CHUNKED) return;
+    std::array<hsize_t, 3> chunk{};
+    if (props.getChunk(3, chunk.data()) != 3 || chunk[0] != 1 || chunk[1] != h || chunk[2] != w) return;
+    const int n = props.getNfilters();
+    std::vector<H5Z_filter_t> filters;
+    for (int i = 0; i < n; ++i) {
+      unsigned flags = 0, config = 0;
+      std::size_t nelem = 0;
+      char name[64];
+      filters.push_back(props.getFilter(i, flags, nelem, nullptr, sizeof(name), name, config));
+    }
+    if (filters == std::vector<H5Z_filter_t>{H5Z_FILTER_SHUFFLE, H5Z_FILTER_DEFLATE}) direct_ = kShuffleDeflate;
+    else if (filters == std::vector<H5Z_filter_t>{H5Z_FILTER_DEFLATE}) direct_ = kDeflate;
+    else if (filters.empty()) direct_ = kRaw;
+  }
+
+  // Stored bytes of frame i (call with the HDF5 lock held) and their filter mask.
+  std::vector<std::uint8_t> read_stored(std::size_t i, std::uint32_t& mask) {
+    const std::array<hsize_t, 3> offset = {i, 0, 0};
+    hsize_t size = 0;
+    if (H5Dget_chunk_storage_size(ds_.getId(), offset.data(), &size) < 0) throw H5::Exception("H5Dget_chunk_storage_size");
+    std::vector<std::uint8_t> bytes(size);
+    if (H5Dread_chunk(ds_.getId(), H5P_DEFAULT, offset.data(), &mask, bytes.data()) < 0) throw H5::Exception("H5Dread_chunk");
+    return bytes;
+  }
+
+  // Stored bytes -> native elements (no HDF5 call; safe without the lock).
+  void decode(const std::vector<std::uint8_t>& stored, std::uint32_t mask, void* out, const std::string& where) const {
+    const std::size_t n = pixels_ * element_size_;
+    const bool deflated = direct_ != kRaw && !(mask & (direct_ == kShuffleDeflate ? 2u : 1u));
+    const bool shuffled = direct_ == kShuffleDeflate && !(mask & 1u);
+    std::vector<std::uint8_t> plain;
+    const std::uint8_t* src = stored.data();
+    if (deflated) {
+      plain.resize(n);
+      uLongf len = n;
+      if (uncompress(plain.data(), &len, stored.data(), stored.size()) != Z_OK || len != n)
+        throw Error(fmt::format("{}: a frame's compressed chunk is corrupt", where));
+      src = plain.data();
+    } else if (stored.size() != n) {
+      throw Error(fmt::format("{}: a frame's chunk holds {} bytes, expected {}", where, stored.size(), n));
+    }
+    auto* dst = static_cast<std::uint8_t*>(out);
+    if (shuffled && element_size_ > 1) {
+      for (std::size_t b = 0; b < element_size_; ++b)
+        for (std::size_t k = 0; k < pixels_; ++k) dst[k * element_size_ + b] = src[b * pixels_ + k];
+    } else {
+      std::memcpy(dst, src, n);
+    }
+  }
+
+  bool direct() const { return direct_ != kNone; }
+  H5::DataSet& dataset() { return ds_; }
+
+ private:
+  enum Mode { kNone, kRaw, kDeflate, kShuffleDeflate };
+  H5::DataSet ds_;
+  std::size_t element_size_ = 1;
+  std::size_t pixels_ = 0;
+  Mode direct_ = kNone;
 };
 
 void write_joined(H5::Group& g, const std::string& name, const std::string& joined) {
@@ -203,8 +276,31 @@ struct DatasetPack::Impl {
   const BenchmarkJoints* joints = nullptr;
   std::size_t count = 0;
   H5::H5File file;
-  H5::DataSet depth, parts, xyz, valid, canon_xyz, canon_valid, pose;
+  mutable FrameChunks depth, parts;
+  // Joints, validity and poses are small: read whole at open, so a frame read touches only its images.
+  std::vector<float> xyz, canon_xyz, pose;
+  std::vector<std::uint8_t> valid, canon_valid;
   std::vector<std::string> ids, sequences;
+
+  // Row i of an image dataset as native elements.
+  template <typename T>
+  std::vector<T> read_image(FrameChunks& chunks, std::size_t i, const H5::PredType& type) const {
+    std::vector<T> out;
+    if (!chunks.direct()) {
+      std::lock_guard lock(hdf5_mutex());
+      read_row(chunks.dataset(), i, type, out);
+      return out;
+    }
+    std::uint32_t mask = 0;
+    std::vector<std::uint8_t> stored;
+    {
+      std::lock_guard lock(hdf5_mutex());
+      stored = chunks.read_stored(i, mask);
+    }
+    out.resize(static_cast<std::size_t>(header.camera.width_px) * header.camera.height_px);
+    chunks.decode(stored, mask, out.data(), path.string());
+    return out;
+  }
 
   // Reads row `i` of a [N, ...] dataset into `out`.
   template <typename T>
@@ -253,19 +349,28 @@ DatasetPack::DatasetPack(const std::filesystem::path& path) : impl_(std::make_un
     m.count = static_cast<std::size_t>(h5::read_int_attribute(root, "frame_count", where));
     for (const char* name : {"depth_mm", "joints_xyz_mm", "joints_valid", "canonical_xyz_mm", "canonical_valid"})
       if (!root.nameExists(name)) throw Error(fmt::format("{}: missing dataset '{}'", where, name));
-    m.depth = root.openDataSet("depth_mm");
-    m.xyz = root.openDataSet("joints_xyz_mm");
-    m.valid = root.openDataSet("joints_valid");
-    m.canon_xyz = root.openDataSet("canonical_xyz_mm");
-    m.canon_valid = root.openDataSet("canonical_valid");
+    const hsize_t h = c.height_px, w = c.width_px;
+    m.depth = FrameChunks(root.openDataSet("depth_mm"), sizeof(std::uint16_t), h, w);
     m.header.with_parts = root.nameExists("parts");
-    if (m.header.with_parts) m.parts = root.openDataSet("parts");
+    if (m.header.with_parts) m.parts = FrameChunks(root.openDataSet("parts"), 1, h, w);
+    const std::size_t nj = static_cast<std::size_t>(m.joints->layout.size());
+    const auto read_all = [&](const char* name, auto& out, std::size_t per_frame) {
+      std::vector<hsize_t> dims;
+      out = h5::read_dataset<typename std::decay_t<decltype(out)>::value_type>(root, name, &dims, where);
+      if (dims.empty() || dims[0] != m.count || out.size() != m.count * per_frame)
+        throw Error(fmt::format("{}: '{}' does not hold {} values for each of {} frames", where, name, per_frame, m.count));
+    };
+    read_all("joints_xyz_mm", m.xyz, 3 * nj);
+    read_all("joints_valid", m.valid, nj);
+    read_all("canonical_xyz_mm", m.canon_xyz, 3 * canonical::kCount);
+    read_all("canonical_valid", m.canon_valid, canonical::kCount);
     if (root.nameExists("pose")) {
-      m.pose = root.openDataSet("pose");
+      H5::DataSet pose = root.openDataSet("pose");
       m.header.pose_param_names =
-          nlohmann::json::parse(h5::read_string_attribute(m.pose, "names", where + ":/pose")).get<std::vector<std::string>>();
+          nlohmann::json::parse(h5::read_string_attribute(pose, "names", where + ":/pose")).get<std::vector<std::string>>();
+      read_all("pose", m.pose, m.header.pose_param_names.size());
     }
-    H5::DataSpace space = m.depth.getSpace();
+    H5::DataSpace space = m.depth.dataset().getSpace();
     std::array<hsize_t, 3> dims{};
     if (space.getSimpleExtentNdims() != 3) throw Error(fmt::format("{}: 'depth_mm' is not [N, H, W]", where));
     space.getSimpleExtentDims(dims.data());
@@ -298,18 +403,12 @@ Frame DatasetPack::load(std::size_t index) const {
   Impl& m = *impl_;
   if (index >= m.count) throw Error(fmt::format("{}: frame {} out of range ({} frames)", m.path.string(), index, m.count));
   std::vector<std::uint16_t> raw;
-  std::vector<std::uint8_t> parts, valid;
-  std::vector<float> xyz;
-  {
-    std::lock_guard lock(hdf5_mutex());
-    try {
-      m.read_row(m.depth, index, H5::PredType::NATIVE_UINT16, raw);
-      if (m.header.with_parts) m.read_row(m.parts, index, H5::PredType::NATIVE_UINT8, parts);
-      m.read_row(m.xyz, index, H5::PredType::NATIVE_FLOAT, xyz);
-      m.read_row(m.valid, index, H5::PredType::NATIVE_UINT8, valid);
-    } catch (const H5::Exception& e) {
-      throw Error(fmt::format("{}: cannot read frame {} ({})", m.path.string(), index, e.getDetailMsg()));
-    }
+  std::vector<std::uint8_t> parts;
+  try {
+    raw = m.read_image<std::uint16_t>(m.depth, index, H5::PredType::NATIVE_UINT16);
+    if (m.header.with_parts) parts = m.read_image<std::uint8_t>(m.parts, index, H5::PredType::NATIVE_UINT8);
+  } catch (const H5::Exception& e) {
+    throw Error(fmt::format("{}: cannot read frame {} ({})", m.path.string(), index, e.getDetailMsg()));
   }
   const Camera& c = m.header.camera;
   Frame f;
@@ -320,36 +419,31 @@ Frame DatasetPack::load(std::size_t index) const {
   f.layout = &m.joints->layout;
   const int nj = m.joints->layout.size();
   f.joints = JointPositions(nj);
+  const float* xyz = m.xyz.data() + index * 3 * nj;
   for (int i = 0; i < nj; ++i) {
     f.joints.xyz_mm.col(i) = Eigen::Vector3d(xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]);
-    f.joints.valid[i] = valid[i];
+    f.joints.valid[i] = m.valid[index * nj + i];
   }
   if (m.header.with_parts) f.parts = PartLabelImage{c.width_px, c.height_px, std::move(parts)};
   return f;
 }
 
 std::vector<double> DatasetPack::pose(std::size_t index) const {
-  Impl& m = *impl_;
-  if (m.header.pose_param_names.empty()) return {};
-  std::vector<float> p;
-  std::lock_guard lock(hdf5_mutex());
-  m.read_row(m.pose, index, H5::PredType::NATIVE_FLOAT, p);
-  return {p.begin(), p.end()};
+  const Impl& m = *impl_;
+  const std::size_t p = m.header.pose_param_names.size();
+  if (p == 0) return {};
+  if (index >= m.count) throw Error(fmt::format("{}: frame {} out of range ({} frames)", m.path.string(), index, m.count));
+  return {m.pose.begin() + index * p, m.pose.begin() + (index + 1) * p};
 }
 
 JointPositions DatasetPack::canonical_joints(std::size_t index) const {
-  Impl& m = *impl_;
-  std::vector<float> xyz;
-  std::vector<std::uint8_t> valid;
-  {
-    std::lock_guard lock(hdf5_mutex());
-    m.read_row(m.canon_xyz, index, H5::PredType::NATIVE_FLOAT, xyz);
-    m.read_row(m.canon_valid, index, H5::PredType::NATIVE_UINT8, valid);
-  }
+  const Impl& m = *impl_;
+  if (index >= m.count) throw Error(fmt::format("{}: frame {} out of range ({} frames)", m.path.string(), index, m.count));
   JointPositions out(canonical::kCount);
+  const float* xyz = m.canon_xyz.data() + index * 3 * canonical::kCount;
   for (int i = 0; i < canonical::kCount; ++i) {
     out.xyz_mm.col(i) = Eigen::Vector3d(xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]);
-    out.valid[i] = valid[i];
+    out.valid[i] = m.canon_valid[index * canonical::kCount + i];
   }
   return out;
 }

@@ -3,7 +3,9 @@
 #include "datasets/error.hpp"
 #include "models/hand/hand_parts.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <span>
 #include <fmt/format.h>
 #include <numbers>
 
@@ -62,17 +64,38 @@ void apply_depth_noise(const DepthNoiseSettings& s, const Camera& c, const std::
                        DepthImage& depth, PartLabelImage* parts) {
   if (s.model == "none") return;
   const int w = depth.width(), h = depth.height();
-  const DepthImage clean = depth;  // edges and flying pixels are judged on the noise-free image
+  // Only the box around the valid pixels is visited, and only it is kept noise-free for the edge and
+  // flying-pixel tests (0 = no reading, as in DepthImage).
+  int u0 = w, u1 = 0, v0 = h, v1 = 0;
+  const std::span<const std::uint8_t> mask = depth.valid_mask();
+  for (int v = 0; v < h; ++v) {
+    const std::uint8_t* row = mask.data() + static_cast<std::size_t>(v) * w;
+    const std::uint8_t* first = std::find(row, row + w, 1);
+    if (first == row + w) continue;
+    const std::uint8_t* last = row + w - 1;
+    while (*last == 0) --last;
+    u0 = std::min(u0, static_cast<int>(first - row));
+    u1 = std::max(u1, static_cast<int>(last - row) + 1);
+    v0 = std::min(v0, v);
+    v1 = v + 1;
+  }
+  if (u1 <= u0) return;
+  const int bu0 = std::max(0, u0 - 1), bv0 = std::max(0, v0 - 1), bu1 = std::min(w, u1 + 1), bv1 = std::min(h, v1 + 1);
+  const int bw = bu1 - bu0;
+  std::vector<float> clean(static_cast<std::size_t>(bw) * (bv1 - bv0));
+  for (int v = bv0; v < bv1; ++v)
+    for (int u = bu0; u < bu1; ++u) clean[static_cast<std::size_t>(v - bv0) * bw + (u - bu0)] = depth.depth_mm(u, v);
+  auto clean_at = [&](int u, int v) { return clean[static_cast<std::size_t>(v - bv0) * bw + (u - bu0)]; };
   const bool sl = s.model == "structured_light";
   const double cos_grazing = std::cos(s.grazing_angle_deg * std::numbers::pi / 180.0);
   const bool grazing = !normals.empty();
   auto relabel = [&](int u, int v, std::uint8_t l) {
     if (parts) parts->labels[static_cast<std::size_t>(v) * w + u] = l;
   };
-  for (int v = 0; v < h; ++v)
-    for (int u = 0; u < w; ++u) {
-      if (!clean.valid(u, v)) continue;
-      const float z = clean.depth_mm(u, v);
+  for (int v = v0; v < v1; ++v)
+    for (int u = u0; u < u1; ++u) {
+      if (!(clean_at(u, v) > 0)) continue;
+      const float z = clean_at(u, v);
       if (s.dropout_probability > 0 && rng.bernoulli(s.dropout_probability)) {
         depth.invalidate(u, v);
         relabel(u, v, kBackgroundLabel);
@@ -95,11 +118,12 @@ void apply_depth_noise(const DepthNoiseSettings& s, const Camera& c, const std::
       for (int n = 0; n < 4; ++n) {
         const int uu = u + du[n], vv = v + dv[n];
         if (uu < 0 || vv < 0 || uu >= w || vv >= h) continue;
-        if (!clean.valid(uu, vv)) {
+        const float zz = clean_at(uu, vv);
+        if (!(zz > 0)) {
           far_missing = true;
           continue;
         }
-        far_jump = std::max(far_jump, clean.depth_mm(uu, vv) - z);
+        far_jump = std::max(far_jump, zz - z);
       }
       float zn = z;
       if (far_missing || far_jump > s.edge_jump_mm) {

@@ -63,6 +63,42 @@ PixelBox HandRenderer::projected_box(const Camera& c, int margin_px) const {
   return b;
 }
 
+std::vector<std::uint8_t> HandRenderer::occupied_blocks(const Camera& c, const PixelBox& box) const {
+  const int rows = (box.v1 - box.v0 + 3) / 4, cols = (box.u1 - box.u0 + 3) / 4;
+  const int n = scene_.vertex_count();
+  const float* p = scene_.vertices();
+  const float fx = static_cast<float>(c.fx_px), fy = static_cast<float>(c.fy_px);
+  const float cx = static_cast<float>(c.cx_px), cy = static_cast<float>(c.cy_px);
+  const float ysign = c.y_up ? -1.0f : 1.0f;
+  std::vector<float> uv(2 * static_cast<std::size_t>(n));
+  for (int v = 0; v < n; ++v) {
+    const float* q = p + v * RayScene::kVertexStride;
+    if (q[2] <= 1.0f) return std::vector<std::uint8_t>(static_cast<std::size_t>(rows) * cols, 1);  // behind the camera
+    uv[2 * v] = cx + fx * q[0] / q[2];
+    uv[2 * v + 1] = cy + ysign * fy * q[1] / q[2];
+  }
+  // A ray can only hit a triangle inside the triangle's projected bounding box: mark the 4x4 pixel
+  // blocks each box touches (one pixel of margin for rounding), and cast rays only there.
+  std::vector<std::uint8_t> occ(static_cast<std::size_t>(rows) * cols, 0);
+  const Eigen::Matrix3Xi& tri = rig().mesh.triangles;
+  for (int t = 0; t < tri.cols(); ++t) {
+    float umin = uv[2 * tri(0, t)], umax = umin, vmin = uv[2 * tri(0, t) + 1], vmax = vmin;
+    for (int k = 1; k < 3; ++k) {
+      umin = std::min(umin, uv[2 * tri(k, t)]);
+      umax = std::max(umax, uv[2 * tri(k, t)]);
+      vmin = std::min(vmin, uv[2 * tri(k, t) + 1]);
+      vmax = std::max(vmax, uv[2 * tri(k, t) + 1]);
+    }
+    const int c0 = std::max(0, (static_cast<int>(std::floor(umin)) - 1 - box.u0) / 4);
+    const int c1 = std::min(cols - 1, (static_cast<int>(std::ceil(umax)) + 1 - box.u0) / 4);
+    const int r0 = std::max(0, (static_cast<int>(std::floor(vmin)) - 1 - box.v0) / 4);
+    const int r1 = std::min(rows - 1, (static_cast<int>(std::ceil(vmax)) + 1 - box.v0) / 4);
+    for (int r = r0; r <= r1; ++r)
+      for (int col = c0; col <= c1; ++col) occ[static_cast<std::size_t>(r) * cols + col] = 1;
+  }
+  return occ;
+}
+
 int fill_block_packet(const Camera& c, const PixelBox& box, int u0, int v0, float t_far, RayPacket& p) {
   int n = 0;
   const float fx = static_cast<float>(c.fx_px), fy = static_cast<float>(c.fy_px);
@@ -96,7 +132,8 @@ RenderedFrame HandRenderer::render(const Camera& c, const RenderSettings& s) con
   out.region = s.restrict_to_hand_box ? projected_box(c, s.box_margin_px) : PixelBox{0, 0, c.width_px, c.height_px};
   if (out.region.empty()) return out;
   const PixelBox box = out.region;
-  const int block_rows = (box.v1 - box.v0 + 3) / 4;
+  const int block_rows = (box.v1 - box.v0 + 3) / 4, block_cols = (box.u1 - box.u0 + 3) / 4;
+  const std::vector<std::uint8_t> occupied = s.restrict_to_hand_box ? occupied_blocks(c, box) : std::vector<std::uint8_t>{};
   const float t_far = static_cast<float>(s.max_depth_mm);
   const auto& tri_part = rig().mesh.triangle_part;
   std::size_t rays = 0;
@@ -104,7 +141,9 @@ RenderedFrame HandRenderer::render(const Camera& c, const RenderSettings& s) con
   for (int br = 0; br < block_rows; ++br) {
     RayPacket p;
     const int v0 = box.v0 + 4 * br;
-    for (int u0 = box.u0; u0 < box.u1; u0 += 4) {
+    for (int bc = 0; bc < block_cols; ++bc) {
+      if (!occupied.empty() && !occupied[static_cast<std::size_t>(br) * block_cols + bc]) continue;
+      const int u0 = box.u0 + 4 * bc;
       rays += fill_block_packet(c, box, u0, v0, t_far, p);
       scene_.intersect(p, s.packet_width);
       for (int i = 0; i < RayPacket::kLanes; ++i) {

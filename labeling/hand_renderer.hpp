@@ -5,7 +5,8 @@
 //
 // One HandRenderer owns one RayScene: set_pose() skins the mesh straight into the scene's vertex
 // buffer and refits the BVH. Rays are cast only inside the hand's projected bounding box, in 4x4
-// pixel blocks (one 16-lane packet each), block rows spread over OpenMP threads. A renderer is used by
+// pixel blocks (one 16-lane packet each) that some triangle's projection touches, block rows spread
+// over OpenMP threads. A renderer is used by
 // one thread at a time (inside an outer parallel region its own loop runs serially).
 #include "datasets/camera.hpp"
 #include "datasets/depth_image.hpp"
@@ -64,6 +65,8 @@ class HandRenderer {
   std::pair<float, float> depth_range_mm() const;
 
   RenderedFrame render(const Camera& camera, const RenderSettings& settings = {}) const;
+  // Which 4x4 pixel blocks of `box` (row-major) any triangle's projection touches.
+  std::vector<std::uint8_t> occupied_blocks(const Camera& camera, const PixelBox& box) const;
 
   // Traces the rays of `packet` through the posed hand.
   void trace(RayPacket& packet, PacketWidth width) const { scene_.intersect(packet, width); }

@@ -58,9 +58,13 @@ HandIkResult HandIk::fit(const JointPositions& targets) const {
   const JointPositions rest = k.canonical_joints(k.rest_pose());
 
   // 1. Global similarity from the palm joints.
-  std::vector<int> palm;
+  std::vector<int> palm, trusted_palm;
   for (int c = 0; c < canonical::kCount; ++c)
-    if (is_palm_joint(c) && targets.valid[c]) palm.push_back(c);
+    if (is_palm_joint(c) && targets.valid[c]) {
+      palm.push_back(c);
+      if (settings_.joint_weight[c] >= 0.5) trusted_palm.push_back(c);
+    }
+  if (trusted_palm.size() >= 3) palm = trusted_palm;
   if (palm.size() < 3)
     throw Error(fmt::format("hand IK: {} valid palm joints (wrist, thumb CMC, finger MCPs); at least 3 are needed", palm.size()));
   Eigen::Matrix3Xd src(3, palm.size()), dst(3, palm.size());
@@ -93,14 +97,15 @@ HandIkResult HandIk::fit(const JointPositions& targets) const {
   // 3. Levenberg-Marquardt over translation, rotation and angles.
   std::vector<int> used;
   for (int c = 0; c < canonical::kCount; ++c)
-    if (targets.valid[c]) used.push_back(c);
+    if (targets.valid[c] && settings_.joint_weight[c] > 0) used.push_back(c);
   const int m = 3 * static_cast<int>(used.size());
   RigTransforms world;
   auto residual = [&](const HandPose& p, Eigen::VectorXd& out) {
     k.forward(p, world);
     out.resize(m);
     for (std::size_t i = 0; i < used.size(); ++i)
-      out.segment<3>(3 * i) = world[rig_joint_of_canonical(used[i])].translation() - targets.xyz_mm.col(used[i]);
+      out.segment<3>(3 * i) = std::sqrt(settings_.joint_weight[used[i]]) *
+                              (world[rig_joint_of_canonical(used[i])].translation() - targets.xyz_mm.col(used[i]));
   };
   Eigen::VectorXd res, trial_res, probe;
   residual(pose, res);
@@ -155,14 +160,17 @@ HandIkResult HandIk::fit(const JointPositions& targets) const {
   out.residual_mm.assign(canonical::kCount, -1.0);
   const JointPositions fitted = k.canonical_joints(pose);
   double sum = 0;
-  for (int c : used) {
+  std::vector<int> reported;
+  for (int c = 0; c < canonical::kCount; ++c)
+    if (targets.valid[c]) reported.push_back(c);
+  for (int c : reported) {
     const double e = (fitted.xyz_mm.col(c) - targets.xyz_mm.col(c)).norm();
     out.residual_mm[c] = e;
     sum += e;
     out.max_residual_mm = std::max(out.max_residual_mm, e);
   }
-  out.valid_joints = static_cast<int>(used.size());
-  out.mean_residual_mm = used.empty() ? 0.0 : sum / used.size();
+  out.valid_joints = static_cast<int>(reported.size());
+  out.mean_residual_mm = reported.empty() ? 0.0 : sum / reported.size();
   return out;
 }
 

@@ -14,6 +14,7 @@
 #include "models/hand/hand_kinematics.hpp"
 #include "models/hand/joint_limits.hpp"
 
+#include <array>
 #include <memory>
 #include <vector>
 
@@ -26,6 +27,15 @@ struct HandIkSettings {
   bool fit_global_scale = true;
   bool fit_bone_scales = true;
   double scale_min = 0.6, scale_max = 1.6;  // bounds of the global and per-bone scales
+  // Weight of each canonical joint's residual. Datasets whose wrist annotation sits elsewhere than the
+  // rig's wrist joint (CVAR's lies nearer the forearm) fit better with a low wrist weight; a joint of
+  // weight below 0.5 is also left out of the palm alignment when three other palm joints remain.
+  std::array<double, 21> joint_weight = make_unit_weights();
+  static constexpr std::array<double, 21> make_unit_weights() {
+    std::array<double, 21> w{};
+    for (double& x : w) x = 1.0;
+    return w;
+  }
 };
 
 struct HandIkResult {

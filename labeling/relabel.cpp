@@ -1,0 +1,125 @@
+#include "labeling/relabel.hpp"
+
+#include "datasets/benchmark_layouts.hpp"
+#include "datasets/dataset_registry.hpp"
+#include "datasets/error.hpp"
+#include "labeling/bone_segments.hpp"
+
+#include <fmt/format.h>
+#include <omp.h>
+
+namespace hf {
+
+nlohmann::json RelabelSettings::to_json() const {
+  return {{"ik",
+           {{"max_iterations", ik.max_iterations},
+            {"fit_global_scale", ik.fit_global_scale},
+            {"fit_bone_scales", ik.fit_bone_scales},
+            {"scale_min", ik.scale_min},
+            {"scale_max", ik.scale_max},
+            {"joint_weight", ik.joint_weight}}},
+          {"label", label.to_json()},
+          {"max_frames", max_frames},
+          {"surface_to_joint_depth_mm", surface_to_joint_depth_mm}};
+}
+
+nlohmann::json RelabelSummary::to_json() const {
+  nlohmann::json per_joint = nlohmann::json::object();
+  for (int c = 0; c < canonical::kCount; ++c)
+    per_joint[canonical_layout().joint_name(c)] = joint_residual_count[c] ? joint_residual_sum_mm[c] / joint_residual_count[c] : 0.0;
+  double ik_mean = 0, unl = 0;
+  for (double x : ik_mean_residual_mm) ik_mean += x;
+  for (double x : unlabelled_fraction) unl += x;
+  return {{"frames", frames},
+          {"ik_mean_residual_mm", frames ? ik_mean / frames : 0.0},
+          {"ik_mean_residual_per_joint_mm", per_joint},
+          {"ik_mean_residual_per_frame_mm", ik_mean_residual_mm},
+          {"unlabelled_fraction_of_hand_pixels", stats.unlabelled_fraction()},
+          {"unlabelled_fraction_per_frame", unlabelled_fraction},
+          {"mean_unlabelled_fraction_per_frame", frames ? unl / frames : 0.0},
+          {"disagreement_fraction_of_hand_pixels", stats.disagreement_fraction()},
+          {"pixels",
+           {{"valid", stats.valid},
+            {"hand", stats.hand_pixels()},
+            {"labelled", stats.agree},
+            {"measured_behind_model", stats.measured_behind},
+            {"measured_in_front_of_model", stats.measured_front},
+            {"missed_by_model", stats.missed_hand},
+            {"background", stats.background}}},
+          {"ray_vs_nearest_bone_agreement", nearest_agreement.fraction()},
+          {"ray_vs_nearest_bone_pixels_compared", nearest_agreement.compared},
+          {"rays_cast", rays_cast}};
+}
+
+FrameRelabel relabel_frame(const Frame& frame, HandRenderer& renderer, const HandIk& ik, const RelabelSettings& s) {
+  FrameRelabel out;
+  if (!frame.layout) throw Error(fmt::format("frame '{}': no joint layout", frame.id));
+  try {
+    JointPositions targets = canonical_joints(frame);
+    if (s.surface_to_joint_depth_mm != 0)
+      for (int c = 0; c < targets.size(); ++c)
+        if (targets.valid[c]) targets.xyz_mm.col(c) += s.surface_to_joint_depth_mm * targets.xyz_mm.col(c).normalized();
+    out.ik = ik.fit(targets);
+  } catch (const Error& e) {
+    throw Error(fmt::format("frame '{}': {}", frame.id, e.what()));
+  }
+  renderer.set_pose(out.ik.pose);
+  LabelResult l = label_by_ray_casting(renderer, frame.depth, frame.camera, s.label);
+  std::vector<std::uint8_t> mask(l.outcome.size());
+  for (std::size_t k = 0; k < mask.size(); ++k)
+    mask[k] = l.outcome[k] != PixelOutcome::kInvalid && l.outcome[k] != PixelOutcome::kBackground;
+  const PartLabelImage nearest =
+      label_by_nearest_bone(bone_segments(renderer.rig(), renderer.joint_transforms()), frame.depth, frame.camera, mask);
+  out.nearest_agreement = compare_labels(l.parts, nearest);
+  out.stats = l.stats;
+  out.rays_cast = l.rays_cast;
+  out.frame = frame;
+  out.frame.parts = std::move(l.parts);
+  return out;
+}
+
+RelabelSummary relabel_source(const FrameSource& source, std::shared_ptr<const HandKinematics> kinematics,
+                              const RelabelSettings& s, const std::function<void(FrameRelabel&&)>& sink, Progress* progress) {
+  const HandIk ik(kinematics, JointLimits::anatomical(), s.ik);
+  const std::size_t n = s.max_frames ? std::min(s.max_frames, source.size()) : source.size();
+  std::vector<std::unique_ptr<HandRenderer>> renderers(static_cast<std::size_t>(omp_get_max_threads()));
+  for (auto& r : renderers) r = std::make_unique<HandRenderer>(kinematics);
+  RelabelSummary sum;
+  sum.joint_residual_sum_mm.assign(canonical::kCount, 0.0);
+  sum.joint_residual_count.assign(canonical::kCount, 0);
+  constexpr std::size_t kBatch = 32;
+  std::vector<FrameRelabel> batch(kBatch);
+  for (std::size_t first = 0; first < n; first += kBatch) {
+    const std::size_t count = std::min(kBatch, n - first);
+    std::exception_ptr error;
+#pragma omp parallel for schedule(dynamic, 1)
+    for (std::size_t i = 0; i < count; ++i) {
+      try {
+        batch[i] = relabel_frame(source.load(first + i), *renderers[static_cast<std::size_t>(omp_get_thread_num())], ik, s);
+      } catch (...) {
+#pragma omp critical(hf_relabel_error)
+        if (!error) error = std::current_exception();
+      }
+      if (progress) progress->tick();
+    }
+    if (error) std::rethrow_exception(error);
+    for (std::size_t i = 0; i < count; ++i) {
+      FrameRelabel& f = batch[i];
+      ++sum.frames;
+      sum.ik_mean_residual_mm.push_back(f.ik.mean_residual_mm);
+      sum.unlabelled_fraction.push_back(f.stats.unlabelled_fraction());
+      for (int c = 0; c < canonical::kCount; ++c)
+        if (f.ik.residual_mm[c] >= 0) {
+          sum.joint_residual_sum_mm[c] += f.ik.residual_mm[c];
+          ++sum.joint_residual_count[c];
+        }
+      sum.stats += f.stats;
+      sum.rays_cast += f.rays_cast;
+      sum.nearest_agreement += f.nearest_agreement;
+      if (sink) sink(std::move(f));
+    }
+  }
+  return sum;
+}
+
+}  // namespace hf

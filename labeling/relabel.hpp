@@ -1,0 +1,59 @@
+#pragma once
+// Relabelling annotated frames (any FrameSource): fit the rig to each frame's joints by IK, label
+// every valid pixel by ray casting (part_labeler.hpp), compare with the nearest-bone baseline, and
+// optionally write the labelled frames as a dataset pack (the source's joints and layout, the
+// fitted pose, the part labels).
+#include "datasets/dataset_pack.hpp"
+#include "datasets/frame.hpp"
+#include "datasets/progress.hpp"
+#include "labeling/nearest_bone_labeler.hpp"
+#include "labeling/part_labeler.hpp"
+#include "models/hand/hand_ik.hpp"
+
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <vector>
+
+namespace hf {
+
+struct RelabelSettings {
+  HandIkSettings ik;
+  PartLabelSettings label;
+  std::size_t max_frames = 0;  // 0: all
+  // Annotations that mark joints on the visible skin (depth read off the depth map, as CVAR's appear
+  // to) lie in front of the bones the rig's joints sit on: each annotated joint is moved this far away
+  // from the camera along its viewing ray before fitting. 0 for annotations of joint centres.
+  double surface_to_joint_depth_mm = 0.0;
+  nlohmann::json to_json() const;
+};
+
+struct FrameRelabel {
+  Frame frame;  // with parts
+  HandIkResult ik;
+  LabelStats stats;
+  LabelAgreement nearest_agreement;  // ray-cast vs nearest-bone labels of the same frame
+  std::size_t rays_cast = 0;
+};
+
+struct RelabelSummary {
+  std::size_t frames = 0;
+  std::vector<double> ik_mean_residual_mm;   // per frame
+  std::vector<double> unlabelled_fraction;   // per frame, of its hand pixels
+  std::vector<double> joint_residual_sum_mm; // per canonical joint, summed over frames where valid
+  std::vector<std::size_t> joint_residual_count;
+  LabelStats stats;
+  LabelAgreement nearest_agreement;
+  std::size_t rays_cast = 0;
+  nlohmann::json to_json() const;
+};
+
+// Relabels one frame with `renderer` (one per thread). Throws hf::Error naming the frame when its
+// joints cannot be fitted.
+FrameRelabel relabel_frame(const Frame& frame, HandRenderer& renderer, const HandIk& ik, const RelabelSettings& settings);
+
+// Relabels every frame of `source` in parallel batches; frames reach `sink` (may be empty) in order.
+RelabelSummary relabel_source(const FrameSource& source, std::shared_ptr<const HandKinematics> kinematics,
+                              const RelabelSettings& settings, const std::function<void(FrameRelabel&&)>& sink,
+                              Progress* progress = nullptr);
+
+}  // namespace hf

@@ -255,14 +255,7 @@ void DatasetPackWriter::commit() {
   h5::write_attribute(root, "format", std::string(kPackFormat));
   h5::write_attribute(root, "format_version", std::int64_t{kPackFormatVersion});
   h5::write_attribute(root, "joint_layout", m.header.joint_layout);
-  h5::write_attribute(root, "camera_name", c.name);
-  h5::write_attribute(root, "camera_fx_px", c.fx_px);
-  h5::write_attribute(root, "camera_fy_px", c.fy_px);
-  h5::write_attribute(root, "camera_cx_px", c.cx_px);
-  h5::write_attribute(root, "camera_cy_px", c.cy_px);
-  h5::write_attribute(root, "camera_width_px", std::int64_t{c.width_px});
-  h5::write_attribute(root, "camera_height_px", std::int64_t{c.height_px});
-  h5::write_attribute(root, "camera_y_up", std::int64_t{c.y_up ? 1 : 0});
+  h5::write_camera(root, c);
   h5::write_attribute(root, "frame_count", static_cast<std::int64_t>(m.count));
   h5::write_provenance(root, m.header.provenance);
   root.close();
@@ -334,15 +327,8 @@ DatasetPack::DatasetPack(const std::filesystem::path& path) : impl_(std::make_un
     if (version != kPackFormatVersion)
       throw Error(fmt::format("{}: pack format version {} is not supported (this build reads version {})", where,
                               version, kPackFormatVersion));
-    Camera& c = m.header.camera;
-    c.name = h5::read_string_attribute(root, "camera_name", where);
-    c.fx_px = h5::read_double_attribute(root, "camera_fx_px", where);
-    c.fy_px = h5::read_double_attribute(root, "camera_fy_px", where);
-    c.cx_px = h5::read_double_attribute(root, "camera_cx_px", where);
-    c.cy_px = h5::read_double_attribute(root, "camera_cy_px", where);
-    c.width_px = static_cast<int>(h5::read_int_attribute(root, "camera_width_px", where));
-    c.height_px = static_cast<int>(h5::read_int_attribute(root, "camera_height_px", where));
-    c.y_up = h5::read_int_attribute(root, "camera_y_up", where) != 0;
+    m.header.camera = h5::read_camera(root, where);
+    const Camera& c = m.header.camera;
     m.header.joint_layout = h5::read_string_attribute(root, "joint_layout", where);
     m.header.provenance = h5::read_provenance(root, where);
     m.joints = &benchmark_joints(m.header.joint_layout);

@@ -2,6 +2,7 @@
 // Small helpers over the HDF5 C++ API shared by dataset packs and model files: atomic creation
 // (write to a temporary name, rename on commit), string and scalar attributes, and chunked,
 // compressed datasets. Errors become hf::Error naming the file and the object.
+#include "datasets/camera.hpp"
 #include "datasets/provenance.hpp"
 
 #include <H5Cpp.h>
@@ -44,6 +45,11 @@ std::int64_t read_int_attribute(const H5::H5Object& obj, const std::string& name
 // Provenance as attributes tool, version, git_revision, seed and config (JSON text).
 void write_provenance(H5::H5Object& obj, const Provenance& p);
 Provenance read_provenance(const H5::H5Object& obj, const std::string& where);
+
+// Camera as attributes camera_name, camera_fx_px, camera_fy_px, camera_cx_px, camera_cy_px,
+// camera_width_px, camera_height_px, camera_y_up (the same names in packs, predictions and models).
+void write_camera(H5::H5Object& obj, const Camera& camera);
+Camera read_camera(const H5::H5Object& obj, const std::string& where);
 
 // 1-D or N-D dataset of a fixed type, deflate-compressed with the given chunk shape (empty chunk =
 // contiguous).

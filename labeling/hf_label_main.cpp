@@ -271,6 +271,8 @@ int main(int argc, char** argv) {
       fmt::print("\n{:<48} {:>12.1f}  (target {})\n", "synthetic frames/s (pose+skin+refit+render+noise)",
                  sy["frames_per_second"].get<double>(), sy["target_frames_per_second"].get<int>());
       fmt::print("{:<48} {:>12.1f}\n", "rays per synthetic frame", sy["rays_per_frame"].get<double>());
+      fmt::print("{:<48} {:>12.3f}\n", "one thread: generate ms/frame", sy["one_thread_generate_ms_per_frame"].get<double>());
+      fmt::print("{:<48} {:>12.3f}\n", "one thread: render (ray casting) ms/frame", sy["one_thread_render_ms_per_frame"].get<double>());
       fmt::print("{:<48} {:>11.1f}%\n", "time beyond ray casting", 100.0 * sy["overhead_beyond_ray_casting_share"].get<double>());
       if (j.contains("relabel")) {
         const auto& rl = j["relabel"];

@@ -74,14 +74,34 @@ nlohmann::json run_label_bench(const LabelBenchSettings& s, const FrameSource* r
       for (std::uint8_t l : f.frame.parts->labels) hand_pixels += l < kLabelledPartCount;
     }
     const double t = seconds_since(t0);
-    // Ray-casting time of the same rays at the single-thread packet16 rate, spread over the threads.
-    const double ray_rate = out["raw_rays_one_thread"]["packet16_hand_box"]["rays_per_second"].get<double>() * threads;
-    const double ray_share = std::min(1.0, (rays / ray_rate) / t);
+    // The share of ray casting, measured on one thread over the first frames: the whole generate()
+    // against the render() call alone (block culling, packet set-up and Embree traversal) on the same
+    // poses.
+    const std::size_t probe = std::min<std::size_t>(s.synth_frames, 400);
+    HandRenderer& r0 = *renderers[0];
+    double t_generate = 0, t_render = 0;
+    {
+      const auto g0 = std::chrono::steady_clock::now();
+      for (std::size_t i = 0; i < probe; ++i) gen.generate(i, r0);
+      t_generate = seconds_since(g0);
+      RenderSettings rs;
+      rs.packet_width = synth.packet_width;
+      rs.normals = true;
+      for (std::size_t i = 0; i < probe; ++i) {
+        const SyntheticFrame f = gen.generate(i, r0);  // poses the renderer with frame i's pose
+        const auto r1 = std::chrono::steady_clock::now();
+        const RenderedFrame rf = r0.render(gen.camera(), rs);
+        t_render += seconds_since(r1);
+      }
+    }
+    const double ray_share = std::min(1.0, t_render / t_generate);
     out["synthetic"] = {{"frames", s.synth_frames},
                         {"frames_per_second", s.synth_frames / t},
                         {"rays_per_frame", static_cast<double>(rays) / s.synth_frames},
                         {"labelled_pixels_per_frame", static_cast<double>(hand_pixels) / s.synth_frames},
                         {"ray_casting_share_of_time", ray_share},
+                        {"one_thread_generate_ms_per_frame", 1e3 * t_generate / probe},
+                        {"one_thread_render_ms_per_frame", 1e3 * t_render / probe},
                         {"overhead_beyond_ray_casting_share", 1.0 - ray_share},
                         {"target_frames_per_second", 2000}};
   }

@@ -35,8 +35,27 @@ struct Context {
   }
 };
 
-FingertipCandidate evaluate(const Context& c, int tip, int defect_far, int defect_other) {
+// A hull vertex sits on a corner of the fingertip; the tip proper is the contour point farthest
+// from the palm centre within +/-refine_arc_mm of it.
+int refine_tip(const Context& c, int i) {
+  int best = i;
+  float best_d = (c.contour.xyz_mm(i) - c.palm.center_mm).norm();
+  for (int step : {-1, +1}) {
+    const int end = c.contour.walk(i, step, c.s.refine_arc_mm);
+    for (int j = i; j != end; j = c.contour.wrap(j + step)) {
+      const float d = (c.contour.xyz_mm(j) - c.palm.center_mm).norm();
+      if (d > best_d) {
+        best_d = d;
+        best = j;
+      }
+    }
+  }
+  return best;
+}
+
+FingertipCandidate evaluate(const Context& c, int hull_vertex, int defect_far, int defect_other) {
   FingertipCandidate k;
+  const int tip = refine_tip(c, hull_vertex);
   k.contour_index = tip;
   k.defect_index = defect_far;
   const Eigen::Vector3f& t = c.contour.xyz_mm(tip);

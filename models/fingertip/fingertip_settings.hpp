@@ -27,8 +27,10 @@ struct BlobSettings {
   int seed_rows_px = 4;             // seeds: valid pixels in the bottom rows (egocentric wrist)
   double max_depth_jump_mm = 25;    // flood fill stops at larger steps between 8-neighbours
   double max_depth_mm = 1500;       // farther pixels are background
-  double min_area_m2 = 0.01;        // the paper's surface-area window for a hand cluster
-  double max_area_m2 = 0.02;
+  // The paper's window is 0.01-0.02 m^2; CVAR's hands with 250 mm of arm measure 0.022-0.031 m^2
+  // (P1, P3), so the default window is widened to hold them.
+  double min_area_m2 = 0.012;
+  double max_area_m2 = 0.040;
   double max_arm_length_mm = 250;   // pixels farther than this from the blob's far end are cut (forearm)
   int min_pixels = 200;
 };
@@ -46,20 +48,22 @@ struct WristSettings {
 
 struct FingertipSettings {
   int median_window_px = 5;                  // median filter on the contour depth
-  double min_finger_length_mm = 25;          // tip to defect point
-  double max_finger_length_mm = 115;
-  double min_defect_to_palm_mm = 15;         // defect point to palm centre
-  double max_defect_to_palm_mm = 95;
-  double max_tip_slope_deg = 60;             // angle between palm->tip and defect->tip
-  double max_defect_angle_deg = 100;         // angle at the defect point between its two edges
-  double local_curvature_mm = 15;            // arc length either side for the local curvature
-  double max_local_angle_deg = 95;           // tip angle over +/-local_curvature_mm
-  double nonlocal_curvature_mm = 30;         // arc length either side for the non-local curvature
-  double max_nonlocal_angle_deg = 80;
-  double min_tip_to_palm_ratio = 1.6;        // tip farther than this many palm radii
+  double min_finger_length_mm = 20;          // tip to defect point
+  double max_finger_length_mm = 140;
+  double min_defect_to_palm_mm = 60;         // defect point to palm centre
+  double max_defect_to_palm_mm = 185;
+  double max_tip_slope_deg = 90;             // angle between palm->tip and defect->tip
+  double max_defect_angle_deg = 150;         // angle at the defect point between its two edges
+  double local_curvature_mm = 25;            // arc length either side for the local curvature
+  double max_local_angle_deg = 130;           // tip angle over +/-local_curvature_mm
+  double nonlocal_curvature_mm = 50;         // arc length either side for the non-local curvature
+  double max_nonlocal_angle_deg = 115;
+  double min_tip_to_palm_ratio = 2.0;        // tip farther than this many palm radii
   double min_angle_from_arm_deg = 60;        // palm->tip at least this far from palm->arm
+  double refine_arc_mm = 12;                 // a hull vertex moves to the farthest-from-palm point this near
   double merge_distance_mm = 18;             // candidates closer than this are one fingertip
-  double tip_inset_mm = 6;                   // the 3D tip is taken this far inside the contour
+  double tip_inset_mm = 14;                  // the 3D tip is taken this far inside the contour ...
+  double tip_depth_offset_mm = 3;            // ... and this far behind the surface (phalanx centre)
   // One-finger special case: farthest hull point, curvature over +/-0.05 m, width 1.5-2.1 cm.
   double one_finger_curvature_mm = 50;
   double one_finger_max_angle_deg = 60;

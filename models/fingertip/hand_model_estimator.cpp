@@ -23,22 +23,34 @@ Keypoint keypoint_at(const Eigen::Vector3f& xyz, const cv::Point& px) {
   return k;
 }
 
-// The fingertip's 3D point is taken `tip_inset_mm` inside the silhouette, towards the palm centre:
-// the contour pixel itself lies on the finger's rim, where depths mix finger and background.
+// The fingertip's 3D point is taken `tip_inset_mm` inside the silhouette, towards the palm centre,
+// and `tip_depth_offset_mm` behind the surface along the viewing ray: the contour pixel lies on the
+// finger's rim, where depths mix finger and background, while annotated tips (CVAR's joint.txt) sit
+// at the centre of the fingertip's last phalanx.
+Keypoint push_behind(Keypoint k, double offset_mm) {
+  if (!k.valid || offset_mm == 0) return k;
+  k.xyz_mm += k.xyz_mm.normalized() * offset_mm;
+  return k;
+}
+
 Keypoint inset_tip(int index, const ContourPoints& contour, const PalmCircle& palm, const HandBlob& blob,
-                   const PixelCloud& cloud, const Camera& camera, double inset_mm) {
+                   const PixelCloud& cloud, const Camera& camera, const FingertipSettings& s) {
+  (void)palm;
   const cv::Point tip = contour.pixel(index);
   Keypoint k = keypoint_at(contour.xyz_mm(index), tip);
   const double d = contour.depth_mm(index);
-  if (inset_mm <= 0 || d <= 0) return k;
-  const cv::Point2d dir = cv::Point2d(palm.center_px) - cv::Point2d(tip);
+  if (s.tip_inset_mm <= 0 || d <= 0) return k;
+  // Into the finger along its axis: towards the midpoint of the contour points either side.
+  const cv::Point2d mid = 0.5 * (cv::Point2d(contour.pixel(contour.walk(index, -1, s.local_curvature_mm))) +
+                                 cv::Point2d(contour.pixel(contour.walk(index, +1, s.local_curvature_mm))));
+  const cv::Point2d dir = mid - cv::Point2d(tip);
   const double len = std::hypot(dir.x, dir.y);
   if (len <= 0) return k;
-  const double inset_px = inset_mm * camera.fx_px / d;
+  const double inset_px = s.tip_inset_mm * camera.fx_px / d;
   const cv::Point p(static_cast<int>(std::lround(tip.x + dir.x / len * inset_px)),
                     static_cast<int>(std::lround(tip.y + dir.y / len * inset_px)));
   if (!cloud.ok(p.x, p.y) || !blob.mask.at<std::uint8_t>(p.y, p.x)) return k;
-  return keypoint_at(cloud.at(p.x, p.y), p);
+  return push_behind(keypoint_at(cloud.at(p.x, p.y), p), s.tip_depth_offset_mm);
 }
 
 }  // namespace
@@ -120,13 +132,14 @@ HandModel HandModelEstimator::estimate(const DepthImage& depth, const Camera& ca
   for (const auto& c : tips.candidates) {
     if (c.contour_index < 0) continue;
     if (c.accepted) ++model.report.candidates_accepted;
-    model.report.candidate_records.push_back({contour.xyz_mm(c.contour_index).cast<double>(), c.accepted, c.rejected_by, c.features});
+    const Keypoint at = inset_tip(c.contour_index, contour, palm, blob, cloud, camera, settings_.fingertips);
+    model.report.candidate_records.push_back({at.xyz_mm, c.accepted, c.rejected_by, c.features});
   }
   model.one_finger_case = tips.one_finger_case;
   for (int i : tips.fingertips) {
     if (model.detected_fingertips >= HandModel::kFingertips) break;
     model.fingertips[model.detected_fingertips++] =
-        inset_tip(i, contour, palm, blob, cloud, camera, settings_.fingertips.tip_inset_mm);
+        inset_tip(i, contour, palm, blob, cloud, camera, settings_.fingertips);
   }
   return model;
 }

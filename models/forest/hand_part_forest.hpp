@@ -15,6 +15,14 @@
 
 namespace hf::forest {
 
+// One split node packed into 28 bytes for traversal: the SoA tables are what is stored and
+// compared, this copy puts everything a node test reads into one cache line.
+struct PackedSplit {
+  DepthDifferenceFeature feature;
+  float threshold_mm;
+  NodeRef left, right;
+};
+
 struct HandPartForest {
   RdfSettings settings;
   std::vector<TreeTable<DepthDifferenceFeature>> trees;
@@ -28,23 +36,38 @@ struct HandPartForest {
   int class_count() const { return settings.class_count(); }
   std::size_t leaf_count() const { return leaf_posterior.size() / static_cast<std::size_t>(class_count()); }
 
+  // Builds the packed traversal copy of the trees; the trainer and the loader call it, and it must
+  // be called again after editing `trees`.
+  void prepare_inference();
+
   // The shared-table leaf that tree t reaches at foreground pixel (x, y) of `image`.
   std::int32_t leaf_at(std::size_t tree, const ProbeImage& image, int x, int y) const {
     const float d = image.at(x, y);
-    return leaf_offset[tree] + trees[tree].find_leaf([&](const DepthDifferenceFeature& f) {
-             return depth_difference_mm(f, image, x, y, d);
-           });
+    if (packed_.size() != trees.size())
+      return leaf_offset[tree] + trees[tree].find_leaf([&](const DepthDifferenceFeature& f) {
+               return depth_difference_mm(f, image, x, y, d);
+             });
+    const PackedSplit* nodes = packed_[tree].data();
+    NodeRef n = trees[tree].root;
+    while (n >= 0) {
+      const PackedSplit& p = nodes[n];
+      n = depth_difference_mm(p.feature, image, x, y, d) < p.threshold_mm ? p.left : p.right;
+    }
+    return leaf_offset[tree] + leaf_of_ref(n);
   }
   // Eq. (4) of Shotton et al.: P(c | I, x) = 1/T sum_t P_t(c | I, x), written to out[class_count].
   void posterior(const ProbeImage& image, int x, int y, float* out) const;
   // Eq. (5): the most probable class (lowest label on ties).
   static int argmax(const float* posterior, int class_count);
 
-  // Bytes held by the trees and the leaf table (what loading the model costs).
+  // Bytes held by the trees, their packed copy and the leaf table (what loading the model costs).
   std::size_t memory_bytes() const;
   bool operator==(const HandPartForest& o) const {
     return trees == o.trees && leaf_offset == o.leaf_offset && leaf_posterior == o.leaf_posterior;
   }
+
+ private:
+  std::vector<std::vector<PackedSplit>> packed_;
 };
 
 }  // namespace hf::forest

@@ -169,6 +169,7 @@ HandPartForest load_hand_part_forest(const std::filesystem::path& path) {
       forest.levels[t].push_back({m.at("depth"), m.at("nodes"), m.at("splits"), m.at("leaves"), m.at("samples"),
                                   m.at("mean_entropy_bits"), m.at("mean_gain_bits")});
     }
+    forest.prepare_inference();
   } catch (const H5::Exception& e) {
     throw Error(fmt::format("{}: cannot read model ({})", where, e.getDetailMsg()));
   } catch (const nlohmann::json::exception& e) {

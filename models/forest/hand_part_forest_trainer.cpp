@@ -56,6 +56,7 @@ HandPartForest train_hand_part_forest(const PixelTrainingSet& set, const RdfSett
     forest.levels.push_back(std::move(tree.levels));
   }
   forest.joints.fit(set.part_centres, set.canonical_joints);
+  forest.prepare_inference();
   if (report) {
     report->images = n_images;
     report->samples = set.sample_count();

@@ -89,6 +89,15 @@ TEST(HandPartForest, LearnsToyPartsFromDepthDifferences) {
     train_m.add(set.label[k], HandPartForest::argmax(p.data(), forest.class_count()));
   }
   EXPECT_GE(train_m.mean_class_accuracy(), 0.98);
+  // The packed traversal copy reaches the same leaves as the stored tables.
+  for (std::size_t k = 0; k < set.sample_count(); k += 7)
+    for (std::size_t t = 0; t < forest.trees.size(); ++t) {
+      const ProbeImage& im = set.images[set.image_of[k]];
+      const float d = im.at(set.x_px[k], set.y_px[k]);
+      const std::int32_t soa = forest.trees[t].find_leaf(
+          [&](const DepthDifferenceFeature& f) { return depth_difference_mm(f, im, set.x_px[k], set.y_px[k], d); });
+      ASSERT_EQ(forest.leaf_at(t, im, set.x_px[k], set.y_px[k]), forest.leaf_offset[t] + soa);
+    }
   // Held-out frames of another seed: every hand pixel labelled, nearly all right.
   ConfusionMatrix m(forest.class_count());
   for (std::size_t i = 0; i < test.size(); ++i) {

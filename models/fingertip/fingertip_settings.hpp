@@ -49,8 +49,8 @@ struct WristSettings {
 struct FingertipSettings {
   int median_window_px = 5;                  // median filter on the contour depth
   double min_finger_length_mm = 20;          // tip to defect point
-  double max_finger_length_mm = 140;
-  double min_defect_to_palm_mm = 60;         // defect point to palm centre
+  double max_finger_length_mm = 160;
+  double min_defect_to_palm_mm = 45;         // defect point to palm centre
   double max_defect_to_palm_mm = 185;
   double max_tip_slope_deg = 90;             // angle between palm->tip and defect->tip
   double max_defect_angle_deg = 150;         // angle at the defect point between its two edges

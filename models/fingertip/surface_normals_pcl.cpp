@@ -18,7 +18,8 @@ NormalGrid compute_normals_pcl_integral(const PixelCloud& cloud, const PlaneSett
   pc->is_dense = false;
   pcl::IntegralImageNormalEstimation<pcl::PointXYZ, pcl::Normal> ne;
   ne.setNormalEstimationMethod(ne.AVERAGE_3D_GRADIENT);
-  ne.setMaxDepthChangeFactor(static_cast<float>(settings.max_depth_jump_mm));
+  // PCL compares neighbouring depths in the cloud's units (mm here) when it decides where a surface ends.
+  ne.setMaxDepthChangeFactor(static_cast<float>(settings.region_max_offset_mm));
   ne.setNormalSmoothingSize(static_cast<float>(2 * settings.normal_step_px));
   ne.setInputCloud(pc);
   pcl::PointCloud<pcl::Normal> normals;

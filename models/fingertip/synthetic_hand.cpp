@@ -42,7 +42,7 @@ SyntheticHand add_synthetic_hand(DepthScene scene, const SyntheticHandPose& pose
     if (pose.extended[f]) {
       const Eigen::Vector3d tip = base + dir * (g.length * s);
       hand.scene.add_capsule(base, tip, g.radius * s);
-      hand.extended_tips_mm.push_back(tip + dir * (g.radius * s));
+      hand.extended_tips_mm.push_back(tip);
     } else {
       // Folded onto the palm: a short capsule in front of the palm, pointing back to the wrist.
       const Eigen::Vector3d knuckle = base - dir * (6 * s) + Eigen::Vector3d(0, 0, -8 * s);

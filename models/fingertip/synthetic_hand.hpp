@@ -22,7 +22,8 @@ struct SyntheticHandPose {
 
 struct SyntheticHand {
   DepthScene scene;
-  std::vector<Eigen::Vector3d> extended_tips_mm;  // the tip point (capsule end + radius) of each extended finger
+  std::vector<Eigen::Vector3d> extended_tips_mm;  // centre of each extended finger's tip sphere (the capsule end),
+                                                  // where CVAR's joint.txt puts a fingertip
   Eigen::Vector3d palm_center_mm;                 // centre of the palm's front surface
   double palm_front_z_mm = 0;
 };

@@ -1,2 +1,3 @@
 add_subdirectory(hand)
 add_subdirectory(forest)
+add_subdirectory(fingertip)

@@ -1,0 +1,3 @@
+handforge_test(hf_fingertip_tests
+  SOURCES test_stages.cpp test_classifier_and_io.cpp test_cvar_fingertips.cpp
+  LIBS hf_fingertip hf_loaders)

@@ -1,0 +1,184 @@
+// The blob SVR, its model file, the settings file and the tracker.
+#include "datasets/error.hpp"
+#include "models/fingertip/blob_training_set.hpp"
+#include "models/fingertip/fingertip_tracker.hpp"
+#include "models/fingertip/hand_model_estimator.hpp"
+#include "models/fingertip/synthetic_hand.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <gtest/gtest.h>
+#include <random>
+
+namespace hf::fingertip {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path temp_path(const std::string& name) { return fs::temp_directory_path() / ("hf_fingertip_test_" + name); }
+
+BlobClassifier small_classifier(std::uint64_t seed) {
+  const HandModelEstimator est{EstimatorSettings{}};
+  std::vector<LabelledFeature> samples;
+  add_synthetic_blobs(cvar_camera(), 40, 40, seed, est, samples);
+  return BlobClassifier::train(samples, SvrParameters{}, 48, 7.5, Provenance{"test", "", "", seed, {}});
+}
+
+TEST(BlobClassifier, RejectsUnseenNonHandBlobsAndKeepsUnseenHands) {
+  const BlobClassifier clf = small_classifier(7);
+  const HandModelEstimator est{EstimatorSettings{}};
+  std::vector<LabelledFeature> held_out;
+  add_synthetic_blobs(cvar_camera(), 15, 40, 12345, est, held_out);  // another seed: unseen scenes
+  int hands = 0, hands_kept = 0, others = 0, others_rejected = 0;
+  for (const auto& x : held_out) {
+    const bool kept = clf.confidence(x.feature) >= ClassifierSettings{}.confidence_threshold;
+    if (x.is_hand) {
+      ++hands;
+      hands_kept += kept;
+    } else {
+      ++others;
+      others_rejected += !kept;
+    }
+  }
+  ASSERT_GT(hands, 10);
+  ASSERT_GT(others, 5);
+  EXPECT_GE(hands_kept, hands * 8 / 10);
+  EXPECT_GE(others_rejected, others * 8 / 10);
+}
+
+TEST(BlobClassifier, EstimatorWithTheClassifierRejectsAForearmAlone) {
+  std::optional<BlobClassifier> clf = small_classifier(7);
+  const HandModelEstimator with(EstimatorSettings{}, clf), without{EstimatorSettings{}};
+  DepthScene scene(cvar_camera());
+  scene.add_capsule({10, -30, 480}, {0, 300, 390}, 30);  // forearm ending in a stump
+  const DepthImage depth = scene.render();
+  const HandModel a = without.estimate(depth, cvar_camera());
+  const HandModel b = with.estimate(depth, cvar_camera());
+  ASSERT_EQ(a.report.blobs_in_area_window, 1);  // stage 2 alone takes it
+  EXPECT_FALSE(b.found);
+  ASSERT_EQ(b.report.blob_confidences.size(), 1u);
+  EXPECT_LT(b.report.blob_confidences[0], ClassifierSettings{}.confidence_threshold);
+}
+
+TEST(BlobClassifier, ModelFileRoundTripGivesTheSameConfidences) {
+  const BlobClassifier clf = small_classifier(3);
+  const fs::path path = temp_path("svr.h5");
+  clf.save(path);
+  EXPECT_FALSE(fs::exists(fs::path(path.string() + ".tmp")));
+  const BlobClassifier back = BlobClassifier::load(path);
+  EXPECT_EQ(back.provenance().seed, 3u);
+  EXPECT_EQ(back.hand_samples(), clf.hand_samples());
+  std::mt19937_64 rng(5);
+  const HandModelEstimator est{EstimatorSettings{}};
+  for (const auto& b : est.blob_features(make_synthetic_hand(cvar_camera(), random_hand_pose(rng)).scene.render(), cvar_camera()))
+    EXPECT_DOUBLE_EQ(back.confidence(b.feature), clf.confidence(b.feature));
+  fs::remove(path);
+}
+
+TEST(BlobClassifier, SameSeedGivesTheSameModelBytes) {
+  const fs::path a = temp_path("a.h5"), b = temp_path("b.h5");
+  small_classifier(9).save(a);
+  small_classifier(9).save(b);
+  std::ifstream fa(a, std::ios::binary), fb(b, std::ios::binary);
+  const std::string sa((std::istreambuf_iterator<char>(fa)), {}), sb((std::istreambuf_iterator<char>(fb)), {});
+  EXPECT_FALSE(sa.empty());
+  EXPECT_EQ(sa, sb);
+  fs::remove(a);
+  fs::remove(b);
+}
+
+TEST(BlobClassifier, ErrorsNameTheProblem) {
+  EXPECT_THROW(BlobClassifier::train({}, SvrParameters{}, 48, 7.5, {}), Error);
+  std::vector<LabelledFeature> one_class{{std::vector<float>(48, 1.0f), true}, {std::vector<float>(48, 2.0f), true}};
+  try {
+    BlobClassifier::train(one_class, SvrParameters{}, 48, 7.5, {});
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("both classes"), std::string::npos);
+  }
+  const fs::path junk = temp_path("junk.h5");
+  std::ofstream(junk) << "not hdf5";
+  try {
+    BlobClassifier::load(junk);
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find(junk.string()), std::string::npos);
+  }
+  fs::remove(junk);
+}
+
+TEST(Settings, TomlOverridesAndJsonRoundTrip) {
+  const fs::path path = temp_path("settings.toml");
+  std::ofstream(path) << "[blobs]\nmax_area_m2 = 0.05\n[fingertips]\nmax_fingertips = 3\n";
+  const EstimatorSettings s = EstimatorSettings::from_toml_file(path);
+  EXPECT_DOUBLE_EQ(s.blobs.max_area_m2, 0.05);
+  EXPECT_EQ(s.fingertips.max_fingertips, 3);
+  EXPECT_DOUBLE_EQ(s.planes.min_plane_area_m2, EstimatorSettings{}.planes.min_plane_area_m2);
+  const EstimatorSettings back = EstimatorSettings::from_json(s.to_json(), "round trip");
+  EXPECT_EQ(back.to_json(), s.to_json());
+  fs::remove(path);
+}
+
+TEST(Settings, UnknownKeysAndBadValuesAreErrorsNamingFileAndKey) {
+  const fs::path path = temp_path("bad.toml");
+  std::ofstream(path) << "[fingertips]\nmax_fingertip = 3\n";
+  try {
+    EstimatorSettings::from_toml_file(path);
+    FAIL();
+  } catch (const Error& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find(path.string()), std::string::npos);
+    EXPECT_NE(m.find("fingertips.max_fingertip"), std::string::npos);
+  }
+  std::ofstream(path) << "[planes]\nnormal_method = \"ransac\"\n";
+  EXPECT_THROW(EstimatorSettings::from_toml_file(path), Error);
+  std::ofstream(path) << "[blobs]\nmax_area_m2 = \"big\"\n";
+  EXPECT_THROW(EstimatorSettings::from_toml_file(path), Error);
+  std::ofstream(path) << "[blobs\n";
+  EXPECT_THROW(EstimatorSettings::from_toml_file(path), Error);
+  fs::remove(path);
+}
+
+// Known limitation: with PCL's smoothed normals the hand resting on the wall is removed with it
+// in this scene (see models/fingertip/README.md), so only the wall is asserted here.
+TEST(Settings, PclIntegralNormalsAlsoFindTheWall) {
+  EstimatorSettings s;
+  s.planes.normal_method = "pcl_integral";
+  std::mt19937_64 rng(4);
+  const DepthImage d = make_benchmark_scene(cvar_camera(), "hand+clutter+plane", rng);
+  const HandModel m = HandModelEstimator(s).estimate(d, cvar_camera());
+  EXPECT_GE(m.report.planes_removed, 1);
+  EXPECT_GT(m.report.plane_pixels_removed, 20000u);
+}
+
+TEST(Tracker, HoldsAnOccludedTipThenDropsIt) {
+  TrackerSettings ts;
+  ts.max_missed_frames = 2;
+  FingertipTracker tracker(ts);
+  auto frame = [](std::vector<Eigen::Vector3d> tips) {
+    HandModel m;
+    m.found = true;
+    for (const auto& t : tips) {
+      m.fingertips[m.detected_fingertips].xyz_mm = t;
+      m.fingertips[m.detected_fingertips++].valid = true;
+    }
+    return m;
+  };
+  HandModel a = frame({{0, 0, 500}, {30, 0, 500}});
+  tracker.update(a);
+  HandModel b = frame({{2, 1, 500}});  // the second tip is occluded
+  tracker.update(b);
+  ASSERT_TRUE(b.fingertips[1].valid);
+  EXPECT_TRUE(b.fingertips[1].held);
+  EXPECT_NEAR((b.fingertips[1].xyz_mm - Eigen::Vector3d(30, 0, 500)).norm(), 0.0, 1e-9);
+  EXPECT_EQ(b.detected_fingertips_mm().size(), 1u);  // held tips are not detections
+  HandModel c = frame({{3, 1, 500}});
+  tracker.update(c);
+  EXPECT_TRUE(c.fingertips[1].held);
+  HandModel d = frame({{3, 1, 500}});
+  tracker.update(d);
+  EXPECT_FALSE(d.fingertips[1].valid);  // missed three frames: dropped
+}
+
+}  // namespace
+}  // namespace hf::fingertip

@@ -18,6 +18,8 @@ std::mutex& hdf5_mutex() {
   return m;
 }
 
+constexpr int kDeflateLevel = 4;
+
 // An extendible [0, dims...] dataset appended to one row at a time.
 class RowAppender {
  public:
@@ -36,7 +38,7 @@ class RowAppender {
     props.setChunk(static_cast<int>(chunk.size()), chunk.data());
     if (compress) {
       props.setShuffle();
-      props.setDeflate(4);
+      props.setDeflate(kDeflateLevel);
     }
     H5::DataSpace space(static_cast<int>(dims.size()), dims.data(), max.data());
     ds_ = g.createDataSet(name, type, space, props);
@@ -53,6 +55,19 @@ class RowAppender {
     file_space.selectHyperslab(H5S_SELECT_SET, count.data(), offset.data());
     H5::DataSpace mem_space(static_cast<int>(count.size()), count.data());
     ds_.write(row, type_, mem_space, file_space);
+    ++rows_;
+  }
+  // Appends one row whose chunk the caller already filtered (shuffle + deflate, as the dataset's
+  // pipeline would): H5Dwrite_chunk stores the bytes as they are.
+  void append_chunk(const std::vector<std::uint8_t>& stored) {
+    std::vector<hsize_t> size = {rows_ + 1}, offset = {rows_};
+    for (hsize_t d : row_dims_) {
+      size.push_back(d);
+      offset.push_back(0);
+    }
+    ds_.extend(size.data());
+    if (H5Dwrite_chunk(ds_.getId(), H5P_DEFAULT, 0, offset.data(), stored.size(), stored.data()) < 0)
+      throw H5::Exception("H5Dwrite_chunk");
     ++rows_;
   }
   H5::DataSet& dataset() { return ds_; }
@@ -135,6 +150,20 @@ class FrameChunks {
   Mode direct_ = kNone;
 };
 
+// The stored form of an image chunk under the pack's pipeline: byte shuffle, then deflate.
+std::vector<std::uint8_t> filter_chunk(const void* data, std::size_t elements, std::size_t element_size) {
+  const auto* src = static_cast<const std::uint8_t*>(data);
+  std::vector<std::uint8_t> shuffled(elements * element_size);
+  for (std::size_t b = 0; b < element_size; ++b)
+    for (std::size_t k = 0; k < elements; ++k) shuffled[b * elements + k] = src[k * element_size + b];
+  uLongf len = compressBound(shuffled.size());
+  std::vector<std::uint8_t> out(len);
+  if (compress2(out.data(), &len, shuffled.data(), shuffled.size(), kDeflateLevel) != Z_OK)
+    throw Error("pack: zlib could not compress a frame");
+  out.resize(len);
+  return out;
+}
+
 void write_joined(H5::Group& g, const std::string& name, const std::string& joined) {
   const std::vector<hsize_t> dims = {joined.size()};
   h5::write_dataset(g, name, dims, reinterpret_cast<const std::uint8_t*>(joined.data()),
@@ -160,6 +189,13 @@ std::vector<std::string> read_joined(const H5::Group& g, const std::string& name
 }  // namespace
 
 // ---------------------------------------------------------------------------------------------
+// Everything append() stores for one frame, prepared without touching the file.
+struct EncodedFrame {
+  std::vector<std::uint8_t> depth_chunk, parts_chunk, valid, canon_valid;
+  std::vector<float> xyz, uvd, cxyz, pose;
+  std::string id, sequence;
+};
+
 struct DatasetPackWriter::Impl {
   PackHeader header;
   const BenchmarkJoints* joints = nullptr;
@@ -200,49 +236,90 @@ DatasetPackWriter::~DatasetPackWriter() {
 
 std::size_t DatasetPackWriter::size() const { return impl_->count; }
 
-void DatasetPackWriter::append(const Frame& f, std::span<const double> pose_params) {
-  Impl& m = *impl_;
-  const Camera& c = m.header.camera;
-  const std::string where = m.file.path().string();
+namespace {
+EncodedFrame encode_frame(const PackHeader& header, const BenchmarkJoints& joints, const std::string& where,
+                          const Frame& f, std::span<const double> pose_params) {
+  const Camera& c = header.camera;
   if (f.depth.width() != c.width_px || f.depth.height() != c.height_px)
     throw Error(fmt::format("{}: frame '{}' is {}x{}, the pack's camera {}x{}", where, f.id, f.depth.width(),
                             f.depth.height(), c.width_px, c.height_px));
-  const int nj = m.joints->layout.size();
+  const int nj = joints.layout.size();
   if (f.joints.size() != nj)
     throw Error(fmt::format("{}: frame '{}' has {} joints, layout {} has {}", where, f.id, f.joints.size(),
-                            m.header.joint_layout, nj));
-  if (m.header.with_parts && (!f.parts || f.parts->labels.size() != f.depth.size()))
+                            header.joint_layout, nj));
+  if (header.with_parts && (!f.parts || f.parts->labels.size() != f.depth.size()))
     throw Error(fmt::format("{}: frame '{}' has no part labels of the image's size", where, f.id));
-  if (pose_params.size() != m.header.pose_param_names.size())
+  if (pose_params.size() != header.pose_param_names.size())
     throw Error(fmt::format("{}: frame '{}' has {} pose parameters, expected {}", where, f.id, pose_params.size(),
-                            m.header.pose_param_names.size()));
+                            header.pose_param_names.size()));
+  EncodedFrame e;
   const std::vector<std::uint16_t> raw = f.depth.to_raw_mm(0);
-  std::vector<float> xyz(3 * nj), uvd(3 * nj), cxyz(3 * canonical::kCount);
+  e.depth_chunk = filter_chunk(raw.data(), raw.size(), sizeof(std::uint16_t));
+  if (header.with_parts) e.parts_chunk = filter_chunk(f.parts->labels.data(), f.parts->labels.size(), 1);
+  e.xyz.resize(3 * nj);
+  e.uvd.resize(3 * nj);
   for (int i = 0; i < nj; ++i) {
     const Eigen::Vector3d p = f.joints.xyz_mm.col(i);
     const Eigen::Vector3d q = f.joints.valid[i] ? c.xyz_to_uvd(p) : Eigen::Vector3d::Zero();
     for (int k = 0; k < 3; ++k) {
-      xyz[3 * i + k] = static_cast<float>(p[k]);
-      uvd[3 * i + k] = static_cast<float>(q[k]);
+      e.xyz[3 * i + k] = static_cast<float>(p[k]);
+      e.uvd[3 * i + k] = static_cast<float>(q[k]);
     }
   }
-  const JointPositions canon = m.joints->to_canonical.apply(f.joints);
+  e.valid = f.joints.valid;
+  const JointPositions canon = joints.to_canonical.apply(f.joints);
+  e.cxyz.resize(3 * canonical::kCount);
   for (int i = 0; i < canonical::kCount; ++i)
-    for (int k = 0; k < 3; ++k) cxyz[3 * i + k] = static_cast<float>(canon.valid[i] ? canon.xyz_mm(k, i) : 0.0);
-  std::vector<float> pose(pose_params.begin(), pose_params.end());
+    for (int k = 0; k < 3; ++k) e.cxyz[3 * i + k] = static_cast<float>(canon.valid[i] ? canon.xyz_mm(k, i) : 0.0);
+  e.canon_valid = canon.valid;
+  e.pose.assign(pose_params.begin(), pose_params.end());
+  e.id = f.id;
+  e.sequence = f.sequence;
+  return e;
+}
+}  // namespace
 
+void DatasetPackWriter::write(EncodedFrame& e) {
+  Impl& m = *impl_;
   std::lock_guard lock(hdf5_mutex());
-  m.depth.append(raw.data());
-  if (m.header.with_parts) m.parts.append(f.parts->labels.data());
-  m.xyz.append(xyz.data());
-  m.uvd.append(uvd.data());
-  m.valid.append(f.joints.valid.data());
-  m.canon_xyz.append(cxyz.data());
-  m.canon_valid.append(canon.valid.data());
-  if (!pose.empty()) m.pose.append(pose.data());
-  m.ids += (m.count ? "\n" : "") + f.id;
-  m.sequences += (m.count ? "\n" : "") + f.sequence;
+  m.depth.append_chunk(e.depth_chunk);
+  if (m.header.with_parts) m.parts.append_chunk(e.parts_chunk);
+  m.xyz.append(e.xyz.data());
+  m.uvd.append(e.uvd.data());
+  m.valid.append(e.valid.data());
+  m.canon_xyz.append(e.cxyz.data());
+  m.canon_valid.append(e.canon_valid.data());
+  if (!e.pose.empty()) m.pose.append(e.pose.data());
+  m.ids += (m.count ? "\n" : "") + e.id;
+  m.sequences += (m.count ? "\n" : "") + e.sequence;
   ++m.count;
+}
+
+void DatasetPackWriter::append(const Frame& f, std::span<const double> pose_params) {
+  EncodedFrame e = encode_frame(impl_->header, *impl_->joints, impl_->file.path().string(), f, pose_params);
+  write(e);
+}
+
+void DatasetPackWriter::append_batch(std::span<const Frame* const> frames,
+                                     std::span<const std::vector<double>> pose_params) {
+  Impl& m = *impl_;
+  if (!pose_params.empty() && pose_params.size() != frames.size())
+    throw Error(fmt::format("{}: {} pose vectors for {} frames", m.file.path().string(), pose_params.size(), frames.size()));
+  std::vector<EncodedFrame> encoded(frames.size());
+  std::exception_ptr error;
+  const std::string where = m.file.path().string();
+#pragma omp parallel for schedule(dynamic, 1)
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    try {
+      encoded[i] = encode_frame(m.header, *m.joints, where, *frames[i],
+                                pose_params.empty() ? std::span<const double>{} : std::span<const double>(pose_params[i]));
+    } catch (...) {
+#pragma omp critical(hf_pack_encode_error)
+      if (!error) error = std::current_exception();
+    }
+  }
+  if (error) std::rethrow_exception(error);
+  for (EncodedFrame& e : encoded) write(e);
 }
 
 void DatasetPackWriter::commit() {

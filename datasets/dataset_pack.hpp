@@ -40,6 +40,8 @@ struct PackHeader {
   Provenance provenance;
 };
 
+struct EncodedFrame;
+
 class DatasetPackWriter {
  public:
   DatasetPackWriter(const std::filesystem::path& path, PackHeader header);
@@ -50,11 +52,16 @@ class DatasetPackWriter {
   // frame.depth must match the camera size; frame.joints the pack layout; frame.parts is required
   // when with_parts. pose_params must have pose_param_names.size() values (or be empty when none).
   void append(const Frame& frame, std::span<const double> pose_params = {});
+  // Appends frames in order; compressing their images runs in parallel (OpenMP), so a producer
+  // that makes frames in batches is not held up by a serial writer. pose_params: empty, or one
+  // vector per frame.
+  void append_batch(std::span<const Frame* const> frames, std::span<const std::vector<double>> pose_params = {});
   std::size_t size() const;
   void commit();
 
  private:
   struct Impl;
+  void write(EncodedFrame& encoded);
   std::unique_ptr<Impl> impl_;
 };
 

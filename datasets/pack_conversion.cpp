@@ -49,12 +49,14 @@ PackConversionReport convert_to_pack(const FrameSource& source, const std::files
         errors[k] = e.what();
       }
     }
+    std::vector<const Frame*> ready;
     for (std::size_t k = 0; k < n; ++k) {
       if (!frames[k]) throw Error(errors[k]);
-      writer.append(*frames[k]);
+      ready.push_back(&*frames[k]);
       report.frames_with_parts += frames[k]->parts.has_value() ? 1 : 0;
-      frames[k].reset();
     }
+    writer.append_batch(ready);  // compresses the batch in parallel, writes it in order
+    for (std::size_t k = 0; k < n; ++k) frames[k].reset();
     report.frames_written += n;
     if (progress) progress->tick(n);
   }

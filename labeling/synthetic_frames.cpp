@@ -114,12 +114,26 @@ std::size_t write_synthetic_pack(const SynthSettings& settings, const std::files
   header.provenance.config = gen.settings().to_json();
   DatasetPackWriter writer(out, header);
   std::size_t rays = 0;
+  // Frames are handed to the writer a batch at a time, so that their compression runs in parallel.
+  std::vector<SyntheticFrame> pending;
+  const auto flush = [&] {
+    std::vector<const Frame*> frames;
+    std::vector<std::vector<double>> poses;
+    for (const SyntheticFrame& f : pending) {
+      frames.push_back(&f.frame);
+      poses.push_back(pose_params(f.pose));
+    }
+    writer.append_batch(frames, poses);
+    pending.clear();
+  };
   gen.generate_all(
       [&](SyntheticFrame&& f) {
         rays += f.rays_cast;
-        writer.append(f.frame, pose_params(f.pose));
+        pending.push_back(std::move(f));
+        if (pending.size() >= std::max<std::size_t>(1, settings.batch_frames)) flush();
       },
       progress);
+  flush();
   writer.commit();
   return rays;
 }

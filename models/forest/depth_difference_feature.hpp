@@ -25,15 +25,22 @@ DepthDifferenceFeature draw_depth_difference_feature(RandomStream& rng, double o
 // land on the image, so truncation equals floor(v + 0.5). Far-off-image probes stay off-image.
 inline int round_offset_px(float v) { return static_cast<int>(v + 65536.5f) - 65536; }
 
-// F_{u,v}(I, x) in mm at pixel (x, y) of depth `depth_mm` (= I(x), > 0).
-inline float depth_difference_mm(const DepthDifferenceFeature& f, const ProbeImage& image, int x, int y,
-                                 float depth_mm) {
-  const float scale = 1000.0f / depth_mm;  // px·m -> px at this depth
+// F_{u,v}(I, x) in mm at pixel (x, y), with `px_per_px_m` = 1000 / I(x) in mm (the offset scale,
+// precomputed once per pixel by the trainer).
+inline float depth_difference_at_scale_mm(const DepthDifferenceFeature& f, const ProbeImage& image, int x, int y,
+                                          float px_per_px_m) {
+  const float scale = px_per_px_m;
   const int ux = x + round_offset_px(f.u_dx_px_m * scale);
   const int uy = y + round_offset_px(f.u_dy_px_m * scale);
   const int vx = x + round_offset_px(f.v_dx_px_m * scale);
   const int vy = y + round_offset_px(f.v_dy_px_m * scale);
   return static_cast<float>(image.at(ux, uy)) - static_cast<float>(image.at(vx, vy));
+}
+
+// F_{u,v}(I, x) in mm at pixel (x, y) of depth `depth_mm` (= I(x), > 0).
+inline float depth_difference_mm(const DepthDifferenceFeature& f, const ProbeImage& image, int x, int y,
+                                 float depth_mm) {
+  return depth_difference_at_scale_mm(f, image, x, y, 1000.0f / depth_mm);
 }
 
 }  // namespace hf::forest

@@ -5,9 +5,9 @@ namespace hf::forest {
 HandPartTrainingContext::HandPartTrainingContext(const PixelTrainingSet& set, int class_count,
                                                  double offset_radius_px_m, std::vector<double> class_weights)
     : set_(set), class_count_(class_count), radius_px_m_(offset_radius_px_m), weights_(std::move(class_weights)) {
-  centre_depth_mm_.resize(set.sample_count());
+  offset_scale_.resize(set.sample_count());
   for (std::size_t s = 0; s < set.sample_count(); ++s)
-    centre_depth_mm_[s] = set.images[set.image_of[s]].at(set.x_px[s], set.y_px[s]);
+    offset_scale_[s] = 1000.0f / static_cast<float>(set.images[set.image_of[s]].at(set.x_px[s], set.y_px[s]));
 }
 
 std::vector<double> inverse_frequency_weights(const std::vector<std::uint64_t>& class_counts) {

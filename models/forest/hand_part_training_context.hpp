@@ -21,7 +21,7 @@ class HandPartTrainingContext {
 
   Feature draw_feature(RandomStream& rng) const { return draw_depth_difference_feature(rng, radius_px_m_); }
   float response(const Feature& f, std::uint32_t s) const {
-    return depth_difference_mm(f, set_.images[set_.image_of[s]], set_.x_px[s], set_.y_px[s], centre_depth_mm_[s]);
+    return depth_difference_at_scale_mm(f, set_.images[set_.image_of[s]], set_.x_px[s], set_.y_px[s], offset_scale_[s]);
   }
   Statistics empty_statistics() const { return {}; }
   void accumulate(Statistics& h, std::uint32_t s) const { h.add(set_.label[s]); }
@@ -37,7 +37,7 @@ class HandPartTrainingContext {
   int class_count_;
   double radius_px_m_;
   std::vector<double> weights_;
-  std::vector<float> centre_depth_mm_;  // I(x) per sample, read once
+  std::vector<float> offset_scale_;  // 1000 / I(x) per sample, computed once
 };
 
 // Inverse-frequency weights normalised to mean 1 over the classes present (absent classes: 0).

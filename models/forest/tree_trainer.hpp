@@ -183,8 +183,10 @@ TrainedTree<typename C::Feature, typename C::Statistics> train_tree(const C& ctx
         for (std::uint32_t i = job.begin; i < job.end; ++i) {
           const std::uint32_t s = samples[i];
           const float r = ctx.response(cand.feature, s);
-          // bin = number of thresholds <= r; threshold k sends bins 0..k to the left.
-          const std::size_t bin = std::upper_bound(cand.thresholds.begin(), cand.thresholds.end(), r) - cand.thresholds.begin();
+          // bin = number of thresholds <= r; threshold k sends bins 0..k to the left. Counted without
+          // branches: a binary search over a dozen thresholds mispredicts on almost every sample.
+          std::size_t bin = 0;
+          for (const float t : cand.thresholds) bin += t <= r;
           ctx.accumulate(b[bin], s);
         }
       }

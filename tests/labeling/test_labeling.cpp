@@ -66,9 +66,11 @@ TEST(PartLabeler, ReportsDisagreementAndMissedHandPixels) {
     }
   // A point 10 mm beside the index tip where the model has no surface: a missed hand pixel.
   const Eigen::Vector3d tip = k.canonical_joints(p).xyz_mm.col(canonical::kIndexTip);
-  for (int dv = -40; dv < 0 && !added; ++dv) {
+  // Walk up from the tip to the first pixel off the model (inside the image).
+  for (int dv = -1; dv >= -40 && !added; --dv) {
     const Eigen::Vector3d uvd = cam.xyz_to_uvd(tip);
     const int u = static_cast<int>(std::round(uvd.x())), v = static_cast<int>(std::round(uvd.y())) + dv;
+    ASSERT_TRUE(cam.contains(u, v)) << "the index tip is too close to the image border for this test";
     if (!f.depth.valid(u, v)) {
       measured.set(u, v, static_cast<float>(tip.z()));
       if (nearest_segment(bone_segments(r.rig(), r.joint_transforms()), cam.uvd_to_xyz(Eigen::Vector3d(u, v, tip.z()))).second < 30) ++added;

@@ -4,7 +4,10 @@ namespace hf::forest {
 
 HandPartTrainingContext::HandPartTrainingContext(const PixelTrainingSet& set, int class_count,
                                                  double offset_radius_px_m, std::vector<double> class_weights)
-    : set_(set), class_count_(class_count), radius_px_m_(offset_radius_px_m), weights_(std::move(class_weights)) {
+    : set_(set),
+      radius_px_m_(offset_radius_px_m),
+      weights_(std::move(class_weights)),
+      entropy_(class_count, weights_) {
   offset_scale_.resize(set.sample_count());
   for (std::size_t s = 0; s < set.sample_count(); ++s)
     offset_scale_[s] = 1000.0f / static_cast<float>(set.images[set.image_of[s]].at(set.x_px[s], set.y_px[s]));

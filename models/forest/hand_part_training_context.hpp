@@ -26,17 +26,18 @@ class HandPartTrainingContext {
   Statistics empty_statistics() const { return {}; }
   void accumulate(Statistics& h, std::uint32_t s) const { h.add(set_.label[s]); }
   double gain(const Statistics& parent, const Statistics& left, const Statistics& right) const {
-    return information_gain_bits(parent, left, right, class_count_, weights_);
+    return entropy_.gain_bits(parent, left, right);
   }
-  double impurity(const Statistics& h) const { return shannon_entropy_bits(h, class_count_, weights_); }
+  double impurity(const Statistics& h) const { return entropy_.entropy_bits(h); }
 
   const std::vector<double>& class_weights() const { return weights_; }
+  const ClassEntropy& entropy() const { return entropy_; }
 
  private:
   const PixelTrainingSet& set_;
-  int class_count_;
   double radius_px_m_;
-  std::vector<double> weights_;
+  std::vector<double> weights_;  // empty: unweighted
+  ClassEntropy entropy_;
   std::vector<float> offset_scale_;  // 1000 / I(x) per sample, computed once
 };
 

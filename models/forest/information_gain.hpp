@@ -7,6 +7,7 @@
 #include "models/forest/class_histogram.hpp"
 
 #include <span>
+#include <vector>
 
 namespace hf::forest {
 
@@ -19,5 +20,22 @@ double weighted_count(const ClassHistogram& h, int class_count, std::span<const 
 
 double information_gain_bits(const ClassHistogram& parent, const ClassHistogram& left, const ClassHistogram& right,
                              int class_count, std::span<const double> weights = {});
+
+// The same quantities for the training loop, where they are evaluated for every candidate
+// threshold: with W = sum_c w_c n_c, W H = W log2 W - sum_c w_c (n_c log2 w_c + n_c log2 n_c), so a
+// histogram costs one logarithm plus table look-ups of n log2 n instead of one logarithm per class.
+class ClassEntropy {
+ public:
+  explicit ClassEntropy(int class_count, std::vector<double> weights = {});
+  double weighted_count(const ClassHistogram& h) const;
+  double entropy_bits(const ClassHistogram& h) const;
+  double gain_bits(const ClassHistogram& parent, const ClassHistogram& left, const ClassHistogram& right) const;
+  const std::vector<double>& weights() const { return weights_; }
+
+ private:
+  double weighted_n_log_n(const ClassHistogram& h, double* total) const;  // W H in bits·count
+  int classes_;
+  std::vector<double> weights_, log2_weights_;
+};
 
 }  // namespace hf::forest

@@ -46,6 +46,18 @@ TEST(InformationGain, ClassWeightsActAsCounts) {
   EXPECT_NEAR(information_gain_bits(histogram({3, 1}), histogram({3, 0}), histogram({0, 1}), 2, w), 1.0, 1e-12);
 }
 
+TEST(InformationGain, TableDrivenEntropyMatchesTheDefinition) {
+  const std::vector<double> w = {0.5, 2.0, 1.0, 0.0};
+  const ClassEntropy plain(4), weighted(4, w);
+  const ClassHistogram p = histogram({300, 17, 90000, 0}), l = histogram({250, 2, 10, 0}), r = histogram({50, 15, 89990, 0});
+  EXPECT_NEAR(plain.entropy_bits(p), shannon_entropy_bits(p, 4), 1e-9);
+  EXPECT_NEAR(weighted.entropy_bits(p), shannon_entropy_bits(p, 4, w), 1e-9);
+  EXPECT_NEAR(plain.gain_bits(p, l, r), information_gain_bits(p, l, r, 4), 1e-9);
+  EXPECT_NEAR(weighted.gain_bits(p, l, r), information_gain_bits(p, l, r, 4, w), 1e-9);
+  EXPECT_DOUBLE_EQ(weighted.weighted_count(p), weighted_count(p, 4, w));
+  EXPECT_DOUBLE_EQ(plain.gain_bits(histogram({4, 4}), histogram({4, 0}), histogram({0, 4})), 1.0);
+}
+
 TEST(ConfusionMatrix, PerClassAndMeanAccuracy) {
   ConfusionMatrix m(3);
   for (int i = 0; i < 8; ++i) m.add(0, 0);

@@ -86,7 +86,9 @@ void check_level5_extent(const std::filesystem::path& path) {
   const bool level5 = (header[124] == 0x00 && header[125] == 0x01) || (header[124] == 0x01 && header[125] == 0x00);
   if (!full_header || !level5) {
     std::fclose(f);
-    return;  // not Level 5 (v7.3 is HDF5): matio decides
+    // Level 4 files have no header text and let a few bytes declare any matrix size (matio then
+    // allocates it): the datasets all use Level 5, so anything else is refused here.
+    throw Error(fmt::format("{}: not a MAT file of Level 5 (no 128-byte Level-5 header)", path.string()));
   }
   const bool little_endian = header[126] == 'I';  // the 16-bit 'MI' marker reads 'IM' when written little-endian
   auto u32 = [&](const unsigned char* p) {
@@ -174,8 +176,28 @@ bool MatFile::has(const std::string& name) const {
   return false;
 }
 
+void MatFile::check_declared_size(const std::string& name) const {
+  // A variable cannot hold more than deflate's largest expansion (1032:1) of the whole file; a
+  // header that declares more is corrupt, and reading it would only exhaust memory.
+  VarPtr info;
+  {
+    std::lock_guard lock(handle_->mutex);
+    Mat_Rewind(handle_->mat);
+    info.reset(Mat_VarReadInfo(handle_->mat, name.c_str()));
+  }
+  if (!info) return;  // the read below reports it
+  std::error_code ec;
+  const double file_bytes = static_cast<double>(std::filesystem::file_size(path_, ec));
+  double declared = static_cast<double>(std::max<std::size_t>(Mat_SizeOfClass(info->class_type), 1));
+  for (int i = 0; i < info->rank; ++i) declared *= static_cast<double>(info->dims[i]);
+  if (declared > 1032.0 * file_bytes + 4096.0)
+    throw Error(fmt::format("{}: variable '{}' declares shape {} ({:.0f} bytes), more than a {:.0f}-byte file can hold",
+                            path_.string(), name, shape_of(info.get()), declared, file_bytes));
+}
+
 MatArray MatFile::read_array(const std::string& name) const {
   const std::string where = fmt::format("{}: variable '{}'", path_.string(), name);
+  check_declared_size(name);
   VarPtr v;
   {
     std::lock_guard lock(handle_->mutex);
@@ -214,6 +236,7 @@ MatArray MatFile::read_array(const std::string& name) const {
 
 std::vector<std::string> MatFile::read_strings(const std::string& name) const {
   const std::string where = fmt::format("{}: variable '{}'", path_.string(), name);
+  check_declared_size(name);
   VarPtr v;
   {
     std::lock_guard lock(handle_->mutex);

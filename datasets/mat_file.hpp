@@ -37,6 +37,7 @@ class MatFile {
   const std::filesystem::path& path() const { return path_; }
 
  private:
+  void check_declared_size(const std::string& name) const;  // throws when a header declares an impossible size
   std::filesystem::path path_;
   struct Handle;
   std::unique_ptr<Handle> handle_;

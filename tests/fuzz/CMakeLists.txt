@@ -1,6 +1,7 @@
 # tests/fuzz/: libFuzzer targets for the text label parsers and MAT-file reading. The project builds
 # with g++, so these are built by clang++ directly (custom commands over the parser sources only, no
-# PCL or OpenCV) and only when clang++ is found; each runs for a bounded time as a ctest test.
+# PCL or OpenCV) and only when clang++ is found; each runs for a bounded time as a ctest test, from a
+# fixed seed so that a failure in CI can be replayed.
 find_program(HF_CLANGXX NAMES clang++ clang++-16 clang++-15 clang++-14)
 if(NOT HF_CLANGXX)
   message(STATUS "clang++ not found: fuzz targets are not built")
@@ -25,11 +26,14 @@ function(hf_fuzzer name)
     DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_${name}.cpp ${F_SOURCES}
     COMMENT "clang++ libFuzzer target fuzz_${name}" VERBATIM)
   add_custom_target(fuzz_${name}_build ALL DEPENDS ${out})
+  # The writable corpus folder is made at test time too, so a cleaned build still runs.
+  add_test(NAME fuzz_${name}_corpus COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_BINARY_DIR}/fuzz/corpus_${name})
+  set_tests_properties(fuzz_${name}_corpus PROPERTIES FIXTURES_SETUP fuzz_${name}_corpus LABELS fuzz)
   add_test(NAME fuzz_${name}
-           COMMAND ${out} -max_total_time=${HF_FUZZ_SECONDS} -rss_limit_mb=2048 -timeout=10
+           COMMAND ${out} -seed=1 -max_total_time=${HF_FUZZ_SECONDS} -rss_limit_mb=2048 -timeout=10
                    -artifact_prefix=${CMAKE_BINARY_DIR}/fuzz/ ${CMAKE_BINARY_DIR}/fuzz/corpus_${name}
                    ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name})
-  set_tests_properties(fuzz_${name} PROPERTIES TIMEOUT 120 LABELS fuzz)
+  set_tests_properties(fuzz_${name} PROPERTIES TIMEOUT 120 LABELS fuzz FIXTURES_REQUIRED fuzz_${name}_corpus)
 endfunction()
 
 hf_fuzzer(icvl_labels SOURCES ${src}/icvl_labels.cpp ${src}/label_text.cpp LIBS -lfmt)

@@ -20,6 +20,7 @@ add_library(hf_datasets
   hdf5_file.cpp
   atomic_write.cpp
   dataset_pack.cpp
+  pack_list.cpp
   ${HF_VERSION_CPP})
 add_dependencies(hf_datasets hf_build_info)
 handforge_target_options(hf_datasets)

@@ -1,14 +1,9 @@
-# train/: hf-train (one subcommand per model family), its default configurations, and for now
-# hf-predict (to move to eval/ once that folder is free).
+# train/: hf-train (one subcommand per model family) and its default configurations.
 add_library(hf_train
-  pack_list.cpp
   rdf_training_run.cpp
-  rdf_prediction_run.cpp
   rdf_benchmark.cpp)
 handforge_target_options(hf_train)
 target_link_libraries(hf_train PUBLIC hf_forest hf_eval PRIVATE opencv_core opencv_ml)
 
 handforge_executable(hf-train hf_train_main.cpp)
 target_link_libraries(hf-train PRIVATE hf_train CLI11::CLI11)
-handforge_executable(hf-predict hf_predict_main.cpp)
-target_link_libraries(hf-predict PRIVATE hf_train CLI11::CLI11)

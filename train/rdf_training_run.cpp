@@ -2,7 +2,7 @@
 
 #include "models/forest/hand_part_forest_file.hpp"
 #include "models/hand/hand_parts.hpp"
-#include "train/pack_list.hpp"
+#include "datasets/pack_list.hpp"
 
 #include <chrono>
 #include <fmt/format.h>

@@ -1,4 +1,4 @@
-#include "train/rdf_prediction_run.hpp"
+#include "eval/rdf_prediction_run.hpp"
 
 #include "datasets/benchmark_layouts.hpp"
 #include "datasets/dataset_pack.hpp"
@@ -7,7 +7,7 @@
 #include "eval/prediction_file.hpp"
 #include "models/forest/hand_part_forest_file.hpp"
 #include "models/hand/hand_parts.hpp"
-#include "train/pack_list.hpp"
+#include "datasets/pack_list.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -17,7 +17,7 @@
 #include <mutex>
 #include <optional>
 
-namespace hf::train {
+namespace hf::eval {
 
 RdfPredictionSummary run_rdf_prediction(const RdfPredictionJob& job) {
   const auto t0 = std::chrono::steady_clock::now();
@@ -165,4 +165,4 @@ std::string RdfPredictionSummary::table() const {
   return o;
 }
 
-}  // namespace hf::train
+}  // namespace hf::eval

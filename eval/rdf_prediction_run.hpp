@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-namespace hf::train {
+namespace hf::eval {
 
 struct RdfPredictionJob {
   std::filesystem::path model;
@@ -39,4 +39,4 @@ struct RdfPredictionSummary {
 
 RdfPredictionSummary run_rdf_prediction(const RdfPredictionJob& job);
 
-}  // namespace hf::train
+}  // namespace hf::eval

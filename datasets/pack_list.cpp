@@ -1,11 +1,11 @@
-#include "train/pack_list.hpp"
+#include "datasets/pack_list.hpp"
 
 #include "datasets/error.hpp"
 
 #include <algorithm>
 #include <fmt/format.h>
 
-namespace hf::train {
+namespace hf {
 
 PackList::PackList(const std::vector<std::filesystem::path>& paths) {
   if (paths.empty()) throw Error("no dataset pack given (--data)");
@@ -50,4 +50,4 @@ nlohmann::json PackList::identity() const {
   return j;
 }
 
-}  // namespace hf::train
+}  // namespace hf

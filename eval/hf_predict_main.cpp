@@ -1,9 +1,8 @@
 // hf-predict: run a trained hand-part forest over dataset packs: per-pixel labels, per-part
 // mean-shift joints, HDF5 predictions for hf-eval and community-format text.
-// (Lives in train/ for now; it belongs in eval/ beside hf-eval.)
 #include "datasets/atomic_write.hpp"
 #include "datasets/error.hpp"
-#include "train/rdf_prediction_run.hpp"
+#include "eval/rdf_prediction_run.hpp"
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
@@ -11,7 +10,7 @@
 
 int main(int argc, char** argv) {
   CLI::App app{"hf-predict: label the hand pixels of dataset packs with a trained hand-part forest and propose joints"};
-  hf::train::RdfPredictionJob job;
+  hf::eval::RdfPredictionJob job;
   std::string json_path;
   std::optional<double> radius;
   app.add_option("--model", job.model, "model file from hf-train rdf")->required();
@@ -30,7 +29,7 @@ int main(int argc, char** argv) {
     if (radius) job.segment_like_training = false, job.labelling.segmentation.radius_mm = *radius;
     if (job.mean_shift.bandwidth_mm <= 0) throw hf::Error("--bandwidth-mm must be > 0");
     if (job.labelling.max_pixels < 0) throw hf::Error("--max-pixels must be >= 0");
-    const hf::train::RdfPredictionSummary s = hf::train::run_rdf_prediction(job);
+    const hf::eval::RdfPredictionSummary s = hf::eval::run_rdf_prediction(job);
     fmt::print("{}", s.table());
     fmt::print("wrote {}\n", job.out.string());
     if (!json_path.empty()) hf::write_file_atomically(json_path, s.to_json().dump(2) + "\n");

@@ -8,7 +8,7 @@
 #include <memory>
 #include <vector>
 
-namespace hf::train {
+namespace hf {
 
 class PackList : public FrameSource {
  public:
@@ -29,4 +29,4 @@ class PackList : public FrameSource {
   std::size_t total_ = 0;
 };
 
-}  // namespace hf::train
+}  // namespace hf

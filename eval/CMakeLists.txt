@@ -34,9 +34,9 @@ handforge_executable(hf-eval hf_eval_main.cpp)
 target_link_libraries(hf-eval PRIVATE hf_eval CLI11::CLI11)
 
 # hf-predict: runs any trained model over any dataset and writes the predictions hf-eval reads.
-add_library(hf_predict rdf_prediction_run.cpp)
+add_library(hf_predict rdf_prediction_run.cpp fingertip_prediction_run.cpp)
 handforge_target_options(hf_predict)
-target_link_libraries(hf_predict PUBLIC hf_forest hf_eval hf_datasets)
+target_link_libraries(hf_predict PUBLIC hf_forest hf_fingertip hf_eval hf_loaders hf_datasets)
 
 handforge_executable(hf-predict hf_predict_main.cpp)
 target_link_libraries(hf-predict PRIVATE hf_predict CLI11::CLI11)

@@ -1,7 +1,10 @@
-// hf-predict: run a trained hand-part forest over dataset packs: per-pixel labels, per-part
-// mean-shift joints, HDF5 predictions for hf-eval and community-format text.
+// hf-predict: run a trained model over a dataset and write the predictions hf-eval reads.
+//   --method rdf (default): the per-pixel hand-part forest over dataset packs: per-pixel labels,
+//     per-part mean-shift joints, HDF5 predictions and community-format text.
+//   --method fingertips: the AR-glasses hand model estimator over any dataset (CVAR by default).
 #include "datasets/atomic_write.hpp"
 #include "datasets/error.hpp"
+#include "eval/fingertip_prediction_run.hpp"
 #include "eval/rdf_prediction_run.hpp"
 
 #include <CLI/CLI.hpp>
@@ -9,29 +12,56 @@
 #include <optional>
 
 int main(int argc, char** argv) {
-  CLI::App app{"hf-predict: label the hand pixels of dataset packs with a trained hand-part forest and propose joints"};
+  CLI::App app{"hf-predict: run a trained model (--method rdf: hand-part forest over packs; --method fingertips: the "
+               "AR-glasses fingertip estimator over a dataset) and write HDF5 predictions for hf-eval"};
+  std::string method = "rdf";
   hf::eval::RdfPredictionJob job;
-  std::string json_path;
+  hf::eval::FingertipPredictionJob tips;
+  std::string json_path, out, text_out;
+  std::vector<std::string> folders;
   std::optional<double> radius;
-  app.add_option("--model", job.model, "model file from hf-train rdf")->required();
-  app.add_option("--data", job.data, "dataset pack(s) to label (repeatable)")->required();
-  app.add_option("--out", job.out, "HDF5 predictions for hf-eval (joints in the data's joint layout)")->required();
-  app.add_option("--text", job.text_out, "also write the joints as community-format text (J x u v d per line)");
-  app.add_option("--labels", job.labels_out, "also write the per-pixel labels as a dataset pack (depth, predicted parts, joints)");
-  app.add_option("--max-pixels", job.labelling.max_pixels, "classify a random subset of this many hand pixels per frame (0 = all)");
-  app.add_option("--seed", job.labelling.seed, "seed of the pixel subset");
-  app.add_option("--segment-radius-mm", radius, "hand = valid pixels within this radius of the joints' centre (default: the model's)");
-  app.add_option("--bandwidth-mm", job.mean_shift.bandwidth_mm, "mean-shift kernel bandwidth (default 20)");
-  app.add_option("--min-probability", job.mean_shift.min_probability, "points below this part probability are left out (default 0.2)");
+  app.add_option("--method", method, "rdf (default) or fingertips")->check(CLI::IsMember({"rdf", "fingertips"}));
+  app.add_option("--out", out, "HDF5 predictions for hf-eval (joints in the data's joint layout)")->required();
+  app.add_option("--text", text_out, "also write the joints as community-format text (J x u v d per line)");
   app.add_option("--json", json_path, "also write the figures as JSON to this file");
+  // rdf
+  app.add_option("--model", job.model, "rdf: model file from hf-train rdf");
+  app.add_option("--data", job.data, "rdf: dataset pack(s) to label (repeatable)");
+  app.add_option("--labels", job.labels_out, "rdf: also write the per-pixel labels as a dataset pack (depth, predicted parts, joints)");
+  app.add_option("--max-pixels", job.labelling.max_pixels, "rdf: classify a random subset of this many hand pixels per frame (0 = all)");
+  app.add_option("--seed", job.labelling.seed, "rdf: seed of the pixel subset");
+  app.add_option("--segment-radius-mm", radius, "rdf: hand = valid pixels within this radius of the joints' centre (default: the model's)");
+  app.add_option("--bandwidth-mm", job.mean_shift.bandwidth_mm, "rdf: mean-shift kernel bandwidth (default 20)");
+  app.add_option("--min-probability", job.mean_shift.min_probability, "rdf: points below this part probability are left out (default 0.2)");
+  // fingertips
+  app.add_option("--dataset", tips.dataset, "fingertips: dataset name (cvar, icvl, nyu, dexter1, mshd, pack; default cvar)");
+  app.add_option("--root", tips.root, "fingertips: dataset root (or the pack file)");
+  app.add_option("--folders", folders, "fingertips: sequences/folders to read (e.g. P1 P3; default all)");
+  app.add_option("--settings", tips.settings_toml, "fingertips: estimator settings TOML (default: the built-in defaults)");
+  app.add_option("--svm-model", tips.classifier_model, "fingertips: blob classifier from hf-fingertips train-svm (default: none)");
+  app.add_flag("!--no-tracking", tips.tracked, "fingertips: do not hold occluded tips at their last position");
   CLI11_PARSE(app, argc, argv);
   try {
+    if (method == "fingertips") {
+      if (tips.root.empty()) throw hf::Error("--method fingertips needs --root");
+      tips.options.sequences = folders;
+      tips.out = out;
+      tips.text_out = text_out;
+      const hf::eval::FingertipPredictionSummary s = hf::eval::run_fingertip_prediction(tips);
+      fmt::print("{}", s.table());
+      fmt::print("wrote {}\n", out);
+      if (!json_path.empty()) hf::write_file_atomically(json_path, s.to_json().dump(2) + "\n");
+      return 0;
+    }
+    if (job.model.empty() || job.data.empty()) throw hf::Error("--method rdf needs --model and --data");
+    job.out = out;
+    job.text_out = text_out;
     if (radius) job.segment_like_training = false, job.labelling.segmentation.radius_mm = *radius;
     if (job.mean_shift.bandwidth_mm <= 0) throw hf::Error("--bandwidth-mm must be > 0");
     if (job.labelling.max_pixels < 0) throw hf::Error("--max-pixels must be >= 0");
     const hf::eval::RdfPredictionSummary s = hf::eval::run_rdf_prediction(job);
     fmt::print("{}", s.table());
-    fmt::print("wrote {}\n", job.out.string());
+    fmt::print("wrote {}\n", out);
     if (!json_path.empty()) hf::write_file_atomically(json_path, s.to_json().dump(2) + "\n");
     return 0;
   } catch (const std::exception& e) {

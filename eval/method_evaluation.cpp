@@ -117,9 +117,14 @@ MethodEvaluation evaluate_method(const std::string& name, const std::string& sou
       // A tip without valid ground truth cannot be judged, whatever the flag says.
       vis.push_back((*flags)[k] && gt.is_valid(f, tips[k]) ? 1 : 0);
       g.push_back(gt.joint(f, tips[k]));
-      p.push_back(pred.is_valid(f, tips[k]) ? Eigen::Vector3d(pred.joint(f, tips[k])) : Eigen::Vector3d::Constant(nan));
+      // Unordered detections are a list: slots without a detection are left out rather than passed
+      // on as NaN places to match.
+      if (pred.is_valid(f, tips[k])) p.push_back(pred.joint(f, tips[k]));
+      else if (!pred.fingertips_unordered) p.push_back(Eigen::Vector3d::Constant(nan));
     }
-    const FingertipMatch match = match_fingertips(g, vis, p, options.fingertip_radius_mm, FingertipMatching::kByIndex);
+    const FingertipMatch match = match_fingertips(g, vis, p, options.fingertip_radius_mm,
+                                                  pred.fingertips_unordered ? FingertipMatching::kHungarian
+                                                                            : FingertipMatching::kByIndex);
     seq_detect[s].add(match);
     seq_has_visibility[s] = true;
     m.fingertip_detection->add(match);

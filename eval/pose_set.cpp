@@ -45,6 +45,7 @@ PoseSet concatenate(const std::vector<PoseSet>& parts) {
   PoseSet out;
   if (parts.empty()) return out;
   out.joint_set = parts.front().joint_set;
+  out.fingertips_unordered = parts.front().fingertips_unordered;
   out.joint_count = parts.front().joint_count;
   for (const PoseSet& p : parts) {
     if (p.joint_count != out.joint_count || p.joint_set != out.joint_set)
@@ -64,6 +65,7 @@ PoseSet select_frames(const PoseSet& poses, const FrameRange& range) {
   const std::size_t j = poses.joint_count;
   PoseSet out;
   out.joint_set = poses.joint_set;
+  out.fingertips_unordered = poses.fingertips_unordered;
   out.joint_count = poses.joint_count;
   out.xyz_mm.assign(poses.xyz_mm.begin() + range.begin * j * 3, poses.xyz_mm.begin() + range.end * j * 3);
   out.valid.assign(poses.valid.begin() + range.begin * j, poses.valid.begin() + range.end * j);
@@ -78,6 +80,7 @@ PoseSet map_joints(const PoseSet& poses, const JointMapping& mapping) {
                             mapping.to(), mapping.source_size(), poses.joint_count, poses.joint_set));
   PoseSet out;
   out.joint_set = mapping.to();
+  out.fingertips_unordered = poses.fingertips_unordered;
   out.resize(poses.size(), mapping.target_size());
   out.frame_ids = poses.frame_ids;
   out.sequences = poses.sequences;

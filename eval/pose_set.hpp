@@ -21,6 +21,9 @@ struct PoseSet {
   std::vector<std::uint8_t> valid;      // [frame][joint]; 0 = no annotation / no prediction
   std::vector<std::string> frame_ids;   // one per frame (may be empty strings)
   std::vector<std::string> sequences;   // one per frame (may be empty strings)
+  // The fingertip slots hold detections without finger identity (e.g. the AR-glasses estimator):
+  // fingertip accuracy then matches them one-to-one to the visible tips (Hungarian), not by index.
+  bool fingertips_unordered = false;
 
   std::size_t size() const { return frame_ids.size(); }
   Eigen::Map<const Eigen::Vector3d> joint(std::size_t f, int j) const {

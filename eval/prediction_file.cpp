@@ -60,6 +60,7 @@ void write_predictions(const std::filesystem::path& path, const PredictionFile& 
   h5::write_attribute(root, "joint_layout", p.joint_set);
   h5::write_camera(root, pf.camera);
   h5::write_attribute(root, "frame_count", static_cast<std::int64_t>(p.size()));
+  h5::write_attribute(root, "fingertips_unordered", std::int64_t{p.fingertips_unordered ? 1 : 0});
   h5::write_provenance(root, pf.provenance);
   const hsize_t n = p.size(), j = static_cast<hsize_t>(p.joint_count);
   std::vector<float> xyz(p.xyz_mm.begin(), p.xyz_mm.end());
@@ -91,6 +92,8 @@ PredictionFile read_predictions(const std::filesystem::path& path) {
   PoseSet& p = pf.poses;
   p.joint_set = h5::read_string_attribute(root, "joint_layout", where);
   const auto n = static_cast<std::size_t>(h5::read_int_attribute(root, "frame_count", where));
+  p.fingertips_unordered =
+      h5::has_attribute(root, "fingertips_unordered") && h5::read_int_attribute(root, "fingertips_unordered", where) != 0;
   std::vector<hsize_t> dims;
   const std::vector<float> xyz = h5::read_dataset<float>(root, "joints_xyz_mm", &dims, where);
   if (dims.size() != 3 || dims[0] != n || dims[2] != 3)

@@ -2,3 +2,7 @@ handforge_test(hf_eval_tests
   SOURCES test_metrics.cpp test_community_format.cpp test_fingertips.cpp test_prediction_file.cpp
           test_method_evaluation.cpp test_eval_run.cpp test_published_icvl.cpp
   LIBS hf_eval hf_hdf5)
+
+add_test(NAME eval.fingertips_predict_eval
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fingertips_predict_eval.sh ${CMAKE_BINARY_DIR}/bin ${HANDFORGE_SHARED_DATA})
+set_tests_properties(eval.fingertips_predict_eval PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)

@@ -94,6 +94,25 @@ TEST(MethodEvaluation, FingertipDetectionWithVisibility) {
   EXPECT_EQ(m.fingertip_detection->correct_tips, 8u);
 }
 
+TEST(MethodEvaluation, UnorderedFingertipsAreMatchedOneToOne) {
+  // Detections without finger identity: the tips arrive rotated by one slot and one is missing.
+  PoseSet gt = dexter_poses(1, 0.0);
+  for (int j = 0; j < 6; ++j) gt.xyz_mm[j * 3] *= 4.0;  // tips 40 mm apart: a neighbour's tip is no match
+  PoseSet pred = gt;
+  for (int k = 0; k < 5; ++k)
+    for (int a = 0; a < 3; ++a) pred.xyz_mm[k * 3 + a] = gt.xyz_mm[((k + 1) % 5) * 3 + a];
+  pred.valid[4] = 0;  // slot 4 (which holds the thumb tip) has no detection
+  FingertipVisibility vis;
+  vis.frames["seq/0"] = {1, 1, 1, 1, 1};
+  EvaluationOptions o;
+  o.visibility = &vis;
+  EXPECT_EQ(evaluate_method("m", "mem", gt, {0, 1}, pred, o).fingertip_detection->correct_tips, 0u);  // by index
+  pred.fingertips_unordered = true;
+  const MethodEvaluation m = evaluate_method("m", "mem", gt, {0, 1}, pred, o);
+  EXPECT_EQ(m.fingertip_detection->visible_tips, 5u);
+  EXPECT_EQ(m.fingertip_detection->correct_tips, 4u);  // every detection finds its tip; the thumb is missed
+}
+
 TEST(MethodEvaluation, CanonicalPredictionOnIcvlThroughTheMapping) {
   // A canonical 21-joint hand; ICVL's 16 are copies of canonical joints except the palm, which
   // is 0.5 wrist + 0.125 (four finger MCPs).

@@ -50,6 +50,11 @@ TEST(PredictionFile, RoundTrip) {
   EXPECT_EQ(r.poses.sequences, pf.poses.sequences);
   EXPECT_EQ(r.provenance.seed, 7u);
   EXPECT_EQ(r.provenance.config["model"], "m.h5");
+  EXPECT_FALSE(r.poses.fingertips_unordered);
+  PredictionFile tips = sample();
+  tips.poses.fingertips_unordered = true;
+  write_predictions(p, tips);
+  EXPECT_TRUE(read_predictions(p).poses.fingertips_unordered);
 }
 
 TEST(PredictionFile, SameInputSameBytes) {

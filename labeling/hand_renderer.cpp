@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <omp.h>
 
 namespace hf {
 
@@ -119,6 +120,93 @@ int fill_block_packet(const Camera& c, const PixelBox& box, int u0, int v0, floa
   return n;
 }
 
+void fill_pixel_packet(const Camera& c, const std::int32_t* pixels, int count, float t_far, RayPacket& p) {
+  const float fx = static_cast<float>(c.fx_px), fy = static_cast<float>(c.fy_px);
+  const float cx = static_cast<float>(c.cx_px), cy = static_cast<float>(c.cy_px);
+  const float ysign = c.y_up ? -1.0f : 1.0f;
+  for (int i = 0; i < RayPacket::kLanes; ++i) {
+    // Inactive lanes repeat the last ray so that the packet's bounds stay tight.
+    const std::int32_t k = pixels[std::min(i, count - 1)];
+    const int u = k % c.width_px, v = k / c.width_px;
+    p.active[i] = i < count;
+    p.org_x[i] = p.org_y[i] = p.org_z[i] = 0.0f;
+    // The same float expression as fill_block_packet: a pixel's ray does not depend on its packet.
+    p.dir_x[i] = (static_cast<float>(u) - cx) / fx;
+    p.dir_y[i] = ysign * (static_cast<float>(v) - cy) / fy;
+    p.dir_z[i] = 1.0f;
+    p.t_far[i] = t_far;
+  }
+}
+
+bool HandRenderer::project_vertices(const Camera& c) const {
+  const int n = scene_.vertex_count();
+  const float* p = scene_.vertices();
+  const float fx = static_cast<float>(c.fx_px), fy = static_cast<float>(c.fy_px);
+  const float cx = static_cast<float>(c.cx_px), cy = static_cast<float>(c.cy_px);
+  const float ysign = c.y_up ? -1.0f : 1.0f;
+  uv_.resize(2 * static_cast<std::size_t>(n));
+  for (int v = 0; v < n; ++v) {
+    const float* q = p + v * RayScene::kVertexStride;
+    if (q[2] <= 1.0f) return false;
+    const float inv_z = 1.0f / q[2];
+    uv_[2 * v] = cx + fx * q[0] * inv_z;
+    uv_[2 * v + 1] = cy + ysign * fy * q[1] * inv_z;
+  }
+  return true;
+}
+
+void HandRenderer::cover_pixels(const PixelBox& box, std::vector<std::uint8_t>& mask) const {
+  const int bw = box.u1 - box.u0;
+  mask.assign(static_cast<std::size_t>(box.area()), 0);
+  const Eigen::Matrix3Xi& tri = rig().mesh.triangles;
+  const float m = kCoverageMarginPx;
+  for (int t = 0; t < tri.cols(); ++t) {
+    const float ax = uv_[2 * tri(0, t)], ay = uv_[2 * tri(0, t) + 1];
+    const float bx = uv_[2 * tri(1, t)], by = uv_[2 * tri(1, t) + 1];
+    const float qx = uv_[2 * tri(2, t)], qy = uv_[2 * tri(2, t) + 1];
+    // Pixel centres are the integer coordinates: those within the margin-grown bounding box.
+    const int u0 = std::max(box.u0, static_cast<int>(std::ceil(std::min({ax, bx, qx}) - m)));
+    const int u1 = std::min(box.u1 - 1, static_cast<int>(std::floor(std::max({ax, bx, qx}) + m)));
+    const int v0 = std::max(box.v0, static_cast<int>(std::ceil(std::min({ay, by, qy}) - m)));
+    const int v1 = std::min(box.v1 - 1, static_cast<int>(std::floor(std::max({ay, by, qy}) + m)));
+    if (u0 > u1 || v0 > v1) continue;
+    // A triangle whose grown box holds one pixel centre covers it (the box is within the margin of
+    // the triangle only when the triangle is that small: mark it; the ray decides).
+    if (u0 == u1 && v0 == v1) {
+      mask[static_cast<std::size_t>(v0 - box.v0) * bw + (u0 - box.u0)] = 1;
+      continue;
+    }
+    // Edge functions e_i(p) = cross(edge_i, p - start_i), signed so that the inside is positive; a
+    // centre counts when it lies inside or within m of every edge line (e_i >= -m |edge_i|).
+    // A (nearly) edge-on triangle has no reliable inside: all its box's pixels count.
+    const float area2 = (bx - ax) * (qy - ay) - (by - ay) * (qx - ax);
+    const float len_ab = std::sqrt((bx - ax) * (bx - ax) + (by - ay) * (by - ay));
+    const float len_bq = std::sqrt((qx - bx) * (qx - bx) + (qy - by) * (qy - by));
+    const float len_qa = std::sqrt((ax - qx) * (ax - qx) + (ay - qy) * (ay - qy));
+    const bool edge_on = std::abs(area2) <= 1e-3f * std::max({len_ab, len_bq, len_qa, 1e-6f});
+    const float sgn = area2 >= 0 ? 1.0f : -1.0f;
+    const float lim0 = -m * len_ab, lim1 = -m * len_bq, lim2 = -m * len_qa;
+    for (int v = v0; v <= v1; ++v) {
+      std::uint8_t* row = mask.data() + static_cast<std::size_t>(v - box.v0) * bw - box.u0;
+      const float py = static_cast<float>(v);
+      for (int u = u0; u <= u1; ++u) {
+        const float px = static_cast<float>(u);
+        const float e0 = sgn * ((bx - ax) * (py - ay) - (by - ay) * (px - ax));
+        const float e1 = sgn * ((qx - bx) * (py - by) - (qy - by) * (px - bx));
+        const float e2 = sgn * ((ax - qx) * (py - qy) - (ay - qy) * (px - qx));
+        row[u] |= static_cast<std::uint8_t>(edge_on || (e0 >= lim0 && e1 >= lim1 && e2 >= lim2));
+      }
+    }
+  }
+}
+
+std::vector<std::uint8_t> HandRenderer::covered_pixels(const Camera& c, const PixelBox& box) const {
+  std::vector<std::uint8_t> mask;
+  if (box.empty() || !project_vertices(c)) return mask;
+  cover_pixels(box, mask);
+  return mask;
+}
+
 RenderedFrame HandRenderer::render(const Camera& c, const RenderSettings& s) const {
   if (c.width_px <= 0 || c.height_px <= 0) throw Error("render: the camera has no image size");
   RenderedFrame out;
@@ -133,35 +221,63 @@ RenderedFrame HandRenderer::render(const Camera& c, const RenderSettings& s) con
   if (out.region.empty()) return out;
   const PixelBox box = out.region;
   const int block_rows = (box.v1 - box.v0 + 3) / 4, block_cols = (box.u1 - box.u0 + 3) / 4;
-  const std::vector<std::uint8_t> occupied = s.restrict_to_hand_box ? occupied_blocks(c, box) : std::vector<std::uint8_t>{};
-  const float t_far = static_cast<float>(s.max_depth_mm);
-  const auto& tri_part = rig().mesh.triangle_part;
-  std::size_t rays = 0;
-#pragma omp parallel for schedule(dynamic, 2) reduction(+ : rays)
+  // The rays to cast, as pixel indices in 4x4-block order (block rows top to bottom, blocks left to
+  // right, lanes row-major inside a block), so that 16 consecutive ones are neighbours.
+  const bool per_pixel = s.restrict_to_hand_box && s.pixel_coverage && project_vertices(c);
+  const std::vector<std::uint8_t> occupied =
+      s.restrict_to_hand_box && !per_pixel ? occupied_blocks(c, box) : std::vector<std::uint8_t>{};
+  if (per_pixel) cover_pixels(box, mask_);
+  const int bw = box.u1 - box.u0;
+  pixels_.clear();
   for (int br = 0; br < block_rows; ++br) {
-    RayPacket p;
     const int v0 = box.v0 + 4 * br;
     for (int bc = 0; bc < block_cols; ++bc) {
       if (!occupied.empty() && !occupied[static_cast<std::size_t>(br) * block_cols + bc]) continue;
       const int u0 = box.u0 + 4 * bc;
-      rays += fill_block_packet(c, box, u0, v0, t_far, p);
-      scene_.intersect(p, s.packet_width);
+      const std::size_t first = pixels_.size();
       for (int i = 0; i < RayPacket::kLanes; ++i) {
-        if (!p.active[i] || p.triangle[i] < 0) continue;
         const int u = u0 + i % 4, v = v0 + i / 4;
-        const std::size_t k = static_cast<std::size_t>(v) * c.width_px + u;
-        out.depth.set(u, v, p.t[i]);
-        out.parts.labels[k] = tri_part[p.triangle[i]];
-        if (s.triangle_ids) out.triangle_ids[k] = p.triangle[i];
-        if (s.normals) {
-          Eigen::Vector3f nrm(p.normal_x[i], p.normal_y[i], p.normal_z[i]);
-          const Eigen::Vector3f d(p.dir_x[i], p.dir_y[i], p.dir_z[i]);
-          if (nrm.dot(d) > 0) nrm = -nrm;  // face the camera whichever way the triangle winds
-          nrm.normalize();
-          out.normals[3 * k] = nrm.x();
-          out.normals[3 * k + 1] = nrm.y();
-          out.normals[3 * k + 2] = nrm.z();
-        }
+        if (u >= box.u1 || v >= box.v1) continue;
+        if (per_pixel && !mask_[static_cast<std::size_t>(v - box.v0) * bw + (u - box.u0)]) continue;
+        pixels_.push_back(v * c.width_px + u);
+      }
+      // Without per-pixel coverage a packet is one block, as the block culling always cast them.
+      if (!per_pixel)
+        while ((pixels_.size() - first) % RayPacket::kLanes != 0) pixels_.push_back(-1);
+    }
+  }
+  const float t_far = static_cast<float>(s.max_depth_mm);
+  const auto& tri_part = rig().mesh.triangle_part;
+  const std::int32_t* pixels = pixels_.data();
+  const long long packets = static_cast<long long>((pixels_.size() + RayPacket::kLanes - 1) / RayPacket::kLanes);
+  std::size_t rays = 0;
+  // Inside a caller's parallel region (one renderer per thread, frames in parallel) this loop runs
+  // on the calling thread without opening a region of its own.
+#pragma omp parallel for schedule(dynamic, 8) reduction(+ : rays) if (!omp_in_parallel() && packets >= 64)
+  for (long long pk = 0; pk < packets; ++pk) {
+    RayPacket p;
+    const std::size_t first = static_cast<std::size_t>(pk) * RayPacket::kLanes;
+    int count = static_cast<int>(std::min<std::size_t>(RayPacket::kLanes, pixels_.size() - first));
+    while (count > 0 && pixels[first + count - 1] < 0) --count;  // block padding (coarse culling)
+    if (count == 0) continue;
+    fill_pixel_packet(c, pixels + first, count, t_far, p);
+    rays += static_cast<std::size_t>(count);
+    scene_.intersect(p, s.packet_width);
+    for (int i = 0; i < count; ++i) {
+      if (pixels[first + i] < 0 || p.triangle[i] < 0) continue;
+      const std::size_t k = static_cast<std::size_t>(pixels[first + i]);
+      const int u = static_cast<int>(k % c.width_px), v = static_cast<int>(k / c.width_px);
+      out.depth.set(u, v, p.t[i]);
+      out.parts.labels[k] = tri_part[p.triangle[i]];
+      if (s.triangle_ids) out.triangle_ids[k] = p.triangle[i];
+      if (s.normals) {
+        Eigen::Vector3f nrm(p.normal_x[i], p.normal_y[i], p.normal_z[i]);
+        const Eigen::Vector3f d(p.dir_x[i], p.dir_y[i], p.dir_z[i]);
+        if (nrm.dot(d) > 0) nrm = -nrm;  // face the camera whichever way the triangle winds
+        nrm.normalize();
+        out.normals[3 * k] = nrm.x();
+        out.normals[3 * k + 1] = nrm.y();
+        out.normals[3 * k + 2] = nrm.z();
       }
     }
   }

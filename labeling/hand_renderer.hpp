@@ -4,10 +4,12 @@
 // request, per-pixel unit normals and hit triangle ids.
 //
 // One HandRenderer owns one RayScene: set_pose() skins the mesh straight into the scene's vertex
-// buffer and refits the BVH. Rays are cast only inside the hand's projected bounding box, in 4x4
-// pixel blocks (one 16-lane packet each) that some triangle's projection touches, block rows spread
-// over OpenMP threads. A renderer is used by
-// one thread at a time (inside an outer parallel region its own loop runs serially).
+// buffer and refits the BVH. Rays are cast only for pixels whose centre lies inside (or within
+// kCoverageMarginPx of) some front-of-camera triangle's projection: a ray can hit a triangle only
+// there, so the depth is exactly what casting every pixel gives. Those pixels, in 4x4-block order,
+// are packed 16 to a packet (full packets of rays that mostly hit, instead of one packet per block
+// whose lanes mostly miss); packets are spread over OpenMP threads when the caller is not already
+// in a parallel region. A renderer is used by one thread at a time (it keeps per-frame scratch).
 #include "datasets/camera.hpp"
 #include "datasets/depth_image.hpp"
 #include "datasets/frame.hpp"
@@ -33,6 +35,9 @@ struct RenderSettings {
   bool triangle_ids = false;  // fill RenderedFrame::triangle_ids
   bool restrict_to_hand_box = true;  // false casts every pixel (the baseline the benchmark compares with)
   int box_margin_px = 1;
+  // false: one packet per 4x4 block any triangle's bounding box touches (the coarser culling the
+  // benchmark compares with); true: only pixels inside a projected triangle, 16 per packet.
+  bool pixel_coverage = true;
   double max_depth_mm = 20000.0;
 };
 
@@ -67,6 +72,13 @@ class HandRenderer {
   RenderedFrame render(const Camera& camera, const RenderSettings& settings = {}) const;
   // Which 4x4 pixel blocks of `box` (row-major) any triangle's projection touches.
   std::vector<std::uint8_t> occupied_blocks(const Camera& camera, const PixelBox& box) const;
+  // Per pixel of `box` (row-major, box width per row): 1 where the pixel's ray may hit the posed
+  // mesh, i.e. its centre lies within kCoverageMarginPx of a projected triangle. Empty when part of
+  // the mesh lies at or behind the camera plane (projection cannot bound the hits then).
+  std::vector<std::uint8_t> covered_pixels(const Camera& camera, const PixelBox& box) const;
+  // How far outside a projected triangle a pixel centre still counts as covered: float rounding in
+  // the projection is ~1e-4 px, so this never drops a ray Embree would report as a hit.
+  static constexpr float kCoverageMarginPx = 0.05f;
 
   // Traces the rays of `packet` through the posed hand.
   void trace(RayPacket& packet, PacketWidth width) const { scene_.intersect(packet, width); }
@@ -79,10 +91,20 @@ class HandRenderer {
   HandPose pose_;
   RigTransforms world_, skin_;
   bool posed_ = false;
+  // Per-frame scratch, reused so that a frame allocates only its outputs.
+  mutable std::vector<float> uv_;
+  mutable std::vector<std::uint8_t> mask_;
+  mutable std::vector<std::int32_t> pixels_;
+  // Projects the posed vertices into uv_; false when a vertex lies at or behind the camera plane.
+  bool project_vertices(const Camera& camera) const;
+  void cover_pixels(const PixelBox& box, std::vector<std::uint8_t>& mask) const;
 };
 
 // Fills a packet with the rays of a 4x4 pixel block at (u0, v0), clipped to `box`; lanes outside it
 // are inactive. Lane i is pixel (u0 + i % 4, v0 + i / 4). Returns the number of active lanes.
 int fill_block_packet(const Camera& camera, const PixelBox& box, int u0, int v0, float t_far, RayPacket& packet);
+// Fills a packet with the rays of up to 16 pixels (each packed as v * image width + u); lane i is
+// pixels[i], lanes from `count` on are inactive.
+void fill_pixel_packet(const Camera& camera, const std::int32_t* pixels, int count, float t_far, RayPacket& packet);
 
 }  // namespace hf

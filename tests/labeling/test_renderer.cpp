@@ -2,6 +2,9 @@
 #include "labeling/hand_gestures.hpp"
 #include "labeling/hand_placement.hpp"
 #include "labeling/hand_renderer.hpp"
+#include "labeling/frame_rng.hpp"
+#include "labeling/pose_sampler.hpp"
+#include "models/hand/joint_limits.hpp"
 #include "labeling_fixture.hpp"
 
 #include <gtest/gtest.h>
@@ -111,6 +114,71 @@ TEST(HandRenderer, PosingRefitsTheSceneInsteadOfRebuildingIt) {
   HandRenderer fresh(test::right_hand());
   fresh.set_pose(facing_pose("open", 0, 300, cam));
   EXPECT_EQ(r.render(cam).parts.labels, fresh.render(cam).parts.labels);
+}
+
+// The per-pixel coverage culling casts only rays that can hit: over sampled poses (every distance,
+// rotation and gesture the synthetic sets use, two cameras) the culled render equals casting every
+// pixel of the image, pixel for pixel, while casting far fewer rays than the block culling.
+TEST(HandRenderer, PixelCoverageCullingRendersExactlyWhatEveryPixelGives) {
+  for (const Camera& cam : {icvl_camera(), nyu_camera()}) {
+    HandRenderer r(test::right_hand());
+    PoseSamplerSettings ps;
+    const PoseSampler sampler(test::right_hand(), JointLimits::anatomical(), ps, cam);
+    std::size_t culled_rays = 0, block_rays = 0, hand_pixels = 0;
+    for (std::uint64_t i = 0; i < 12; ++i) {
+      FrameRng rng(77, i);
+      r.set_pose(sampler.sample(rng));
+      RenderSettings all;
+      all.triangle_ids = true;
+      all.restrict_to_hand_box = false;
+      const RenderedFrame full = r.render(cam, all);
+      RenderSettings culled;
+      culled.triangle_ids = true;
+      const RenderedFrame fast = r.render(cam, culled);
+      RenderSettings blocks = culled;
+      blocks.pixel_coverage = false;
+      const RenderedFrame coarse = r.render(cam, blocks);
+      ASSERT_EQ(fast.triangle_ids, full.triangle_ids) << cam.name << " pose " << i;
+      ASSERT_EQ(fast.parts.labels, full.parts.labels) << cam.name << " pose " << i;
+      ASSERT_EQ(coarse.triangle_ids, full.triangle_ids) << cam.name << " pose " << i;
+      for (std::size_t k = 0; k < full.depth.size(); ++k)
+        ASSERT_EQ(fast.depth.depth_mm()[k], full.depth.depth_mm()[k]) << cam.name << " pose " << i << " pixel " << k;
+      culled_rays += fast.rays_cast;
+      block_rays += coarse.rays_cast;
+      for (std::int32_t t : full.triangle_ids) hand_pixels += t >= 0;
+    }
+    EXPECT_GE(culled_rays, hand_pixels);                 // every hit pixel got its ray
+    EXPECT_LT(culled_rays, block_rays);                  // and fewer rays than whole blocks
+    EXPECT_LT(culled_rays, hand_pixels + hand_pixels / 5) << cam.name;  // nearly all of them hit
+  }
+}
+
+TEST(HandRenderer, CoveredPixelsHoldEveryHitAndNothingFarFromTheMesh) {
+  const Camera cam = icvl_camera();
+  HandRenderer r(test::right_hand());
+  r.set_pose(facing_pose("open", 25, 300, cam));
+  const PixelBox box = r.projected_box(cam, 1);
+  const std::vector<std::uint8_t> mask = r.covered_pixels(cam, box);
+  ASSERT_EQ(mask.size(), static_cast<std::size_t>(box.area()));
+  RenderSettings all;
+  all.restrict_to_hand_box = false;
+  const RenderedFrame full = r.render(cam, all);
+  std::size_t covered = 0, hits = 0;
+  for (int v = 0; v < cam.height_px; ++v)
+    for (int u = 0; u < cam.width_px; ++u) {
+      const bool inside = u >= box.u0 && u < box.u1 && v >= box.v0 && v < box.v1;
+      const bool c = inside && mask[static_cast<std::size_t>(v - box.v0) * (box.u1 - box.u0) + (u - box.u0)];
+      if (full.depth.valid(u, v)) {
+        ASSERT_TRUE(c) << "hit pixel " << u << "," << v << " not covered";
+      }
+      covered += c;
+      hits += full.depth.valid(u, v);
+    }
+  EXPECT_GT(hits, 3000u);
+  EXPECT_LT(covered, hits + hits / 10);  // only a thin rim of silhouette pixels whose rays miss
+  // A hand reaching behind the camera plane cannot be bounded by projection.
+  r.set_pose(facing_pose("open", 90, 20, cam));
+  EXPECT_TRUE(r.covered_pixels(cam, r.projected_box(cam, 1)).empty());
 }
 
 TEST(HandPlacement, FacingHandHasFingersUpAndPalmTowardsTheCamera) {

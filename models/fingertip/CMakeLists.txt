@@ -13,6 +13,7 @@ add_library(hf_fingertip
   blob_classifier.cpp
   wrist_points.cpp
   fingertip_candidates.cpp
+  tip_position.cpp
   fingertip_tracker.cpp
   hand_model.cpp
   hand_model_estimator.cpp
@@ -29,3 +30,4 @@ target_link_libraries(hf_fingertip
 handforge_executable(hf-fingertips hf_fingertips_main.cpp)
 target_compile_definitions(hf-fingertips PRIVATE HANDFORGE_DEFAULT_CVAR_ROOT="${PROJECT_SOURCE_DIR}/../shared/data/cvar")
 target_link_libraries(hf-fingertips PRIVATE hf_fingertip hf_loaders hf_eval CLI11::CLI11 fmt::fmt)
+

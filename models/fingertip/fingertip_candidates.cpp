@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 #include <opencv2/imgproc.hpp>
+#include <utility>
 
 namespace hf::fingertip {
 
@@ -84,6 +85,72 @@ FingertipCandidate evaluate(const Context& c, int hull_vertex, int defect_far, i
   return k;
 }
 
+// Walk from `tip` in direction `step` over the palm-distance profile of the contour: down to the
+// first valley (the point where the distance has risen `hysteresis_mm` above its running minimum
+// ends it), then up to the next peak (ended the same way). The valley plays the defect's deepest
+// point, the peak the defect's other hull point (the neighbouring finger). Bounded by `max_arc_mm`.
+std::pair<int, int> valley_and_peak(const Context& c, int tip, int step, double hysteresis_mm, double max_arc_mm) {
+  auto d = [&](int j) { return (c.contour.xyz_mm(j) - c.palm.center_mm).norm(); };
+  const int n = c.contour.size();
+  int j = tip, valley = tip, peak = -1;
+  float lo = d(tip), hi = 0;
+  double arc = 0;
+  for (int k = 0; k < n && arc < max_arc_mm; ++k) {
+    arc += step > 0 ? (c.contour.xyz_mm(j + 1) - c.contour.xyz_mm(j)).norm()
+                    : (c.contour.xyz_mm(j - 1) - c.contour.xyz_mm(j)).norm();
+    j = c.contour.wrap(j + step);
+    const float dj = d(j);
+    if (peak < 0) {
+      if (dj < lo) {
+        lo = dj;
+        valley = j;
+      } else if (dj > lo + hysteresis_mm) {
+        peak = j;
+        hi = dj;
+      }
+    } else if (dj > hi) {
+      hi = dj;
+      peak = j;
+    } else if (dj < hi - hysteresis_mm) {
+      break;
+    }
+  }
+  return {valley, peak < 0 ? j : peak};
+}
+
+// k-curvature candidates: contour points whose angle over +/-local_curvature_mm is a local minimum
+// below max_local_angle_deg, convex, and the farthest from the palm within +/-curvature_peak_arc_mm. A
+// finger bent towards the camera or seen against the palm leaves no convex-hull vertex, yet its
+// silhouette still turns sharply at the tip. Each is evaluated against the valley and peak on
+// either side, as a hull vertex is against its two defects.
+std::vector<int> curvature_peaks(const Context& c) {
+  const int n = c.contour.size();
+  std::vector<double> angle(n);
+  std::vector<float> palm_d(n);
+  for (int i = 0; i < n; ++i) {
+    angle[i] = c.contour.angle_deg(i, c.s.local_curvature_mm);
+    palm_d[i] = (c.contour.xyz_mm(i) - c.palm.center_mm).norm();
+  }
+  std::vector<int> peaks;
+  for (int i = 0; i < n; ++i) {
+    if (angle[i] > c.s.max_local_angle_deg) continue;
+    // Convex turns only: a tip's chord midpoint lies inside the finger, a valley's outside the hand.
+    const cv::Point2d mid = 0.5 * (cv::Point2d(c.contour.pixel(c.contour.walk(i, -1, c.s.local_curvature_mm))) +
+                                   cv::Point2d(c.contour.pixel(c.contour.walk(i, +1, c.s.local_curvature_mm))));
+    const int mu = static_cast<int>(std::lround(mid.x)), mv = static_cast<int>(std::lround(mid.y));
+    if (mu < 0 || mv < 0 || mu >= c.width_px || mv >= c.height_px || !c.blob.mask.at<std::uint8_t>(mv, mu)) continue;
+    bool best = true;
+    for (int step : {-1, +1}) {
+      const int end = c.contour.walk(i, step, c.s.curvature_peak_arc_mm);
+      for (int j = c.contour.wrap(i + step); j != end && best; j = c.contour.wrap(j + step))
+        // Ties go to the lower index so that a plateau yields one peak.
+        if (palm_d[j] > palm_d[i] || (palm_d[j] == palm_d[i] && j < i)) best = false;
+    }
+    if (best) peaks.push_back(i);
+  }
+  return peaks;
+}
+
 // The one-finger special case (no defect-based tip): farthest hull point, sharp over
 // +/-one_finger_curvature_mm, finger width (distance between the contour points
 // one_finger_width_arc_mm either side of the tip) within the width window.
@@ -145,17 +212,38 @@ FingertipDetection detect_fingertips(const HandBlob& blob, const ContourPoints& 
     out.candidates.push_back(evaluate(ctx, d[0], d[2], d[1]));
     out.candidates.push_back(evaluate(ctx, d[1], d[2], d[0]));
   }
-  // Merge accepted candidates that are one fingertip (neighbouring defects share their hull point),
-  // keeping those farthest from the palm first.
+  if (settings.curvature_candidates)
+    for (int i : curvature_peaks(ctx))
+      for (int step : {-1, +1}) {
+        const auto [valley, peak] =
+            valley_and_peak(ctx, i, step, settings.valley_hysteresis_mm, settings.max_finger_length_mm);
+        out.candidates.push_back(evaluate(ctx, i, valley, peak));
+        out.candidates.back().from_curvature = true;
+      }
+  // Merge accepted candidates that are one fingertip (neighbouring defects share their hull point,
+  // a curvature peak repeats a hull vertex), keeping those farthest from the palm first. Distances
+  // Hull candidates go first, curvature peaks fill the remaining slots. Distances
+  // are taken in the image and converted to mm at the palm's scale (radius_px / radius_mm): the
+  // depths of rim pixels mix finger and background, so two pixels of one tip can be 30 mm apart in
+  // 3D and would both survive a 3D merge (then the five-tip cap drops a real finger).
   std::vector<int> accepted;
+  std::vector<bool> from_curvature(contour.size(), true);
   for (const auto& k : out.candidates)
-    if (k.accepted) accepted.push_back(k.contour_index);
-  auto palm_dist = [&](int i) { return (contour.xyz_mm(i) - palm.center_mm).norm(); };
-  std::sort(accepted.begin(), accepted.end(), [&](int a, int b) { return palm_dist(a) > palm_dist(b); });
+    if (k.accepted) {
+      accepted.push_back(k.contour_index);
+      if (!k.from_curvature) from_curvature[k.contour_index] = false;
+    }
+  const double mm_per_px = palm.radius_px > 0 ? palm.radius_mm / palm.radius_px : 1.0;
+  auto image_mm = [&](const cv::Point& a, const cv::Point& b) { return std::hypot(a.x - b.x, a.y - b.y) * mm_per_px; };
+  auto palm_dist = [&](int i) { return image_mm(contour.pixel(i), palm.center_px); };
+  std::stable_sort(accepted.begin(), accepted.end(), [&](int a, int b) {
+    if (from_curvature[a] != from_curvature[b]) return !from_curvature[a];
+    return palm_dist(a) > palm_dist(b);
+  });
   for (int i : accepted) {
     bool duplicate = false;
     for (int j : out.fingertips)
-      if ((contour.xyz_mm(i) - contour.xyz_mm(j)).norm() < settings.merge_distance_mm) duplicate = true;
+      if (image_mm(contour.pixel(i), contour.pixel(j)) < settings.merge_distance_mm) duplicate = true;
     if (!duplicate && static_cast<int>(out.fingertips.size()) < settings.max_fingertips) out.fingertips.push_back(i);
   }
   if (out.fingertips.empty()) {

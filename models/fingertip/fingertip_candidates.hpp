@@ -20,6 +20,7 @@ struct FingertipCandidate {
   int defect_index = -1;  // contour index of the defect's deepest point; -1 for the one-finger case
   CandidateFeatures features;
   bool accepted = false;
+  bool from_curvature = false;  // a k-curvature peak rather than a hull vertex
   const char* rejected_by = "";  // the first failed test, for the error analysis
 };
 

@@ -53,9 +53,13 @@ void visit(EstimatorSettings& s, F&& f) {
   f("fingertips", "min_tip_to_palm_ratio", t.min_tip_to_palm_ratio);
   f("fingertips", "min_angle_from_arm_deg", t.min_angle_from_arm_deg);
   f("fingertips", "refine_arc_mm", t.refine_arc_mm);
+  f("fingertips", "curvature_candidates", t.curvature_candidates);
+  f("fingertips", "curvature_peak_arc_mm", t.curvature_peak_arc_mm);
+  f("fingertips", "valley_hysteresis_mm", t.valley_hysteresis_mm);
   f("fingertips", "merge_distance_mm", t.merge_distance_mm);
   f("fingertips", "tip_inset_mm", t.tip_inset_mm);
   f("fingertips", "tip_depth_offset_mm", t.tip_depth_offset_mm);
+  f("fingertips", "tip_depth_disc_px", t.tip_depth_disc_px);
   f("fingertips", "one_finger_curvature_mm", t.one_finger_curvature_mm);
   f("fingertips", "one_finger_max_angle_deg", t.one_finger_max_angle_deg);
   f("fingertips", "one_finger_width_arc_mm", t.one_finger_width_arc_mm);

@@ -61,9 +61,13 @@ struct FingertipSettings {
   double min_tip_to_palm_ratio = 2.0;        // tip farther than this many palm radii
   double min_angle_from_arm_deg = 60;        // palm->tip at least this far from palm->arm
   double refine_arc_mm = 12;                 // a hull vertex moves to the farthest-from-palm point this near
+  bool curvature_candidates = true;          // k-curvature peaks are candidates besides hull vertices
+  double curvature_peak_arc_mm = 25;         // a curvature peak is the farthest from the palm this far either side
+  double valley_hysteresis_mm = 8;           // palm-distance rise that ends a valley/peak walk
   double merge_distance_mm = 18;             // candidates closer than this are one fingertip
   double tip_inset_mm = 14;                  // the 3D tip is taken this far inside the contour ...
   double tip_depth_offset_mm = 3;            // ... and this far behind the surface (phalanx centre)
+  int tip_depth_disc_px = 2;                 // its depth: median of the blob pixels within this radius
   // One-finger special case: farthest hull point, curvature over +/-0.05 m, width 1.5-2.1 cm.
   double one_finger_curvature_mm = 50;
   double one_finger_max_angle_deg = 60;

@@ -6,6 +6,7 @@
 #include "models/fingertip/fingertip_candidates.hpp"
 #include "models/fingertip/palm_center.hpp"
 #include "models/fingertip/plane_removal.hpp"
+#include "models/fingertip/tip_position.hpp"
 #include "models/fingertip/wrist_points.hpp"
 
 #include <cmath>
@@ -21,36 +22,6 @@ Keypoint keypoint_at(const Eigen::Vector3f& xyz, const cv::Point& px) {
   k.uv_px = {static_cast<double>(px.x), static_cast<double>(px.y)};
   k.valid = xyz.z() > 0;
   return k;
-}
-
-// The fingertip's 3D point is taken `tip_inset_mm` inside the silhouette, towards the palm centre,
-// and `tip_depth_offset_mm` behind the surface along the viewing ray: the contour pixel lies on the
-// finger's rim, where depths mix finger and background, while annotated tips (CVAR's joint.txt) sit
-// at the centre of the fingertip's last phalanx.
-Keypoint push_behind(Keypoint k, double offset_mm) {
-  if (!k.valid || offset_mm == 0) return k;
-  k.xyz_mm += k.xyz_mm.normalized() * offset_mm;
-  return k;
-}
-
-Keypoint inset_tip(int index, const ContourPoints& contour, const PalmCircle& palm, const HandBlob& blob,
-                   const PixelCloud& cloud, const Camera& camera, const FingertipSettings& s) {
-  (void)palm;
-  const cv::Point tip = contour.pixel(index);
-  Keypoint k = keypoint_at(contour.xyz_mm(index), tip);
-  const double d = contour.depth_mm(index);
-  if (s.tip_inset_mm <= 0 || d <= 0) return k;
-  // Into the finger along its axis: towards the midpoint of the contour points either side.
-  const cv::Point2d mid = 0.5 * (cv::Point2d(contour.pixel(contour.walk(index, -1, s.local_curvature_mm))) +
-                                 cv::Point2d(contour.pixel(contour.walk(index, +1, s.local_curvature_mm))));
-  const cv::Point2d dir = mid - cv::Point2d(tip);
-  const double len = std::hypot(dir.x, dir.y);
-  if (len <= 0) return k;
-  const double inset_px = s.tip_inset_mm * camera.fx_px / d;
-  const cv::Point p(static_cast<int>(std::lround(tip.x + dir.x / len * inset_px)),
-                    static_cast<int>(std::lround(tip.y + dir.y / len * inset_px)));
-  if (!cloud.ok(p.x, p.y) || !blob.mask.at<std::uint8_t>(p.y, p.x)) return k;
-  return push_behind(keypoint_at(cloud.at(p.x, p.y), p), s.tip_depth_offset_mm);
 }
 
 }  // namespace
@@ -132,14 +103,14 @@ HandModel HandModelEstimator::estimate(const DepthImage& depth, const Camera& ca
   for (const auto& c : tips.candidates) {
     if (c.contour_index < 0) continue;
     if (c.accepted) ++model.report.candidates_accepted;
-    const Keypoint at = inset_tip(c.contour_index, contour, palm, blob, cloud, camera, settings_.fingertips);
+    const Keypoint at = locate_fingertip(c.contour_index, contour, blob, cloud, camera, settings_.fingertips);
     model.report.candidate_records.push_back({at.xyz_mm, c.accepted, c.rejected_by, c.features});
   }
   model.one_finger_case = tips.one_finger_case;
   for (int i : tips.fingertips) {
     if (model.detected_fingertips >= HandModel::kFingertips) break;
     model.fingertips[model.detected_fingertips++] =
-        inset_tip(i, contour, palm, blob, cloud, camera, settings_.fingertips);
+        locate_fingertip(i, contour, blob, cloud, camera, settings_.fingertips);
   }
   return model;
 }

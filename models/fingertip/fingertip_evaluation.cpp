@@ -3,6 +3,8 @@
 #include "datasets/error.hpp"
 #include "eval/fingertip_accuracy.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <fmt/format.h>
 
 namespace hf::fingertip {
@@ -21,6 +23,8 @@ nlohmann::json FolderFingertipAccuracy::to_json() const {
                    {"frames", frames},
                    {"frames_with_hand_found", frames_with_hand},
                    {"visible_fingertips", visible_tips},
+                   {"visible_fingertips_where_image_depth_agrees_with_annotation", visible_tips_depth_agrees},
+                   {"accuracy_ceiling_reading_depth_from_image", depth_agreement()},
                    {"correct_fingertips", correct_tips},
                    {"accuracy_within_15mm", accuracy()},
                    {"detected_fingertips", detected_tips},
@@ -35,9 +39,28 @@ nlohmann::json FolderFingertipAccuracy::to_json() const {
 
 namespace {
 
-void add_frame(FolderFingertipAccuracy& a, const HandModel& model, const std::vector<Eigen::Vector3d>& gt,
-               const eval::FingertipFlags& visible_flags, const eval::FingertipMatch& match,
-               const std::vector<Eigen::Vector3d>& predicted) {
+// Whether the depth image itself agrees with the annotated tip: the annotated (u, v) back-projected
+// with the median of the valid depths within 2 px lands within 15 mm of the annotated 3D tip. A
+// detector that reads the tip's depth from the image cannot do better than this.
+bool depth_agrees_with_annotation(const Frame& frame, const Eigen::Vector3d& tip_mm) {
+  const Eigen::Vector3d uvd = frame.camera.xyz_to_uvd(tip_mm);
+  const int u = static_cast<int>(std::lround(uvd.x())), v = static_cast<int>(std::lround(uvd.y()));
+  std::vector<float> depths;
+  for (int dv = -2; dv <= 2; ++dv)
+    for (int du = -2; du <= 2; ++du) {
+      const int x = u + du, y = v + dv;
+      if (du * du + dv * dv > 4 || x < 0 || y < 0 || x >= frame.depth.width() || y >= frame.depth.height()) continue;
+      if (frame.depth.valid(x, y)) depths.push_back(frame.depth.depth_mm(x, y));
+    }
+  if (depths.empty()) return false;
+  std::nth_element(depths.begin(), depths.begin() + depths.size() / 2, depths.end());
+  const Eigen::Vector3d seen = frame.camera.uvd_to_xyz(Eigen::Vector3d(uvd.x(), uvd.y(), depths[depths.size() / 2]));
+  return (seen - tip_mm).norm() <= eval::kFingertipRadiusMm;
+}
+
+void add_frame(FolderFingertipAccuracy& a, const Frame& frame, const HandModel& model,
+               const std::vector<Eigen::Vector3d>& gt, const eval::FingertipFlags& visible_flags,
+               const eval::FingertipMatch& match, const std::vector<Eigen::Vector3d>& predicted) {
   ++a.frames;
   if (model.found) ++a.frames_with_hand;
   a.visible_tips += match.visible;
@@ -45,6 +68,7 @@ void add_frame(FolderFingertipAccuracy& a, const HandModel& model, const std::ve
   a.detected_tips += predicted.size();
   for (std::size_t t = 0; t < gt.size(); ++t) {
     if (!visible_flags[t]) continue;
+    if (depth_agrees_with_annotation(frame, gt[t])) ++a.visible_tips_depth_agrees;
     const int p = match.matched_prediction[t];
     if (p >= 0) {
       ++a.detected_tips_matched;
@@ -73,7 +97,13 @@ void add_frame(FolderFingertipAccuracy& a, const HandModel& model, const std::ve
         stage = "candidate_rejected";
         ++a.rejected_by_test[near_rejected->rejected_by];
       } else {
-        stage = "no_candidate";
+        // No candidate within 15 mm in 3D: is one there in the image (its viewing ray passes within
+        // 15 mm of the truth, measured at the truth's depth) so that only its depth is off?
+        bool on_ray = false;
+        for (const auto& c : model.report.candidate_records)
+          if (c.xyz_mm.z() > 0 && (c.xyz_mm * (gt[t].z() / c.xyz_mm.z()) - gt[t]).norm() <= eval::kFingertipRadiusMm)
+            on_ray = true;
+        stage = on_ray ? "candidate_depth_off" : "no_candidate";
       }
     }
     ++a.missed_by_stage[stage];
@@ -114,8 +144,8 @@ FingertipEvaluation evaluate_fingertips(const FrameSource& source, const std::ve
         out.folders.emplace_back();
         out.folders.back().folder = folder;
       }
-      add_frame(out.folders[it->second], model, gt, vis_flags, match, predicted);
-      add_frame(out.total, model, gt, vis_flags, match, predicted);
+      add_frame(out.folders[it->second], frame, model, gt, vis_flags, match, predicted);
+      add_frame(out.total, frame, model, gt, vis_flags, match, predicted);
       if (keep_frames) out.frames.push_back({frame.id, folder, model, match.visible, match.correct});
     }
     if (on_frame) on_frame();

@@ -10,7 +10,9 @@
 //   no_hand_blob      no cluster from the bottom edge in the area window (stage 2)
 //   rejected_blob     clusters found, all below the SVR threshold (stage 3)
 //   candidate_rejected a candidate within 15 mm was rejected by a threshold (stage 5; by test name)
-//   no_candidate      no hull/defect candidate within 15 mm (stage 5: the hull missed the finger)
+//   candidate_depth_off no candidate within 15 mm in 3D, but one within 15 mm in the image (its
+//                     viewing ray passes within 15 mm of the truth): only its depth is off
+//   no_candidate      no hull/curvature candidate near the tip even in the image (stage 5 missed the finger)
 //   localisation      an accepted candidate within 15 mm, but the 3D tip after the inset is not
 //   merged_or_capped  an accepted candidate within 15 mm lost to merging or the five-tip cap
 #include "datasets/frame.hpp"
@@ -35,12 +37,18 @@ struct FolderFingertipAccuracy {
   std::size_t frames_with_hand = 0;
   std::size_t visible_tips = 0;
   std::size_t correct_tips = 0;
+  // Visible tips whose annotated (u, v), back-projected with the image's median depth within 2 px,
+  // lie within 15 mm of the annotated 3D tip: the ceiling of any tip read off the depth image.
+  std::size_t visible_tips_depth_agrees = 0;
   std::size_t detected_tips = 0;          // predictions (all frames)
   std::size_t detected_tips_matched = 0;  // predictions that made a tip correct
   double tip_error_sum_mm = 0;            // over correct tips
   std::map<std::string, std::size_t> missed_by_stage;
   std::map<std::string, std::size_t> rejected_by_test;  // candidate_rejected, per threshold
   double accuracy() const { return visible_tips ? static_cast<double>(correct_tips) / visible_tips : 0.0; }
+  double depth_agreement() const {
+    return visible_tips ? static_cast<double>(visible_tips_depth_agrees) / visible_tips : 0.0;
+  }
   double precision() const { return detected_tips ? static_cast<double>(detected_tips_matched) / detected_tips : 0.0; }
   nlohmann::json to_json() const;
 };

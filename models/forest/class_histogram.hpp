@@ -18,6 +18,12 @@ class ClassHistogram {
     for (int c = 0; c < kMaxClasses; ++c) counts_[c] += o.counts_[c];
     total_ += o.total_;
   }
+  // Removes a histogram contained in this one: right = parent - left in the trainer's threshold
+  // sweep, exact in integers.
+  void subtract(const ClassHistogram& o) {
+    for (int c = 0; c < kMaxClasses; ++c) counts_[c] -= o.counts_[c];
+    total_ -= o.total_;
+  }
   void clear() {
     counts_.fill(0);
     total_ = 0;

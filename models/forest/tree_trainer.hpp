@@ -5,10 +5,11 @@
 //   1. every open node either stops (TerminationRule) or draws its candidates: `candidate_features`
 //      features from the node's own random stream (seed, tree, node id), and per feature up to
 //      `candidate_thresholds` thresholds taken from the responses of randomly chosen node samples;
-//   2. the (node, candidate) pairs of the level are cut into jobs of at most `chunk_samples`
-//      samples; all jobs of a batch run in one OpenMP loop, so the work is parallel over nodes,
-//      over candidate features and over samples at once. A job bins its samples' responses between
-//      the sorted thresholds into Statistics; the bins of a pair are merged in chunk order;
+//   2. each node's samples are cut into jobs of at most `chunk_samples` samples; a job evaluates all
+//      the node's candidates on its samples (sample-major, so one pixel's probes stay in cache) and
+//      bins each response between that candidate's sorted thresholds into Statistics. All jobs of a
+//      batch run in one OpenMP loop (parallel over nodes and samples); the bins of a (node,
+//      candidate) pair are merged in chunk order, in parallel over pairs;
 //   3. prefix/suffix merges of the bins give the left/right statistics of every threshold; the best
 //      gain wins (ties: lowest candidate, then lowest threshold), and the TerminationRule accepts
 //      the split or turns the node into a leaf;
@@ -37,6 +38,7 @@ struct TreeTrainerSettings {
   int candidate_thresholds = 10;  // thresholds tried per feature
   std::uint32_t chunk_samples = 4096;
   std::size_t max_jobs_per_batch = 4096;
+  std::size_t max_bins_per_batch = std::size_t{1} << 18;  // bounds the bin memory of one batch
   std::uint64_t seed = 0;
 };
 
@@ -149,78 +151,114 @@ TrainedTree<typename C::Feature, typename C::Statistics> train_tree(const C& ctx
       }
     }
 
-    // 2-3. Score all (node, candidate) pairs in batches of bounded memory.
+    // 2-3. Score all (node, candidate) pairs, in batches of whole nodes of bounded memory. A job is
+    // one chunk of one node's samples and evaluates every candidate of the node on it, sample by
+    // sample: the K features of one pixel probe the same neighbourhood of the same image, which
+    // stays in cache, whereas one candidate at a time over the node walks every image K times.
+    // Bins of candidate k of node si start at bin_offset[si][k] within each job's block.
+    std::vector<std::vector<std::uint32_t>> bin_offset(splitting.size());
+    std::vector<std::size_t> node_bins(splitting.size());
+    for (std::size_t si = 0; si < splitting.size(); ++si) {
+      bin_offset[si].resize(K + 1);
+      std::uint32_t o = 0;
+      for (int k = 0; k < K; ++k)
+        bin_offset[si][k] = o, o += static_cast<std::uint32_t>(candidates[si][k].thresholds.size() + 1);
+      bin_offset[si][K] = o;
+      node_bins[si] = o;
+    }
     std::vector<detail::BestSplit> best(splitting.size());
-    const std::size_t pair_total = splitting.size() * static_cast<std::size_t>(K);
-    std::size_t pair_begin = 0;
-    while (pair_begin < pair_total) {
-      std::vector<detail::Job> jobs;
-      std::vector<std::size_t> pair_first_job;  // per pair of the batch, plus one past the end
-      std::size_t bins_needed = 0, pair_end = pair_begin;
-      while (pair_end < pair_total && (jobs.empty() || jobs.size() < settings.max_jobs_per_batch)) {
-        const Open& n = frontier[splitting[pair_end / K]];
-        const auto& cand = candidates[pair_end / K][pair_end % K];
-        pair_first_job.push_back(jobs.size());
+    std::size_t node_begin = 0;
+    while (node_begin < splitting.size()) {
+      std::vector<detail::Job> jobs;            // Job::pair holds the node's index in `splitting`
+      std::vector<std::size_t> node_first_job;  // per node of the batch, plus one past the end
+      std::size_t bins_needed = 0, node_end = node_begin;
+      while (node_end < splitting.size() &&
+             (jobs.empty() || (jobs.size() < settings.max_jobs_per_batch && bins_needed < settings.max_bins_per_batch))) {
+        const Open& n = frontier[splitting[node_end]];
+        node_first_job.push_back(jobs.size());
         for (std::uint32_t b = n.begin; b < n.end; b += settings.chunk_samples) {
-          jobs.push_back({static_cast<std::uint32_t>(pair_end - pair_begin), b, std::min(n.end, b + settings.chunk_samples),
-                          bins_needed});
-          bins_needed += cand.thresholds.size() + 1;
+          jobs.push_back({static_cast<std::uint32_t>(node_end), b, std::min(n.end, b + settings.chunk_samples), bins_needed});
+          bins_needed += node_bins[node_end];
         }
-        ++pair_end;
+        ++node_end;
       }
-      pair_first_job.push_back(jobs.size());
+      node_first_job.push_back(jobs.size());
       if (bins.size() < bins_needed) bins.resize(bins_needed, ctx.empty_statistics());
       out.peak_working_bytes = std::max(out.peak_working_bytes, bins.size() * sizeof(Stats));
 
 #pragma omp parallel for schedule(dynamic)
       for (std::size_t j = 0; j < jobs.size(); ++j) {
         const detail::Job& job = jobs[j];
-        const std::size_t pair = pair_begin + job.pair;
-        const auto& cand = candidates[pair / K][pair % K];
+        const auto& cands = candidates[job.pair];
+        const std::uint32_t* offsets = bin_offset[job.pair].data();
         Stats* b = bins.data() + job.bins_offset;
-        const std::size_t nb = cand.thresholds.size() + 1;
-        for (std::size_t k = 0; k < nb; ++k) b[k].clear();
+        for (std::size_t k = 0; k < node_bins[job.pair]; ++k) b[k].clear();
         for (std::uint32_t i = job.begin; i < job.end; ++i) {
           const std::uint32_t s = samples[i];
-          const float r = ctx.response(cand.feature, s);
-          // bin = number of thresholds <= r; threshold k sends bins 0..k to the left. Counted without
-          // branches: a binary search over a dozen thresholds mispredicts on almost every sample.
-          std::size_t bin = 0;
-          for (const float t : cand.thresholds) bin += t <= r;
-          ctx.accumulate(b[bin], s);
+          for (int k = 0; k < K; ++k) {
+            const auto& cand = cands[k];
+            const float r = ctx.response(cand.feature, s);
+            // bin = number of thresholds <= r; threshold k sends bins 0..k to the left. Counted without
+            // branches: a binary search over a dozen thresholds mispredicts on almost every sample.
+            std::uint32_t bin = 0;
+            for (const float t : cand.thresholds) bin += t <= r;
+            ctx.accumulate(b[offsets[k] + bin], s);
+          }
         }
       }
 
-      std::vector<detail::BestSplit> pair_best(pair_end - pair_begin);
-#pragma omp parallel for schedule(dynamic)
-      for (std::size_t p = 0; p < pair_best.size(); ++p) {
-        const std::size_t pair = pair_begin + p;
-        const Open& n = frontier[splitting[pair / K]];
-        const auto& cand = candidates[pair / K][pair % K];
-        const std::size_t nb = cand.thresholds.size() + 1;
-        std::vector<Stats> merged(nb, ctx.empty_statistics());
-        for (std::size_t j = pair_first_job[p]; j < pair_first_job[p + 1]; ++j)
-          for (std::size_t k = 0; k < nb; ++k) merged[k].merge(bins[jobs[j].bins_offset + k]);
-        std::vector<Stats> suffix(nb, ctx.empty_statistics());
-        for (std::size_t k = nb - 1; k-- > 0;) {
-          suffix[k] = suffix[k + 1];
-          suffix[k].merge(merged[k + 1]);
-        }
-        Stats left = ctx.empty_statistics();
-        detail::BestSplit& pb = pair_best[p];
-        for (std::size_t k = 0; k + 1 < nb; ++k) {
-          left.merge(merged[k]);
-          const std::uint64_t nl = left.sample_count(), nr = suffix[k].sample_count();
-          if (nl == 0 || nr == 0) continue;
-          const double g = ctx.gain(n.stats, left, suffix[k]);
-          if (g > pb.gain) pb = {g, static_cast<int>(pair % K), cand.thresholds[k], nl, nr};
+      // Threshold sweep per pair: left grows bin by bin; right is the parent minus left when the
+      // statistics can subtract exactly (integer counts), else a suffix merge.
+      constexpr bool kSubtract = requires(Stats a, const Stats& o) { a.subtract(o); };
+      const std::size_t pairs = (node_end - node_begin) * static_cast<std::size_t>(K);
+      std::vector<detail::BestSplit> pair_best(pairs);
+#pragma omp parallel
+      {
+        std::vector<Stats> merged, suffix;  // per thread, reused across pairs
+#pragma omp for schedule(dynamic, 16)
+        for (std::size_t p = 0; p < pairs; ++p) {
+          const std::size_t si = node_begin + p / K;
+          const int k = static_cast<int>(p % K);
+          const Open& n = frontier[splitting[si]];
+          const auto& cand = candidates[si][k];
+          const std::size_t nb = cand.thresholds.size() + 1;
+          const std::size_t j0 = node_first_job[si - node_begin], j1 = node_first_job[si - node_begin + 1];
+          const Stats* bin = bins.data() + jobs[j0].bins_offset + bin_offset[si][k];
+          if (j1 - j0 > 1) {  // several chunks: merge their bins in chunk order
+            merged.assign(bin, bin + nb);
+            for (std::size_t j = j0 + 1; j < j1; ++j) {
+              const Stats* src = bins.data() + jobs[j].bins_offset + bin_offset[si][k];
+              for (std::size_t q = 0; q < nb; ++q) merged[q].merge(src[q]);
+            }
+            bin = merged.data();
+          }
+          if constexpr (!kSubtract) {
+            suffix.assign(nb, ctx.empty_statistics());
+            for (std::size_t q = nb - 1; q-- > 0;) {
+              suffix[q] = suffix[q + 1];
+              suffix[q].merge(bin[q + 1]);
+            }
+          }
+          Stats left = ctx.empty_statistics(), right = n.stats;
+          detail::BestSplit& pb = pair_best[p];
+          for (std::size_t q = 0; q + 1 < nb; ++q) {
+            left.merge(bin[q]);
+            if constexpr (kSubtract) right.subtract(bin[q]);
+            if (q > 0 && bin[q].sample_count() == 0) continue;  // the same partition as threshold q-1
+            const Stats* r = &right;
+            if constexpr (!kSubtract) r = &suffix[q];
+            const std::uint64_t nl = left.sample_count(), nr = r->sample_count();
+            if (nl == 0 || nr == 0) continue;
+            const double g = ctx.gain(n.stats, left, *r);
+            if (g > pb.gain) pb = {g, k, cand.thresholds[q], nl, nr};
+          }
         }
       }
-      for (std::size_t p = 0; p < pair_best.size(); ++p) {
-        detail::BestSplit& nb = best[(pair_begin + p) / K];
+      for (std::size_t p = 0; p < pairs; ++p) {
+        detail::BestSplit& nb = best[node_begin + p / K];
         if (pair_best[p].gain > nb.gain) nb = pair_best[p];  // strict: the lower candidate wins ties
       }
-      pair_begin = pair_end;
+      node_begin = node_end;
     }
 
     // 4. Split or stop; partition accepted nodes and open their children.

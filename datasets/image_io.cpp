@@ -1,5 +1,6 @@
 #include "datasets/image_io.hpp"
 
+#include "datasets/atomic_write.hpp"
 #include "datasets/error.hpp"
 #include "datasets/label_text.hpp"
 
@@ -71,22 +72,7 @@ std::string read_bytes(const std::filesystem::path& path) {
 void write_encoded(const std::filesystem::path& path, const cv::Mat& image) {
   std::vector<unsigned char> encoded;
   if (!cv::imencode(".png", image, encoded)) throw Error(fmt::format("{}: PNG encoding failed", path.string()));
-  std::filesystem::path tmp = path;
-  tmp += ".tmp";
-  {
-    std::FILE* f = std::fopen(tmp.string().c_str(), "wb");
-    if (!f) throw Error(fmt::format("{}: cannot open for writing", tmp.string()));
-    const std::size_t written = std::fwrite(encoded.data(), 1, encoded.size(), f);
-    const bool ok = std::fclose(f) == 0 && written == encoded.size();
-    if (!ok) {
-      std::error_code ec;
-      std::filesystem::remove(tmp, ec);
-      throw Error(fmt::format("{}: write failed", tmp.string()));
-    }
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) throw Error(fmt::format("{}: cannot rename from {} ({})", path.string(), tmp.string(), ec.message()));
+  write_file_atomically(path, std::string_view(reinterpret_cast<const char*>(encoded.data()), encoded.size()));
 }
 
 }  // namespace

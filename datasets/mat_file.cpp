@@ -195,8 +195,7 @@ void MatFile::check_declared_size(const std::string& name) const {
                             path_.string(), name, shape_of(info.get()), declared, file_bytes));
 }
 
-MatArray MatFile::read_array(const std::string& name) const {
-  const std::string where = fmt::format("{}: variable '{}'", path_.string(), name);
+matvar_t* MatFile::read_variable(const std::string& name, const std::string& where) const {
   check_declared_size(name);
   VarPtr v;
   {
@@ -209,6 +208,12 @@ MatArray MatFile::read_array(const std::string& name) const {
     if (!has(name)) throw Error(fmt::format("{}: no variable '{}'", path_.string(), name));
     throw Error(fmt::format("{} cannot be read{}", where, detail));
   }
+  return v.release();
+}
+
+MatArray MatFile::read_array(const std::string& name) const {
+  const std::string where = fmt::format("{}: variable '{}'", path_.string(), name);
+  const VarPtr v(read_variable(name, where));
   if (v->isComplex) throw Error(fmt::format("{} is complex, expected a real array", where));
   if (v->data == nullptr && element_count(v.get()) > 0) throw Error(fmt::format("{} has no data", where));
   MatArray out;
@@ -236,18 +241,7 @@ MatArray MatFile::read_array(const std::string& name) const {
 
 std::vector<std::string> MatFile::read_strings(const std::string& name) const {
   const std::string where = fmt::format("{}: variable '{}'", path_.string(), name);
-  check_declared_size(name);
-  VarPtr v;
-  {
-    std::lock_guard lock(handle_->mutex);
-    Mat_Rewind(handle_->mat);
-    v.reset(Mat_VarRead(handle_->mat, name.c_str()));
-  }
-  if (!v) {
-    const std::string detail = matio_detail();
-    if (!has(name)) throw Error(fmt::format("{}: no variable '{}'", path_.string(), name));
-    throw Error(fmt::format("{} cannot be read{}", where, detail));
-  }
+  const VarPtr v(read_variable(name, where));
   if (v->class_type == MAT_C_CHAR) return char_rows(v.get(), where);
   if (v->class_type != MAT_C_CELL) throw Error(fmt::format("{} is neither a cell of char nor a char array", where));
   std::vector<std::string> out;

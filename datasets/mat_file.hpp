@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+struct matvar_t;  // matio's variable
+
 namespace hf {
 
 struct MatArray {
@@ -38,6 +40,8 @@ class MatFile {
 
  private:
   void check_declared_size(const std::string& name) const;  // throws when a header declares an impossible size
+  // The variable read whole (caller owns it); throws naming the file and variable.
+  ::matvar_t* read_variable(const std::string& name, const std::string& where) const;
   std::filesystem::path path_;
   struct Handle;
   std::unique_ptr<Handle> handle_;

@@ -118,8 +118,8 @@ std::pair<int, int> valley_and_peak(const Context& c, int tip, int step, double 
   return {valley, peak < 0 ? j : peak};
 }
 
-// k-curvature candidates: contour points whose angle over +/-local_curvature_mm is a local minimum
-// below max_local_angle_deg, convex, and the farthest from the palm within +/-curvature_peak_arc_mm. A
+// k-curvature candidates: contour points whose angle over +/-local_curvature_mm is below
+// max_curvature_peak_angle_deg (stricter than a hull vertex's test: these have no hull support), convex, and the farthest from the palm within +/-curvature_peak_arc_mm. A
 // finger bent towards the camera or seen against the palm leaves no convex-hull vertex, yet its
 // silhouette still turns sharply at the tip. Each is evaluated against the valley and peak on
 // either side, as a hull vertex is against its two defects.
@@ -133,7 +133,7 @@ std::vector<int> curvature_peaks(const Context& c) {
   }
   std::vector<int> peaks;
   for (int i = 0; i < n; ++i) {
-    if (angle[i] > c.s.max_local_angle_deg) continue;
+    if (angle[i] > c.s.max_curvature_peak_angle_deg) continue;
     // Convex turns only: a tip's chord midpoint lies inside the finger, a valley's outside the hand.
     const cv::Point2d mid = 0.5 * (cv::Point2d(c.contour.pixel(c.contour.walk(i, -1, c.s.local_curvature_mm))) +
                                    cv::Point2d(c.contour.pixel(c.contour.walk(i, +1, c.s.local_curvature_mm))));

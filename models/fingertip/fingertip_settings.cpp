@@ -54,6 +54,7 @@ void visit(EstimatorSettings& s, F&& f) {
   f("fingertips", "min_angle_from_arm_deg", t.min_angle_from_arm_deg);
   f("fingertips", "refine_arc_mm", t.refine_arc_mm);
   f("fingertips", "curvature_candidates", t.curvature_candidates);
+  f("fingertips", "max_curvature_peak_angle_deg", t.max_curvature_peak_angle_deg);
   f("fingertips", "curvature_peak_arc_mm", t.curvature_peak_arc_mm);
   f("fingertips", "valley_hysteresis_mm", t.valley_hysteresis_mm);
   f("fingertips", "merge_distance_mm", t.merge_distance_mm);

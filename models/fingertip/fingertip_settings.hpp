@@ -62,6 +62,7 @@ struct FingertipSettings {
   double min_angle_from_arm_deg = 60;        // palm->tip at least this far from palm->arm
   double refine_arc_mm = 12;                 // a hull vertex moves to the farthest-from-palm point this near
   bool curvature_candidates = true;          // k-curvature peaks are candidates besides hull vertices
+  double max_curvature_peak_angle_deg = 130; // a curvature peak's angle over +/-local_curvature_mm
   double curvature_peak_arc_mm = 25;         // a curvature peak is the farthest from the palm this far either side
   double valley_hysteresis_mm = 8;           // palm-distance rise that ends a valley/peak walk
   double merge_distance_mm = 18;             // candidates closer than this are one fingertip

@@ -39,6 +39,10 @@ TEST(CvarFingertips, FirstFramesOfP1) {
   std::size_t missed = 0;
   for (const auto& [stage, n] : p1.missed_by_stage) missed += n;
   EXPECT_EQ(missed, p1.visible_tips - p1.correct_tips);  // every miss is attributed to one stage
+  // The annotation agrees with the image's depth for most visible tips (the open hand of the first
+  // frames), never for more than the visible ones.
+  EXPECT_LE(p1.visible_tips_depth_agrees, p1.visible_tips);
+  EXPECT_GT(p1.depth_agreement(), 0.8);
   EXPECT_EQ(paper_fingertip_accuracy("P1").value(), 0.987);
 }
 

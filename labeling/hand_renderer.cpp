@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <omp.h>
 
 namespace hf {
@@ -120,15 +121,19 @@ int fill_block_packet(const Camera& c, const PixelBox& box, int u0, int v0, floa
   return n;
 }
 
-void fill_pixel_packet(const Camera& c, const std::int32_t* pixels, int count, float t_far, RayPacket& p) {
+int fill_pixel_packet(const Camera& c, const std::int32_t* pixels, int count, float t_far, RayPacket& p) {
   const float fx = static_cast<float>(c.fx_px), fy = static_cast<float>(c.fy_px);
   const float cx = static_cast<float>(c.cx_px), cy = static_cast<float>(c.cy_px);
   const float ysign = c.y_up ? -1.0f : 1.0f;
+  std::int32_t fallback = -1;  // inactive lanes repeat an active ray so that the packet stays tight
+  for (int i = 0; i < count && fallback < 0; ++i) fallback = pixels[i];
+  int active = 0;
   for (int i = 0; i < RayPacket::kLanes; ++i) {
-    // Inactive lanes repeat the last ray so that the packet's bounds stay tight.
-    const std::int32_t k = pixels[std::min(i, count - 1)];
+    const bool on = i < count && pixels[i] >= 0;
+    const std::int32_t k = on ? pixels[i] : std::max(fallback, 0);
     const int u = k % c.width_px, v = k / c.width_px;
-    p.active[i] = i < count;
+    p.active[i] = on;
+    active += on;
     p.org_x[i] = p.org_y[i] = p.org_z[i] = 0.0f;
     // The same float expression as fill_block_packet: a pixel's ray does not depend on its packet.
     p.dir_x[i] = (static_cast<float>(u) - cx) / fx;
@@ -136,6 +141,7 @@ void fill_pixel_packet(const Camera& c, const std::int32_t* pixels, int count, f
     p.dir_z[i] = 1.0f;
     p.t_far[i] = t_far;
   }
+  return active;
 }
 
 bool HandRenderer::project_vertices(const Camera& c) const {
@@ -155,6 +161,19 @@ bool HandRenderer::project_vertices(const Camera& c) const {
   return true;
 }
 
+namespace {
+// floor and ceil to int without a libm call (std::floor is a function call without SSE4.1, and
+// this runs four times per triangle per frame); exact for |x| < 2^31.
+int floor_int(float x) {
+  const int i = static_cast<int>(x);
+  return i - (static_cast<float>(i) > x);
+}
+int ceil_int(float x) {
+  const int i = static_cast<int>(x);
+  return i + (static_cast<float>(i) < x);
+}
+}  // namespace
+
 void HandRenderer::cover_pixels(const PixelBox& box, std::vector<std::uint8_t>& mask) const {
   const int bw = box.u1 - box.u0;
   mask.assign(static_cast<std::size_t>(box.area()), 0);
@@ -165,10 +184,11 @@ void HandRenderer::cover_pixels(const PixelBox& box, std::vector<std::uint8_t>& 
     const float bx = uv_[2 * tri(1, t)], by = uv_[2 * tri(1, t) + 1];
     const float qx = uv_[2 * tri(2, t)], qy = uv_[2 * tri(2, t) + 1];
     // Pixel centres are the integer coordinates: those within the margin-grown bounding box.
-    const int u0 = std::max(box.u0, static_cast<int>(std::ceil(std::min({ax, bx, qx}) - m)));
-    const int u1 = std::min(box.u1 - 1, static_cast<int>(std::floor(std::max({ax, bx, qx}) + m)));
-    const int v0 = std::max(box.v0, static_cast<int>(std::ceil(std::min({ay, by, qy}) - m)));
-    const int v1 = std::min(box.v1 - 1, static_cast<int>(std::floor(std::max({ay, by, qy}) + m)));
+    const int u0 = std::max(box.u0, ceil_int(std::min(std::min(ax, bx), qx) - m));
+    const int u1 = std::min(box.u1 - 1, floor_int(std::max(std::max(ax, bx), qx) + m));
+    if (u0 > u1) continue;
+    const int v0 = std::max(box.v0, ceil_int(std::min(std::min(ay, by), qy) - m));
+    const int v1 = std::min(box.v1 - 1, floor_int(std::max(std::max(ay, by), qy) + m));
     if (u0 > u1 || v0 > v1) continue;
     // A triangle whose grown box holds one pixel centre covers it (the box is within the margin of
     // the triangle only when the triangle is that small: mark it; the ray decides).
@@ -177,25 +197,39 @@ void HandRenderer::cover_pixels(const PixelBox& box, std::vector<std::uint8_t>& 
       continue;
     }
     // Edge functions e_i(p) = cross(edge_i, p - start_i), signed so that the inside is positive; a
-    // centre counts when it lies inside or within m of every edge line (e_i >= -m |edge_i|).
+    // centre counts when it lies inside or within m of every edge line (e_i >= -m |edge_i|). On a
+    // pixel row each e_i is linear in u, so the covered centres form one interval per row, found
+    // from the three bounds (a scanline instead of an edge test per pixel of the box).
     // A (nearly) edge-on triangle has no reliable inside: all its box's pixels count.
+    const float xs[3] = {ax, bx, qx}, ys[3] = {ay, by, qy};
     const float area2 = (bx - ax) * (qy - ay) - (by - ay) * (qx - ax);
-    const float len_ab = std::sqrt((bx - ax) * (bx - ax) + (by - ay) * (by - ay));
-    const float len_bq = std::sqrt((qx - bx) * (qx - bx) + (qy - by) * (qy - by));
-    const float len_qa = std::sqrt((ax - qx) * (ax - qx) + (ay - qy) * (ay - qy));
-    const bool edge_on = std::abs(area2) <= 1e-3f * std::max({len_ab, len_bq, len_qa, 1e-6f});
+    float dx[3], dy[3], lim[3], longest = 1e-6f;
+    for (int e = 0; e < 3; ++e) {
+      dx[e] = xs[(e + 1) % 3] - xs[e];
+      dy[e] = ys[(e + 1) % 3] - ys[e];
+      const float len = std::sqrt(dx[e] * dx[e] + dy[e] * dy[e]);
+      lim[e] = -m * len;
+      longest = std::max(longest, len);
+    }
+    const bool edge_on = std::abs(area2) <= 1e-3f * longest;
     const float sgn = area2 >= 0 ? 1.0f : -1.0f;
-    const float lim0 = -m * len_ab, lim1 = -m * len_bq, lim2 = -m * len_qa;
     for (int v = v0; v <= v1; ++v) {
       std::uint8_t* row = mask.data() + static_cast<std::size_t>(v - box.v0) * bw - box.u0;
       const float py = static_cast<float>(v);
-      for (int u = u0; u <= u1; ++u) {
-        const float px = static_cast<float>(u);
-        const float e0 = sgn * ((bx - ax) * (py - ay) - (by - ay) * (px - ax));
-        const float e1 = sgn * ((qx - bx) * (py - by) - (qy - by) * (px - bx));
-        const float e2 = sgn * ((ax - qx) * (py - qy) - (ay - qy) * (px - qx));
-        row[u] |= static_cast<std::uint8_t>(edge_on || (e0 >= lim0 && e1 >= lim1 && e2 >= lim2));
+      float lo = static_cast<float>(u0), hi = static_cast<float>(u1);
+      if (!edge_on) {
+        for (int e = 0; e < 3; ++e) {
+          // sgn * (dx (py - y) - dy (u - x)) >= lim  <=>  slope * u >= rhs
+          const float slope = -sgn * dy[e];
+          const float rhs = lim[e] - sgn * (dx[e] * (py - ys[e]) + dy[e] * xs[e]);
+          if (slope > 0) lo = std::max(lo, rhs / slope);
+          else if (slope < 0) hi = std::min(hi, rhs / slope);
+          else if (rhs > 0) hi = lo - 1;  // a horizontal edge with the row outside it
+        }
       }
+      if (lo > hi) continue;
+      const int a = std::max(u0, ceil_int(lo)), b = std::min(u1, floor_int(hi));
+      if (a <= b) std::memset(row + a, 1, static_cast<std::size_t>(b - a + 1));
     }
   }
 }
@@ -235,14 +269,18 @@ RenderedFrame HandRenderer::render(const Camera& c, const RenderSettings& s) con
       if (!occupied.empty() && !occupied[static_cast<std::size_t>(br) * block_cols + bc]) continue;
       const int u0 = box.u0 + 4 * bc;
       const std::size_t first = pixels_.size();
+      bool any = false;
       for (int i = 0; i < RayPacket::kLanes; ++i) {
         const int u = u0 + i % 4, v = v0 + i / 4;
-        if (u >= box.u1 || v >= box.v1) continue;
-        if (per_pixel && !mask_[static_cast<std::size_t>(v - box.v0) * bw + (u - box.u0)]) continue;
-        pixels_.push_back(v * c.width_px + u);
+        const bool in = u < box.u1 && v < box.v1 &&
+                        (!per_pixel || mask_[static_cast<std::size_t>(v - box.v0) * bw + (u - box.u0)]);
+        any |= in;
+        if (in) pixels_.push_back(v * c.width_px + u);
+        else if (!s.compact_lanes) pixels_.push_back(-1);  // lane i stays pixel i of the block
       }
-      // Without per-pixel coverage a packet is one block, as the block culling always cast them.
-      if (!per_pixel)
+      if (!any) pixels_.resize(first);  // no pixel of the block can be hit
+      // Without compaction, or without per-pixel coverage, a packet is one block.
+      else if (!per_pixel || !s.compact_lanes)
         while ((pixels_.size() - first) % RayPacket::kLanes != 0) pixels_.push_back(-1);
     }
   }
@@ -257,11 +295,10 @@ RenderedFrame HandRenderer::render(const Camera& c, const RenderSettings& s) con
   for (long long pk = 0; pk < packets; ++pk) {
     RayPacket p;
     const std::size_t first = static_cast<std::size_t>(pk) * RayPacket::kLanes;
-    int count = static_cast<int>(std::min<std::size_t>(RayPacket::kLanes, pixels_.size() - first));
-    while (count > 0 && pixels[first + count - 1] < 0) --count;  // block padding (coarse culling)
-    if (count == 0) continue;
-    fill_pixel_packet(c, pixels + first, count, t_far, p);
-    rays += static_cast<std::size_t>(count);
+    const int count = static_cast<int>(std::min<std::size_t>(RayPacket::kLanes, pixels_.size() - first));
+    const int active = fill_pixel_packet(c, pixels + first, count, t_far, p);
+    if (active == 0) continue;
+    rays += static_cast<std::size_t>(active);
     scene_.intersect(p, s.packet_width);
     for (int i = 0; i < count; ++i) {
       if (pixels[first + i] < 0 || p.triangle[i] < 0) continue;

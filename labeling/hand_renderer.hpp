@@ -4,12 +4,13 @@
 // request, per-pixel unit normals and hit triangle ids.
 //
 // One HandRenderer owns one RayScene: set_pose() skins the mesh straight into the scene's vertex
-// buffer and refits the BVH. Rays are cast only for pixels whose centre lies inside (or within
-// kCoverageMarginPx of) some front-of-camera triangle's projection: a ray can hit a triangle only
-// there, so the depth is exactly what casting every pixel gives. Those pixels, in 4x4-block order,
-// are packed 16 to a packet (full packets of rays that mostly hit, instead of one packet per block
-// whose lanes mostly miss); packets are spread over OpenMP threads when the caller is not already
-// in a parallel region. A renderer is used by one thread at a time (it keeps per-frame scratch).
+// buffer and refits the BVH. Rays are cast only inside the hand's projected bounding box, in 4x4
+// pixel blocks (one 16-lane packet each) that some triangle's projected bounding box touches; on
+// request (RenderSettings::pixel_coverage) only for pixels whose centre lies inside (or within
+// kCoverageMarginPx of) a triangle's projection. A ray can hit a triangle only there, so either way
+// the depth is exactly what casting every pixel gives. Packets are spread over OpenMP threads only
+// when the caller is not already in a parallel region. A renderer is used by one thread at a time
+// (it keeps per-frame scratch).
 #include "datasets/camera.hpp"
 #include "datasets/depth_image.hpp"
 #include "datasets/frame.hpp"
@@ -35,9 +36,14 @@ struct RenderSettings {
   bool triangle_ids = false;  // fill RenderedFrame::triangle_ids
   bool restrict_to_hand_box = true;  // false casts every pixel (the baseline the benchmark compares with)
   int box_margin_px = 1;
-  // false: one packet per 4x4 block any triangle's bounding box touches (the coarser culling the
-  // benchmark compares with); true: only pixels inside a projected triangle, 16 per packet.
-  bool pixel_coverage = true;
+  // false: one packet per 4x4 block any triangle's bounding box touches; true: additionally test
+  // each pixel centre against the projected triangles and cast only covered pixels (27 % fewer
+  // rays on synthetic frames, but the test costs more than the rays it saves on this 2,842-triangle
+  // mesh: hf-label bench, packet16_hand_* figures), so the default is the block culling.
+  bool pixel_coverage = false;
+  // With pixel_coverage: true packs the covered pixels 16 to a packet (fewer, wider packets, slower
+  // in Embree than compact ones); false keeps one 4x4 packet per block, uncovered lanes inactive.
+  bool compact_lanes = false;
   double max_depth_mm = 20000.0;
 };
 
@@ -105,6 +111,7 @@ class HandRenderer {
 int fill_block_packet(const Camera& camera, const PixelBox& box, int u0, int v0, float t_far, RayPacket& packet);
 // Fills a packet with the rays of up to 16 pixels (each packed as v * image width + u); lane i is
 // pixels[i], lanes from `count` on are inactive.
-void fill_pixel_packet(const Camera& camera, const std::int32_t* pixels, int count, float t_far, RayPacket& packet);
+// Entries < 0 are inactive lanes. Returns the number of active lanes.
+int fill_pixel_packet(const Camera& camera, const std::int32_t* pixels, int count, float t_far, RayPacket& packet);
 
 }  // namespace hf

@@ -270,9 +270,14 @@ int main(int argc, char** argv) {
       const auto& sy = j["synthetic"];
       fmt::print("\n{:<48} {:>12.1f}  (target {})\n", "synthetic frames/s (pose+skin+refit+render+noise)",
                  sy["frames_per_second"].get<double>(), sy["target_frames_per_second"].get<int>());
+      fmt::print("{:<48} {:>12.1f}\n", "  on idle cores (from thread CPU time)", sy["frames_per_second_on_idle_cores"].get<double>());
       fmt::print("{:<48} {:>12.1f}\n", "rays per synthetic frame", sy["rays_per_frame"].get<double>());
+      fmt::print("{:<48} {:>12.1f}\n", "  with the per-pixel coverage test", sy["pixel_coverage_rays_per_frame"].get<double>());
       fmt::print("{:<48} {:>12.3f}\n", "one thread: generate ms/frame", sy["one_thread_generate_ms_per_frame"].get<double>());
+      fmt::print("{:<48} {:>12.3f}\n", "one thread: pose + skin + refit ms/frame", sy["one_thread_pose_skin_refit_ms_per_frame"].get<double>());
       fmt::print("{:<48} {:>12.3f}\n", "one thread: render (ray casting) ms/frame", sy["one_thread_render_ms_per_frame"].get<double>());
+      fmt::print("{:<48} {:>12.3f}\n", "  with the per-pixel coverage test", sy["one_thread_render_pixel_coverage_ms_per_frame"].get<double>());
+      fmt::print("{:<48} {:>12.3f}\n", "one thread: sampling + scene + noise ms/frame", sy["one_thread_sampling_scene_noise_ms_per_frame"].get<double>());
       fmt::print("{:<48} {:>11.1f}%\n", "time beyond ray casting", 100.0 * sy["overhead_beyond_ray_casting_share"].get<double>());
       if (j.contains("relabel")) {
         const auto& rl = j["relabel"];

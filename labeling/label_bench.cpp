@@ -5,6 +5,8 @@
 #include "labeling/relabel.hpp"
 
 #include <chrono>
+#include <tuple>
+#include <ctime>
 #include <omp.h>
 
 namespace hf {
@@ -12,6 +14,14 @@ namespace hf {
 namespace {
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// CPU time of the calling thread (s): on a machine shared with other jobs, wall time counts the
+// time other processes held the core; thread CPU time counts only this thread's work.
+double thread_cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 }  // namespace
 
@@ -53,6 +63,32 @@ nlohmann::json run_label_bench(const LabelBenchSettings& s, const FrameSource* r
                                                                {"rays_per_frame", n / repeats}};
       }
     }
+    // The other culling choices with 16-wide packets, timed in thread CPU time like the renders
+    // above would be on an idle core: 4x4 blocks any triangle's bounding box touches (no per-pixel
+    // test), and covered pixels packed 16 to a packet across blocks.
+    for (const auto& [name, coverage, compact] : std::vector<std::tuple<std::string, bool, bool>>{
+             {"packet16_hand_pixels", true, false}, {"packet16_hand_blocks", false, false}, {"packet16_hand_pixels_compacted", true, true}}) {
+      RenderSettings rs;
+      rs.pixel_coverage = coverage;
+      rs.compact_lanes = compact;
+      std::size_t n = 0;
+      const double t0 = thread_cpu_seconds();
+      for (std::size_t i = 0; i < s.ray_repeats; ++i) n += r.render(cam, rs).rays_cast;
+      const double t = thread_cpu_seconds() - t0;
+      rays[name + "_cpu_time"] = {{"rays_per_second", n / t}, {"frames_per_second", s.ray_repeats / t}, {"rays_per_frame", n / s.ray_repeats}};
+    }
+    {
+      // The per-pixel coverage test alone (projection and edge tests over every triangle).
+      const PixelBox box = r.projected_box(cam, 1);
+      std::size_t covered = 0;
+      const double t0 = thread_cpu_seconds();
+      for (std::size_t i = 0; i < s.ray_repeats; ++i)
+        for (std::uint8_t c : r.covered_pixels(cam, box)) covered += c;
+      out["coverage_test_ms_per_frame"] = 1e3 * (thread_cpu_seconds() - t0) / s.ray_repeats;
+      out["covered_pixels_per_frame"] = covered / s.ray_repeats;
+      out["mesh_triangles"] = r.scene().triangle_count();
+      out["mesh_vertices"] = r.scene().vertex_count();
+    }
     omp_set_num_threads(saved);
     out["raw_rays_one_thread"] = rays;
     out["packet16_vs_single_speedup"] = rays["packet16_hand_box"]["rays_per_second"].get<double>() /
@@ -61,47 +97,75 @@ nlohmann::json run_label_bench(const LabelBenchSettings& s, const FrameSource* r
                                                    rays["packet16_whole_image"]["frames_per_second"].get<double>();
   }
 
-  // 2. Synthetic frames, the whole pipeline except file writing, on all threads.
+  // 2. Synthetic frames, the whole pipeline except file writing, on all threads (one renderer per
+  // thread, frames in parallel, as generate_all does).
   {
     std::vector<std::unique_ptr<HandRenderer>> renderers(static_cast<std::size_t>(threads));
     for (auto& r : renderers) r = gen.make_renderer();
     std::size_t rays = 0, hand_pixels = 0;
+    double cpu = 0;
     const auto t0 = std::chrono::steady_clock::now();
-#pragma omp parallel for schedule(dynamic, 8) reduction(+ : rays, hand_pixels)
-    for (std::size_t i = 0; i < s.synth_frames; ++i) {
-      const SyntheticFrame f = gen.generate(i, *renderers[static_cast<std::size_t>(omp_get_thread_num())]);
-      rays += f.rays_cast;
-      for (std::uint8_t l : f.frame.parts->labels) hand_pixels += l < kLabelledPartCount;
+#pragma omp parallel reduction(+ : rays, hand_pixels, cpu)
+    {
+      const double c0 = thread_cpu_seconds();
+#pragma omp for schedule(dynamic, 8) nowait
+      for (std::size_t i = 0; i < s.synth_frames; ++i) {
+        const SyntheticFrame f = gen.generate(i, *renderers[static_cast<std::size_t>(omp_get_thread_num())]);
+        rays += f.rays_cast;
+        for (std::uint8_t l : f.frame.parts->labels) hand_pixels += l < kLabelledPartCount;
+      }
+      cpu += thread_cpu_seconds() - c0;
     }
     const double t = seconds_since(t0);
-    // The share of ray casting, measured on one thread over the first frames: the whole generate()
-    // against the render() call alone (block culling, packet set-up and Embree traversal) on the same
-    // poses.
+    // Where one frame's time goes, measured on one thread (as inside generate_all, where each
+    // thread renders its own frames serially) over the first frames, in thread CPU time: the whole
+    // generate(), posing alone (forward kinematics, skinning, BVH refit) and render() alone (ray
+    // culling, packet set-up and Embree traversal) with the default 4x4-block culling and with the
+    // per-pixel coverage test, on the same poses. The remainder of generate() is pose sampling, scene geometry and noise.
     const std::size_t probe = std::min<std::size_t>(s.synth_frames, 400);
     HandRenderer& r0 = *renderers[0];
-    double t_generate = 0, t_render = 0;
+    double t_generate = 0, t_pose = 0, t_render = 0, t_render_pixels = 0;
+    std::size_t rays_pixels = 0;
+    const int saved = omp_get_max_threads();
+    omp_set_num_threads(1);
     {
-      const auto g0 = std::chrono::steady_clock::now();
-      for (std::size_t i = 0; i < probe; ++i) gen.generate(i, r0);
-      t_generate = seconds_since(g0);
       RenderSettings rs;
       rs.packet_width = synth.packet_width;
       rs.normals = true;
+      RenderSettings pixels = rs;
+      pixels.pixel_coverage = true;
+      // Interleaved per frame, so that a change in the machine's load affects every figure alike.
       for (std::size_t i = 0; i < probe; ++i) {
-        const SyntheticFrame f = gen.generate(i, r0);  // poses the renderer with frame i's pose
-        const auto r1 = std::chrono::steady_clock::now();
+        const double g0 = thread_cpu_seconds();
+        const SyntheticFrame f = gen.generate(i, r0);
+        const double p0 = thread_cpu_seconds();
+        r0.set_pose(f.pose);
+        const double r1 = thread_cpu_seconds();
         const RenderedFrame rf = r0.render(gen.camera(), rs);
-        t_render += seconds_since(r1);
+        const double r2 = thread_cpu_seconds();
+        rays_pixels += r0.render(gen.camera(), pixels).rays_cast;
+        t_render_pixels += thread_cpu_seconds() - r2;
+        t_generate += p0 - g0;
+        t_pose += r1 - p0;
+        t_render += r2 - r1;
       }
     }
+    omp_set_num_threads(saved);
     const double ray_share = std::min(1.0, t_render / t_generate);
     out["synthetic"] = {{"frames", s.synth_frames},
                         {"frames_per_second", s.synth_frames / t},
+                        {"cpu_ms_per_frame", 1e3 * cpu / s.synth_frames},
+                        // What the threads would reach with their cores to themselves.
+                        {"frames_per_second_on_idle_cores", threads * s.synth_frames / cpu},
                         {"rays_per_frame", static_cast<double>(rays) / s.synth_frames},
                         {"labelled_pixels_per_frame", static_cast<double>(hand_pixels) / s.synth_frames},
                         {"ray_casting_share_of_time", ray_share},
                         {"one_thread_generate_ms_per_frame", 1e3 * t_generate / probe},
+                        {"one_thread_pose_skin_refit_ms_per_frame", 1e3 * t_pose / probe},
                         {"one_thread_render_ms_per_frame", 1e3 * t_render / probe},
+                        {"one_thread_render_pixel_coverage_ms_per_frame", 1e3 * t_render_pixels / probe},
+                        {"pixel_coverage_rays_per_frame", static_cast<double>(rays_pixels) / probe},
+                        {"one_thread_sampling_scene_noise_ms_per_frame", 1e3 * std::max(0.0, t_generate - t_pose - t_render) / probe},
                         {"overhead_beyond_ray_casting_share", 1.0 - ray_share},
                         {"target_frames_per_second", 2000}};
   }

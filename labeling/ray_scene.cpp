@@ -10,10 +10,13 @@ namespace hf {
 
 namespace {
 // One Embree device for the process: creating a device starts Embree's task system, which should
-// happen once, not per hand instance.
+// happen once, not per hand instance. "threads=1": the only builds are one small mesh's first build
+// and per-frame refits, run by the thread that commits; frames are parallel through OpenMP (one
+// scene per thread), and a TBB worker pool of Embree's own would only compete with those threads
+// for the cores (measured: hf-label bench, synthetic frames/s on 2 threads).
 RTCDevice shared_device() {
   static RTCDevice device = [] {
-    RTCDevice d = rtcNewDevice(nullptr);
+    RTCDevice d = rtcNewDevice("threads=1");
     if (!d) throw Error(fmt::format("embree: cannot create a device (error {})", static_cast<int>(rtcGetDeviceError(nullptr))));
     return d;
   }();

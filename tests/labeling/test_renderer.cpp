@@ -134,15 +134,24 @@ TEST(HandRenderer, PixelCoverageCullingRendersExactlyWhatEveryPixelGives) {
       const RenderedFrame full = r.render(cam, all);
       RenderSettings culled;
       culled.triangle_ids = true;
+      culled.pixel_coverage = true;
       const RenderedFrame fast = r.render(cam, culled);
+      RenderSettings compact = culled;
+      compact.compact_lanes = true;
+      const RenderedFrame packed = r.render(cam, compact);
       RenderSettings blocks = culled;
       blocks.pixel_coverage = false;
       const RenderedFrame coarse = r.render(cam, blocks);
       ASSERT_EQ(fast.triangle_ids, full.triangle_ids) << cam.name << " pose " << i;
       ASSERT_EQ(fast.parts.labels, full.parts.labels) << cam.name << " pose " << i;
+      ASSERT_EQ(packed.triangle_ids, full.triangle_ids) << cam.name << " pose " << i;
       ASSERT_EQ(coarse.triangle_ids, full.triangle_ids) << cam.name << " pose " << i;
-      for (std::size_t k = 0; k < full.depth.size(); ++k)
+      EXPECT_EQ(packed.rays_cast, fast.rays_cast);
+      for (std::size_t k = 0; k < full.depth.size(); ++k) {
         ASSERT_EQ(fast.depth.depth_mm()[k], full.depth.depth_mm()[k]) << cam.name << " pose " << i << " pixel " << k;
+        ASSERT_EQ(packed.depth.depth_mm()[k], full.depth.depth_mm()[k]) << cam.name << " pose " << i << " pixel " << k;
+        ASSERT_EQ(coarse.depth.depth_mm()[k], full.depth.depth_mm()[k]) << cam.name << " pose " << i << " pixel " << k;
+      }
       culled_rays += fast.rays_cast;
       block_rays += coarse.rays_cast;
       for (std::int32_t t : full.triangle_ids) hand_pixels += t >= 0;

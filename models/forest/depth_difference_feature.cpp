@@ -15,9 +15,11 @@ void draw_in_disc(RandomStream& rng, double radius, float& dx, float& dy) {
 }
 }  // namespace
 
-DepthDifferenceFeature draw_depth_difference_feature(RandomStream& rng, double offset_radius_px_m) {
+DepthDifferenceFeature draw_depth_difference_feature(RandomStream& rng, double offset_radius_px_m,
+                                                     double unary_fraction) {
   DepthDifferenceFeature f;
   draw_in_disc(rng, offset_radius_px_m, f.u_dx_px_m, f.u_dy_px_m);
+  if (unary_fraction > 0 && rng.uniform() < unary_fraction) return f;  // v = 0: probe minus the pixel
   draw_in_disc(rng, offset_radius_px_m, f.v_dx_px_m, f.v_dy_px_m);
   return f;
 }

@@ -18,8 +18,13 @@ struct DepthDifferenceFeature {
   bool operator==(const DepthDifferenceFeature&) const = default;
 };
 
-// Both offsets uniform in the disc of radius `offset_radius_px_m`.
-DepthDifferenceFeature draw_depth_difference_feature(RandomStream& rng, double offset_radius_px_m);
+// Both offsets uniform in the disc of radius `offset_radius_px_m`; with probability
+// `unary_fraction` the second offset is zero, F = I(x + u / I(x)) - I(x): the probe's depth
+// relative to the pixel itself (how far a finger stands out of the palm), which a difference of
+// two displaced probes cannot express. No extra random draw when unary_fraction is 0, so the
+// feature stream of earlier models is unchanged.
+DepthDifferenceFeature draw_depth_difference_feature(RandomStream& rng, double offset_radius_px_m,
+                                                     double unary_fraction = 0.0);
 
 // Round-half-up without a libm call: the bias keeps the value positive for any offset that can
 // land on the image, so truncation equals floor(v + 0.5). Far-off-image probes stay off-image.

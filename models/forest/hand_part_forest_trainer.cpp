@@ -27,7 +27,8 @@ HandPartForest train_hand_part_forest(const PixelTrainingSet& set, const RdfSett
   const int C = settings.class_count();
   const std::vector<std::uint64_t> counts = set.class_counts(C);
   const HandPartTrainingContext ctx(set, C, settings.offset_radius_px_m,
-                                    settings.balance_classes ? inverse_frequency_weights(counts) : std::vector<double>{});
+                                    settings.balance_classes ? inverse_frequency_weights(counts) : std::vector<double>{},
+                                    settings.unary_fraction);
   const TreeTrainerSettings ts = tree_trainer_settings(settings);
   const std::size_t n_images = set.images.size();
   const std::size_t bag = std::max<std::size_t>(1, static_cast<std::size_t>(std::llround(settings.bag_fraction * n_images)));

@@ -3,9 +3,11 @@
 namespace hf::forest {
 
 HandPartTrainingContext::HandPartTrainingContext(const PixelTrainingSet& set, int class_count,
-                                                 double offset_radius_px_m, std::vector<double> class_weights)
+                                                 double offset_radius_px_m, std::vector<double> class_weights,
+                                                 double unary_fraction)
     : set_(set),
       radius_px_m_(offset_radius_px_m),
+      unary_fraction_(unary_fraction),
       weights_(std::move(class_weights)),
       entropy_(class_count, weights_) {
   offset_scale_.resize(set.sample_count());

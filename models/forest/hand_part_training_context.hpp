@@ -17,9 +17,11 @@ class HandPartTrainingContext {
 
   // class_weights empty: unweighted gain.
   HandPartTrainingContext(const PixelTrainingSet& set, int class_count, double offset_radius_px_m,
-                          std::vector<double> class_weights);
+                          std::vector<double> class_weights, double unary_fraction = 0.0);
 
-  Feature draw_feature(RandomStream& rng) const { return draw_depth_difference_feature(rng, radius_px_m_); }
+  Feature draw_feature(RandomStream& rng) const {
+    return draw_depth_difference_feature(rng, radius_px_m_, unary_fraction_);
+  }
   float response(const Feature& f, std::uint32_t s) const {
     return depth_difference_at_scale_mm(f, set_.images[set_.image_of[s]], set_.x_px[s], set_.y_px[s], offset_scale_[s]);
   }
@@ -36,6 +38,7 @@ class HandPartTrainingContext {
  private:
   const PixelTrainingSet& set_;
   double radius_px_m_;
+  double unary_fraction_;
   std::vector<double> weights_;  // empty: unweighted
   ClassEntropy entropy_;
   std::vector<float> offset_scale_;  // 1000 / I(x) per sample, computed once

@@ -34,6 +34,7 @@ void RdfSettings::validate(const std::string& where) const {
   check(min_gain_bits >= 0, "forest.min_gain_bits", ">= 0");
   check(bag_fraction > 0 && bag_fraction <= 10, "forest.bag_fraction", "in (0, 10]");
   check(offset_radius_px_m > 0 && offset_radius_px_m <= 1000, "feature.offset_radius_px_m", "in (0, 1000]");
+  check(unary_fraction >= 0 && unary_fraction <= 1, "feature.unary_fraction", "in [0, 1]");
   check(background_depth_mm >= 1000 && background_depth_mm <= 65535, "feature.background_depth_mm", "in [1000, 65535]");
   check(pixels_per_image >= 1, "pixels.pixels_per_image", ">= 1");
   check(segment_radius_mm >= 0, "pixels.segment_radius_mm", ">= 0");
@@ -50,7 +51,10 @@ nlohmann::json RdfSettings::to_json() const {
             {"min_samples_per_child", min_samples_per_child},
             {"min_gain_bits", min_gain_bits},
             {"bag_fraction", bag_fraction}}},
-          {"feature", {{"offset_radius_px_m", offset_radius_px_m}, {"background_depth_mm", background_depth_mm}}},
+          {"feature",
+           {{"offset_radius_px_m", offset_radius_px_m},
+            {"unary_fraction", unary_fraction},
+            {"background_depth_mm", background_depth_mm}}},
           {"pixels",
            {{"pixels_per_image", pixels_per_image},
             {"include_background", include_background},
@@ -69,6 +73,7 @@ RdfSettings RdfSettings::from_json(const nlohmann::json& j, const std::string& w
     s.bag_fraction = f.at("bag_fraction");
     const auto& fe = j.at("feature");
     s.offset_radius_px_m = fe.at("offset_radius_px_m"), s.background_depth_mm = fe.at("background_depth_mm");
+    s.unary_fraction = fe.value("unary_fraction", 0.0);  // absent in files written before the setting
     const auto& p = j.at("pixels");
     s.pixels_per_image = p.at("pixels_per_image"), s.include_background = p.at("include_background");
     s.balance_classes = p.at("balance_classes"), s.segment_radius_mm = p.at("segment_radius_mm");
@@ -122,6 +127,7 @@ RdfSettings load_rdf_settings(const std::filesystem::path& toml_path) {
       {"forest.bag_fraction", real_into(s.bag_fraction)},
       {"feature.offset_radius_px_m", real_into(s.offset_radius_px_m)},
       {"feature.background_depth_mm", integer_into(s.background_depth_mm)},
+      {"feature.unary_fraction", real_into(s.unary_fraction)},
       {"pixels.pixels_per_image", integer_into(s.pixels_per_image)},
       {"pixels.include_background", bool_into(s.include_background)},
       {"pixels.balance_classes", bool_into(s.balance_classes)},

@@ -13,6 +13,7 @@
 //   forest.min_gain_bits       1e-4       —      smaller best gains make a leaf
 //   forest.bag_fraction         1.0       —      images per tree, drawn with replacement, × frame count
 //   feature.offset_radius_px_m   60       60     offsets uniform in a disc of this radius (pixel·metres)
+//   feature.unary_fraction        0        —      share of features with v = 0: I(x+u/I(x)) - I(x)
 //   feature.background_depth_mm 10000     —      depth read by off-image / invalid / background probes
 //   pixels.pixels_per_image     500    10000     reservoir-sampled training pixels per frame
 //   pixels.include_background  false      —      also learn label 17 (background) as a class
@@ -37,6 +38,7 @@ struct RdfSettings {
   double min_gain_bits = 1e-4;
   double bag_fraction = 1.0;
   double offset_radius_px_m = 60.0;
+  double unary_fraction = 0.0;
   int background_depth_mm = 10000;
   int pixels_per_image = 500;
   bool include_background = false;

@@ -36,6 +36,17 @@ TEST(RdfSettings, TomlOverridesDefaultsAndRoundTripsThroughJson) {
   EXPECT_EQ(RdfSettings::from_json(s.to_json(), "x").to_json(), s.to_json());
 }
 
+TEST(RdfSettings, UnaryFractionIsReadCheckedAndOptionalInOldFiles) {
+  const RdfSettings s = load_rdf_settings(write_toml("[feature]\nunary_fraction = 0.25\n"));
+  EXPECT_DOUBLE_EQ(s.unary_fraction, 0.25);
+  EXPECT_DOUBLE_EQ(RdfSettings{}.unary_fraction, 0.0);
+  nlohmann::json old = RdfSettings{}.to_json();
+  old["feature"].erase("unary_fraction");  // written before the setting existed
+  EXPECT_DOUBLE_EQ(RdfSettings::from_json(old, "old").unary_fraction, 0.0);
+  EXPECT_NE(error_of("[feature]\nunary_fraction = 1.5\n").find("'feature.unary_fraction' must be in [0, 1]"),
+            std::string::npos);
+}
+
 TEST(RdfSettings, BadFilesNameTheLineAndKey) {
   EXPECT_NE(error_of("[forest]\n\ntress = 3\n").find(":3: setting 'forest.tress' is not a known setting"), std::string::npos)
       << error_of("[forest]\n\ntress = 3\n");

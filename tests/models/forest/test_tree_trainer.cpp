@@ -67,7 +67,56 @@ int predict(const Tree& t, const PointContext& c, std::uint32_t s) {
     if (h.count(k) > h.count(best)) best = k;
   return best;
 }
+// The same class counts without subtract(): the engine then takes the right-hand statistics of
+// each threshold from suffix merges instead of parent minus left.
+struct SuffixOnlyHistogram {
+  ClassHistogram h;
+  void merge(const SuffixOnlyHistogram& o) { h.merge(o.h); }
+  void clear() { h.clear(); }
+  std::uint64_t sample_count() const { return h.sample_count(); }
+};
+struct SuffixOnlyPointContext : PointContext {
+  using Statistics = SuffixOnlyHistogram;
+  Statistics empty_statistics() const { return {}; }
+  void accumulate(Statistics& s, std::uint32_t i) const { s.h.add(label[i]); }
+  double gain(const Statistics& p, const Statistics& l, const Statistics& r) const {
+    return information_gain_bits(p.h, l.h, r.h, classes);
+  }
+  double impurity(const Statistics& s) const { return shannon_entropy_bits(s.h, classes); }
+};
+static_assert(TrainingContext<SuffixOnlyPointContext>);
 }  // namespace
+
+TEST(ClassHistogram, SubtractUndoesMerge) {
+  ClassHistogram a, b;
+  for (int l : {0, 3, 3, 7, 31}) a.add(l);
+  for (int l : {3, 5}) b.add(l);
+  ClassHistogram m = a;
+  m.merge(b);
+  EXPECT_EQ(m.sample_count(), 7u);
+  EXPECT_EQ(m.count(3), 3u);
+  m.subtract(b);
+  EXPECT_TRUE(m == a);
+}
+
+TEST(TreeTrainer, ParentMinusLeftSweepEqualsSuffixMerges) {
+  PointContext c =
+      grid_points(6000, [](float x, float y) { return static_cast<int>(5 * std::hypot(x - 0.3f, y - 0.5f)) % 4; }, 4, false);
+  SuffixOnlyPointContext cs;
+  static_cast<PointContext&>(cs) = c;
+  TreeTrainerSettings s;
+  s.stop.max_depth = 9;
+  s.candidate_features = 12;
+  s.chunk_samples = 700;  // several chunks per node near the root
+  s.seed = 5;
+  const auto fast = train_tree(c, all_samples(c.x.size()), s, 0);
+  const auto plain = train_tree(cs, all_samples(cs.x.size()), s, 0);
+  EXPECT_GT(fast.table.split_count(), 50u);
+  EXPECT_TRUE(fast.table == plain.table);
+  ASSERT_EQ(fast.leaf_statistics.size(), plain.leaf_statistics.size());
+  for (std::size_t i = 0; i < fast.leaf_statistics.size(); ++i)
+    EXPECT_TRUE(fast.leaf_statistics[i] == plain.leaf_statistics[i].h);
+}
 
 TEST(TreeTrainer, SeparatesCheckerboardPerfectly) {
   // XOR of the two halves: no single axis split gains much, two levels separate it exactly.

@@ -55,7 +55,7 @@ struct FingertipSettings {
   double max_tip_slope_deg = 90;             // angle between palm->tip and defect->tip
   double max_defect_angle_deg = 150;         // angle at the defect point between its two edges
   double local_curvature_mm = 25;            // arc length either side for the local curvature
-  double max_local_angle_deg = 130;           // tip angle over +/-local_curvature_mm
+  double max_local_angle_deg = 145;          // tip angle over +/-local_curvature_mm (swept 130/145 on P1, P3)
   double nonlocal_curvature_mm = 50;         // arc length either side for the non-local curvature
   double max_nonlocal_angle_deg = 115;
   double min_tip_to_palm_ratio = 2.0;        // tip farther than this many palm radii

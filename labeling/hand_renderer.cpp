@@ -12,6 +12,9 @@ namespace hf {
 HandRenderer::HandRenderer(std::shared_ptr<const HandKinematics> kinematics)
     : kinematics_(std::move(kinematics)),
       scene_(kinematics_->rig().mesh.vertex_count(), kinematics_->rig().mesh.triangles) {
+  // The first commit builds the BVH on the rest (open, flat) hand; every later pose refits it.
+  // Measured (hf-label bench, synthetic poses): building on a grasp instead costs 4 % in rays/s,
+  // on a fist 28 %: the open hand's tree keeps fingers apart, which refitting preserves.
   set_pose(kinematics_->rest_pose());
 }
 

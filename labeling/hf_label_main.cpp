@@ -261,16 +261,22 @@ int main(int argc, char** argv) {
       const auto& r = j["raw_rays_one_thread"];
       fmt::print("hf-label bench ({} threads, camera {} {}x{})\n\n", j["threads"].get<int>(), j["camera"].get<std::string>(),
                  j["image_px"][0].get<int>(), j["image_px"][1].get<int>());
-      fmt::print("{:<34} {:>16} {:>14} {:>14}\n", "raw rays, one thread", "Mrays/s", "frames/s", "rays/frame");
+      fmt::print("{:<40} {:>10} {:>14} {:>14}\n", "raw rays, one thread", "Mrays/s", "frames/s", "rays/frame");
       for (const auto& [k, v] : r.items())
-        fmt::print("{:<34} {:>16.2f} {:>14.1f} {:>14}\n", k, v["rays_per_second"].get<double>() / 1e6,
+        fmt::print("{:<40} {:>10.2f} {:>14.1f} {:>14}\n", k, v["rays_per_second"].get<double>() / 1e6,
                    v["frames_per_second"].get<double>(), v["rays_per_frame"].get<std::size_t>());
       fmt::print("{:<34} {:>16.2f}x\n", "16-wide packets vs single rays", j["packet16_vs_single_speedup"].get<double>());
       fmt::print("{:<34} {:>16.2f}x\n", "hand box vs whole image", j["hand_box_vs_whole_image_frame_speedup"].get<double>());
+      fmt::print("{:<34} {:>16.3f}\n", "per-pixel coverage test ms/frame", j["coverage_test_ms_per_frame"].get<double>());
+      fmt::print("{:<34} {:>16}\n", "covered pixels per frame", j["covered_pixels_per_frame"].get<std::size_t>());
+      fmt::print("{:<34} {:>16}\n", "mesh triangles / vertices",
+                 fmt::format("{} / {}", j["mesh_triangles"].get<int>(), j["mesh_vertices"].get<int>()));
       const auto& sy = j["synthetic"];
       fmt::print("\n{:<48} {:>12.1f}  (target {})\n", "synthetic frames/s (pose+skin+refit+render+noise)",
                  sy["frames_per_second"].get<double>(), sy["target_frames_per_second"].get<int>());
       fmt::print("{:<48} {:>12.1f}\n", "  on idle cores (from thread CPU time)", sy["frames_per_second_on_idle_cores"].get<double>());
+      fmt::print("{:<48} {:>12.3f}\n", "CPU ms per synthetic frame", sy["cpu_ms_per_frame"].get<double>());
+      fmt::print("{:<48} {:>12.1f}\n", "labelled pixels per synthetic frame", sy["labelled_pixels_per_frame"].get<double>());
       fmt::print("{:<48} {:>12.1f}\n", "rays per synthetic frame", sy["rays_per_frame"].get<double>());
       fmt::print("{:<48} {:>12.1f}\n", "  with the per-pixel coverage test", sy["pixel_coverage_rays_per_frame"].get<double>());
       fmt::print("{:<48} {:>12.3f}\n", "one thread: generate ms/frame", sy["one_thread_generate_ms_per_frame"].get<double>());

@@ -261,9 +261,9 @@ int main(int argc, char** argv) {
       const auto& r = j["raw_rays_one_thread"];
       fmt::print("hf-label bench ({} threads, camera {} {}x{})\n\n", j["threads"].get<int>(), j["camera"].get<std::string>(),
                  j["image_px"][0].get<int>(), j["image_px"][1].get<int>());
-      fmt::print("{:<40} {:>10} {:>14} {:>14}\n", "raw rays, one thread", "Mrays/s", "frames/s", "rays/frame");
+      fmt::print("{:<44} {:>10} {:>14} {:>14}\n", "raw rays, one thread", "Mrays/s", "frames/s", "rays/frame");
       for (const auto& [k, v] : r.items())
-        fmt::print("{:<40} {:>10.2f} {:>14.1f} {:>14}\n", k, v["rays_per_second"].get<double>() / 1e6,
+        fmt::print("{:<44} {:>10.2f} {:>14.1f} {:>14}\n", k, v["rays_per_second"].get<double>() / 1e6,
                    v["frames_per_second"].get<double>(), v["rays_per_frame"].get<std::size_t>());
       fmt::print("{:<34} {:>16.2f}x\n", "16-wide packets vs single rays", j["packet16_vs_single_speedup"].get<double>());
       fmt::print("{:<34} {:>16.2f}x\n", "hand box vs whole image", j["hand_box_vs_whole_image_frame_speedup"].get<double>());

@@ -66,11 +66,17 @@ nlohmann::json run_label_bench(const LabelBenchSettings& s, const FrameSource* r
     // The other culling choices with 16-wide packets, timed in thread CPU time like the renders
     // above would be on an idle core: 4x4 blocks any triangle's bounding box touches (no per-pixel
     // test), and covered pixels packed 16 to a packet across blocks.
-    for (const auto& [name, coverage, compact] : std::vector<std::tuple<std::string, bool, bool>>{
-             {"packet16_hand_pixels", true, false}, {"packet16_hand_blocks", false, false}, {"packet16_hand_pixels_compacted", true, true}}) {
+    // The last also fills the per-pixel normals the noise model needs (zeroing and writing 3 floats
+    // per pixel of the image).
+    for (const auto& [name, coverage, compact, normals] : std::vector<std::tuple<std::string, bool, bool, bool>>{
+             {"packet16_hand_pixels", true, false, false},
+             {"packet16_hand_blocks", false, false, false},
+             {"packet16_hand_pixels_compacted", true, true, false},
+             {"packet16_hand_blocks_with_normals", false, false, true}}) {
       RenderSettings rs;
       rs.pixel_coverage = coverage;
       rs.compact_lanes = compact;
+      rs.normals = normals;
       std::size_t n = 0;
       const double t0 = thread_cpu_seconds();
       for (std::size_t i = 0; i < s.ray_repeats; ++i) n += r.render(cam, rs).rays_cast;

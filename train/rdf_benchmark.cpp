@@ -161,11 +161,17 @@ nlohmann::json run_rdf_benchmark(const RdfBenchmarkSettings& b) {
   for (const auto& t : big.trees) reached = std::max(reached, t.depth());
   const std::size_t points = std::min<std::size_t>(b.latency_points, test.sample_count());
   std::vector<double> runs;
+  std::vector<float> batch_post;
   for (int rep = 0; rep < b.latency_repeats; ++rep) {
     t0 = Clock::now();
-    for (std::size_t k = 0; k < points; ++k) {
-      big.posterior(test.images[test.image_of[k]], test.x_px[k], test.y_px[k], post.data());
-      checksum += forest::HandPartForest::argmax(post.data(), C);
+    // The points as a labeller meets them: runs of pixels of one image, labelled together.
+    for (std::size_t k = 0; k < points;) {
+      std::size_t e = k + 1;
+      while (e < points && test.image_of[e] == test.image_of[k]) ++e;
+      batch_post.resize((e - k) * C);
+      big.posteriors(test.images[test.image_of[k]], test.x_px.data() + k, test.y_px.data() + k, e - k, batch_post.data());
+      for (std::size_t i = k; i < e; ++i) checksum += forest::HandPartForest::argmax(batch_post.data() + (i - k) * C, C);
+      k = e;
     }
     runs.push_back(seconds_since(t0));
   }

@@ -29,11 +29,12 @@ FrameLabelling label_frame(const HandPartForest& forest, const Frame& frame, con
   const int C = out.class_count;
   out.posterior.resize(out.pixel.size() * C);
   out.label.resize(out.pixel.size());
+  std::vector<std::uint16_t> x_px(out.pixel.size()), y_px(out.pixel.size());
+  for (std::size_t i = 0; i < out.pixel.size(); ++i)
+    x_px[i] = static_cast<std::uint16_t>(out.pixel[i] % out.width_px), y_px[i] = static_cast<std::uint16_t>(out.pixel[i] / out.width_px);
+  forest.posteriors(image, x_px.data(), y_px.data(), out.pixel.size(), out.posterior.data());
   for (std::size_t i = 0; i < out.pixel.size(); ++i) {
-    const int x = static_cast<int>(out.pixel[i] % out.width_px), y = static_cast<int>(out.pixel[i] / out.width_px);
-    float* p = out.posterior.data() + i * C;
-    forest.posterior(image, x, y, p);
-    out.label[i] = static_cast<std::uint8_t>(HandPartForest::argmax(p, C));
+    out.label[i] = static_cast<std::uint8_t>(HandPartForest::argmax(out.posterior.data() + i * C, C));
     out.image.labels[out.pixel[i]] = out.label[i];
   }
   return out;

@@ -57,6 +57,12 @@ struct HandPartForest {
   }
   // Eq. (4) of Shotton et al.: P(c | I, x) = 1/T sum_t P_t(c | I, x), written to out[class_count].
   void posterior(const ProbeImage& image, int x, int y, float* out) const;
+  // The same posterior for `count` foreground pixels (x_px[i], y_px[i]) of one image, written to
+  // out[i * class_count ...]. Each tree is walked for groups of pixels in lockstep, so the cache
+  // misses of several traversals overlap instead of following one another; same values as
+  // posterior() pixel by pixel.
+  void posteriors(const ProbeImage& image, const std::uint16_t* x_px, const std::uint16_t* y_px, std::size_t count,
+                  float* out) const;
   // Eq. (5): the most probable class (lowest label on ties).
   static int argmax(const float* posterior, int class_count);
 

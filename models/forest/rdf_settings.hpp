@@ -5,15 +5,20 @@
 //
 //   setting                   default   paper    meaning
 //   forest.trees                  3        3     number of trees
-//   forest.max_depth             16       20     depth of the deepest leaf (root = 0)
+//   forest.max_depth             20       20     depth of the deepest leaf (root = 0)
 //   forest.candidate_features   200     2000     depth-difference features drawn per node
 //   forest.candidate_thresholds  12       —      thresholds tried per feature (from node responses)
 //   forest.min_samples_to_split  20       —      smaller nodes become leaves
 //   forest.min_samples_per_child  5       —      splits leaving fewer samples are rejected
 //   forest.min_gain_bits       1e-4       —      smaller best gains make a leaf
 //   forest.bag_fraction         1.0       —      images per tree, drawn with replacement, × frame count
-//   feature.offset_radius_px_m   60       60     offsets uniform in a disc of this radius (pixel·metres)
-//   feature.unary_fraction        0        —      share of features with v = 0: I(x+u/I(x)) - I(x)
+//   feature.offset_radius_px_m  27.5      60     offsets uniform in a disc of this radius (pixel·metres)
+//   feature.unary_fraction      0.5       0      share of features with v = 0: I(x+u/I(x)) - I(x)
+//
+// The paper's 60 px·m is a 114 mm radius on the 640x480 Kinect it used (f = 525 px) but 250 mm on
+// ICVL's 320x240 camera (f = 241 px), wider than the hand; 27.5 px·m is the same metric radius on
+// ICVL. On 300 demo frames (train/configs/synth_demo.toml) radius 27.5 and unary features took
+// held-out pixel accuracy from 71 % to 77 % at depth 16 (see hf-train in README.md).
 //   feature.background_depth_mm 10000     —      depth read by off-image / invalid / background probes
 //   pixels.pixels_per_image     500    10000     reservoir-sampled training pixels per frame
 //   pixels.include_background  false      —      also learn label 17 (background) as a class
@@ -30,15 +35,15 @@ namespace hf::forest {
 
 struct RdfSettings {
   int trees = 3;
-  int max_depth = 16;
+  int max_depth = 20;
   int candidate_features = 200;
   int candidate_thresholds = 12;
   int min_samples_to_split = 20;
   int min_samples_per_child = 5;
   double min_gain_bits = 1e-4;
   double bag_fraction = 1.0;
-  double offset_radius_px_m = 60.0;
-  double unary_fraction = 0.0;
+  double offset_radius_px_m = 27.5;
+  double unary_fraction = 0.5;
   int background_depth_mm = 10000;
   int pixels_per_image = 500;
   bool include_background = false;

@@ -6,6 +6,7 @@
 #include "models/forest/hand_part_forest_trainer.hpp"
 #include "toy_hand_pack.hpp"
 
+#include <cmath>
 #include <gtest/gtest.h>
 #include <omp.h>
 
@@ -64,6 +65,29 @@ TEST(PixelTrainingSet, ReservoirSamplesLabelledHandPixels) {
   EXPECT_NE(a.x_px, c.x_px);
 }
 
+TEST(DepthDifferenceFeature, UnaryFractionZeroesTheSecondOffset) {
+  RandomStream a(7), b(7), c(7);
+  int unary = 0;
+  for (int i = 0; i < 200; ++i) {
+    const DepthDifferenceFeature plain = draw_depth_difference_feature(a, 30.0);
+    EXPECT_TRUE(plain == draw_depth_difference_feature(b, 30.0, 0.0));  // no extra draw at 0
+    EXPECT_LE(std::hypot(plain.v_dx_px_m, plain.v_dy_px_m), 30.0f);
+    EXPECT_NE(plain.v_dx_px_m, 0.0f);
+    const DepthDifferenceFeature half = draw_depth_difference_feature(c, 30.0, 0.5);
+    unary += half.v_dx_px_m == 0.0f && half.v_dy_px_m == 0.0f;
+  }
+  EXPECT_GT(unary, 70);
+  EXPECT_LT(unary, 130);
+  // F = I(x + u / I(x)) - I(x) on a step: the probe on the far side reads the step height.
+  DepthImage d(8, 1);
+  for (int x = 0; x < 8; ++x) d.set(x, 0, x < 4 ? 500.0f : 540.0f);
+  const ProbeImage im(d, {}, 10000);
+  DepthDifferenceFeature f;
+  f.u_dx_px_m = 1.0f;  // 2 px at 0.5 m
+  EXPECT_FLOAT_EQ(depth_difference_mm(f, im, 2, 0, 500.0f), 40.0f);
+  EXPECT_FLOAT_EQ(depth_difference_mm(f, im, 0, 0, 500.0f), 0.0f);
+}
+
 TEST(HandPartForest, LearnsToyPartsFromDepthDifferences) {
   const ToyPacks packs;
   const DatasetPack train(packs.train), test(packs.test);
@@ -98,6 +122,18 @@ TEST(HandPartForest, LearnsToyPartsFromDepthDifferences) {
           [&](const DepthDifferenceFeature& f) { return depth_difference_mm(f, im, set.x_px[k], set.y_px[k], d); });
       ASSERT_EQ(forest.leaf_at(t, im, set.x_px[k], set.y_px[k]), forest.leaf_offset[t] + soa);
     }
+  // The lockstep batch gives the same posteriors as one pixel at a time (image 1: a run of 13
+  // pixels, so the last group of 8 lanes is partly filled).
+  {
+    const std::size_t k0 = set.first_sample[1], n = std::min<std::size_t>(13, set.first_sample[2] - k0);
+    ASSERT_GT(n, 8u);
+    std::vector<float> batch(n * forest.class_count()), one(forest.class_count());
+    forest.posteriors(set.images[1], set.x_px.data() + k0, set.y_px.data() + k0, n, batch.data());
+    for (std::size_t i = 0; i < n; ++i) {
+      forest.posterior(set.images[1], set.x_px[k0 + i], set.y_px[k0 + i], one.data());
+      for (int c = 0; c < forest.class_count(); ++c) ASSERT_EQ(batch[i * forest.class_count() + c], one[c]);
+    }
+  }
   // Held-out frames of another seed: every hand pixel labelled, nearly all right.
   ConfusionMatrix m(forest.class_count());
   for (std::size_t i = 0; i < test.size(); ++i) {

@@ -39,9 +39,9 @@ TEST(RdfSettings, TomlOverridesDefaultsAndRoundTripsThroughJson) {
 TEST(RdfSettings, UnaryFractionIsReadCheckedAndOptionalInOldFiles) {
   const RdfSettings s = load_rdf_settings(write_toml("[feature]\nunary_fraction = 0.25\n"));
   EXPECT_DOUBLE_EQ(s.unary_fraction, 0.25);
-  EXPECT_DOUBLE_EQ(RdfSettings{}.unary_fraction, 0.0);
+  EXPECT_DOUBLE_EQ(RdfSettings{}.unary_fraction, 0.5);
   nlohmann::json old = RdfSettings{}.to_json();
-  old["feature"].erase("unary_fraction");  // written before the setting existed
+  old["feature"].erase("unary_fraction");  // written before the setting existed: no unary features
   EXPECT_DOUBLE_EQ(RdfSettings::from_json(old, "old").unary_fraction, 0.0);
   EXPECT_NE(error_of("[feature]\nunary_fraction = 1.5\n").find("'feature.unary_fraction' must be in [0, 1]"),
             std::string::npos);

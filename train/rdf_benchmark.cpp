@@ -29,6 +29,7 @@ forest::RdfSettings our_settings(const RdfBenchmarkSettings& b) {
   s.min_samples_to_split = b.min_samples_to_split;
   s.min_samples_per_child = 1;
   s.offset_radius_px_m = b.offset_radius_px_m;
+  s.unary_fraction = b.unary_fraction;
   s.balance_classes = false;  // RTrees has no class weighting here either
   s.seed = b.seed;
   return s;
@@ -63,6 +64,7 @@ nlohmann::json run_rdf_benchmark(const RdfBenchmarkSettings& b) {
   r["settings"] = {{"train_pack", b.train_pack.string()}, {"test_pack", b.test_pack.string()}, {"trees", b.trees},
                    {"max_depth", b.max_depth}, {"features", b.features}, {"pixels_per_image", b.pixels_per_image},
                    {"min_samples_to_split", b.min_samples_to_split}, {"offset_radius_px_m", b.offset_radius_px_m},
+                   {"unary_fraction", b.unary_fraction},
                    {"seed", b.seed}, {"threads_available", omp_get_max_threads()}};
   r["train_pixels"] = train.sample_count();
   r["test_pixels"] = test.sample_count();
@@ -100,7 +102,7 @@ nlohmann::json run_rdf_benchmark(const RdfBenchmarkSettings& b) {
   // --- OpenCV RTrees on a precomputed matrix of the same number of random features.
   std::vector<forest::DepthDifferenceFeature> features(b.features);
   forest::RandomStream rng = forest::RandomStream::derive(b.seed, 0, forest::StreamPurpose::kNodeCandidates, 1u << 30);
-  for (auto& f : features) f = forest::draw_depth_difference_feature(rng, b.offset_radius_px_m);
+  for (auto& f : features) f = forest::draw_depth_difference_feature(rng, b.offset_radius_px_m, b.unary_fraction);
   t0 = Clock::now();
   const cv::Mat x_train = feature_matrix(train, features);
   r["opencv_feature_matrix_seconds"] = seconds_since(t0);

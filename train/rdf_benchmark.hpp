@@ -23,7 +23,8 @@ struct RdfBenchmarkSettings {
   int features = 100;           // candidate features per node (ours) = matrix columns (OpenCV)
   int pixels_per_image = 300;
   int min_samples_to_split = 20;
-  double offset_radius_px_m = 60;
+  double offset_radius_px_m = 27.5;  // as forest::RdfSettings
+  double unary_fraction = 0.5;        // share of v = 0 features, in both forests' feature families
   int latency_trees = 3, latency_depth = 20, latency_points = 1000, latency_repeats = 50;
   std::uint64_t seed = 1;
   std::filesystem::path scratch_dir = std::filesystem::temp_directory_path();

@@ -21,7 +21,8 @@ add_library(hf_fingertip
   synthetic_hand.cpp
   fingertip_evaluation.cpp
   blob_training_set.cpp
-  speed_benchmark.cpp)
+  speed_benchmark.cpp
+  svm_training.cpp)
 handforge_target_options(hf_fingertip)
 target_link_libraries(hf_fingertip
   PUBLIC hf_datasets hf_eval hf_model_file Eigen3::Eigen opencv_core opencv_imgproc opencv_ml nlohmann_json::nlohmann_json

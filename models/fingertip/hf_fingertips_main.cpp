@@ -15,6 +15,7 @@
 #include "models/fingertip/fingertip_evaluation.hpp"
 #include "models/fingertip/hand_model_estimator.hpp"
 #include "models/fingertip/speed_benchmark.hpp"
+#include "models/fingertip/svm_training.hpp"
 
 #include <CLI/CLI.hpp>
 #include <filesystem>
@@ -157,39 +158,20 @@ int run_predict(const Common& c, const std::string& out_path) {
 
 int run_train(const Common& c, const std::string& out_path, std::size_t hands, std::size_t distractors,
               const SvrParameters& params) {
-  const EstimatorSettings settings = load_settings(c);
-  const HandModelEstimator est(settings);  // no classifier: every blob in the area window
-  std::vector<LabelledFeature> samples;
-  fmt::print("{:<22} {:>7} {:>10} {:>14} {:>14}\n", "source", "frames", "hand", "non-hand", "no blob");
-  if (!c.folders.empty()) {
-    const CvarDataset data = open_cvar(c, c.folders);
-    Progress progress("svm samples", data.size());
-    const auto n = add_annotated_blobs(data, est, samples, [&] { progress.tick(); });
-    progress.finish();
-    fmt::print("{:<22} {:>7} {:>10} {:>14} {:>14}\n", "cvar " + fmt::format("{}", fmt::join(c.folders, ",")), n.frames,
-               n.hand_blobs, n.non_hand_blobs, n.frames_without_blob);
-  }
-  const auto s = add_synthetic_blobs(cvar_camera(), hands, distractors, c.seed, est, samples);
-  fmt::print("{:<22} {:>7} {:>10} {:>14} {:>14}\n", "synthetic", s.frames, s.hand_blobs, s.non_hand_blobs,
-             s.frames_without_blob);
-  nlohmann::json cfg{{"settings", settings.to_json()}, {"cvar_root", c.cvar_root}, {"folders", c.folders},
-                     {"synthetic_hands", hands}, {"synthetic_distractors", distractors}, {"config_file", c.config_path}};
-  const BlobClassifier clf = BlobClassifier::train(samples, params, settings.classifier.ray_count,
-                                                   settings.classifier.ray_step_deg,
-                                                   Provenance{"hf-fingertips train-svm", tool_version(), git_revision(), c.seed, cfg});
-  // Training-set agreement, as a sanity figure (not a held-out score).
-  std::size_t agree = 0;
-  for (const auto& x : samples)
-    agree += (clf.confidence(x.feature) >= settings.classifier.confidence_threshold) == x.is_hand;
-  clf.save(out_path);
-  fmt::print("trained on {} hand and {} non-hand blobs; training-set agreement {:.1f}%; model written to {}\n",
-             clf.hand_samples(), clf.non_hand_samples(), 100.0 * agree / samples.size(), out_path);
-  if (!c.json_path.empty())
-    write_file_atomically(c.json_path, nlohmann::json{{"provenance", clf.provenance().to_json()},
-                                                      {"hand_samples", clf.hand_samples()},
-                                                      {"non_hand_samples", clf.non_hand_samples()},
-                                                      {"training_set_agreement", static_cast<double>(agree) / samples.size()}}
-                                               .dump(2) + "\n");
+  SvmTrainingJob job;
+  job.settings = load_settings(c);
+  if (!c.folders.empty()) job.cvar_root = c.cvar_root;
+  job.folders = c.folders;
+  job.synthetic_hands = hands;
+  job.synthetic_distractors = distractors;
+  job.svr = params;
+  job.seed = c.seed;
+  job.out = out_path;
+  job.tool = "hf-fingertips train-svm";
+  job.extra_config = {{"config_file", c.config_path}};
+  const SvmTrainingSummary s = run_svm_training(job);
+  fmt::print("{}model written to {}\n", s.table(), out_path);
+  if (!c.json_path.empty()) write_file_atomically(c.json_path, s.to_json().dump(2) + "\n");
   return 0;
 }
 

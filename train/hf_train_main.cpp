@@ -1,7 +1,9 @@
-// hf-train: grow a model from dataset packs. Subcommands: rdf (the per-pixel hand-part forest),
-// bench (our forest against OpenCV's RTrees on the same pixels).
+// hf-train: grow a model. Subcommands: rdf (the per-pixel hand-part forest, from dataset packs),
+// svm (the AR-glasses blob classifier, from CVAR folders and synthetic scenes), bench (our forest
+// against OpenCV's RTrees on the same pixels).
 #include "datasets/atomic_write.hpp"
 #include "datasets/error.hpp"
+#include "models/fingertip/svm_training.hpp"
 #include "models/forest/rdf_settings.hpp"
 #include "train/rdf_benchmark.hpp"
 #include "train/rdf_training_run.hpp"
@@ -40,6 +42,20 @@ int main(int argc, char** argv) {
   bench->add_option("--pixels-per-image", b.pixels_per_image, "sampled pixels per frame (default 300)");
   bench->add_option("--seed", b.seed, "seed (default 1)");
   bench->add_option("--json", bench_json, "also write the figures as JSON to this file");
+  CLI::App* svm = app.add_subcommand("svm", "the AR-glasses false-positive rejection SVR (EPS_SVR, RBF) on 48 contour distances");
+  hf::fingertip::SvmTrainingJob svm_job;
+  std::string svm_settings, svm_json, svm_cvar;
+  svm->add_option("--cvar", svm_cvar, "CVAR root holding P1, P3, ... (annotated hand blobs)");
+  svm->add_option("--folders", svm_job.folders, "CVAR folders to train on (tune on P1 P3; P4 P5 are held out)");
+  svm->add_option("--settings", svm_settings, "estimator settings TOML ([planes], [blobs], [classifier], ...)");
+  svm->add_option("--synthetic-hands", svm_job.synthetic_hands, "synthetic hand scenes (positives, default 300)");
+  svm->add_option("--synthetic-distractors", svm_job.synthetic_distractors, "synthetic non-hand scenes (negatives, default 300)");
+  svm->add_option("--svr-c", svm_job.svr.c, "SVR cost C");
+  svm->add_option("--svr-gamma", svm_job.svr.gamma, "RBF gamma (features in decimetres)");
+  svm->add_option("--svr-epsilon", svm_job.svr.epsilon, "SVR epsilon");
+  svm->add_option("--seed", svm_job.seed, "seed of the synthetic scenes (default 1)");
+  svm->add_option("--out", svm_job.out, "model file to write (HDF5)")->required();
+  svm->add_option("--json", svm_json, "also write the figures as JSON to this file");
   CLI11_PARSE(app, argc, argv);
 
   try {
@@ -56,6 +72,14 @@ int main(int argc, char** argv) {
       fmt::print("{}", s.table());
       fmt::print("wrote {}\n", job.out.string());
       if (!json_path.empty()) hf::write_file_atomically(json_path, s.to_json().dump(2) + "\n");
+    } else if (svm->parsed()) {
+      if (!svm_job.folders.empty() && svm_cvar.empty()) throw hf::Error("--folders needs --cvar");
+      svm_job.cvar_root = svm_cvar;
+      if (!svm_settings.empty()) svm_job.settings = hf::fingertip::EstimatorSettings::from_toml_file(svm_settings);
+      svm_job.extra_config = {{"settings_file", svm_settings}};
+      const hf::fingertip::SvmTrainingSummary s = hf::fingertip::run_svm_training(svm_job);
+      fmt::print("{}wrote {}\n", s.table(), svm_job.out.string());
+      if (!svm_json.empty()) hf::write_file_atomically(svm_json, s.to_json().dump(2) + "\n");
     } else if (bench->parsed()) {
       const nlohmann::json r = hf::train::run_rdf_benchmark(b);
       fmt::print("{}", hf::train::rdf_benchmark_table(r));

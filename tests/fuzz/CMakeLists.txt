@@ -7,6 +7,15 @@ if(NOT HF_CLANGXX)
   message(STATUS "clang++ not found: fuzz targets are not built")
   return()
 endif()
+# clang without its sanitizer runtime (libclang-rt-dev) cannot link a fuzzer: check once, skip if so.
+set(probe ${CMAKE_CURRENT_BINARY_DIR}/fuzz_probe.cpp)
+file(WRITE ${probe} "#include <cstddef>\n#include <cstdint>\nextern \"C\" int LLVMFuzzerTestOneInput(const uint8_t*, size_t) { return 0; }\n")
+execute_process(COMMAND ${HF_CLANGXX} -fsanitize=fuzzer,address ${probe} -o ${CMAKE_CURRENT_BINARY_DIR}/fuzz_probe
+                RESULT_VARIABLE probe_rc OUTPUT_QUIET ERROR_QUIET)
+if(NOT probe_rc EQUAL 0)
+  message(STATUS "${HF_CLANGXX} cannot link a libFuzzer target (libclang-rt-dev missing?): fuzz targets are not built")
+  return()
+endif()
 set(HF_FUZZ_SECONDS 8 CACHE STRING "Time each fuzz target runs as a test")
 
 set(src ${PROJECT_SOURCE_DIR}/datasets)

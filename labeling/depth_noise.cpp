@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <span>
 #include <fmt/format.h>
 #include <numbers>
@@ -60,31 +61,38 @@ void DepthNoiseSettings::validate() const {
   if (edge_jump_mm <= 0) throw Error("noise: edge_jump_mm must be > 0");
 }
 
-void apply_depth_noise(const DepthNoiseSettings& s, const Camera& c, const std::vector<float>& normals, FrameRng& rng,
-                       DepthImage& depth, PartLabelImage* parts) {
+namespace {
+
+// The noise of one frame. `unit_rays` holds each pixel's unit view ray (DepthNoiseModel) or is null,
+// then the ray is computed where the grazing test needs it; both give the same bits.
+void apply_noise(const DepthNoiseSettings& s, const Camera& c, const double* unit_rays, const std::vector<float>& normals,
+                 FrameRng& rng, DepthImage& depth, PartLabelImage* parts) {
   if (s.model == "none") return;
   const int w = depth.width(), h = depth.height();
   // Only the box around the valid pixels is visited, and only it is kept noise-free for the edge and
-  // flying-pixel tests (0 = no reading, as in DepthImage).
+  // flying-pixel tests (0 = no reading, as in DepthImage). memchr / memrchr: most rows are empty.
   int u0 = w, u1 = 0, v0 = h, v1 = 0;
   const std::span<const std::uint8_t> mask = depth.valid_mask();
   for (int v = 0; v < h; ++v) {
     const std::uint8_t* row = mask.data() + static_cast<std::size_t>(v) * w;
-    const std::uint8_t* first = std::find(row, row + w, 1);
-    if (first == row + w) continue;
-    const std::uint8_t* last = row + w - 1;
-    while (*last == 0) --last;
-    u0 = std::min(u0, static_cast<int>(first - row));
-    u1 = std::max(u1, static_cast<int>(last - row) + 1);
+    const void* first = std::memchr(row, 1, static_cast<std::size_t>(w));
+    if (!first) continue;
+    const void* last = memrchr(row, 1, static_cast<std::size_t>(w));
+    u0 = std::min(u0, static_cast<int>(static_cast<const std::uint8_t*>(first) - row));
+    u1 = std::max(u1, static_cast<int>(static_cast<const std::uint8_t*>(last) - row) + 1);
     v0 = std::min(v0, v);
     v1 = v + 1;
   }
   if (u1 <= u0) return;
   const int bu0 = std::max(0, u0 - 1), bv0 = std::max(0, v0 - 1), bu1 = std::min(w, u1 + 1), bv1 = std::min(h, v1 + 1);
   const int bw = bu1 - bu0;
-  std::vector<float> clean(static_cast<std::size_t>(bw) * (bv1 - bv0));
+  // Scratch reused by the thread across frames (a frame's box is a few ten kB).
+  thread_local std::vector<float> clean;
+  clean.resize(static_cast<std::size_t>(bw) * (bv1 - bv0));
+  const float* depth_rows = depth.depth_mm().data();
   for (int v = bv0; v < bv1; ++v)
-    for (int u = bu0; u < bu1; ++u) clean[static_cast<std::size_t>(v - bv0) * bw + (u - bu0)] = depth.depth_mm(u, v);
+    std::memcpy(clean.data() + static_cast<std::size_t>(v - bv0) * bw, depth_rows + static_cast<std::size_t>(v) * w + bu0,
+                sizeof(float) * static_cast<std::size_t>(bw));
   auto clean_at = [&](int u, int v) { return clean[static_cast<std::size_t>(v - bv0) * bw + (u - bu0)]; };
   const bool sl = s.model == "structured_light";
   const double cos_grazing = std::cos(s.grazing_angle_deg * std::numbers::pi / 180.0);
@@ -103,12 +111,18 @@ void apply_depth_noise(const DepthNoiseSettings& s, const Camera& c, const std::
       }
       if (grazing) {
         const std::size_t k = 3 * (static_cast<std::size_t>(v) * w + u);
-        const Eigen::Vector3d ray = c.ray_direction(u, v).normalized();
-        const double cosang = -(normals[k] * ray.x() + normals[k + 1] * ray.y() + normals[k + 2] * ray.z());
-        if (normals[k + 2] != 0.0f && cosang < cos_grazing && rng.bernoulli(s.grazing_drop_probability)) {
-          depth.invalidate(u, v);
-          relabel(u, v, kBackgroundLabel);
-          continue;
+        // A zero normal (no surface was rendered there) never drops: the angle is only computed
+        // for real normals; the draw below happens under the same conditions as before.
+        if (normals[k + 2] != 0.0f) {
+          Eigen::Vector3d ray;
+          if (unit_rays) ray = Eigen::Vector3d(unit_rays[k], unit_rays[k + 1], unit_rays[k + 2]);
+          else ray = c.ray_direction(u, v).normalized();
+          const double cosang = -(normals[k] * ray.x() + normals[k + 1] * ray.y() + normals[k + 2] * ray.z());
+          if (cosang < cos_grazing && rng.bernoulli(s.grazing_drop_probability)) {
+            depth.invalidate(u, v);
+            relabel(u, v, kBackgroundLabel);
+            continue;
+          }
         }
       }
       // Largest jump to a farther 4-neighbour (a missing neighbour counts as the far side).
@@ -145,6 +159,35 @@ void apply_depth_noise(const DepthNoiseSettings& s, const Camera& c, const std::
       if (zn > 0) depth.set(u, v, zn);
       else depth.invalidate(u, v);
     }
+}
+
+}  // namespace
+
+void apply_depth_noise(const DepthNoiseSettings& s, const Camera& c, const std::vector<float>& normals, FrameRng& rng,
+                       DepthImage& depth, PartLabelImage* parts) {
+  apply_noise(s, c, nullptr, normals, rng, depth, parts);
+}
+
+DepthNoiseModel::DepthNoiseModel(DepthNoiseSettings settings, const Camera& camera)
+    : settings_(std::move(settings)), camera_(camera) {
+  if (settings_.model == "none" || camera_.width_px <= 0 || camera_.height_px <= 0) return;
+  unit_rays_.resize(3 * static_cast<std::size_t>(camera_.width_px) * camera_.height_px);
+  for (int v = 0; v < camera_.height_px; ++v)
+    for (int u = 0; u < camera_.width_px; ++u) {
+      const Eigen::Vector3d ray = camera_.ray_direction(u, v).normalized();
+      double* out = unit_rays_.data() + 3 * (static_cast<std::size_t>(v) * camera_.width_px + u);
+      out[0] = ray.x();
+      out[1] = ray.y();
+      out[2] = ray.z();
+    }
+}
+
+void DepthNoiseModel::apply(const std::vector<float>& normals, FrameRng& rng, DepthImage& depth, PartLabelImage* parts) const {
+  if (settings_.model == "none") return;
+  if (depth.width() != camera_.width_px || depth.height() != camera_.height_px)
+    throw Error(fmt::format("noise: depth image {}x{} does not match camera '{}' ({}x{})", depth.width(), depth.height(),
+                            camera_.name, camera_.width_px, camera_.height_px));
+  apply_noise(settings_, camera_, unit_rays_.data(), normals, rng, depth, parts);
 }
 
 }  // namespace hf

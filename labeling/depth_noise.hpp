@@ -48,6 +48,24 @@ struct DepthNoiseSettings {
 // The noise model's choice for a camera preset: structured light for nyu, tof otherwise.
 std::string default_noise_model(const Camera& camera);
 
+// The noise model prepared for one camera. The grazing-angle test needs each pixel's unit view ray;
+// computing it (a double-precision normalisation) per hand pixel per frame was a large share of the
+// noise's cost, so the rays are computed once here, with the same expression, and apply() gives
+// bit-for-bit apply_depth_noise()'s result. apply() keeps no state, so threads may share a model.
+class DepthNoiseModel {
+ public:
+  DepthNoiseModel() = default;
+  DepthNoiseModel(DepthNoiseSettings settings, const Camera& camera);
+  const DepthNoiseSettings& settings() const { return settings_; }
+  // As apply_depth_noise(settings(), camera, ...); throws hf::Error when `depth` is not the camera's size.
+  void apply(const std::vector<float>& normals, FrameRng& rng, DepthImage& depth, PartLabelImage* parts) const;
+
+ private:
+  DepthNoiseSettings settings_;
+  Camera camera_;
+  std::vector<double> unit_rays_;  // 3 per pixel, row-major: Camera::ray_direction(u, v).normalized()
+};
+
 // Applies the noise in place. `normals` (3 per pixel, unit, facing the camera) drive the grazing-angle
 // dropout and may be empty (then no grazing dropout). `parts` is relabelled as described above and may
 // be null. Pixels are visited in a fixed order, so the result depends only on the rng's stream.

@@ -147,6 +147,39 @@ int fill_pixel_packet(const Camera& c, const std::int32_t* pixels, int count, fl
   return active;
 }
 
+namespace {
+// render()'s ray list holds pixels as (v << 16) | u rather than v * width + u: recovering u and v
+// from the latter took an integer division per lane when filling a packet and another per hit when
+// writing it (2 of ~20 % of a render's instructions outside Embree); -1 is an inactive lane.
+constexpr int kPackShift = 16;
+std::int32_t pack_pixel(int u, int v) { return (v << kPackShift) | u; }
+int packed_u(std::int32_t e) { return e & ((1 << kPackShift) - 1); }
+int packed_v(std::int32_t e) { return e >> kPackShift; }
+
+// fill_pixel_packet for packed entries: the same rays, lane for lane.
+int fill_packed_packet(const Camera& c, const std::int32_t* pixels, int count, float t_far, RayPacket& p) {
+  const float fx = static_cast<float>(c.fx_px), fy = static_cast<float>(c.fy_px);
+  const float cx = static_cast<float>(c.cx_px), cy = static_cast<float>(c.cy_px);
+  const float ysign = c.y_up ? -1.0f : 1.0f;
+  std::int32_t fallback = -1;  // inactive lanes repeat an active ray so that the packet stays tight
+  for (int i = 0; i < count && fallback < 0; ++i) fallback = pixels[i];
+  int active = 0;
+  for (int i = 0; i < RayPacket::kLanes; ++i) {
+    const bool on = i < count && pixels[i] >= 0;
+    const std::int32_t e = on ? pixels[i] : std::max(fallback, 0);
+    const int u = packed_u(e), v = packed_v(e);
+    p.active[i] = on;
+    active += on;
+    p.org_x[i] = p.org_y[i] = p.org_z[i] = 0.0f;
+    p.dir_x[i] = (static_cast<float>(u) - cx) / fx;
+    p.dir_y[i] = ysign * (static_cast<float>(v) - cy) / fy;
+    p.dir_z[i] = 1.0f;
+    p.t_far[i] = t_far;
+  }
+  return active;
+}
+}  // namespace
+
 bool HandRenderer::project_vertices(const Camera& c) const {
   const int n = scene_.vertex_count();
   const float* p = scene_.vertices();
@@ -246,6 +279,8 @@ std::vector<std::uint8_t> HandRenderer::covered_pixels(const Camera& c, const Pi
 
 RenderedFrame HandRenderer::render(const Camera& c, const RenderSettings& s) const {
   if (c.width_px <= 0 || c.height_px <= 0) throw Error("render: the camera has no image size");
+  if (c.width_px >= (1 << kPackShift) || c.height_px >= (1 << 15))
+    throw Error("render: camera '" + c.name + "' is larger than 65535 x 32767 pixels");
   RenderedFrame out;
   out.depth = DepthImage(c.width_px, c.height_px);
   out.parts.width_px = c.width_px;
@@ -278,7 +313,7 @@ RenderedFrame HandRenderer::render(const Camera& c, const RenderSettings& s) con
         const bool in = u < box.u1 && v < box.v1 &&
                         (!per_pixel || mask_[static_cast<std::size_t>(v - box.v0) * bw + (u - box.u0)]);
         any |= in;
-        if (in) pixels_.push_back(v * c.width_px + u);
+        if (in) pixels_.push_back(pack_pixel(u, v));
         else if (!s.compact_lanes) pixels_.push_back(-1);  // lane i stays pixel i of the block
       }
       if (!any) pixels_.resize(first);  // no pixel of the block can be hit
@@ -299,14 +334,14 @@ RenderedFrame HandRenderer::render(const Camera& c, const RenderSettings& s) con
     RayPacket p;
     const std::size_t first = static_cast<std::size_t>(pk) * RayPacket::kLanes;
     const int count = static_cast<int>(std::min<std::size_t>(RayPacket::kLanes, pixels_.size() - first));
-    const int active = fill_pixel_packet(c, pixels + first, count, t_far, p);
+    const int active = fill_packed_packet(c, pixels + first, count, t_far, p);
     if (active == 0) continue;
     rays += static_cast<std::size_t>(active);
     scene_.intersect(p, s.packet_width);
     for (int i = 0; i < count; ++i) {
       if (pixels[first + i] < 0 || p.triangle[i] < 0) continue;
-      const std::size_t k = static_cast<std::size_t>(pixels[first + i]);
-      const int u = static_cast<int>(k % c.width_px), v = static_cast<int>(k / c.width_px);
+      const int u = packed_u(pixels[first + i]), v = packed_v(pixels[first + i]);
+      const std::size_t k = static_cast<std::size_t>(v) * c.width_px + u;
       out.depth.set(u, v, p.t[i]);
       out.parts.labels[k] = tri_part[p.triangle[i]];
       if (s.triangle_ids) out.triangle_ids[k] = p.triangle[i];

@@ -100,7 +100,7 @@ class HandRenderer {
   // Per-frame scratch, reused so that a frame allocates only its outputs.
   mutable std::vector<float> uv_;
   mutable std::vector<std::uint8_t> mask_;
-  mutable std::vector<std::int32_t> pixels_;
+  mutable std::vector<std::int32_t> pixels_;  // the rays to cast, (v << 16) | u, -1 = inactive lane
   // Projects the posed vertices into uv_; false when a vertex lies at or behind the camera plane.
   bool project_vertices(const Camera& camera) const;
   void cover_pixels(const PixelBox& box, std::vector<std::uint8_t>& mask) const;

@@ -43,6 +43,7 @@ SyntheticFrameGenerator::SyntheticFrameGenerator(SynthSettings settings) : setti
   } else {
     noise_ = settings_.noise;
   }
+  noise_model_ = DepthNoiseModel(noise_, camera_);
   RigLoadOptions rig_options;
   rig_options.add_forearm = settings_.forearm;
   kinematics_ = std::make_shared<HandKinematics>(std::make_shared<HandRig>(load_default_hand_rig(Handedness::kRight, rig_options)));
@@ -63,7 +64,7 @@ SyntheticFrame SyntheticFrameGenerator::generate(std::size_t index, HandRenderer
   FrameRng scene_rng(settings_.seed, stream_of(index, kSceneStream));
   add_scene_geometry(settings_.scene, camera_, renderer, scene_rng, r);
   FrameRng noise_rng(settings_.seed, stream_of(index, kNoiseStream));
-  apply_depth_noise(noise_, camera_, r.normals, noise_rng, r.depth, &r.parts);
+  noise_model_.apply(r.normals, noise_rng, r.depth, &r.parts);
   Frame& f = out.frame;
   f.id = fmt::format("synth/{:07d}", index);
   f.sequence = "synth";

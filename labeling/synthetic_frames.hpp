@@ -60,6 +60,7 @@ class SyntheticFrameGenerator {
   SynthSettings settings_;
   Camera camera_;
   DepthNoiseSettings noise_;
+  DepthNoiseModel noise_model_;  // noise_ prepared for camera_ (per-pixel unit rays computed once)
   std::shared_ptr<const HandKinematics> kinematics_;
   std::unique_ptr<PoseSampler> sampler_;
 };

@@ -3,6 +3,8 @@
 #include "datasets/dataset_pack.hpp"
 #include "datasets/dataset_registry.hpp"
 #include "labeling/depth_noise.hpp"
+#include "labeling/hand_gestures.hpp"
+#include "labeling/hand_placement.hpp"
 #include "labeling/icvl_export.hpp"
 #include "labeling/pose_params.hpp"
 #include "labeling/synthetic_frames.hpp"
@@ -128,6 +130,37 @@ TEST(DepthNoise, NoiseIsBoundedDepthDependentAndQuantised) {
   apply_depth_noise(DepthNoiseSettings::preset("none"), cam, {}, rng, same, nullptr);
   EXPECT_TRUE(std::equal(same.depth_mm().begin(), same.depth_mm().end(), flat.depth_mm().begin()));
   EXPECT_THROW(DepthNoiseSettings::preset("lidar"), Error);
+}
+
+TEST(DepthNoise, ThePreparedModelGivesTheFreeFunctionsBytes) {
+  // A rendered hand with normals (grazing dropout active), both sensor models: the model's
+  // precomputed unit rays must reproduce the per-pixel computation exactly.
+  HandRenderer r(test::right_hand());
+  for (const std::string model : {"tof", "structured_light"}) {
+    const Camera cam = model == "tof" ? icvl_camera() : nyu_camera();
+    HandPose pose = r.kinematics().rest_pose();
+    apply_hand_shape(r.kinematics(), gesture_shape("pinch"), pose);
+    const Eigen::Matrix3d turn = Eigen::AngleAxisd(0.5, Eigen::Vector3d::UnitY()).toRotationMatrix();
+    place_hand(r.kinematics(), turn * facing_camera_rotation(r.kinematics(), cam), {0, 0, 400}, pose);
+    r.set_pose(pose);
+    RenderSettings rs;
+    rs.normals = true;
+    const RenderedFrame f = r.render(cam, rs);
+    ASSERT_GT(f.depth.valid_count(), 1000u);
+    const DepthNoiseSettings s = DepthNoiseSettings::preset(model);
+    DepthImage by_function = f.depth, by_model = f.depth;
+    PartLabelImage parts_function = f.parts, parts_model = f.parts;
+    FrameRng rng_function(5, 2), rng_model(5, 2);
+    apply_depth_noise(s, cam, f.normals, rng_function, by_function, &parts_function);
+    const DepthNoiseModel prepared(s, cam);
+    prepared.apply(f.normals, rng_model, by_model, &parts_model);
+    EXPECT_TRUE(std::equal(by_function.depth_mm().begin(), by_function.depth_mm().end(), by_model.depth_mm().begin())) << model;
+    EXPECT_EQ(parts_function.labels, parts_model.labels) << model;
+    EXPECT_EQ(rng_function.next(), rng_model.next()) << model;  // the same number of draws
+    EXPECT_LT(by_model.valid_count(), f.depth.valid_count()) << model;  // the noise did drop pixels
+    DepthImage wrong(cam.width_px / 2, cam.height_px);
+    EXPECT_THROW(prepared.apply({}, rng_model, wrong, nullptr), Error);
+  }
 }
 
 TEST(IcvlExport, TheIcvlLoaderReadsTheExportedSetBack) {

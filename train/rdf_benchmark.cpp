@@ -177,13 +177,27 @@ nlohmann::json run_rdf_benchmark(const RdfBenchmarkSettings& b) {
     }
     runs.push_back(seconds_since(t0));
   }
+  // The same points one pixel at a time (posterior()), the reference the batched call is
+  // measured against in the same run.
+  std::vector<double> runs_one;
+  std::vector<float> one_post(C);
+  for (int rep = 0; rep < b.latency_repeats; ++rep) {
+    t0 = Clock::now();
+    for (std::size_t k = 0; k < points; ++k) {
+      big.posterior(test.images[test.image_of[k]], test.x_px[k], test.y_px[k], one_post.data());
+      checksum += forest::HandPartForest::argmax(one_post.data(), C);
+    }
+    runs_one.push_back(seconds_since(t0));
+  }
   omp_set_num_threads(threads);
+  std::sort(runs_one.begin(), runs_one.end());
   std::sort(runs.begin(), runs.end());
   r["latency_forest"] = {{"trees", b.latency_trees}, {"max_depth_setting", b.latency_depth}, {"depth_reached", reached},
                          {"split_nodes", big.trees.front().split_count()}};
   r["latency_points"] = points;
   r["latency_median_ms_one_core"] = runs[runs.size() / 2] * 1e3;
   r["latency_best_ms_one_core"] = runs.front() * 1e3;
+  r["latency_pixel_by_pixel_median_ms_one_core"] = runs_one[runs_one.size() / 2] * 1e3;
   r["checksum_ignore"] = checksum;
   return r;
 }
@@ -215,6 +229,8 @@ std::string rdf_benchmark_table(const nlohmann::json& r) {
   o += fmt::format("  1,000 points through {} trees (depth reached {}): median {:.3f} ms, best {:.3f} ms on one core\n",
                    r["latency_forest"]["trees"].get<int>(), r["latency_forest"]["depth_reached"].get<int>(),
                    r["latency_median_ms_one_core"].get<double>(), r["latency_best_ms_one_core"].get<double>());
+  o += fmt::format("  the same points one pixel at a time: median {:.3f} ms\n",
+                   r["latency_pixel_by_pixel_median_ms_one_core"].get<double>());
   return o;
 }
 

@@ -8,7 +8,8 @@
 //   - model file sizes (ours HDF5; OpenCV's own YAML, plus the K feature definitions it needs);
 //   - heap bytes held after loading each model (mallinfo2 before/after);
 //   - inference throughput of our forest in pixel-tree evaluations per second on one core, and the
-//     time to label 1,000 points with a forest of 3 trees of depth 20 (one core).
+//     time to label 1,000 points with a forest of 3 trees of depth 20 (one core), batched per image
+//     (HandPartForest::posteriors) and, as the reference, one pixel at a time.
 #include <cstdint>
 #include <filesystem>
 #include <nlohmann/json.hpp>

@@ -17,43 +17,73 @@ void HandPartForest::posterior(const ProbeImage& image, int x, int y, float* out
 
 void HandPartForest::posteriors(const ProbeImage& image, const std::uint16_t* x_px, const std::uint16_t* y_px,
                                 std::size_t count, float* out) const {
-  const int C = class_count();
-  std::fill(out, out + count * C, 0.0f);
-  constexpr std::size_t kLanes = 8;
-  for (std::size_t t = 0; t < trees.size(); ++t) {
-    for (std::size_t g = 0; g < count; g += kLanes) {
-      const std::size_t lanes = std::min(kLanes, count - g);
-      NodeRef n[kLanes];
-      float d[kLanes];
-      int x[kLanes], y[kLanes];
-      for (std::size_t l = 0; l < lanes; ++l) {
-        x[l] = x_px[g + l], y[l] = y_px[g + l];
-        d[l] = image.at(x[l], y[l]);
-        n[l] = trees[t].root;
-      }
-      if (packed_.size() == trees.size()) {
-        const PackedSplit* nodes = packed_[t].data();
-        for (bool active = true; active;) {
-          active = false;
-          for (std::size_t l = 0; l < lanes; ++l) {
-            if (n[l] < 0) continue;
-            const PackedSplit& p = nodes[n[l]];
-            n[l] = depth_difference_mm(p.feature, image, x[l], y[l], d[l]) < p.threshold_mm ? p.left : p.right;
-            active |= n[l] >= 0;
-          }
+  const std::size_t C = static_cast<std::size_t>(class_count());
+  const std::size_t T = trees.size();
+  if (T == 0) {
+    std::fill(out, out + count * C, 0.0f);
+    return;
+  }
+  if (packed_.size() != T) {  // no packed copy (prepare_inference not called): pixel by pixel
+    for (std::size_t i = 0; i < count; ++i) posterior(image, x_px[i], y_px[i], out + i * C);
+    return;
+  }
+  const float inv = 1.0f / static_cast<float>(T);
+  for (std::size_t t = 0; t < T; ++t) {
+    const float* leaves = leaf_posterior.data() + static_cast<std::size_t>(leaf_offset[t]) * C;
+    const bool first = t == 0, last = t + 1 == T;
+    // Eq. (4) accumulated in posterior()'s order: 0 + P_1, + P_2, ..., then * 1/T, each pixel's
+    // row touched once per tree while it is still in L1.
+    auto add_leaf = [&](std::size_t i, NodeRef leaf) {
+      const float* row = leaves + static_cast<std::size_t>(leaf_of_ref(leaf)) * C;
+      float* o = out + i * C;
+      if (first)
+        for (std::size_t c = 0; c < C; ++c) o[c] = 0.0f + row[c];
+      else
+        for (std::size_t c = 0; c < C; ++c) o[c] += row[c];
+      if (last)
+        for (std::size_t c = 0; c < C; ++c) o[c] *= inv;
+    };
+    const NodeRef root = trees[t].root;
+    if (root < 0) {
+      for (std::size_t i = 0; i < count; ++i) add_leaf(i, root);
+      continue;
+    }
+    const PackedSplit* nodes = packed_[t].data();
+    struct Walk {
+      NodeRef node;
+      int x, y;
+      float scale;  // 1000 / I(x), once per pixel
+      std::size_t pixel;
+    };
+    constexpr std::size_t kSlots = 8;
+    Walk pool[kSlots];
+    std::size_t active = 0, next = 0;
+    auto start = [&](Walk& w) {
+      w.pixel = next++;
+      w.x = x_px[w.pixel], w.y = y_px[w.pixel];
+      w.scale = 1000.0f / static_cast<float>(image.at(w.x, w.y));
+      w.node = root;
+    };
+    while (active < kSlots && next < count) start(pool[active++]);
+    while (active > 0) {
+      for (std::size_t s = 0; s < active;) {
+        Walk& w = pool[s];
+        const PackedSplit& p = nodes[w.node];
+        w.node = depth_difference_at_scale_mm(p.feature, image, w.x, w.y, w.scale) < p.threshold_mm ? p.left : p.right;
+        if (w.node >= 0) {
+          ++s;
+          continue;
         }
-      }
-      for (std::size_t l = 0; l < lanes; ++l) {
-        const std::int32_t leaf = packed_.size() == trees.size() ? leaf_offset[t] + leaf_of_ref(n[l])
-                                                                 : leaf_at(t, image, x[l], y[l]);
-        const float* row = leaf_posterior.data() + static_cast<std::size_t>(leaf) * C;
-        float* o = out + (g + l) * C;
-        for (int c = 0; c < C; ++c) o[c] += row[c];
+        add_leaf(w.pixel, w.node);
+        if (next < count) {
+          start(w);
+          ++s;
+        } else {
+          w = pool[--active];  // the last walk takes this slot; it steps on the next sweep
+        }
       }
     }
   }
-  const float inv = trees.empty() ? 0.0f : 1.0f / static_cast<float>(trees.size());
-  for (std::size_t i = 0; i < count * C; ++i) out[i] *= inv;
 }
 
 int HandPartForest::argmax(const float* p, int class_count) {

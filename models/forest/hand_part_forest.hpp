@@ -42,25 +42,29 @@ struct HandPartForest {
 
   // The shared-table leaf that tree t reaches at foreground pixel (x, y) of `image`.
   std::int32_t leaf_at(std::size_t tree, const ProbeImage& image, int x, int y) const {
-    const float d = image.at(x, y);
+    // The offset scale 1000 / I(x) of Eq. (1), once per pixel instead of once per node (the
+    // same float expression as depth_difference_mm, so the same leaves).
+    const float scale = 1000.0f / static_cast<float>(image.at(x, y));
     if (packed_.size() != trees.size())
       return leaf_offset[tree] + trees[tree].find_leaf([&](const DepthDifferenceFeature& f) {
-               return depth_difference_mm(f, image, x, y, d);
+               return depth_difference_at_scale_mm(f, image, x, y, scale);
              });
     const PackedSplit* nodes = packed_[tree].data();
     NodeRef n = trees[tree].root;
     while (n >= 0) {
       const PackedSplit& p = nodes[n];
-      n = depth_difference_mm(p.feature, image, x, y, d) < p.threshold_mm ? p.left : p.right;
+      n = depth_difference_at_scale_mm(p.feature, image, x, y, scale) < p.threshold_mm ? p.left : p.right;
     }
     return leaf_offset[tree] + leaf_of_ref(n);
   }
   // Eq. (4) of Shotton et al.: P(c | I, x) = 1/T sum_t P_t(c | I, x), written to out[class_count].
   void posterior(const ProbeImage& image, int x, int y, float* out) const;
   // The same posterior for `count` foreground pixels (x_px[i], y_px[i]) of one image, written to
-  // out[i * class_count ...]. Each tree is walked for groups of pixels in lockstep, so the cache
-  // misses of several traversals overlap instead of following one another; same values as
-  // posterior() pixel by pixel.
+  // out[i * class_count ...]; same values as posterior() pixel by pixel. Each tree is walked by a
+  // pool of traversals in flight at once, so the cache misses of several walks overlap instead of
+  // following one another; a walk that reaches its leaf adds the leaf's row and hands its slot to
+  // the next pixel, so the pool stays full however uneven the leaf depths. No allocation, no
+  // OpenMP: one call is one core's work (1,000 points take well under a millisecond).
   void posteriors(const ProbeImage& image, const std::uint16_t* x_px, const std::uint16_t* y_px, std::size_t count,
                   float* out) const;
   // Eq. (5): the most probable class (lowest label on ties).

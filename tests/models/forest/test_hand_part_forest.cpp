@@ -192,4 +192,54 @@ TEST(HandPartForest, FramesWithoutLabelsAreRejected) {
   fs::remove(path);
 }
 
+TEST(HandPartForest, BatchedPosteriorsEqualPixelByPixelForEveryBatchSize) {
+  const ToyPacks packs;
+  const DatasetPack train(packs.train);
+  RdfSettings s = toy_settings();
+  s.trees = 3;
+  s.max_depth = 16;
+  const PixelTrainingSet set = build_pixel_training_set(train, s.pixel_sampling(), s.seed);
+  const HandPartForest forest = train_hand_part_forest(set, s);
+  // The same trees without the packed traversal copy (a forest whose trees were edited and not
+  // prepared again): the batched call must fall back to the stored tables, same values.
+  HandPartForest unprepared;
+  unprepared.settings = forest.settings;
+  unprepared.trees = forest.trees;
+  unprepared.leaf_offset = forest.leaf_offset;
+  unprepared.leaf_posterior = forest.leaf_posterior;
+  const std::size_t C = static_cast<std::size_t>(forest.class_count());
+  const std::size_t k0 = set.first_sample[2], run = set.first_sample[3] - k0;
+  ASSERT_EQ(run, 300u);
+  std::vector<float> one(C);
+  // Pool sizes below, at and above the 8 walks in flight, and a whole frame's run of pixels.
+  for (const std::size_t n : {std::size_t{0}, std::size_t{1}, std::size_t{7}, std::size_t{8}, std::size_t{9},
+                              std::size_t{61}, run}) {
+    const HandPartForest* forests[] = {&forest, &unprepared};
+    for (const HandPartForest* f : forests) {
+      std::vector<float> batch(n * C + 1, -1.0f);  // one guard value past the end
+      f->posteriors(set.images[2], set.x_px.data() + k0, set.y_px.data() + k0, n, batch.data());
+      for (std::size_t i = 0; i < n; ++i) {
+        forest.posterior(set.images[2], set.x_px[k0 + i], set.y_px[k0 + i], one.data());
+        for (std::size_t c = 0; c < C; ++c) ASSERT_EQ(batch[i * C + c], one[c]) << "n " << n << " pixel " << i;
+        // Eq. (4) averages distributions, so each posterior is one too.
+        float sum = 0;
+        for (std::size_t c = 0; c < C; ++c) sum += one[c];
+        EXPECT_NEAR(sum, 1.0f, 1e-5f);
+      }
+      EXPECT_EQ(batch[n * C], -1.0f) << "wrote past pixel " << n;
+    }
+  }
+  // The per-pixel leaf, with the offset scale computed once per pixel, is the leaf that Eq. (1)
+  // evaluated node by node (depth_difference_mm) reaches in the stored tables.
+  for (std::size_t k = k0; k < k0 + run; ++k)
+    for (std::size_t t = 0; t < forest.trees.size(); ++t) {
+      const ProbeImage& im = set.images[2];
+      const float d = im.at(set.x_px[k], set.y_px[k]);
+      const std::int32_t soa = forest.trees[t].find_leaf(
+          [&](const DepthDifferenceFeature& f) { return depth_difference_mm(f, im, set.x_px[k], set.y_px[k], d); });
+      ASSERT_EQ(forest.leaf_at(t, im, set.x_px[k], set.y_px[k]), forest.leaf_offset[t] + soa);
+      ASSERT_EQ(unprepared.leaf_at(t, im, set.x_px[k], set.y_px[k]), forest.leaf_offset[t] + soa);
+    }
+}
+
 }  // namespace hf::forest

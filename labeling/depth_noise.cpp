@@ -93,7 +93,10 @@ void apply_noise(const DepthNoiseSettings& s, const Camera& c, const double* uni
   for (int v = bv0; v < bv1; ++v)
     std::memcpy(clean.data() + static_cast<std::size_t>(v - bv0) * bw, depth_rows + static_cast<std::size_t>(v) * w + bu0,
                 sizeof(float) * static_cast<std::size_t>(bw));
-  auto clean_at = [&](int u, int v) { return clean[static_cast<std::size_t>(v - bv0) * bw + (u - bu0)]; };
+  // A local pointer: the thread_local vector's members could alias the image writes below, which
+  // would make the compiler reload them on every read.
+  const float* const clean_px = clean.data();
+  auto clean_at = [=](int u, int v) { return clean_px[static_cast<std::size_t>(v - bv0) * bw + (u - bu0)]; };
   const bool sl = s.model == "structured_light";
   const double cos_grazing = std::cos(s.grazing_angle_deg * std::numbers::pi / 180.0);
   const bool grazing = !normals.empty();

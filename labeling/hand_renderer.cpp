@@ -277,6 +277,14 @@ std::vector<std::uint8_t> HandRenderer::covered_pixels(const Camera& c, const Pi
   return mask;
 }
 
+void HandRenderer::recycle_normals(RenderedFrame& frame) const {
+  if (frame.normals.empty()) return;
+  normals_pool_ = std::move(frame.normals);
+  frame.normals = {};
+  pool_box_ = frame.normals_box;
+  pool_width_px_ = frame.depth.empty() ? frame.parts.width_px : frame.depth.width();
+}
+
 RenderedFrame HandRenderer::render(const Camera& c, const RenderSettings& s) const {
   if (c.width_px <= 0 || c.height_px <= 0) throw Error("render: the camera has no image size");
   if (c.width_px >= (1 << kPackShift) || c.height_px >= (1 << 15))
@@ -287,9 +295,21 @@ RenderedFrame HandRenderer::render(const Camera& c, const RenderSettings& s) con
   out.parts.height_px = c.height_px;
   const std::size_t n = static_cast<std::size_t>(c.width_px) * c.height_px;
   out.parts.labels.assign(n, kBackgroundLabel);
-  if (s.normals) out.normals.assign(3 * n, 0.0f);
+  if (s.normals) {
+    if (normals_pool_.size() == 3 * n && pool_width_px_ == c.width_px) {
+      // The recycled buffer is 0 outside its last frame's box: clearing that box zeroes it all.
+      out.normals = std::move(normals_pool_);
+      for (int v = pool_box_.v0; v < pool_box_.v1 && !pool_box_.empty(); ++v)
+        std::fill_n(out.normals.begin() + 3 * (static_cast<std::ptrdiff_t>(v) * c.width_px + pool_box_.u0),
+                    3 * (pool_box_.u1 - pool_box_.u0), 0.0f);
+    } else {
+      out.normals.assign(3 * n, 0.0f);
+    }
+    normals_pool_ = {};
+  }
   if (s.triangle_ids) out.triangle_ids.assign(n, -1);
   out.region = s.restrict_to_hand_box ? projected_box(c, s.box_margin_px) : PixelBox{0, 0, c.width_px, c.height_px};
+  out.normals_box = out.region;
   if (out.region.empty()) return out;
   const PixelBox box = out.region;
   const int block_rows = (box.v1 - box.v0 + 3) / 4, block_cols = (box.u1 - box.u0 + 3) / 4;

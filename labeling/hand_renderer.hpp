@@ -53,6 +53,7 @@ struct RenderedFrame {
   std::vector<float> normals;       // 3 per pixel (camera frame, unit, facing the camera); 0 where no hit
   std::vector<std::int32_t> triangle_ids;  // hit triangle per pixel, -1 where no hit
   PixelBox region;                  // the pixels rays were cast for
+  PixelBox normals_box;             // normals are 0 outside it (render: region; scene geometry grows it)
   std::size_t rays_cast = 0;
 };
 
@@ -76,6 +77,10 @@ class HandRenderer {
   std::pair<float, float> depth_range_mm() const;
 
   RenderedFrame render(const Camera& camera, const RenderSettings& settings = {}) const;
+  // Takes `frame`'s normals back for the next render() with normals: it then clears only the old
+  // frame's normals_box instead of allocating and zeroing 3 floats per pixel (0.03-0.06 ms a frame).
+  // The next frame's normals are the same as without recycling.
+  void recycle_normals(RenderedFrame& frame) const;
   // Which 4x4 pixel blocks of `box` (row-major) any triangle's projection touches.
   std::vector<std::uint8_t> occupied_blocks(const Camera& camera, const PixelBox& box) const;
   // Per pixel of `box` (row-major, box width per row): 1 where the pixel's ray may hit the posed
@@ -100,6 +105,9 @@ class HandRenderer {
   // Per-frame scratch, reused so that a frame allocates only its outputs.
   mutable std::vector<float> uv_;
   mutable std::vector<std::uint8_t> mask_;
+  mutable std::vector<float> normals_pool_;  // a recycled normals buffer, 0 outside pool_box_
+  mutable PixelBox pool_box_;
+  mutable int pool_width_px_ = 0;
   mutable std::vector<std::int32_t> pixels_;  // the rays to cast, (v << 16) | u, -1 = inactive lane
   // Projects the posed vertices into uv_; false when a vertex lies at or behind the camera plane.
   bool project_vertices(const Camera& camera) const;

@@ -2,6 +2,7 @@
 
 #include "datasets/error.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
 #include <numbers>
@@ -20,6 +21,9 @@ void merge(RenderedFrame& f, int u, int v, float z, const Eigen::Vector3f& norma
   f.parts.labels[k] = kBackgroundLabel;
   if (!f.triangle_ids.empty()) f.triangle_ids[k] = -1;
   if (!f.normals.empty()) {
+    PixelBox& b = f.normals_box;  // keeps "normals are 0 outside normals_box" true
+    if (b.empty()) b = {u, v, u + 1, v + 1};
+    b = {std::min(b.u0, u), std::min(b.v0, v), std::max(b.u1, u + 1), std::max(b.v1, v + 1)};
     f.normals[3 * k] = normal.x();
     f.normals[3 * k + 1] = normal.y();
     f.normals[3 * k + 2] = normal.z();

@@ -65,6 +65,7 @@ SyntheticFrame SyntheticFrameGenerator::generate(std::size_t index, HandRenderer
   add_scene_geometry(settings_.scene, camera_, renderer, scene_rng, r);
   FrameRng noise_rng(settings_.seed, stream_of(index, kNoiseStream));
   noise_model_.apply(r.normals, noise_rng, r.depth, &r.parts);
+  renderer.recycle_normals(r);  // the renderer is this thread's: its next frame reuses the buffer
   Frame& f = out.frame;
   f.id = fmt::format("synth/{:07d}", index);
   f.sequence = "synth";

@@ -4,6 +4,7 @@
 #include "labeling/hand_renderer.hpp"
 #include "labeling/frame_rng.hpp"
 #include "labeling/pose_sampler.hpp"
+#include "labeling/scene_geometry.hpp"
 #include "models/hand/joint_limits.hpp"
 #include "labeling_fixture.hpp"
 
@@ -205,6 +206,36 @@ TEST(HandPlacement, FacingHandHasFingersUpAndPalmTowardsTheCamera) {
   EXPECT_GT(dorsal.z(), 0.9);  // the back of the hand faces away, the palm faces the camera
   // A right hand seen palm-on has its thumb on the image's right.
   EXPECT_GT(j.xyz_mm(0, canonical::kThumbTip), j.xyz_mm(0, canonical::kPinkyTip));
+}
+
+TEST(HandRenderer, RecycledNormalsEqualFreshOnes) {
+  // A frame with a table plane (normals over most of the image), recycled, then a different pose:
+  // the reused buffer must hold exactly what a fresh render writes, zeros included.
+  const Camera cam = icvl_camera();
+  HandRenderer r(test::right_hand()), fresh(test::right_hand());
+  RenderSettings rs;
+  rs.normals = true;
+  r.set_pose(facing_pose("open", -20, 380, cam));
+  RenderedFrame first = r.render(cam, rs);
+  SceneSettings scene;
+  scene.plane = "table";
+  scene.distractor_count = 2;
+  FrameRng rng(3, 1);
+  add_scene_geometry(scene, cam, r, rng, first);
+  const PixelBox hand = first.region;
+  EXPECT_GT(first.normals_box.area(), hand.area());  // the plane grew it
+  r.recycle_normals(first);
+  EXPECT_TRUE(first.normals.empty());
+  for (const char* gesture : {"fist", "pinch"}) {
+    const HandPose pose = facing_pose(gesture, 25, 330, cam);
+    r.set_pose(pose);
+    fresh.set_pose(pose);
+    RenderedFrame again = r.render(cam, rs);
+    const RenderedFrame reference = fresh.render(cam, rs);
+    ASSERT_EQ(again.normals.size(), reference.normals.size());
+    EXPECT_TRUE(again.normals == reference.normals) << gesture;
+    r.recycle_normals(again);
+  }
 }
 
 }  // namespace

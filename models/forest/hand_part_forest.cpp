@@ -69,7 +69,7 @@ void HandPartForest::posteriors(const ProbeImage& image, const std::uint16_t* x_
       for (std::size_t s = 0; s < active;) {
         Walk& w = pool[s];
         const PackedSplit& p = nodes[w.node];
-        w.node = depth_difference_at_scale_mm(p.feature, image, w.x, w.y, w.scale) < p.threshold_mm ? p.left : p.right;
+        w.node = p.next(depth_difference_at_scale_mm(p.feature, image, w.x, w.y, w.scale));
         if (w.node >= 0) {
           ++s;
           continue;
@@ -96,7 +96,7 @@ void HandPartForest::prepare_inference() {
     const auto& tree = trees[t];
     auto& p = packed_[t];
     p.resize(tree.split_count());
-    for (std::size_t i = 0; i < p.size(); ++i) p[i] = {tree.feature[i], tree.threshold[i], tree.left[i], tree.right[i]};
+    for (std::size_t i = 0; i < p.size(); ++i) p[i] = {tree.feature[i], tree.threshold[i], {tree.left[i], tree.right[i]}};
   }
 }
 

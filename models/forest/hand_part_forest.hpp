@@ -16,11 +16,15 @@
 namespace hf::forest {
 
 // One split node packed into 28 bytes for traversal: the SoA tables are what is stored and
-// compared, this copy puts everything a node test reads into one cache line.
+// compared, this copy puts everything a node test reads side by side. The children are an array
+// so that the walk indexes child[response >= threshold] instead of branching on a comparison
+// that goes either way half the time (a mispredicted branch per node flushes the other walks in
+// flight).
 struct PackedSplit {
   DepthDifferenceFeature feature;
   float threshold_mm;
-  NodeRef left, right;
+  NodeRef child[2];  // left (response < threshold), right
+  NodeRef next(float response_mm) const { return child[static_cast<int>(!(response_mm < threshold_mm))]; }
 };
 
 struct HandPartForest {
@@ -53,7 +57,8 @@ struct HandPartForest {
     NodeRef n = trees[tree].root;
     while (n >= 0) {
       const PackedSplit& p = nodes[n];
-      n = depth_difference_at_scale_mm(p.feature, image, x, y, scale) < p.threshold_mm ? p.left : p.right;
+      // A branch, not next(): one walk alone gains from speculating down the predicted child.
+      n = depth_difference_at_scale_mm(p.feature, image, x, y, scale) < p.threshold_mm ? p.child[0] : p.child[1];
     }
     return leaf_offset[tree] + leaf_of_ref(n);
   }

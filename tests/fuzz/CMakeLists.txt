@@ -16,7 +16,8 @@ if(NOT probe_rc EQUAL 0)
   message(STATUS "${HF_CLANGXX} cannot link a libFuzzer target (libclang-rt-dev missing?): fuzz targets are not built")
   return()
 endif()
-set(HF_FUZZ_SECONDS 8 CACHE STRING "Time each fuzz target runs as a test")
+set(HF_FUZZ_SECONDS 60 CACHE STRING "Upper bound on the time each fuzz target runs as a test")
+set(HF_FUZZ_RUNS 20000 CACHE STRING "Inputs each fuzz target tries as a test (from seed 1)")
 
 set(src ${PROJECT_SOURCE_DIR}/datasets)
 set(HF_FUZZ_FLAGS -std=c++20 -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
@@ -35,11 +36,13 @@ function(hf_fuzzer name)
     DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_${name}.cpp ${F_SOURCES}
     COMMENT "clang++ libFuzzer target fuzz_${name}" VERBATIM)
   add_custom_target(fuzz_${name}_build ALL DEPENDS ${out})
-  # The writable corpus folder is made at test time too, so a cleaned build still runs.
-  add_test(NAME fuzz_${name}_corpus COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_BINARY_DIR}/fuzz/corpus_${name})
+  # The writable corpus folder starts empty on every run: with a fixed seed and run count the
+  # test then replays the same inputs each time (a failure in CI reproduces exactly).
+  add_test(NAME fuzz_${name}_corpus
+           COMMAND sh -c "rm -rf '${CMAKE_BINARY_DIR}/fuzz/corpus_${name}' && mkdir -p '${CMAKE_BINARY_DIR}/fuzz/corpus_${name}'")
   set_tests_properties(fuzz_${name}_corpus PROPERTIES FIXTURES_SETUP fuzz_${name}_corpus LABELS fuzz)
   add_test(NAME fuzz_${name}
-           COMMAND ${out} -seed=1 -max_total_time=${HF_FUZZ_SECONDS} -rss_limit_mb=2048 -timeout=10
+           COMMAND ${out} -seed=1 -runs=${HF_FUZZ_RUNS} -max_total_time=${HF_FUZZ_SECONDS} -rss_limit_mb=2048 -timeout=10
                    -artifact_prefix=${CMAKE_BINARY_DIR}/fuzz/ ${CMAKE_BINARY_DIR}/fuzz/corpus_${name}
                    ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name})
   set_tests_properties(fuzz_${name} PROPERTIES TIMEOUT 120 LABELS fuzz FIXTURES_REQUIRED fuzz_${name}_corpus)

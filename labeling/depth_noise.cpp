@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <span>
 #include <fmt/format.h>
@@ -62,6 +63,15 @@ void DepthNoiseSettings::validate() const {
 }
 
 namespace {
+
+// std::round (halves away from zero) without the libm call it is on baseline x86-64 (no SSE4.1
+// roundsd): the same value bit for bit, signed zeros included; it ran once per hand pixel.
+double round_half_away(double x) {
+  if (!(std::abs(x) < 0x1p52)) return std::round(x);  // large, inf, nan: already integral or special
+  const double t = static_cast<double>(static_cast<std::int64_t>(x));  // exact truncation here
+  const double r = std::abs(x - t) >= 0.5 ? t + std::copysign(1.0, x) : t;
+  return std::copysign(r, x);
+}
 
 // The noise of one frame. `unit_rays` holds each pixel's unit view ray (DepthNoiseModel) or is null,
 // then the ray is computed where the grazing test needs it; both give the same bits.
@@ -158,7 +168,7 @@ void apply_noise(const DepthNoiseSettings& s, const Camera& c, const double* uni
       const double zm = zn / 1000.0;
       zn += static_cast<float>(s.sigma_base_mm + s.sigma_quadratic_mm * zm * zm) * rng.fast_normal();
       const double step = sl ? zn * zn * s.disparity_step_px / (c.fx_px * s.baseline_mm) : s.quantisation_mm;
-      if (step > 0) zn = static_cast<float>(std::round(zn / step) * step);
+      if (step > 0) zn = static_cast<float>(round_half_away(zn / step) * step);
       if (zn > 0) depth.set(u, v, zn);
       else depth.invalidate(u, v);
     }

@@ -55,7 +55,7 @@ void HandPartForest::posteriors(const ProbeImage& image, const std::uint16_t* x_
       float scale;  // 1000 / I(x), once per pixel
       std::size_t pixel;
     };
-    constexpr std::size_t kSlots = 8;
+    constexpr std::size_t kSlots = 16;  // hf-train bench, 1,000 points: 16 walks 0.70x pixel by pixel, 8 walks 0.80x
     Walk pool[kSlots];
     std::size_t active = 0, next = 0;
     auto start = [&](Walk& w) {

@@ -211,9 +211,9 @@ TEST(HandPartForest, BatchedPosteriorsEqualPixelByPixelForEveryBatchSize) {
   const std::size_t k0 = set.first_sample[2], run = set.first_sample[3] - k0;
   ASSERT_EQ(run, 300u);
   std::vector<float> one(C);
-  // Pool sizes below, at and above the 8 walks in flight, and a whole frame's run of pixels.
-  for (const std::size_t n : {std::size_t{0}, std::size_t{1}, std::size_t{7}, std::size_t{8}, std::size_t{9},
-                              std::size_t{61}, run}) {
+  // Pool sizes below, at and above the 16 walks in flight, and a whole frame's run of pixels.
+  for (const std::size_t n : {std::size_t{0}, std::size_t{1}, std::size_t{9}, std::size_t{15}, std::size_t{16},
+                              std::size_t{17}, std::size_t{61}, run}) {
     const HandPartForest* forests[] = {&forest, &unprepared};
     for (const HandPartForest* f : forests) {
       std::vector<float> batch(n * C + 1, -1.0f);  // one guard value past the end

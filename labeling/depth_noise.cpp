@@ -69,8 +69,9 @@ namespace {
 double round_half_away(double x) {
   if (!(std::abs(x) < 0x1p52)) return std::round(x);  // large, inf, nan: already integral or special
   const double t = static_cast<double>(static_cast<std::int64_t>(x));  // exact truncation here
-  const double r = std::abs(x - t) >= 0.5 ? t + std::copysign(1.0, x) : t;
-  return std::copysign(r, x);
+  // Branch-free: the fraction is noise, so a branch on it would be mispredicted half the time.
+  const double bump = static_cast<double>(std::abs(x - t) >= 0.5);
+  return std::copysign(t + std::copysign(bump, x), x);
 }
 
 // The noise of one frame. `unit_rays` holds each pixel's unit view ray (DepthNoiseModel) or is null,

@@ -79,7 +79,7 @@ void HandPartForest::posteriors(const ProbeImage& image, const std::uint16_t* x_
           start(w);
           ++s;
         } else {
-          w = pool[--active];  // the last walk takes this slot; it steps on the next sweep
+          w = pool[--active];  // the last walk takes this slot and steps next
         }
       }
     }

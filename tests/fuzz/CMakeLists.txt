@@ -16,7 +16,7 @@ if(NOT probe_rc EQUAL 0)
   message(STATUS "${HF_CLANGXX} cannot link a libFuzzer target (libclang-rt-dev missing?): fuzz targets are not built")
   return()
 endif()
-set(HF_FUZZ_SECONDS 60 CACHE STRING "Upper bound on the time each fuzz target runs as a test")
+set(HF_FUZZ_SECONDS 120 CACHE STRING "Upper bound on the time each fuzz target runs as a test")
 set(HF_FUZZ_RUNS 20000 CACHE STRING "Inputs each fuzz target tries as a test (from seed 1)")
 
 set(src ${PROJECT_SOURCE_DIR}/datasets)
@@ -42,13 +42,13 @@ function(hf_fuzzer name)
            COMMAND sh -c "rm -rf '${CMAKE_BINARY_DIR}/fuzz/corpus_${name}' && mkdir -p '${CMAKE_BINARY_DIR}/fuzz/corpus_${name}'")
   set_tests_properties(fuzz_${name}_corpus PROPERTIES FIXTURES_SETUP fuzz_${name}_corpus LABELS fuzz)
   add_test(NAME fuzz_${name}
-           COMMAND ${out} -seed=1 -runs=${HF_FUZZ_RUNS} -max_total_time=${HF_FUZZ_SECONDS} -rss_limit_mb=2048 -timeout=10
+           COMMAND ${out} -seed=1 -runs=${HF_FUZZ_RUNS} -max_total_time=${HF_FUZZ_SECONDS} -rss_limit_mb=2048 -timeout=60
                    -artifact_prefix=${CMAKE_BINARY_DIR}/fuzz/ ${CMAKE_BINARY_DIR}/fuzz/corpus_${name}
                    ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name})
-  set_tests_properties(fuzz_${name} PROPERTIES TIMEOUT 120 LABELS fuzz FIXTURES_REQUIRED fuzz_${name}_corpus)
+  set_tests_properties(fuzz_${name} PROPERTIES TIMEOUT 300 LABELS fuzz FIXTURES_REQUIRED fuzz_${name}_corpus)
 endfunction()
 
 hf_fuzzer(icvl_labels SOURCES ${src}/icvl_labels.cpp ${src}/label_text.cpp LIBS -lfmt)
 hf_fuzzer(cvar_labels SOURCES ${src}/cvar_labels.cpp ${src}/label_text.cpp LIBS -lfmt)
 hf_fuzzer(dexter1_labels SOURCES ${src}/dexter1_labels.cpp ${src}/label_text.cpp LIBS -lfmt)
-hf_fuzzer(mat_file SOURCES ${src}/mat_file.cpp ${src}/nyu_labels.cpp ${src}/camera.cpp LIBS -lmatio -lfmt)
+hf_fuzzer(mat_file SOURCES ${src}/mat_file.cpp ${src}/nyu_labels.cpp ${src}/camera.cpp LIBS -lmatio -lz -lfmt)

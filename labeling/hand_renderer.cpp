@@ -124,29 +124,6 @@ int fill_block_packet(const Camera& c, const PixelBox& box, int u0, int v0, floa
   return n;
 }
 
-int fill_pixel_packet(const Camera& c, const std::int32_t* pixels, int count, float t_far, RayPacket& p) {
-  const float fx = static_cast<float>(c.fx_px), fy = static_cast<float>(c.fy_px);
-  const float cx = static_cast<float>(c.cx_px), cy = static_cast<float>(c.cy_px);
-  const float ysign = c.y_up ? -1.0f : 1.0f;
-  std::int32_t fallback = -1;  // inactive lanes repeat an active ray so that the packet stays tight
-  for (int i = 0; i < count && fallback < 0; ++i) fallback = pixels[i];
-  int active = 0;
-  for (int i = 0; i < RayPacket::kLanes; ++i) {
-    const bool on = i < count && pixels[i] >= 0;
-    const std::int32_t k = on ? pixels[i] : std::max(fallback, 0);
-    const int u = k % c.width_px, v = k / c.width_px;
-    p.active[i] = on;
-    active += on;
-    p.org_x[i] = p.org_y[i] = p.org_z[i] = 0.0f;
-    // The same float expression as fill_block_packet: a pixel's ray does not depend on its packet.
-    p.dir_x[i] = (static_cast<float>(u) - cx) / fx;
-    p.dir_y[i] = ysign * (static_cast<float>(v) - cy) / fy;
-    p.dir_z[i] = 1.0f;
-    p.t_far[i] = t_far;
-  }
-  return active;
-}
-
 namespace {
 // render()'s ray list holds pixels as (v << 16) | u rather than v * width + u: recovering u and v
 // from the latter took an integer division per lane when filling a packet and another per hit when
@@ -156,7 +133,9 @@ std::int32_t pack_pixel(int u, int v) { return (v << kPackShift) | u; }
 int packed_u(std::int32_t e) { return e & ((1 << kPackShift) - 1); }
 int packed_v(std::int32_t e) { return e >> kPackShift; }
 
-// fill_pixel_packet for packed entries: the same rays, lane for lane.
+// Fills a packet with the rays of up to 16 packed pixels; lane i is pixels[i], lanes from `count` on
+// and entries < 0 are inactive (they repeat an active ray so that the packet stays tight). The same
+// float expression as fill_block_packet: a pixel's ray does not depend on its packet.
 int fill_packed_packet(const Camera& c, const std::int32_t* pixels, int count, float t_far, RayPacket& p) {
   const float fx = static_cast<float>(c.fx_px), fy = static_cast<float>(c.fy_px);
   const float cx = static_cast<float>(c.cx_px), cy = static_cast<float>(c.cy_px);

@@ -117,9 +117,5 @@ class HandRenderer {
 // Fills a packet with the rays of a 4x4 pixel block at (u0, v0), clipped to `box`; lanes outside it
 // are inactive. Lane i is pixel (u0 + i % 4, v0 + i / 4). Returns the number of active lanes.
 int fill_block_packet(const Camera& camera, const PixelBox& box, int u0, int v0, float t_far, RayPacket& packet);
-// Fills a packet with the rays of up to 16 pixels (each packed as v * image width + u); lane i is
-// pixels[i], lanes from `count` on are inactive.
-// Entries < 0 are inactive lanes. Returns the number of active lanes.
-int fill_pixel_packet(const Camera& camera, const std::int32_t* pixels, int count, float t_far, RayPacket& packet);
 
 }  // namespace hf

@@ -6,22 +6,15 @@
 #include "datasets/label_text.hpp"
 #include "tests/datasets/loader_fixtures.hpp"
 
+#include "tests/datasets/error_of.hpp"
+
 #include <gtest/gtest.h>
 #include <map>
 
 namespace hf {
 
 namespace {
-// The message of the hf::Error that `f` throws, or "" when it throws none.
-template <typename F>
-std::string error_of(F&& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return {};
-}
+using test::error_of;
 }  // namespace
 
 TEST(LabelText, CrCrLfAndTrailingSpacesTokenizeLikeLf) {

@@ -10,6 +10,8 @@
 #include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
+#include "tests/datasets/error_of.hpp"
+
 #include <gtest/gtest.h>
 #include <numeric>
 
@@ -18,15 +20,7 @@ namespace hf {
 namespace fs = std::filesystem;
 
 namespace {
-template <typename F>
-std::string error_of(F&& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return {};
-}
+using test::error_of;
 
 // The line of a uvd label file for joints placed on a small grid around (cu, cv) at depth d.
 std::string uvd_values(int joints, double cu, double cv, double d) {

@@ -10,20 +10,14 @@
 #include <cmath>
 #include <fstream>
 #include <fmt/format.h>
+#include "tests/datasets/error_of.hpp"
+
 #include <gtest/gtest.h>
 
 namespace hf {
 
 namespace {
-template <typename F>
-std::string error_of(F&& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return {};
-}
+using test::error_of;
 
 // An NYU-shaped [K, N, 36, 3] pair of label arrays, consistent through the camera.
 std::vector<MatVariable> nyu_variables(int kinects, int frames, const Camera& cam) {

@@ -6,13 +6,15 @@
 #include <fmt/format.h>
 #include <functional>
 #include <map>
+#include "datasets/toml_settings.hpp"
+
 #include <toml++/toml.h>
 
 namespace hf {
 
 namespace {
 
-using Setter = std::function<void(const toml::node&, const std::string&)>;
+using Setter = TomlSetter;
 
 [[noreturn]] void wrong_type(const std::string& at, const char* expected) {
   throw Error(fmt::format("{} must be {}", at, expected));
@@ -138,21 +140,9 @@ DatasetConfig parse_dataset_config(std::string_view text, const std::string& fil
   } catch (const toml::parse_error& e) {
     throw Error(fmt::format("{}:{}: {}", file, e.source().begin.line, e.description()));
   }
-  std::function<void(const toml::table&, const std::string&)> walk = [&](const toml::table& t, const std::string& prefix) {
-    for (const auto& [key, node] : t) {
-      const std::string name = prefix.empty() ? std::string(key.str()) : prefix + "." + std::string(key.str());
-      const std::string at = fmt::format("{}:{}: setting '{}'", file, node.source().begin.line, name);
-      if (name == "camera_intrinsics") has_intrinsics = true;
-      if (const toml::table* sub = node.as_table()) {
-        walk(*sub, name);
-        continue;
-      }
-      const auto it = setters.find(name);
-      if (it == setters.end()) throw Error(fmt::format("{} is not a known setting", at));
-      it->second(node, at);
-    }
-  };
-  walk(table, "");
+  apply_toml_settings(table, file, setters, [&](const std::string& name) {
+    if (name == "camera_intrinsics") has_intrinsics = true;
+  });
   c.root = root;
   if (!preset_name.empty()) o.camera = camera_preset(preset_name);
   if (has_intrinsics) {

@@ -6,6 +6,8 @@
 #include <fmt/format.h>
 #include <functional>
 #include <map>
+#include "datasets/toml_settings.hpp"
+
 #include <toml++/toml.h>
 
 namespace hf::forest {
@@ -86,7 +88,7 @@ RdfSettings RdfSettings::from_json(const nlohmann::json& j, const std::string& w
 
 namespace {
 // A setter per dotted key; each checks the TOML type of its node.
-using Setter = std::function<void(const toml::node&, const std::string& at)>;
+using Setter = TomlSetter;
 
 template <typename T>
 Setter integer_into(T& dst) {
@@ -139,20 +141,7 @@ RdfSettings load_rdf_settings(const std::filesystem::path& toml_path) {
   } catch (const toml::parse_error& e) {
     throw Error(fmt::format("{}:{}: {}", toml_path.string(), e.source().begin.line, e.description()));
   }
-  std::function<void(const toml::table&, const std::string&)> walk = [&](const toml::table& t, const std::string& prefix) {
-    for (const auto& [key, node] : t) {
-      const std::string name = prefix.empty() ? std::string(key.str()) : prefix + "." + std::string(key.str());
-      const std::string at = fmt::format("{}:{}: setting '{}'", toml_path.string(), node.source().begin.line, name);
-      if (const toml::table* sub = node.as_table()) {
-        walk(*sub, name);
-        continue;
-      }
-      const auto it = setters.find(name);
-      if (it == setters.end()) throw Error(fmt::format("{} is not a known setting", at));
-      it->second(node, at);
-    }
-  };
-  walk(root, "");
+  apply_toml_settings(root, toml_path.string(), setters);
   s.validate(toml_path.string());
   return s;
 }

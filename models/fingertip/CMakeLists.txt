@@ -14,6 +14,8 @@ add_library(hf_fingertip
   wrist_points.cpp
   fingertip_candidates.cpp
   tip_position.cpp
+  tip_annotation_stats.cpp
+  distribution.cpp
   fingertip_tracker.cpp
   hand_model.cpp
   hand_model_estimator.cpp

@@ -32,7 +32,8 @@ nlohmann::json FolderFingertipAccuracy::to_json() const {
                    {"precision_of_detections", precision()},
                    {"mean_error_of_correct_tips_mm", correct_tips ? tip_error_sum_mm / correct_tips : 0.0},
                    {"missed_fingertips_by_stage", missed_by_stage},
-                   {"missed_fingertips_rejected_by_test", rejected_by_test}};
+                   {"missed_fingertips_rejected_by_test", rejected_by_test},
+                   {"depth_error_of_detections_on_the_tips_viewing_ray_mm", Distribution::of(on_ray_depth_error_mm).to_json()}};
   if (auto p = paper_fingertip_accuracy(folder)) j["paper_table1_accuracy"] = *p;
   return j;
 }
@@ -68,7 +69,20 @@ void add_frame(FolderFingertipAccuracy& a, const Frame& frame, const HandModel& 
   a.detected_tips += predicted.size();
   for (std::size_t t = 0; t < gt.size(); ++t) {
     if (!visible_flags[t]) continue;
-    if (depth_agrees_with_annotation(frame, gt[t])) ++a.visible_tips_depth_agrees;
+    const bool image_agrees = depth_agrees_with_annotation(frame, gt[t]);
+    if (image_agrees) ++a.visible_tips_depth_agrees;
+    // The detection nearest the tip's viewing ray, scaled to the tip's depth.
+    double best_lateral_mm = eval::kFingertipRadiusMm;
+    const Eigen::Vector3d* on_ray = nullptr;
+    for (const auto& q : predicted)
+      if (q.z() > 0) {
+        const double lateral_mm = (q * (gt[t].z() / q.z()) - gt[t]).norm();
+        if (lateral_mm <= best_lateral_mm) {
+          best_lateral_mm = lateral_mm;
+          on_ray = &q;
+        }
+      }
+    if (on_ray) a.on_ray_depth_error_mm.push_back(on_ray->z() - gt[t].z());
     const int p = match.matched_prediction[t];
     if (p >= 0) {
       ++a.detected_tips_matched;
@@ -103,7 +117,7 @@ void add_frame(FolderFingertipAccuracy& a, const Frame& frame, const HandModel& 
         for (const auto& c : model.report.candidate_records)
           if (c.xyz_mm.z() > 0 && (c.xyz_mm * (gt[t].z() / c.xyz_mm.z()) - gt[t]).norm() <= eval::kFingertipRadiusMm)
             on_ray = true;
-        stage = on_ray ? "candidate_depth_off" : "no_candidate";
+        stage = on_ray ? (image_agrees ? "candidate_depth_off" : "candidate_depth_off_beyond_ceiling") : "no_candidate";
       }
     }
     ++a.missed_by_stage[stage];

@@ -11,12 +11,16 @@
 //   rejected_blob     clusters found, all below the SVR threshold (stage 3)
 //   candidate_rejected a candidate within 15 mm was rejected by a threshold (stage 5; by test name)
 //   candidate_depth_off no candidate within 15 mm in 3D, but one within 15 mm in the image (its
-//                     viewing ray passes within 15 mm of the truth): only its depth is off
+//                     viewing ray passes within 15 mm of the truth): only its depth is off, while
+//                     the image's depth at the annotated pixel agrees with the annotation
+//   candidate_depth_off_beyond_ceiling  the same, where even the image's depth at the annotated
+//                     pixel is more than 15 mm from the annotation (no depth read can fix these)
 //   no_candidate      no hull/curvature candidate near the tip even in the image (stage 5 missed the finger)
 //   localisation      an accepted candidate within 15 mm, but the 3D tip after the inset is not
 //   merged_or_capped  an accepted candidate within 15 mm lost to merging or the five-tip cap
 #include "datasets/frame.hpp"
 #include "eval/fingertip_visibility.hpp"
+#include "models/fingertip/distribution.hpp"
 #include "models/fingertip/hand_model.hpp"
 #include "models/fingertip/hand_model_estimator.hpp"
 
@@ -45,6 +49,9 @@ struct FolderFingertipAccuracy {
   double tip_error_sum_mm = 0;            // over correct tips
   std::map<std::string, std::size_t> missed_by_stage;
   std::map<std::string, std::size_t> rejected_by_test;  // candidate_rejected, per threshold
+  // Per visible tip with a detection on its viewing ray (within 15 mm of it at the tip's depth):
+  // that detection's z minus the annotated z. Negative: the detection is in front of the annotation.
+  std::vector<double> on_ray_depth_error_mm;
   double accuracy() const { return visible_tips ? static_cast<double>(correct_tips) / visible_tips : 0.0; }
   double depth_agreement() const {
     return visible_tips ? static_cast<double>(visible_tips_depth_agrees) / visible_tips : 0.0;

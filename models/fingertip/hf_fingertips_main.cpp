@@ -4,6 +4,8 @@
 //   predict    the 8-keypoint hand model per frame (with tracking) as JSON
 //   train-svm  the blob SVR from CVAR folders and synthetic hands/distractors
 //   bench      single-thread frames per second in the paper's three configurations (Table 2)
+//   tip-stats  where the annotated tips sit relative to the depth image (the keypoint model's
+//              measured defaults: depth behind the surface, inset from the finger's end)
 #include "datasets/atomic_write.hpp"
 #include "datasets/benchmark_layouts.hpp"
 #include "datasets/cvar_loader.hpp"
@@ -16,6 +18,7 @@
 #include "models/fingertip/hand_model_estimator.hpp"
 #include "models/fingertip/speed_benchmark.hpp"
 #include "models/fingertip/svm_training.hpp"
+#include "models/fingertip/tip_annotation_stats.hpp"
 
 #include <CLI/CLI.hpp>
 #include <filesystem>
@@ -89,6 +92,12 @@ int run_eval(const Common& c, const std::string& predictions_path) {
   };
   for (const auto& a : result.folders) row(a);
   row(result.total);
+  fmt::print("\ndepth error of the detection on each visible tip's viewing ray (detection z - annotated z, mm):\n");
+  fmt::print("{:<7} {:>6} {:>7} {:>7} {:>7} {:>7} {:>7}\n", "folder", "tips", "p10", "p25", "median", "p75", "p90");
+  for (const auto& a : result.folders) {
+    const Distribution d = Distribution::of(a.on_ray_depth_error_mm);
+    fmt::print("{:<7} {:>6} {:>7.1f} {:>7.1f} {:>7.1f} {:>7.1f} {:>7.1f}\n", a.folder, d.count, d.p10, d.p25, d.p50, d.p75, d.p90);
+  }
   fmt::print("ceiling: visible tips whose annotated pixel, with the image's median depth within 2 px, lies within 15 mm of "
              "the annotated 3D tip\n");
   fmt::print("\nmissed visible fingertips by the stage that lost them:\n");
@@ -196,6 +205,49 @@ int run_bench(const Common& c, std::size_t frames, int repeats) {
   return 0;
 }
 
+int run_tip_stats(const Common& c, const TipAnnotationSettings& ts) {
+  const HandModelEstimator est = make_estimator(c);
+  const CvarDataset data = open_cvar(c, c.folders);
+  const eval::FingertipVisibility vis = read_visibility(c, data);
+  const BenchmarkJoints& joints = benchmark_joints("cvar");
+  std::vector<int> dips;
+  for (int t : joints.fingertips) dips.push_back(data.layout().parent(t));
+  std::vector<TipAnnotationSample> samples;
+  Progress progress("fingertips tip-stats", data.size());
+  for (std::size_t i = 0; i < data.size(); ++i) {
+    const Frame f = data.load(i);
+    if (const eval::FingertipFlags* flags = vis.find(data.image_path(i).string())) {
+      eval::FingertipFlags visible = *flags;
+      for (int t = 0; t < 5; ++t)
+        if (!f.joints.valid[joints.fingertips[t]]) visible[t] = 0;
+      for (auto& k : measure_tip_annotations(f, joints.fingertips, dips, visible, est, ts)) samples.push_back(k);
+    }
+    progress.tick();
+  }
+  progress.finish();
+  const auto summaries = summarise_tip_annotations(samples);
+  fmt::print("annotated tip vs depth image, visible tips (percentiles p10 / p25 / median / p75 / p90)\n");
+  fmt::print("{:<8} {:>6}  {:<42} {:<42} {:>10}\n", "group", "tips", "annotated z - surface depth (mm)",
+             "annotated pixel to finger end (mm)", "depth edge");
+  auto cells = [](const Distribution& d) {
+    return fmt::format("{:6.1f} {:6.1f} {:6.1f} {:6.1f} {:6.1f} n={}", d.p10, d.p25, d.p50, d.p75, d.p90, d.count);
+  };
+  for (const auto& s : summaries)
+    fmt::print("{:<8} {:>6}  {:<42} {:<42} {:>10}\n", s.group, s.tips, cells(s.depth_behind_surface_mm), cells(s.inset_mm),
+               s.ends_at_depth_edge);
+  if (!c.json_path.empty()) {
+    nlohmann::json cfg = effective_config(c, est);
+    cfg["depth_edge_mm"] = ts.depth_edge_mm;
+    cfg["max_walk_mm"] = ts.max_walk_mm;
+    cfg["surface_radius_px"] = ts.surface_radius_px;
+    nlohmann::json j{{"provenance", Provenance{"hf-fingertips tip-stats", tool_version(), git_revision(), c.seed, cfg}.to_json()},
+                     {"groups", nlohmann::json::array()}};
+    for (const auto& s : summaries) j["groups"].push_back(s.to_json());
+    write_file_atomically(c.json_path, j.dump(2) + "\n");
+  }
+  return 0;
+}
+
 void add_common(CLI::App* sub, Common& c, bool data) {
   sub->add_option("--config", c.config_path, "TOML settings file ([planes], [blobs], [classifier], [wrist], [fingertips], [tracker])");
   sub->add_option("--model", c.model_path, "blob SVR model file (from train-svm); without it no blob is rejected");
@@ -235,12 +287,18 @@ int main(int argc, char** argv) {
   add_common(be, c, false);
   be->add_option("--frames", frames, "synthetic scenes per configuration");
   be->add_option("--repeats", repeats, "passes over the scenes");
+  TipAnnotationSettings tip_stats;
+  auto* ts = app.add_subcommand("tip-stats", "where the annotated tips sit relative to the depth image (tune on P1, P3)");
+  add_common(ts, c, true);
+  ts->add_option("--depth-edge-mm", tip_stats.depth_edge_mm, "depth step that ends a finger seen against the palm");
+  ts->add_option("--max-walk-mm", tip_stats.max_walk_mm, "longest walk to the finger's end");
   CLI11_PARSE(app, argc, argv);
   try {
     if (*ev) return run_eval(c, predictions);
     if (*pr) return run_predict(c, out);
     if (*tr) return run_train(c, out, hands, distractors, svr);
     if (*be) return run_bench(c, frames, repeats);
+    if (*ts) return run_tip_stats(c, tip_stats);
   } catch (const std::exception& e) {
     std::cerr << "hf-fingertips: error: " << e.what() << "\n";
     return 1;

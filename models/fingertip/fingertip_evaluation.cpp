@@ -2,6 +2,7 @@
 
 #include "datasets/error.hpp"
 #include "eval/fingertip_accuracy.hpp"
+#include "models/fingertip/tip_surface_depth.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -25,6 +26,8 @@ nlohmann::json FolderFingertipAccuracy::to_json() const {
                    {"visible_fingertips", visible_tips},
                    {"visible_fingertips_where_image_depth_agrees_with_annotation", visible_tips_depth_agrees},
                    {"accuracy_ceiling_reading_depth_from_image", depth_agreement()},
+                   {"visible_fingertips_where_bare_surface_depth_agrees", visible_tips_surface_agrees},
+                   {"accuracy_ceiling_bare_surface_depth_no_finger_radius", surface_agreement()},
                    {"correct_fingertips", correct_tips},
                    {"accuracy_within_15mm", accuracy()},
                    {"detected_fingertips", detected_tips},
@@ -40,28 +43,30 @@ nlohmann::json FolderFingertipAccuracy::to_json() const {
 
 namespace {
 
-// Whether the depth image itself agrees with the annotated tip: the annotated (u, v) back-projected
-// with the median of the valid depths within 2 px lands within 15 mm of the annotated 3D tip. A
-// detector that reads the tip's depth from the image cannot do better than this.
-bool depth_agrees_with_annotation(const Frame& frame, const Eigen::Vector3d& tip_mm) {
+// Whether the depth image itself agrees with the annotated tip under the estimator's keypoint model
+// (tip_position.hpp): the annotated (u, v), back-projected with the surface depth read there as the
+// estimator reads it (median_surface_depth_mm over tip_depth_disc_px) and moved `radius_mm` along
+// the viewing ray, lands within 15 mm of the annotated 3D tip. A detector that reads the tip's depth
+// from the image with this model cannot do better than this, wherever it puts the tip in the image
+// on the right ray. radius_mm = 0 gives the bare surface ceiling of earlier versions.
+bool depth_agrees_with_annotation(const Frame& frame, const Eigen::Vector3d& tip_mm, int disc_px, double radius_mm) {
   const Eigen::Vector3d uvd = frame.camera.xyz_to_uvd(tip_mm);
   const int u = static_cast<int>(std::lround(uvd.x())), v = static_cast<int>(std::lround(uvd.y()));
-  std::vector<float> depths;
-  for (int dv = -2; dv <= 2; ++dv)
-    for (int du = -2; du <= 2; ++du) {
-      const int x = u + du, y = v + dv;
-      if (du * du + dv * dv > 4 || x < 0 || y < 0 || x >= frame.depth.width() || y >= frame.depth.height()) continue;
-      if (frame.depth.valid(x, y)) depths.push_back(frame.depth.depth_mm(x, y));
-    }
-  if (depths.empty()) return false;
-  std::nth_element(depths.begin(), depths.begin() + depths.size() / 2, depths.end());
-  const Eigen::Vector3d seen = frame.camera.uvd_to_xyz(Eigen::Vector3d(uvd.x(), uvd.y(), depths[depths.size() / 2]));
+  const double depth = median_surface_depth_mm(u, v, disc_px, [&](int x, int y) {
+    return x >= 0 && y >= 0 && x < frame.depth.width() && y < frame.depth.height() && frame.depth.valid(x, y)
+               ? frame.depth.depth_mm(x, y)
+               : 0.0f;
+  });
+  if (depth <= 0) return false;
+  Eigen::Vector3d seen = frame.camera.uvd_to_xyz(Eigen::Vector3d(uvd.x(), uvd.y(), depth));
+  seen += seen.normalized() * radius_mm;
   return (seen - tip_mm).norm() <= eval::kFingertipRadiusMm;
 }
 
 void add_frame(FolderFingertipAccuracy& a, const Frame& frame, const HandModel& model,
                const std::vector<Eigen::Vector3d>& gt, const eval::FingertipFlags& visible_flags,
-               const eval::FingertipMatch& match, const std::vector<Eigen::Vector3d>& predicted) {
+               const eval::FingertipMatch& match, const std::vector<Eigen::Vector3d>& predicted,
+               const FingertipSettings& settings) {
   ++a.frames;
   if (model.found) ++a.frames_with_hand;
   a.visible_tips += match.visible;
@@ -69,8 +74,10 @@ void add_frame(FolderFingertipAccuracy& a, const Frame& frame, const HandModel& 
   a.detected_tips += predicted.size();
   for (std::size_t t = 0; t < gt.size(); ++t) {
     if (!visible_flags[t]) continue;
-    const bool image_agrees = depth_agrees_with_annotation(frame, gt[t]);
+    const bool image_agrees =
+        depth_agrees_with_annotation(frame, gt[t], settings.tip_depth_disc_px, settings.finger_radius_mm);
     if (image_agrees) ++a.visible_tips_depth_agrees;
+    if (depth_agrees_with_annotation(frame, gt[t], settings.tip_depth_disc_px, 0.0)) ++a.visible_tips_surface_agrees;
     // The detection nearest the tip's viewing ray, scaled to the tip's depth.
     double best_lateral_mm = eval::kFingertipRadiusMm;
     const Eigen::Vector3d* on_ray = nullptr;
@@ -158,8 +165,8 @@ FingertipEvaluation evaluate_fingertips(const FrameSource& source, const std::ve
         out.folders.emplace_back();
         out.folders.back().folder = folder;
       }
-      add_frame(out.folders[it->second], frame, model, gt, vis_flags, match, predicted);
-      add_frame(out.total, frame, model, gt, vis_flags, match, predicted);
+      add_frame(out.folders[it->second], frame, model, gt, vis_flags, match, predicted, estimator.settings().fingertips);
+      add_frame(out.total, frame, model, gt, vis_flags, match, predicted, estimator.settings().fingertips);
       if (keep_frames) out.frames.push_back({frame.id, folder, model, match.visible, match.correct});
     }
     if (on_frame) on_frame();

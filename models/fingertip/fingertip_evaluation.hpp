@@ -41,9 +41,11 @@ struct FolderFingertipAccuracy {
   std::size_t frames_with_hand = 0;
   std::size_t visible_tips = 0;
   std::size_t correct_tips = 0;
-  // Visible tips whose annotated (u, v), back-projected with the image's median depth within 2 px,
-  // lie within 15 mm of the annotated 3D tip: the ceiling of any tip read off the depth image.
+  // Visible tips whose annotated (u, v), back-projected with the image's surface depth there (read
+  // as the estimator reads it) and moved the finger radius along the viewing ray, lie within 15 mm
+  // of the annotated 3D tip: the ceiling of any tip read off the depth image with the keypoint model.
   std::size_t visible_tips_depth_agrees = 0;
+  std::size_t visible_tips_surface_agrees = 0;  // the same without the finger radius (bare surface)
   std::size_t detected_tips = 0;          // predictions (all frames)
   std::size_t detected_tips_matched = 0;  // predictions that made a tip correct
   double tip_error_sum_mm = 0;            // over correct tips
@@ -55,6 +57,9 @@ struct FolderFingertipAccuracy {
   double accuracy() const { return visible_tips ? static_cast<double>(correct_tips) / visible_tips : 0.0; }
   double depth_agreement() const {
     return visible_tips ? static_cast<double>(visible_tips_depth_agrees) / visible_tips : 0.0;
+  }
+  double surface_agreement() const {
+    return visible_tips ? static_cast<double>(visible_tips_surface_agrees) / visible_tips : 0.0;
   }
   double precision() const { return detected_tips ? static_cast<double>(detected_tips_matched) / detected_tips : 0.0; }
   nlohmann::json to_json() const;

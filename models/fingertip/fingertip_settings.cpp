@@ -59,7 +59,7 @@ void visit(EstimatorSettings& s, F&& f) {
   f("fingertips", "valley_hysteresis_mm", t.valley_hysteresis_mm);
   f("fingertips", "merge_distance_mm", t.merge_distance_mm);
   f("fingertips", "tip_inset_mm", t.tip_inset_mm);
-  f("fingertips", "tip_depth_offset_mm", t.tip_depth_offset_mm);
+  f("fingertips", "finger_radius_mm", t.finger_radius_mm);
   f("fingertips", "tip_depth_disc_px", t.tip_depth_disc_px);
   f("fingertips", "one_finger_curvature_mm", t.one_finger_curvature_mm);
   f("fingertips", "one_finger_max_angle_deg", t.one_finger_max_angle_deg);
@@ -139,6 +139,9 @@ EstimatorSettings EstimatorSettings::from_json(const nlohmann::json& j, const st
     throw Error(fmt::format("{}: planes.grid_step_px and planes.normal_step_px must be >= 1", where));
   if (s.fingertips.median_window_px < 1 || s.fingertips.median_window_px % 2 == 0)
     throw Error(fmt::format("{}: fingertips.median_window_px must be odd and >= 1", where));
+  if (s.fingertips.tip_depth_disc_px < 0 || s.fingertips.tip_depth_disc_px > 6)
+    throw Error(fmt::format("{}: fingertips.tip_depth_disc_px must be within 0-6, not {}", where,
+                            s.fingertips.tip_depth_disc_px));
   if (s.classifier.ray_count < 1) throw Error(fmt::format("{}: classifier.ray_count must be >= 1", where));
   if (s.blobs.min_area_m2 > s.blobs.max_area_m2)
     throw Error(fmt::format("{}: blobs.min_area_m2 exceeds blobs.max_area_m2", where));

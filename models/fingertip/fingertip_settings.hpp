@@ -66,9 +66,13 @@ struct FingertipSettings {
   double curvature_peak_arc_mm = 25;         // a curvature peak is the farthest from the palm this far either side
   double valley_hysteresis_mm = 8;           // palm-distance rise that ends a valley/peak walk
   double merge_distance_mm = 18;             // candidates closer than this are one fingertip
-  double tip_inset_mm = 14;                  // the 3D tip is taken this far inside the contour ...
-  double tip_depth_offset_mm = 3;            // ... and this far behind the surface (phalanx centre)
-  int tip_depth_disc_px = 2;                 // its depth: median of the blob pixels within this radius
+  // The keypoint model (tip_position.hpp): the finger's end moved this far along the finger's image
+  // axis (P1/P3 median of annotated pixel to finger end: 12.8 mm) ...
+  double tip_inset_mm = 13;
+  // ... and this far behind the visible surface along the viewing ray (P1/P3 median of annotated z
+  // minus surface depth: 4.2 mm).
+  double finger_radius_mm = 4;
+  int tip_depth_disc_px = 2;                 // surface depth: median of the blob pixels within this radius (0-6)
   // One-finger special case: farthest hull point, curvature over +/-0.05 m, width 1.5-2.1 cm.
   double one_finger_curvature_mm = 50;
   double one_finger_max_angle_deg = 60;

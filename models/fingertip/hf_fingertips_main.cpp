@@ -80,15 +80,15 @@ int run_eval(const Common& c, const std::string& predictions_path) {
   progress.finish();
   fmt::print("fingertip accuracy: visible tips within 15 mm, Hungarian one-to-one matching of unordered detections\n");
   fmt::print("classifier: {}\n", est.has_classifier() ? c.model_path : "none (every blob in the area window)");
-  fmt::print("{:<7} {:>7} {:>9} {:>8} {:>8} {:>9} {:>8} {:>10} {:>8}  {}\n", "folder", "frames", "hand", "visible", "correct",
-             "accuracy", "paper", "precision", "ceiling", "role");
+  fmt::print("{:<7} {:>7} {:>9} {:>8} {:>8} {:>9} {:>8} {:>10} {:>8} {:>8}  {}\n", "folder", "frames", "hand", "visible",
+             "correct", "accuracy", "paper", "precision", "ceiling", "surface", "role");
   auto row = [&](const FolderFingertipAccuracy& a) {
     const auto paper = paper_fingertip_accuracy(a.folder);
     const char* role = a.folder == "P1" || a.folder == "P3" ? "tuning" : (a.folder == "all" ? "" : "held out");
-    fmt::print("{:<7} {:>7} {:>8.1f}% {:>8} {:>8} {:>8.1f}% {:>8} {:>9.1f}% {:>7.1f}%  {}\n", a.folder, a.frames,
+    fmt::print("{:<7} {:>7} {:>8.1f}% {:>8} {:>8} {:>8.1f}% {:>8} {:>9.1f}% {:>7.1f}% {:>7.1f}%  {}\n", a.folder, a.frames,
                a.frames ? 100.0 * a.frames_with_hand / a.frames : 0.0, a.visible_tips, a.correct_tips,
                100 * a.accuracy(), paper ? fmt::format("{:.1f}%", 100 * *paper) : std::string("-"), 100 * a.precision(),
-               100 * a.depth_agreement(), role);
+               100 * a.depth_agreement(), 100 * a.surface_agreement(), role);
   };
   for (const auto& a : result.folders) row(a);
   row(result.total);
@@ -98,8 +98,10 @@ int run_eval(const Common& c, const std::string& predictions_path) {
     const Distribution d = Distribution::of(a.on_ray_depth_error_mm);
     fmt::print("{:<7} {:>6} {:>7.1f} {:>7.1f} {:>7.1f} {:>7.1f} {:>7.1f}\n", a.folder, d.count, d.p10, d.p25, d.p50, d.p75, d.p90);
   }
-  fmt::print("ceiling: visible tips whose annotated pixel, with the image's median depth within 2 px, lies within 15 mm of "
-             "the annotated 3D tip\n");
+  fmt::print("ceiling: visible tips whose annotated pixel, back-projected with the surface depth read as the estimator "
+             "reads it (median within {} px) plus the finger radius {} mm along the ray, lies within 15 mm of the "
+             "annotated 3D tip; surface: the same without the radius\n",
+             est.settings().fingertips.tip_depth_disc_px, est.settings().fingertips.finger_radius_mm);
   fmt::print("\nmissed visible fingertips by the stage that lost them:\n");
   for (const auto& a : result.folders) {
     fmt::print("  {}:", a.folder);

@@ -1,8 +1,9 @@
 #include "models/fingertip/tip_position.hpp"
 
+#include "models/fingertip/tip_surface_depth.hpp"
+
 #include <algorithm>
 #include <cmath>
-#include <vector>
 
 namespace hf::fingertip {
 
@@ -38,23 +39,14 @@ Keypoint locate_fingertip(int index, const ContourPoints& contour, const HandBlo
   }
   const int cu = static_cast<int>(std::lround(u)), cv_ = static_cast<int>(std::lround(v));
   if (!cloud.inside(cu, cv_) || !blob.mask.at<std::uint8_t>(cv_, cu)) return k;
-  // Robust depth: median of the valid blob pixels in the disc.
-  const int r = std::max(0, s.tip_depth_disc_px);
-  std::vector<float> depths;
-  depths.reserve(static_cast<std::size_t>((2 * r + 1) * (2 * r + 1)));
-  for (int dv = -r; dv <= r; ++dv)
-    for (int du = -r; du <= r; ++du) {
-      if (du * du + dv * dv > r * r) continue;
-      const int a = cu + du, b = cv_ + dv;
-      if (cloud.ok(a, b) && blob.mask.at<std::uint8_t>(b, a)) depths.push_back(cloud.depth_mm(a, b));
-    }
-  if (depths.empty()) return k;
-  std::nth_element(depths.begin(), depths.begin() + depths.size() / 2, depths.end());
-  const double depth_mm = depths[depths.size() / 2];
+  const double depth_mm = median_surface_depth_mm(cu, cv_, s.tip_depth_disc_px, [&](int a, int b) {
+    return cloud.ok(a, b) && blob.mask.at<std::uint8_t>(b, a) ? cloud.depth_mm(a, b) : 0.0f;
+  });
+  if (depth_mm <= 0) return k;
   Keypoint out;
   out.uv_px = {u, v};
   out.xyz_mm = camera.uvd_to_xyz(Eigen::Vector3d(u, v, depth_mm));
-  out.xyz_mm += out.xyz_mm.normalized() * s.tip_depth_offset_mm;
+  out.xyz_mm += out.xyz_mm.normalized() * s.finger_radius_mm;
   out.valid = true;
   return out;
 }

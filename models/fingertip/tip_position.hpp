@@ -1,12 +1,15 @@
 #pragma once
-// The 3D position of a detected fingertip. The contour pixel lies on the finger's rim, where the
-// sensor mixes finger and background depths, while CVAR's annotated tips (joint.txt u, v, z with
-// the CVAR camera) sit a few pixels inside the silhouette, on the finger. So the tip pixel is pulled
-// `tip_inset_mm` (converted to pixels at the contour depth) into the finger along its axis (towards
-// the midpoint of the contour points +/-local_curvature_mm either side), and its depth is the median
-// of the valid blob pixels within `tip_depth_disc_px` of that point, a depth that a single rim or
-// hole pixel cannot drag; it is then pushed `tip_depth_offset_mm` along the viewing ray (towards
-// the phalanx centre) and back-projected with the camera.
+// The 3D keypoint of a detected fingertip. A CVAR tip annotation (joint.txt u, v, z with the CVAR
+// camera) is a point on the finger's axis near its end, not the surface pixel where the silhouette
+// ends, so the keypoint is modelled as that surface point moved
+//   - `tip_inset_mm` along the finger's image axis towards the palm (the axis runs from the tip to
+//     the midpoint of the contour points +/-local_curvature_mm either side; mm converted to pixels at
+//     the rim depth), and
+//   - `finger_radius_mm` along the viewing ray, from the visible skin to the axis.
+// The surface depth at the inset pixel is median_surface_depth_mm over the blob pixels within
+// `tip_depth_disc_px`, so that a single rim or hole pixel cannot drag it. Both defaults are the
+// medians measured on P1/P3 by `hf-fingertips tip-stats` (annotated pixel to the finger's end
+// 12.8 mm, p25-p75 8.5-17.0; annotated z minus the surface depth 4.2 mm, p25-p75 -2.6-11.3).
 #include "datasets/camera.hpp"
 #include "models/fingertip/contour_points.hpp"
 #include "models/fingertip/fingertip_settings.hpp"

@@ -148,7 +148,7 @@ TEST(Fingertips, FiveExtendedFingersGiveFiveFingertipsWithinOneCentimetre) {
     pose.roll_deg = roll;
     const SyntheticHand hand = make_synthetic_hand(cam, pose);
     EstimatorSettings s;
-    s.fingertips.tip_depth_offset_mm = 10;  // the synthetic truth is the tip sphere's centre, ~10 mm behind its surface
+    s.fingertips.finger_radius_mm = 10;  // the synthetic truth is the tip sphere's centre, ~10 mm behind its surface
     const HandModel m = HandModelEstimator(s).estimate(hand.scene.render(), cam);
     ASSERT_TRUE(m.found);
     ASSERT_EQ(m.detected_fingertips, 5) << "roll " << roll;

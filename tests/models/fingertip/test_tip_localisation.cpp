@@ -62,7 +62,7 @@ TEST(TipPosition, DepthComesFromInsideTheFingerNotFromItsRim) {
   EXPECT_NEAR(k.uv_px.y(), 50.0 + s.tip_inset_mm * a.cam.fx_px / 560.0, 0.5);
   // Depth: the finger's 500 mm, plus the offset along the viewing ray; the point is on that ray.
   const Eigen::Vector3d on_ray = a.cam.uvd_to_xyz(Eigen::Vector3d(k.uv_px.x(), k.uv_px.y(), 500.0));
-  EXPECT_NEAR((k.xyz_mm - on_ray).norm(), s.tip_depth_offset_mm, 1e-6);
+  EXPECT_NEAR((k.xyz_mm - on_ray).norm(), s.finger_radius_mm, 1e-6);
   EXPECT_NEAR((k.xyz_mm - on_ray).normalized().dot(on_ray.normalized()), 1.0, 1e-9);
 }
 

@@ -64,20 +64,18 @@ void DepthNoiseSettings::validate() const {
 
 namespace {
 
-// std::round (halves away from zero) without the libm call it is on baseline x86-64 (no SSE4.1
-// roundsd): the same value bit for bit, signed zeros included; it ran once per hand pixel.
-double round_half_away(double x) {
-  if (!(std::abs(x) < 0x1p52)) return std::round(x);  // large, inf, nan: already integral or special
-  const double t = static_cast<double>(static_cast<std::int64_t>(x));  // exact truncation here
-  // Branch-free: the fraction is noise, so a branch on it would be mispredicted half the time.
-  const double bump = static_cast<double>(std::abs(x - t) >= 0.5);
-  return std::copysign(t + std::copysign(bump, x), x);
+// Depth / step rounded half away from zero, times step, for x_steps = depth / step. Only positive
+// depths are kept (a result <= 0 becomes invalid), so non-positive inputs may map to 0; for positive
+// ones truncating x + 0.5 (in double, exact for a float x) is round-half-away, without std::round's
+// libm call on baseline x86-64 or its sign handling. It runs once per hand pixel.
+double quantise(double x_steps, double step) {
+  return x_steps > 0 ? static_cast<double>(static_cast<std::int64_t>(x_steps + 0.5)) * step : 0.0;
 }
 
-// The noise of one frame. `unit_rays` holds each pixel's unit view ray (DepthNoiseModel) or is null,
-// then the ray is computed where the grazing test needs it; both give the same bits.
-void apply_noise(const DepthNoiseSettings& s, const Camera& c, const double* unit_rays, const std::vector<float>& normals,
-                 FrameRng& rng, DepthImage& depth, PartLabelImage* parts) {
+// The noise of one frame. `ray_x[u]`, `ray_y[v]` give pixel (u, v)'s view ray (ray_x, ray_y, 1)
+// (Camera::ray_direction) for the grazing test.
+void apply_noise(const DepthNoiseSettings& s, const Camera& c, const float* ray_x, const float* ray_y,
+                 const std::vector<float>& normals, FrameRng& rng, DepthImage& depth, PartLabelImage* parts) {
   if (s.model == "none") return;
   const int w = depth.width(), h = depth.height();
   // Only the box around the valid pixels is visited, and only it is kept noise-free for the edge and
@@ -95,44 +93,61 @@ void apply_noise(const DepthNoiseSettings& s, const Camera& c, const double* uni
     v1 = v + 1;
   }
   if (u1 <= u0) return;
-  const int bu0 = std::max(0, u0 - 1), bv0 = std::max(0, v0 - 1), bu1 = std::min(w, u1 + 1), bv1 = std::min(h, v1 + 1);
-  const int bw = bu1 - bu0;
-  // Scratch reused by the thread across frames (a frame's box is a few ten kB).
-  thread_local std::vector<float> clean;
-  clean.resize(static_cast<std::size_t>(bw) * (bv1 - bv0));
+  // The clean depth of the box grown by one pixel on every side: 0 where the image has no reading,
+  // kOutside beyond the image border (a neighbour that does not exist is neither missing nor far).
+  constexpr float kOutside = -1.0f;
+  const int pw = (u1 - u0) + 2, ph = (v1 - v0) + 2;
+  thread_local std::vector<float> clean;  // scratch reused by the thread across frames
+  clean.assign(static_cast<std::size_t>(pw) * ph, kOutside);
   const float* depth_rows = depth.depth_mm().data();
-  for (int v = bv0; v < bv1; ++v)
-    std::memcpy(clean.data() + static_cast<std::size_t>(v - bv0) * bw, depth_rows + static_cast<std::size_t>(v) * w + bu0,
-                sizeof(float) * static_cast<std::size_t>(bw));
+  for (int v = std::max(0, v0 - 1); v < std::min(h, v1 + 1); ++v) {
+    const int a = std::max(0, u0 - 1), b = std::min(w, u1 + 1);
+    std::memcpy(clean.data() + static_cast<std::size_t>(v - v0 + 1) * pw + (a - u0 + 1),
+                depth_rows + static_cast<std::size_t>(v) * w + a, sizeof(float) * static_cast<std::size_t>(b - a));
+  }
   // A local pointer: the thread_local vector's members could alias the image writes below, which
   // would make the compiler reload them on every read.
   const float* const clean_px = clean.data();
-  auto clean_at = [=](int u, int v) { return clean_px[static_cast<std::size_t>(v - bv0) * bw + (u - bu0)]; };
   const bool sl = s.model == "structured_light";
-  const double cos_grazing = std::cos(s.grazing_angle_deg * std::numbers::pi / 180.0);
+  // Grazing: the angle between the (unit, camera-facing) normal n and the view ray d exceeds the
+  // limit when -n.d / |d| < cos(limit); with a = -n.d that is a < 0, or a^2 < cos^2(limit) |d|^2.
+  const float cos_grazing = static_cast<float>(std::cos(s.grazing_angle_deg * std::numbers::pi / 180.0));
+  const float cos2_grazing = cos_grazing * cos_grazing;
   const bool grazing = !normals.empty();
+  const std::uint64_t dropout = FrameRng::threshold53(s.dropout_probability);
+  const std::uint64_t grazing_drop = FrameRng::threshold53(s.grazing_drop_probability);
+  const std::uint64_t edge_drop = FrameRng::threshold53(s.edge_drop_probability);
+  const std::uint64_t flying = FrameRng::threshold53(s.flying_pixel_probability);
+  const bool any_dropout = s.dropout_probability > 0;
+  const float edge_jump = static_cast<float>(s.edge_jump_mm), spread = static_cast<float>(s.flying_pixel_spread_mm);
+  const float sigma_base = static_cast<float>(s.sigma_base_mm), sigma_quadratic = static_cast<float>(s.sigma_quadratic_mm);
+  const double sl_step_per_mm2 = s.disparity_step_px / (c.fx_px * s.baseline_mm);
+  const double tof_step = s.quantisation_mm, tof_steps_per_mm = tof_step > 0 ? 1.0 / tof_step : 0.0;
+  std::uint8_t* labels = parts ? parts->labels.data() : nullptr;
   auto relabel = [&](int u, int v, std::uint8_t l) {
-    if (parts) parts->labels[static_cast<std::size_t>(v) * w + u] = l;
+    if (labels) labels[static_cast<std::size_t>(v) * w + u] = l;
   };
-  for (int v = v0; v < v1; ++v)
+  for (int v = v0; v < v1; ++v) {
+    const float* mid = clean_px + static_cast<std::size_t>(v - v0 + 1) * pw + 1 - u0;  // mid[u] = clean depth at (u, v)
+    const float* up = mid - pw;
+    const float* down = mid + pw;
+    const float ry = ray_y[v];
     for (int u = u0; u < u1; ++u) {
-      if (!(clean_at(u, v) > 0)) continue;
-      const float z = clean_at(u, v);
-      if (s.dropout_probability > 0 && rng.bernoulli(s.dropout_probability)) {
+      const float z = mid[u];
+      if (!(z > 0)) continue;
+      if (any_dropout && rng.below(dropout)) {
         depth.invalidate(u, v);
         relabel(u, v, kBackgroundLabel);
         continue;
       }
       if (grazing) {
-        const std::size_t k = 3 * (static_cast<std::size_t>(v) * w + u);
-        // A zero normal (no surface was rendered there) never drops: the angle is only computed
-        // for real normals; the draw below happens under the same conditions as before.
-        if (normals[k + 2] != 0.0f) {
-          Eigen::Vector3d ray;
-          if (unit_rays) ray = Eigen::Vector3d(unit_rays[k], unit_rays[k + 1], unit_rays[k + 2]);
-          else ray = c.ray_direction(u, v).normalized();
-          const double cosang = -(normals[k] * ray.x() + normals[k + 1] * ray.y() + normals[k + 2] * ray.z());
-          if (cosang < cos_grazing && rng.bernoulli(s.grazing_drop_probability)) {
+        const float* n = normals.data() + 3 * (static_cast<std::size_t>(v) * w + u);
+        // A zero normal (no surface was rendered there) never drops.
+        if (n[2] != 0.0f) {
+          const float rx = ray_x[u];
+          const float a = -(n[0] * rx + n[1] * ry + n[2]);
+          const bool beyond = a < 0 || a * a < cos2_grazing * (rx * rx + ry * ry + 1.0f);
+          if (beyond && rng.below(grazing_drop)) {
             depth.invalidate(u, v);
             relabel(u, v, kBackgroundLabel);
             continue;
@@ -142,58 +157,52 @@ void apply_noise(const DepthNoiseSettings& s, const Camera& c, const double* uni
       // Largest jump to a farther 4-neighbour (a missing neighbour counts as the far side).
       float far_jump = 0;
       bool far_missing = false;
-      constexpr int du[4] = {1, -1, 0, 0}, dv[4] = {0, 0, 1, -1};
-      for (int n = 0; n < 4; ++n) {
-        const int uu = u + du[n], vv = v + dv[n];
-        if (uu < 0 || vv < 0 || uu >= w || vv >= h) continue;
-        const float zz = clean_at(uu, vv);
-        if (!(zz > 0)) {
-          far_missing = true;
-          continue;
-        }
-        far_jump = std::max(far_jump, zz - z);
+      for (const float zz : {mid[u + 1], mid[u - 1], down[u], up[u]}) {
+        far_missing |= zz == 0.0f;
+        far_jump = std::max(far_jump, zz > 0 ? zz - z : 0.0f);
       }
       float zn = z;
-      if (far_missing || far_jump > s.edge_jump_mm) {
-        if (rng.bernoulli(s.edge_drop_probability)) {
+      if (far_missing || far_jump > edge_jump) {
+        if (rng.below(edge_drop)) {
           depth.invalidate(u, v);
           relabel(u, v, kBackgroundLabel);
           continue;
         }
-        if (rng.bernoulli(s.flying_pixel_probability)) {
-          const float reach = far_jump > s.edge_jump_mm ? far_jump : static_cast<float>(s.flying_pixel_spread_mm);
+        if (rng.below(flying)) {
+          const float reach = far_jump > edge_jump ? far_jump : spread;
           zn = z + static_cast<float>(rng.uniform(0.15, 0.85)) * reach;
           relabel(u, v, kUnlabelledLabel);
         }
       }
-      const double zm = zn / 1000.0;
-      zn += static_cast<float>(s.sigma_base_mm + s.sigma_quadratic_mm * zm * zm) * rng.fast_normal();
-      const double step = sl ? zn * zn * s.disparity_step_px / (c.fx_px * s.baseline_mm) : s.quantisation_mm;
-      if (step > 0) zn = static_cast<float>(round_half_away(zn / step) * step);
+      const float zm = zn * 1e-3f;
+      zn += (sigma_base + sigma_quadratic * zm * zm) * rng.fast_normal();
+      if (sl) {  // the depth step of one disparity step grows with z^2
+        const double step = static_cast<double>(zn) * zn * sl_step_per_mm2;
+        if (step > 0) zn = static_cast<float>(quantise(zn / step, step));
+      } else if (tof_step > 0) {
+        zn = static_cast<float>(quantise(zn * tof_steps_per_mm, tof_step));
+      }
       if (zn > 0) depth.set(u, v, zn);
       else depth.invalidate(u, v);
     }
+  }
 }
 
 }  // namespace
 
 void apply_depth_noise(const DepthNoiseSettings& s, const Camera& c, const std::vector<float>& normals, FrameRng& rng,
                        DepthImage& depth, PartLabelImage* parts) {
-  apply_noise(s, c, nullptr, normals, rng, depth, parts);
+  DepthNoiseModel(s, c).apply(normals, rng, depth, parts);
 }
 
 DepthNoiseModel::DepthNoiseModel(DepthNoiseSettings settings, const Camera& camera)
     : settings_(std::move(settings)), camera_(camera) {
-  if (settings_.model == "none" || camera_.width_px <= 0 || camera_.height_px <= 0) return;
-  unit_rays_.resize(3 * static_cast<std::size_t>(camera_.width_px) * camera_.height_px);
-  for (int v = 0; v < camera_.height_px; ++v)
-    for (int u = 0; u < camera_.width_px; ++u) {
-      const Eigen::Vector3d ray = camera_.ray_direction(u, v).normalized();
-      double* out = unit_rays_.data() + 3 * (static_cast<std::size_t>(v) * camera_.width_px + u);
-      out[0] = ray.x();
-      out[1] = ray.y();
-      out[2] = ray.z();
-    }
+  if (camera_.width_px <= 0 || camera_.height_px <= 0) return;
+  // Camera::ray_direction's x and y (z = 1), per column and per row.
+  ray_x_.resize(static_cast<std::size_t>(camera_.width_px));
+  ray_y_.resize(static_cast<std::size_t>(camera_.height_px));
+  for (int u = 0; u < camera_.width_px; ++u) ray_x_[u] = static_cast<float>(camera_.ray_direction(u, 0).x());
+  for (int v = 0; v < camera_.height_px; ++v) ray_y_[v] = static_cast<float>(camera_.ray_direction(0, v).y());
 }
 
 void DepthNoiseModel::apply(const std::vector<float>& normals, FrameRng& rng, DepthImage& depth, PartLabelImage* parts) const {
@@ -201,7 +210,10 @@ void DepthNoiseModel::apply(const std::vector<float>& normals, FrameRng& rng, De
   if (depth.width() != camera_.width_px || depth.height() != camera_.height_px)
     throw Error(fmt::format("noise: depth image {}x{} does not match camera '{}' ({}x{})", depth.width(), depth.height(),
                             camera_.name, camera_.width_px, camera_.height_px));
-  apply_noise(settings_, camera_, unit_rays_.data(), normals, rng, depth, parts);
+  if (!normals.empty() && normals.size() != 3 * depth.size())
+    throw Error(fmt::format("noise: {} normal values for a {}x{} image (3 per pixel expected)", normals.size(),
+                            depth.width(), depth.height()));
+  apply_noise(settings_, camera_, ray_x_.data(), ray_y_.data(), normals, rng, depth, parts);
 }
 
 }  // namespace hf

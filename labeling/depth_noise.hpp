@@ -48,22 +48,21 @@ struct DepthNoiseSettings {
 // The noise model's choice for a camera preset: structured light for nyu, tof otherwise.
 std::string default_noise_model(const Camera& camera);
 
-// The noise model prepared for one camera. The grazing-angle test needs each pixel's unit view ray;
-// computing it (a double-precision normalisation) per hand pixel per frame was a large share of the
-// noise's cost, so the rays are computed once here, with the same expression, and apply() gives
-// bit-for-bit apply_depth_noise()'s result. apply() keeps no state, so threads may share a model.
+// The noise model prepared for one camera: the per-column and per-row view-ray components the
+// grazing-angle test needs. apply() keeps no state, so threads may share a model.
 class DepthNoiseModel {
  public:
   DepthNoiseModel() = default;
   DepthNoiseModel(DepthNoiseSettings settings, const Camera& camera);
   const DepthNoiseSettings& settings() const { return settings_; }
-  // As apply_depth_noise(settings(), camera, ...); throws hf::Error when `depth` is not the camera's size.
+  // As apply_depth_noise(settings(), camera, ...); throws hf::Error when `depth` is not the camera's
+  // size or `normals` is neither empty nor 3 per pixel.
   void apply(const std::vector<float>& normals, FrameRng& rng, DepthImage& depth, PartLabelImage* parts) const;
 
  private:
   DepthNoiseSettings settings_;
   Camera camera_;
-  std::vector<double> unit_rays_;  // 3 per pixel, row-major: Camera::ray_direction(u, v).normalized()
+  std::vector<float> ray_x_, ray_y_;  // Camera::ray_direction(u, v) = (ray_x_[u], ray_y_[v], 1)
 };
 
 // Applies the noise in place. `normals` (3 per pixel, unit, facing the camera) drive the grazing-angle

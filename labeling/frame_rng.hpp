@@ -40,6 +40,15 @@ class FrameRng {
   // Uniform integer in [lo, hi].
   int integer(int lo, int hi) { return lo + static_cast<int>(uniform() * (hi - lo + 1)); }
   bool bernoulli(double p) { return uniform() < p; }
+  // bernoulli(p) as an integer comparison: uniform() < p  <=>  (next() >> 11) < threshold53(p), since
+  // uniform() is (next() >> 11) * 2^-53 exactly. The same draw and the same outcome, without the
+  // conversion to double (per-pixel noise draws it for every hand pixel).
+  static std::uint64_t threshold53(double p) {
+    if (!(p > 0)) return 0;
+    if (p >= 1) return 1ull << 53;
+    return static_cast<std::uint64_t>(std::ceil(std::ldexp(p, 53)));
+  }
+  bool below(std::uint64_t threshold) { return (next() >> 11) < threshold; }
   // Standard normal by the Box-Muller transform (one value per call; the pair's second is dropped
   // so that every call consumes the same amount of the stream).
   double normal() {

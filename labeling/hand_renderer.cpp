@@ -69,39 +69,53 @@ PixelBox HandRenderer::projected_box(const Camera& c, int margin_px) const {
 }
 
 std::vector<std::uint8_t> HandRenderer::occupied_blocks(const Camera& c, const PixelBox& box) const {
+  std::vector<std::uint8_t> occ;
+  mark_occupied_blocks(c, box, occ);
+  return occ;
+}
+
+namespace {
+// floor and ceil to int without a libm call (std::floor is a function call without SSE4.1, and
+// this runs four times per triangle per frame); exact for |x| < 2^31.
+int floor_int(float x) {
+  const int i = static_cast<int>(x);
+  return i - (static_cast<float>(i) > x);
+}
+int ceil_int(float x) {
+  const int i = static_cast<int>(x);
+  return i + (static_cast<float>(i) < x);
+}
+}  // namespace
+
+void HandRenderer::mark_occupied_blocks(const Camera& c, const PixelBox& box, std::vector<std::uint8_t>& occ) const {
   const int rows = (box.v1 - box.v0 + 3) / 4, cols = (box.u1 - box.u0 + 3) / 4;
-  const int n = scene_.vertex_count();
-  const float* p = scene_.vertices();
-  const float fx = static_cast<float>(c.fx_px), fy = static_cast<float>(c.fy_px);
-  const float cx = static_cast<float>(c.cx_px), cy = static_cast<float>(c.cy_px);
-  const float ysign = c.y_up ? -1.0f : 1.0f;
-  std::vector<float> uv(2 * static_cast<std::size_t>(n));
-  for (int v = 0; v < n; ++v) {
-    const float* q = p + v * RayScene::kVertexStride;
-    if (q[2] <= 1.0f) return std::vector<std::uint8_t>(static_cast<std::size_t>(rows) * cols, 1);  // behind the camera
-    uv[2 * v] = cx + fx * q[0] / q[2];
-    uv[2 * v + 1] = cy + ysign * fy * q[1] / q[2];
+  if (!project_vertices(c)) {  // part of the mesh at or behind the camera: every block
+    occ.assign(static_cast<std::size_t>(rows) * cols, 1);
+    return;
   }
   // A ray can only hit a triangle inside the triangle's projected bounding box: mark the 4x4 pixel
   // blocks each box touches (one pixel of margin for rounding), and cast rays only there.
-  std::vector<std::uint8_t> occ(static_cast<std::size_t>(rows) * cols, 0);
+  occ.assign(static_cast<std::size_t>(rows) * cols, 0);
   const Eigen::Matrix3Xi& tri = rig().mesh.triangles;
-  for (int t = 0; t < tri.cols(); ++t) {
-    float umin = uv[2 * tri(0, t)], umax = umin, vmin = uv[2 * tri(0, t) + 1], vmax = vmin;
-    for (int k = 1; k < 3; ++k) {
-      umin = std::min(umin, uv[2 * tri(k, t)]);
-      umax = std::max(umax, uv[2 * tri(k, t)]);
-      vmin = std::min(vmin, uv[2 * tri(k, t) + 1]);
-      vmax = std::max(vmax, uv[2 * tri(k, t) + 1]);
+  const float* uv = uv_.data();
+  const int* idx = tri.data();
+  for (int t = 0; t < tri.cols(); ++t, idx += 3) {
+    const float* a = uv + 2 * idx[0];
+    const float* b = uv + 2 * idx[1];
+    const float* q = uv + 2 * idx[2];
+    const float umin = std::min(std::min(a[0], b[0]), q[0]), umax = std::max(std::max(a[0], b[0]), q[0]);
+    const float vmin = std::min(std::min(a[1], b[1]), q[1]), vmax = std::max(std::max(a[1], b[1]), q[1]);
+    // Pixel offsets from the box corner are >= -1 - margin here, so truncating division by 4 would
+    // round -1..-3 towards 0: clamp to 0 first (the same blocks as floor division then clamping).
+    const int c0 = std::max(0, floor_int(umin) - 1 - box.u0) / 4;
+    const int c1 = std::min(cols - 1, (ceil_int(umax) + 1 - box.u0) / 4);
+    const int r0 = std::max(0, floor_int(vmin) - 1 - box.v0) / 4;
+    const int r1 = std::min(rows - 1, (ceil_int(vmax) + 1 - box.v0) / 4);
+    for (int r = r0; r <= r1; ++r) {
+      if (c0 > c1) break;
+      std::memset(occ.data() + static_cast<std::size_t>(r) * cols + c0, 1, static_cast<std::size_t>(c1 - c0 + 1));
     }
-    const int c0 = std::max(0, (static_cast<int>(std::floor(umin)) - 1 - box.u0) / 4);
-    const int c1 = std::min(cols - 1, (static_cast<int>(std::ceil(umax)) + 1 - box.u0) / 4);
-    const int r0 = std::max(0, (static_cast<int>(std::floor(vmin)) - 1 - box.v0) / 4);
-    const int r1 = std::min(rows - 1, (static_cast<int>(std::ceil(vmax)) + 1 - box.v0) / 4);
-    for (int r = r0; r <= r1; ++r)
-      for (int col = c0; col <= c1; ++col) occ[static_cast<std::size_t>(r) * cols + col] = 1;
   }
-  return occ;
 }
 
 int fill_block_packet(const Camera& c, const PixelBox& box, int u0, int v0, float t_far, RayPacket& p) {
@@ -134,24 +148,22 @@ int packed_u(std::int32_t e) { return e & ((1 << kPackShift) - 1); }
 int packed_v(std::int32_t e) { return e >> kPackShift; }
 
 // Fills a packet with the rays of up to 16 packed pixels; lane i is pixels[i], lanes from `count` on
-// and entries < 0 are inactive (they repeat an active ray so that the packet stays tight). The same
-// float expression as fill_block_packet: a pixel's ray does not depend on its packet.
-int fill_packed_packet(const Camera& c, const std::int32_t* pixels, int count, float t_far, RayPacket& p) {
-  const float fx = static_cast<float>(c.fx_px), fy = static_cast<float>(c.fy_px);
-  const float cx = static_cast<float>(c.cx_px), cy = static_cast<float>(c.cy_px);
-  const float ysign = c.y_up ? -1.0f : 1.0f;
+// and entries < 0 are inactive (they repeat an active ray so that the packet stays tight).
+// dir_x[u] and dir_y[v] hold the same float expressions as fill_block_packet, computed once per
+// column and row: a pixel's ray does not depend on its packet.
+int fill_packed_packet(const float* dir_x, const float* dir_y, const std::int32_t* pixels, int count, float t_far,
+                       RayPacket& p) {
   std::int32_t fallback = -1;  // inactive lanes repeat an active ray so that the packet stays tight
   for (int i = 0; i < count && fallback < 0; ++i) fallback = pixels[i];
   int active = 0;
   for (int i = 0; i < RayPacket::kLanes; ++i) {
     const bool on = i < count && pixels[i] >= 0;
     const std::int32_t e = on ? pixels[i] : std::max(fallback, 0);
-    const int u = packed_u(e), v = packed_v(e);
     p.active[i] = on;
     active += on;
     p.org_x[i] = p.org_y[i] = p.org_z[i] = 0.0f;
-    p.dir_x[i] = (static_cast<float>(u) - cx) / fx;
-    p.dir_y[i] = ysign * (static_cast<float>(v) - cy) / fy;
+    p.dir_x[i] = dir_x[packed_u(e)];
+    p.dir_y[i] = dir_y[packed_v(e)];
     p.dir_z[i] = 1.0f;
     p.t_far[i] = t_far;
   }
@@ -175,19 +187,6 @@ bool HandRenderer::project_vertices(const Camera& c) const {
   }
   return true;
 }
-
-namespace {
-// floor and ceil to int without a libm call (std::floor is a function call without SSE4.1, and
-// this runs four times per triangle per frame); exact for |x| < 2^31.
-int floor_int(float x) {
-  const int i = static_cast<int>(x);
-  return i - (static_cast<float>(i) > x);
-}
-int ceil_int(float x) {
-  const int i = static_cast<int>(x);
-  return i + (static_cast<float>(i) < x);
-}
-}  // namespace
 
 void HandRenderer::cover_pixels(const PixelBox& box, std::vector<std::uint8_t>& mask) const {
   const int bw = box.u1 - box.u0;
@@ -264,6 +263,78 @@ void HandRenderer::recycle_normals(RenderedFrame& frame) const {
   pool_width_px_ = frame.depth.empty() ? frame.parts.width_px : frame.depth.width();
 }
 
+void HandRenderer::prepare_directions(const Camera& c) const {
+  if (directions_camera_ == c && !dir_x_.empty()) return;
+  const float fx = static_cast<float>(c.fx_px), fy = static_cast<float>(c.fy_px);
+  const float cx = static_cast<float>(c.cx_px), cy = static_cast<float>(c.cy_px);
+  const float ysign = c.y_up ? -1.0f : 1.0f;
+  dir_x_.resize(static_cast<std::size_t>(c.width_px));
+  dir_y_.resize(static_cast<std::size_t>(c.height_px));
+  for (int u = 0; u < c.width_px; ++u) dir_x_[u] = (static_cast<float>(u) - cx) / fx;
+  for (int v = 0; v < c.height_px; ++v) dir_y_[v] = ysign * (static_cast<float>(v) - cy) / fy;
+  directions_camera_ = c;
+}
+
+void HandRenderer::build_ray_list(const Camera& c, const RenderSettings& s, const PixelBox& box) const {
+  const int block_rows = (box.v1 - box.v0 + 3) / 4, block_cols = (box.u1 - box.u0 + 3) / 4;
+  // The rays to cast, as pixel indices in 4x4-block order (block rows top to bottom, blocks left to
+  // right, lanes row-major inside a block), so that 16 consecutive ones are neighbours.
+  const bool per_pixel = s.restrict_to_hand_box && s.pixel_coverage && project_vertices(c);
+  std::vector<std::uint8_t>& occupied = occupied_;
+  occupied.clear();
+  if (s.restrict_to_hand_box && !per_pixel) mark_occupied_blocks(c, box, occupied);
+  if (per_pixel) cover_pixels(box, mask_);
+  const int bw = box.u1 - box.u0;
+  pixels_.clear();
+  for (int br = 0; br < block_rows; ++br) {
+    const int v0 = box.v0 + 4 * br;
+    for (int bc = 0; bc < block_cols; ++bc) {
+      if (!occupied.empty() && !occupied[static_cast<std::size_t>(br) * block_cols + bc]) continue;
+      const int u0 = box.u0 + 4 * bc;
+      const std::size_t first = pixels_.size();
+      if (!per_pixel) {
+        // One packet per block, lanes outside the box inactive; a block's first pixel is always
+        // inside the box, so the packet is never empty.
+        pixels_.resize(first + RayPacket::kLanes);
+        std::int32_t* lane = pixels_.data() + first;
+        for (int i = 0; i < RayPacket::kLanes; ++i) {
+          const int u = u0 + i % 4, v = v0 + i / 4;
+          lane[i] = u < box.u1 && v < box.v1 ? pack_pixel(u, v) : -1;
+        }
+        continue;
+      }
+      bool any = false;
+      for (int i = 0; i < RayPacket::kLanes; ++i) {
+        const int u = u0 + i % 4, v = v0 + i / 4;
+        const bool in = u < box.u1 && v < box.v1 &&
+                        (!per_pixel || mask_[static_cast<std::size_t>(v - box.v0) * bw + (u - box.u0)]);
+        any |= in;
+        if (in) pixels_.push_back(pack_pixel(u, v));
+        else if (!s.compact_lanes) pixels_.push_back(-1);  // lane i stays pixel i of the block
+      }
+      if (!any) pixels_.resize(first);  // no pixel of the block can be hit
+      // Without compaction, or without per-pixel coverage, a packet is one block.
+      else if (!per_pixel || !s.compact_lanes)
+        while ((pixels_.size() - first) % RayPacket::kLanes != 0) pixels_.push_back(-1);
+    }
+  }
+}
+
+std::vector<RayPacket> HandRenderer::ray_packets(const Camera& c, const RenderSettings& s) const {
+  const PixelBox box = s.restrict_to_hand_box ? projected_box(c, s.box_margin_px) : PixelBox{0, 0, c.width_px, c.height_px};
+  std::vector<RayPacket> packets;
+  if (box.empty()) return packets;
+  build_ray_list(c, s, box);
+  prepare_directions(c);
+  const float t_far = static_cast<float>(s.max_depth_mm);
+  for (std::size_t first = 0; first < pixels_.size(); first += RayPacket::kLanes) {
+    RayPacket p;
+    const int count = static_cast<int>(std::min<std::size_t>(RayPacket::kLanes, pixels_.size() - first));
+    if (fill_packed_packet(dir_x_.data(), dir_y_.data(), pixels_.data() + first, count, t_far, p) > 0) packets.push_back(p);
+  }
+  return packets;
+}
+
 RenderedFrame HandRenderer::render(const Camera& c, const RenderSettings& s) const {
   if (c.width_px <= 0 || c.height_px <= 0) throw Error("render: the camera has no image size");
   if (c.width_px >= (1 << kPackShift) || c.height_px >= (1 << 15))
@@ -290,37 +361,10 @@ RenderedFrame HandRenderer::render(const Camera& c, const RenderSettings& s) con
   out.region = s.restrict_to_hand_box ? projected_box(c, s.box_margin_px) : PixelBox{0, 0, c.width_px, c.height_px};
   out.normals_box = out.region;
   if (out.region.empty()) return out;
-  const PixelBox box = out.region;
-  const int block_rows = (box.v1 - box.v0 + 3) / 4, block_cols = (box.u1 - box.u0 + 3) / 4;
-  // The rays to cast, as pixel indices in 4x4-block order (block rows top to bottom, blocks left to
-  // right, lanes row-major inside a block), so that 16 consecutive ones are neighbours.
-  const bool per_pixel = s.restrict_to_hand_box && s.pixel_coverage && project_vertices(c);
-  const std::vector<std::uint8_t> occupied =
-      s.restrict_to_hand_box && !per_pixel ? occupied_blocks(c, box) : std::vector<std::uint8_t>{};
-  if (per_pixel) cover_pixels(box, mask_);
-  const int bw = box.u1 - box.u0;
-  pixels_.clear();
-  for (int br = 0; br < block_rows; ++br) {
-    const int v0 = box.v0 + 4 * br;
-    for (int bc = 0; bc < block_cols; ++bc) {
-      if (!occupied.empty() && !occupied[static_cast<std::size_t>(br) * block_cols + bc]) continue;
-      const int u0 = box.u0 + 4 * bc;
-      const std::size_t first = pixels_.size();
-      bool any = false;
-      for (int i = 0; i < RayPacket::kLanes; ++i) {
-        const int u = u0 + i % 4, v = v0 + i / 4;
-        const bool in = u < box.u1 && v < box.v1 &&
-                        (!per_pixel || mask_[static_cast<std::size_t>(v - box.v0) * bw + (u - box.u0)]);
-        any |= in;
-        if (in) pixels_.push_back(pack_pixel(u, v));
-        else if (!s.compact_lanes) pixels_.push_back(-1);  // lane i stays pixel i of the block
-      }
-      if (!any) pixels_.resize(first);  // no pixel of the block can be hit
-      // Without compaction, or without per-pixel coverage, a packet is one block.
-      else if (!per_pixel || !s.compact_lanes)
-        while ((pixels_.size() - first) % RayPacket::kLanes != 0) pixels_.push_back(-1);
-    }
-  }
+  build_ray_list(c, s, out.region);
+  prepare_directions(c);
+  const float* dir_x = dir_x_.data();
+  const float* dir_y = dir_y_.data();
   const float t_far = static_cast<float>(s.max_depth_mm);
   const auto& tri_part = rig().mesh.triangle_part;
   const std::int32_t* pixels = pixels_.data();
@@ -333,7 +377,7 @@ RenderedFrame HandRenderer::render(const Camera& c, const RenderSettings& s) con
     RayPacket p;
     const std::size_t first = static_cast<std::size_t>(pk) * RayPacket::kLanes;
     const int count = static_cast<int>(std::min<std::size_t>(RayPacket::kLanes, pixels_.size() - first));
-    const int active = fill_packed_packet(c, pixels + first, count, t_far, p);
+    const int active = fill_packed_packet(dir_x, dir_y, pixels + first, count, t_far, p);
     if (active == 0) continue;
     rays += static_cast<std::size_t>(active);
     scene_.intersect(p, s.packet_width);

@@ -91,6 +91,8 @@ class HandRenderer {
   // the projection is ~1e-4 px, so this never drops a ray Embree would report as a hit.
   static constexpr float kCoverageMarginPx = 0.05f;
 
+  // The packets render() would trace for this pose and camera (benchmarks time Embree alone on them).
+  std::vector<RayPacket> ray_packets(const Camera& camera, const RenderSettings& settings = {}) const;
   // Traces the rays of `packet` through the posed hand.
   void trace(RayPacket& packet, PacketWidth width) const { scene_.intersect(packet, width); }
   std::uint8_t triangle_part(int triangle) const { return rig().mesh.triangle_part[triangle]; }
@@ -102,9 +104,18 @@ class HandRenderer {
   HandPose pose_;
   RigTransforms world_, skin_;
   bool posed_ = false;
+  // occupied_blocks() into `occ` (scratch reused across frames).
+  void mark_occupied_blocks(const Camera& camera, const PixelBox& box, std::vector<std::uint8_t>& occ) const;
+  // The view-ray x per column and y per row of `camera` into dir_x_ / dir_y_ (once per camera).
+  void prepare_directions(const Camera& camera) const;
+  // Fills pixels_ with the rays to cast inside `box`, 16 per packet.
+  void build_ray_list(const Camera& camera, const RenderSettings& settings, const PixelBox& box) const;
   // Per-frame scratch, reused so that a frame allocates only its outputs.
   mutable std::vector<float> uv_;
   mutable std::vector<std::uint8_t> mask_;
+  mutable std::vector<std::uint8_t> occupied_;
+  mutable std::vector<float> dir_x_, dir_y_;
+  mutable Camera directions_camera_;
   mutable std::vector<float> normals_pool_;  // a recycled normals buffer, 0 outside pool_box_
   mutable PixelBox pool_box_;
   mutable int pool_width_px_ = 0;

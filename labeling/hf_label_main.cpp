@@ -284,7 +284,8 @@ int main(int argc, char** argv) {
       fmt::print("{:<48} {:>12.3f}\n", "one thread: render (ray casting) ms/frame", sy["one_thread_render_ms_per_frame"].get<double>());
       fmt::print("{:<48} {:>12.3f}\n", "  with the per-pixel coverage test", sy["one_thread_render_pixel_coverage_ms_per_frame"].get<double>());
       fmt::print("{:<48} {:>12.3f}\n", "one thread: sampling + scene + noise ms/frame", sy["one_thread_sampling_scene_noise_ms_per_frame"].get<double>());
-      fmt::print("{:<48} {:>11.1f}%\n", "time beyond ray casting", 100.0 * sy["overhead_beyond_ray_casting_share"].get<double>());
+      fmt::print("{:<48} {:>12.3f}\n", "  of which inside Embree's intersect calls", sy["one_thread_embree_traversal_ms_per_frame"].get<double>());
+      fmt::print("{:<48} {:>11.1f}%\n", "time beyond Embree's traversal (target < 50%)", 100.0 * sy["overhead_beyond_ray_casting_share"].get<double>());
       if (j.contains("relabel")) {
         const auto& rl = j["relabel"];
         fmt::print("\n{:<48} {:>12.1f}\n", "CVAR relabel frames/s (IK + ray labelling)", rl["frames_per_second"].get<double>());

@@ -130,7 +130,7 @@ nlohmann::json run_label_bench(const LabelBenchSettings& s, const FrameSource* r
     // per-pixel coverage test, on the same poses. The remainder of generate() is pose sampling, scene geometry and noise.
     const std::size_t probe = std::min<std::size_t>(s.synth_frames, 400);
     HandRenderer& r0 = *renderers[0];
-    double t_generate = 0, t_pose = 0, t_render = 0, t_render_pixels = 0;
+    double t_generate = 0, t_pose = 0, t_render = 0, t_render_pixels = 0, t_traversal = 0;
     std::size_t rays_pixels = 0;
     const int saved = omp_get_max_threads();
     omp_set_num_threads(1);
@@ -151,6 +151,11 @@ nlohmann::json run_label_bench(const LabelBenchSettings& s, const FrameSource* r
         const double r2 = thread_cpu_seconds();
         rays_pixels += r0.render(gen.camera(), pixels).rays_cast;
         t_render_pixels += thread_cpu_seconds() - r2;
+        // Embree's own time: the frame's packets, set up beforehand, traced again back to back.
+        std::vector<RayPacket> packets = r0.ray_packets(gen.camera(), rs);
+        const double e0 = thread_cpu_seconds();
+        for (RayPacket& p : packets) r0.trace(p, rs.packet_width);
+        t_traversal += thread_cpu_seconds() - e0;
         t_generate += p0 - g0;
         t_pose += r1 - p0;
         t_render += r2 - r1;
@@ -158,6 +163,7 @@ nlohmann::json run_label_bench(const LabelBenchSettings& s, const FrameSource* r
     }
     omp_set_num_threads(saved);
     const double ray_share = std::min(1.0, t_render / t_generate);
+    const double traversal_share = std::min(1.0, t_traversal / t_generate);
     out["synthetic"] = {{"frames", s.synth_frames},
                         {"frames_per_second", s.synth_frames / t},
                         {"cpu_ms_per_frame", 1e3 * cpu / s.synth_frames},
@@ -165,14 +171,18 @@ nlohmann::json run_label_bench(const LabelBenchSettings& s, const FrameSource* r
                         {"frames_per_second_on_idle_cores", threads * s.synth_frames / cpu},
                         {"rays_per_frame", static_cast<double>(rays) / s.synth_frames},
                         {"labelled_pixels_per_frame", static_cast<double>(hand_pixels) / s.synth_frames},
-                        {"ray_casting_share_of_time", ray_share},
                         {"one_thread_generate_ms_per_frame", 1e3 * t_generate / probe},
                         {"one_thread_pose_skin_refit_ms_per_frame", 1e3 * t_pose / probe},
                         {"one_thread_render_ms_per_frame", 1e3 * t_render / probe},
                         {"one_thread_render_pixel_coverage_ms_per_frame", 1e3 * t_render_pixels / probe},
                         {"pixel_coverage_rays_per_frame", static_cast<double>(rays_pixels) / probe},
                         {"one_thread_sampling_scene_noise_ms_per_frame", 1e3 * std::max(0.0, t_generate - t_pose - t_render) / probe},
-                        {"overhead_beyond_ray_casting_share", 1.0 - ray_share},
+                        {"one_thread_embree_traversal_ms_per_frame", 1e3 * t_traversal / probe},
+                        {"embree_traversal_share_of_time", traversal_share},
+                        {"render_share_of_time", ray_share},
+                        // Everything that is not Embree's traversal: sampling, skinning, refit, ray
+                        // set-up and output writing in render(), scene geometry and noise.
+                        {"overhead_beyond_ray_casting_share", 1.0 - traversal_share},
                         {"target_frames_per_second", 2000}};
   }
 

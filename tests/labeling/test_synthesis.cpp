@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <fstream>
 #include <gtest/gtest.h>
+#include <numbers>
 #include <omp.h>
 #include <sstream>
 
@@ -132,34 +133,71 @@ TEST(DepthNoise, NoiseIsBoundedDepthDependentAndQuantised) {
   EXPECT_THROW(DepthNoiseSettings::preset("lidar"), Error);
 }
 
-TEST(DepthNoise, ThePreparedModelGivesTheFreeFunctionsBytes) {
-  // A rendered hand with normals (grazing dropout active), both sensor models: the model's
-  // precomputed unit rays must reproduce the per-pixel computation exactly.
-  HandRenderer r(test::right_hand());
-  for (const std::string model : {"tof", "structured_light"}) {
-    const Camera cam = model == "tof" ? icvl_camera() : nyu_camera();
-    HandPose pose = r.kinematics().rest_pose();
-    apply_hand_shape(r.kinematics(), gesture_shape("pinch"), pose);
-    const Eigen::Matrix3d turn = Eigen::AngleAxisd(0.5, Eigen::Vector3d::UnitY()).toRotationMatrix();
-    place_hand(r.kinematics(), turn * facing_camera_rotation(r.kinematics(), cam), {0, 0, 400}, pose);
-    r.set_pose(pose);
-    RenderSettings rs;
-    rs.normals = true;
-    const RenderedFrame f = r.render(cam, rs);
-    ASSERT_GT(f.depth.valid_count(), 1000u);
-    const DepthNoiseSettings s = DepthNoiseSettings::preset(model);
-    DepthImage by_function = f.depth, by_model = f.depth;
-    PartLabelImage parts_function = f.parts, parts_model = f.parts;
-    FrameRng rng_function(5, 2), rng_model(5, 2);
-    apply_depth_noise(s, cam, f.normals, rng_function, by_function, &parts_function);
-    const DepthNoiseModel prepared(s, cam);
-    prepared.apply(f.normals, rng_model, by_model, &parts_model);
-    EXPECT_TRUE(std::equal(by_function.depth_mm().begin(), by_function.depth_mm().end(), by_model.depth_mm().begin())) << model;
-    EXPECT_EQ(parts_function.labels, parts_model.labels) << model;
-    EXPECT_EQ(rng_function.next(), rng_model.next()) << model;  // the same number of draws
-    EXPECT_LT(by_model.valid_count(), f.depth.valid_count()) << model;  // the noise did drop pixels
-    DepthImage wrong(cam.width_px / 2, cam.height_px);
-    EXPECT_THROW(prepared.apply({}, rng_model, wrong, nullptr), Error);
+TEST(DepthNoise, GrazingDropoutFollowsTheAngleToTheViewRay) {
+  // A flat patch whose normals lean away from each pixel's own view ray by a known angle: with
+  // certain grazing dropout and every other effect off, exactly the pixels beyond the limit go.
+  const Camera cam = icvl_camera();
+  DepthNoiseSettings s = DepthNoiseSettings::preset("tof");
+  s.dropout_probability = 0;
+  s.edge_drop_probability = 0;
+  s.flying_pixel_probability = 0;
+  s.sigma_base_mm = s.sigma_quadratic_mm = 0;
+  s.grazing_drop_probability = 1;
+  DepthImage flat(cam.width_px, cam.height_px);
+  std::vector<float> normals(3 * flat.size(), 0.0f);
+  int beyond = 0, kept = 0;
+  for (int v = 40; v < 200; ++v)
+    for (int u = 40; u < 280; ++u) {
+      flat.set(u, v, 500.0f);
+      // Tilt from the reversed view ray by an angle that sweeps 60..90 degrees across the columns,
+      // about an axis perpendicular to the ray.
+      const Eigen::Vector3d ray = cam.ray_direction(u, v).normalized();
+      const double angle_deg = 60.0 + 30.0 * (u - 40) / 239.0;
+      const Eigen::Vector3d axis = ray.cross(Eigen::Vector3d::UnitX()).normalized();
+      const Eigen::Vector3d n = Eigen::AngleAxisd(angle_deg * std::numbers::pi / 180.0, axis) * (-ray);
+      for (int k = 0; k < 3; ++k) normals[3 * (static_cast<std::size_t>(v) * cam.width_px + u) + k] = static_cast<float>(n[k]);
+      const bool far_beyond = angle_deg > s.grazing_angle_deg + 0.05, well_within = angle_deg < s.grazing_angle_deg - 0.05;
+      beyond += far_beyond;
+      kept += well_within;
+    }
+  DepthImage noisy = flat;
+  FrameRng rng(3, 2);
+  apply_depth_noise(s, cam, normals, rng, noisy, nullptr);
+  int dropped_beyond = 0, dropped_within = 0;
+  for (int v = 40; v < 200; ++v)
+    for (int u = 40; u < 280; ++u) {
+      const double angle_deg = 60.0 + 30.0 * (u - 40) / 239.0;
+      if (noisy.valid(u, v)) continue;
+      dropped_beyond += angle_deg > s.grazing_angle_deg + 0.05;
+      dropped_within += angle_deg < s.grazing_angle_deg - 0.05;
+    }
+  EXPECT_EQ(dropped_beyond, beyond);
+  EXPECT_EQ(dropped_within, 0);
+  EXPECT_GT(kept, 1000);
+  // The prepared model gives the free function's bytes and draws.
+  DepthImage by_model = flat;
+  FrameRng rng_model(3, 2);
+  const DepthNoiseModel prepared(s, cam);
+  prepared.apply(normals, rng_model, by_model, nullptr);
+  EXPECT_TRUE(std::equal(noisy.depth_mm().begin(), noisy.depth_mm().end(), by_model.depth_mm().begin()));
+  EXPECT_EQ(rng.next(), rng_model.next());
+  // Wrong sizes are errors, not out-of-bounds reads.
+  DepthImage wrong(cam.width_px / 2, cam.height_px);
+  EXPECT_THROW(prepared.apply({}, rng_model, wrong, nullptr), Error);
+  EXPECT_THROW(prepared.apply(std::vector<float>(10, 0.0f), rng_model, by_model, nullptr), Error);
+}
+
+TEST(FrameRng, IntegerBernoulliMatchesTheDoubleComparison) {
+  for (const double p : {0.0, 1e-9, 0.002, 0.25, 0.5, 0.7, 0.999999, 1.0}) {
+    FrameRng a(11, 4), b(11, 4);
+    const std::uint64_t t = FrameRng::threshold53(p);
+    int hits = 0;
+    for (int i = 0; i < 20000; ++i) {
+      const bool x = a.bernoulli(p), y = b.below(t);
+      ASSERT_EQ(x, y) << p;
+      hits += x;
+    }
+    EXPECT_NEAR(hits / 20000.0, p, 0.02) << p;
   }
 }
 

@@ -147,10 +147,13 @@ nlohmann::json run_label_bench(const LabelBenchSettings& s, const FrameSource* r
         const double p0 = thread_cpu_seconds();
         r0.set_pose(f.pose);
         const double r1 = thread_cpu_seconds();
-        const RenderedFrame rf = r0.render(gen.camera(), rs);
+        RenderedFrame rf = r0.render(gen.camera(), rs);
+        r0.recycle_normals(rf);  // as generate() does: every render below, and the next frame's, reuses it
         const double r2 = thread_cpu_seconds();
-        rays_pixels += r0.render(gen.camera(), pixels).rays_cast;
+        RenderedFrame rp = r0.render(gen.camera(), pixels);
         t_render_pixels += thread_cpu_seconds() - r2;
+        rays_pixels += rp.rays_cast;
+        r0.recycle_normals(rp);
         // Embree's own time: the frame's packets, set up beforehand, traced again back to back.
         std::vector<RayPacket> packets = r0.ray_packets(gen.camera(), rs);
         const double e0 = thread_cpu_seconds();

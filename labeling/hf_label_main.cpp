@@ -187,6 +187,11 @@ int main(int argc, char** argv) {
     c->add_option("--wrist-weight", wrist_weight, "IK weight of the wrist joint (default 1; below 0.5 it is left out of the palm alignment)");
     c->add_option("--surface-offset-mm", rs.surface_to_joint_depth_mm,
                   "move annotated joints this far back along their viewing rays before fitting (skin-surface annotations; default 0)");
+    c->add_option("--align-depth", rs.depth_alignment_iterations,
+                  "after IK, slide the hand along its viewing ray to the measured depth this many times (median "
+                  "depth difference; default 0)");
+    c->add_option("--align-window-mm", rs.depth_alignment_window_mm,
+                  "depth differences beyond this are left out of the alignment's median (default 40)");
     c->add_flag("--no-bone-scales", no_bone_scales, "fit only the global scale, not per-bone lengths");
     c->add_option("--json", r_json, "also write the figures as JSON");
   }

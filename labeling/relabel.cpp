@@ -5,6 +5,8 @@
 #include "datasets/error.hpp"
 #include "labeling/bone_segments.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <fmt/format.h>
 #include <omp.h>
 
@@ -20,8 +22,18 @@ nlohmann::json RelabelSettings::to_json() const {
             {"joint_weight", ik.joint_weight}}},
           {"label", label.to_json()},
           {"max_frames", max_frames},
-          {"surface_to_joint_depth_mm", surface_to_joint_depth_mm}};
+          {"surface_to_joint_depth_mm", surface_to_joint_depth_mm},
+          {"depth_alignment_iterations", depth_alignment_iterations},
+          {"depth_alignment_window_mm", depth_alignment_window_mm}};
 }
+
+namespace {
+double mean_abs(const std::vector<double>& x) {
+  double sum = 0;
+  for (double v : x) sum += std::abs(v);
+  return x.empty() ? 0.0 : sum / static_cast<double>(x.size());
+}
+}  // namespace
 
 nlohmann::json RelabelSummary::to_json() const {
   nlohmann::json per_joint = nlohmann::json::object();
@@ -36,6 +48,7 @@ nlohmann::json RelabelSummary::to_json() const {
           {"ik_mean_residual_per_frame_mm", ik_mean_residual_mm},
           {"unlabelled_fraction_of_hand_pixels", stats.unlabelled_fraction()},
           {"unlabelled_fraction_per_frame", unlabelled_fraction},
+          {"depth_alignment_mean_abs_shift_mm", mean_abs(depth_shift_mm)},
           {"mean_unlabelled_fraction_per_frame", frames ? unl / frames : 0.0},
           {"disagreement_fraction_of_hand_pixels", stats.disagreement_fraction()},
           {"pixels",
@@ -54,8 +67,9 @@ nlohmann::json RelabelSummary::to_json() const {
 FrameRelabel relabel_frame(const Frame& frame, HandRenderer& renderer, const HandIk& ik, const RelabelSettings& s) {
   FrameRelabel out;
   if (!frame.layout) throw Error(fmt::format("frame '{}': no joint layout", frame.id));
+  JointPositions targets;
   try {
-    JointPositions targets = canonical_joints(frame);
+    targets = canonical_joints(frame);
     if (s.surface_to_joint_depth_mm != 0)
       for (int c = 0; c < targets.size(); ++c)
         if (targets.valid[c]) targets.xyz_mm.col(c) += s.surface_to_joint_depth_mm * targets.xyz_mm.col(c).normalized();
@@ -64,6 +78,49 @@ FrameRelabel relabel_frame(const Frame& frame, HandRenderer& renderer, const Han
     throw Error(fmt::format("frame '{}': {}", frame.id, e.what()));
   }
   renderer.set_pose(out.ik.pose);
+  HandPose aligned = out.ik.pose;
+  for (int it = 0; it < s.depth_alignment_iterations; ++it) {
+    const RenderedFrame r = renderer.render(frame.camera);
+    std::vector<float> diffs;
+    diffs.reserve(r.depth.valid_count());
+    for (int v = r.region.v0; v < r.region.v1; ++v)
+      for (int u = r.region.u0; u < r.region.u1; ++u) {
+        if (!r.depth.valid(u, v) || !frame.depth.valid(u, v)) continue;
+        const float d = frame.depth.depth_mm(u, v) - r.depth.depth_mm(u, v);
+        if (std::abs(d) < s.depth_alignment_window_mm) diffs.push_back(d);
+      }
+    if (diffs.size() < 50) break;  // too little overlap to trust a median
+    std::nth_element(diffs.begin(), diffs.begin() + diffs.size() / 2, diffs.end());
+    const double shift_mm = diffs[diffs.size() / 2];
+    // Scaling the whole hand about the camera centre by (z + shift) / z moves every point along its
+    // own viewing ray and keeps the projection (the silhouette the joints were fitted to) in place:
+    // the wrist slides along its ray and the hand grows with it.
+    const double z = aligned.wrist_position_mm.z();
+    if (!(z > 1.0) || !(z + shift_mm > 1.0)) break;
+    const double factor = (z + shift_mm) / z;
+    aligned.wrist_position_mm *= factor;
+    aligned.global_scale *= factor;
+    out.depth_shift_mm += shift_mm;
+    renderer.set_pose(aligned);
+    if (std::abs(shift_mm) < 0.5) break;
+  }
+  if (out.depth_shift_mm != 0) {
+    // The residuals of the pose that labels the frame, against the same targets as the fit.
+    out.ik.pose = aligned;
+    const JointPositions fitted = HandKinematics::canonical_joints(renderer.joint_transforms());
+    double sum = 0, worst = 0;
+    int n = 0;
+    for (int c = 0; c < targets.size(); ++c) {
+      if (!targets.valid[c]) continue;
+      const double r = (fitted.xyz_mm.col(c) - targets.xyz_mm.col(c)).norm();
+      out.ik.residual_mm[c] = r;
+      sum += r;
+      worst = std::max(worst, r);
+      ++n;
+    }
+    out.ik.mean_residual_mm = n ? sum / n : 0.0;
+    out.ik.max_residual_mm = worst;
+  }
   LabelResult l = label_by_ray_casting(renderer, frame.depth, frame.camera, s.label);
   std::vector<std::uint8_t> mask(l.outcome.size());
   for (std::size_t k = 0; k < mask.size(); ++k)
@@ -107,6 +164,7 @@ RelabelSummary relabel_source(const FrameSource& source, std::shared_ptr<const H
       FrameRelabel& f = batch[i];
       ++sum.frames;
       sum.ik_mean_residual_mm.push_back(f.ik.mean_residual_mm);
+      sum.depth_shift_mm.push_back(f.depth_shift_mm);
       sum.unlabelled_fraction.push_back(f.stats.unlabelled_fraction());
       for (int c = 0; c < canonical::kCount; ++c)
         if (f.ik.residual_mm[c] >= 0) {

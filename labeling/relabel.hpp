@@ -24,12 +24,21 @@ struct RelabelSettings {
   // to) lie in front of the bones the rig's joints sit on: each annotated joint is moved this far away
   // from the camera along its viewing ray before fitting. 0 for annotations of joint centres.
   double surface_to_joint_depth_mm = 0.0;
+  // Depth alignment after the IK fit: joints alone leave the model's surface a few to tens of mm in
+  // front of or behind the measured one (annotation depth, palm thickness), which the labeller then
+  // reports as disagreement. Each iteration renders the fitted hand, takes the median of measured
+  // minus rendered depth over pixels where both exist and differ by less than the window, and scales
+  // the hand about the camera centre so that its wrist moves that far in depth: every point slides
+  // along its own viewing ray and the projection stays (a one-parameter ICP along depth).
+  int depth_alignment_iterations = 0;
+  double depth_alignment_window_mm = 40.0;
   nlohmann::json to_json() const;
 };
 
 struct FrameRelabel {
   Frame frame;  // with parts
   HandIkResult ik;
+  double depth_shift_mm = 0;  // the depth alignment's total slide (0 without it)
   LabelStats stats;
   LabelAgreement nearest_agreement;  // ray-cast vs nearest-bone labels of the same frame
   std::size_t rays_cast = 0;
@@ -39,6 +48,7 @@ struct RelabelSummary {
   std::size_t frames = 0;
   std::vector<double> ik_mean_residual_mm;   // per frame
   std::vector<double> unlabelled_fraction;   // per frame, of its hand pixels
+  std::vector<double> depth_shift_mm;        // per frame, the depth alignment's slide
   std::vector<double> joint_residual_sum_mm; // per canonical joint, summed over frames where valid
   std::vector<std::size_t> joint_residual_count;
   LabelStats stats;

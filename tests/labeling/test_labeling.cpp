@@ -5,6 +5,7 @@
 #include "labeling/hand_placement.hpp"
 #include "labeling/nearest_bone_labeler.hpp"
 #include "labeling/part_labeler.hpp"
+#include "labeling/relabel.hpp"
 #include "labeling/synthetic_frames.hpp"
 #include "labeling_fixture.hpp"
 #include "models/hand/hand_ik.hpp"
@@ -140,6 +141,37 @@ TEST(RoundTrip, RelabellingSynthesisedJointsReproducesTheRenderersLabels) {
   EXPECT_GE(total.fraction(), 0.97) << "agreement over " << total.compared << " hand pixels";
   RecordProperty("mean_joint_error_mm", std::to_string(mean_joint_error));
   RecordProperty("label_agreement", std::to_string(total.fraction()));
+}
+
+TEST(RoundTrip, DepthAlignmentSlidesAHandFittedTooNearBackOntoTheMeasuredSurface) {
+  // Annotations 15 mm in front of the true joints (as skin-surface annotations are): the IK fit puts
+  // the model in front of the measured surface; the depth alignment slides it back by about that.
+  SynthSettings s;
+  s.camera = "icvl";
+  s.frames = 6;
+  s.seed = 12;
+  s.noise = DepthNoiseSettings::preset("none");
+  const SyntheticFrameGenerator gen(s);
+  auto renderer = gen.make_renderer();
+  HandRenderer fit_renderer(gen.kinematics());
+  const HandIk ik(gen.kinematics(), JointLimits::anatomical());
+  RelabelSettings plain;
+  plain.label.agreement_tolerance_mm = 10.0;  // the 15 mm offset then shows as disagreement
+  RelabelSettings aligned = plain;
+  aligned.depth_alignment_iterations = 4;
+  for (std::size_t i = 0; i < s.frames; ++i) {
+    SyntheticFrame f = gen.generate(i, *renderer);
+    for (int c = 0; c < f.frame.joints.size(); ++c)
+      f.frame.joints.xyz_mm.col(c) -= 15.0 * f.frame.joints.xyz_mm.col(c).normalized();
+    const FrameRelabel a = relabel_frame(f.frame, fit_renderer, ik, plain);
+    const FrameRelabel b = relabel_frame(f.frame, fit_renderer, ik, aligned);
+    EXPECT_EQ(a.depth_shift_mm, 0.0);
+    EXPECT_GT(b.depth_shift_mm, 10.0) << "frame " << i;
+    EXPECT_LT(b.depth_shift_mm, 20.0) << "frame " << i;
+    EXPECT_GT(a.stats.unlabelled_fraction(), 0.3) << "frame " << i;
+    EXPECT_LT(b.stats.unlabelled_fraction(), 0.05) << "frame " << i;
+    EXPECT_GE(b.ik.mean_residual_mm, 0.0);
+  }
 }
 
 }  // namespace

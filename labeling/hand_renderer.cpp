@@ -95,61 +95,29 @@ void HandRenderer::mark_occupied_blocks(const Camera& c, const PixelBox& box, st
   }
   // A pixel's ray can only hit a triangle whose projection holds the pixel centre (integer
   // coordinates), up to float rounding in the projection and in Embree's test (~1e-4 px; the margin
-  // is kCoverageMarginPx). Per triangle: the pixel centres inside its margin-grown bounding box, the
-  // 4x4 blocks they fall in, and, when that is more than one block, each block's rectangle of pixel
-  // centres tested against the triangle's three margin-grown edges (a block fully outside one edge
-  // holds no covered centre). Rays are cast only in marked blocks.
+  // is kCoverageMarginPx). Per triangle: the pixel centres inside its margin-grown bounding box and
+  // the 4x4 blocks they fall in; rays are cast only in marked blocks. Measured on synthetic ICVL
+  // frames (hf-label bench probe, callgrind): growing the box by a whole pixel instead, as before,
+  // cast 839 packets a frame (157 of them without a hit), this 760 (75); testing each block against
+  // the triangle's edges as well left 688 (3), but cost three times the instructions it saved in
+  // Embree, where a packet that misses everything is cheap.
   occ.assign(static_cast<std::size_t>(rows) * cols, 0);
   const Eigen::Matrix3Xi& tri = rig().mesh.triangles;
   const float* uv = uv_.data();
   const int* idx = tri.data();
   const float m = kCoverageMarginPx;
   for (int t = 0; t < tri.cols(); ++t, idx += 3) {
-    const float xs[3] = {uv[2 * idx[0]], uv[2 * idx[1]], uv[2 * idx[2]]};
-    const float ys[3] = {uv[2 * idx[0] + 1], uv[2 * idx[1] + 1], uv[2 * idx[2] + 1]};
-    const int pu0 = std::max(box.u0, ceil_int(std::min(std::min(xs[0], xs[1]), xs[2]) - m));
-    const int pu1 = std::min(box.u1 - 1, floor_int(std::max(std::max(xs[0], xs[1]), xs[2]) + m));
-    const int pv0 = std::max(box.v0, ceil_int(std::min(std::min(ys[0], ys[1]), ys[2]) - m));
-    const int pv1 = std::min(box.v1 - 1, floor_int(std::max(std::max(ys[0], ys[1]), ys[2]) + m));
+    const float* a = uv + 2 * idx[0];
+    const float* b = uv + 2 * idx[1];
+    const float* q = uv + 2 * idx[2];
+    const int pu0 = std::max(box.u0, ceil_int(std::min(std::min(a[0], b[0]), q[0]) - m));
+    const int pu1 = std::min(box.u1 - 1, floor_int(std::max(std::max(a[0], b[0]), q[0]) + m));
+    const int pv0 = std::max(box.v0, ceil_int(std::min(std::min(a[1], b[1]), q[1]) - m));
+    const int pv1 = std::min(box.v1 - 1, floor_int(std::max(std::max(a[1], b[1]), q[1]) + m));
     if (pu0 > pu1 || pv0 > pv1) continue;  // no pixel centre near the triangle
     const int c0 = (pu0 - box.u0) / 4, c1 = (pu1 - box.u0) / 4;
-    const int r0 = (pv0 - box.v0) / 4, r1 = (pv1 - box.v0) / 4;
-    if (c0 == c1 && r0 == r1) {
-      occ[static_cast<std::size_t>(r0) * cols + c0] = 1;
-      continue;
-    }
-    // Edge functions e_i(p) = sgn * cross(edge_i, p - start_i), positive inside; a centre within m
-    // of the triangle has e_i >= -m |edge_i| for every edge. A (nearly) edge-on triangle has no
-    // reliable inside: all its blocks count.
-    const float area2 = (xs[1] - xs[0]) * (ys[2] - ys[0]) - (ys[1] - ys[0]) * (xs[2] - xs[0]);
-    float ex[3], ey[3], lim[3], longest = 1e-6f;
-    for (int e = 0; e < 3; ++e) {
-      ex[e] = xs[(e + 1) % 3] - xs[e];
-      ey[e] = ys[(e + 1) % 3] - ys[e];
-      const float len = std::sqrt(ex[e] * ex[e] + ey[e] * ey[e]);
-      lim[e] = -m * len;
-      longest = std::max(longest, len);
-    }
-    const bool edge_on = std::abs(area2) <= 1e-3f * longest;
-    const float sgn = area2 >= 0 ? 1.0f : -1.0f;
-    for (int r = r0; r <= r1; ++r) {
-      const float y0 = static_cast<float>(std::max(pv0, box.v0 + 4 * r));
-      const float y1 = static_cast<float>(std::min(pv1, box.v0 + 4 * r + 3));
-      for (int col = c0; col <= c1; ++col) {
-        bool inside = true;
-        if (!edge_on) {
-          const float x0 = static_cast<float>(std::max(pu0, box.u0 + 4 * col));
-          const float x1 = static_cast<float>(std::min(pu1, box.u0 + 4 * col + 3));
-          for (int e = 0; e < 3 && inside; ++e) {
-            // e(p) = sgn * (ex (py - y_e) - ey (px - x_e)): its maximum over the rectangle.
-            const float gx = -sgn * ey[e], gy = sgn * ex[e];
-            const float px = gx > 0 ? x1 : x0, py = gy > 0 ? y1 : y0;
-            inside = gx * (px - xs[e]) + gy * (py - ys[e]) >= lim[e];
-          }
-        }
-        if (inside) occ[static_cast<std::size_t>(r) * cols + col] = 1;
-      }
-    }
+    for (int r = (pv0 - box.v0) / 4; r <= (pv1 - box.v0) / 4; ++r)
+      std::memset(occ.data() + static_cast<std::size_t>(r) * cols + c0, 1, static_cast<std::size_t>(c1 - c0 + 1));
   }
 }
 

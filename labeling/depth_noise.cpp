@@ -98,12 +98,20 @@ void apply_noise(const DepthNoiseSettings& s, const Camera& c, const float* ray_
   constexpr float kOutside = -1.0f;
   const int pw = (u1 - u0) + 2, ph = (v1 - v0) + 2;
   thread_local std::vector<float> clean;  // scratch reused by the thread across frames
-  clean.assign(static_cast<std::size_t>(pw) * ph, kOutside);
+  clean.resize(static_cast<std::size_t>(pw) * ph);
   const float* depth_rows = depth.depth_mm().data();
-  for (int v = std::max(0, v0 - 1); v < std::min(h, v1 + 1); ++v) {
+  // Every cell is written once: image rows are copied, cells beyond the image border set to kOutside.
+  for (int pv = 0; pv < ph; ++pv) {
+    const int v = v0 - 1 + pv;
+    float* row = clean.data() + static_cast<std::size_t>(pv) * pw;
+    if (v < 0 || v >= h) {
+      std::fill_n(row, pw, kOutside);
+      continue;
+    }
     const int a = std::max(0, u0 - 1), b = std::min(w, u1 + 1);
-    std::memcpy(clean.data() + static_cast<std::size_t>(v - v0 + 1) * pw + (a - u0 + 1),
-                depth_rows + static_cast<std::size_t>(v) * w + a, sizeof(float) * static_cast<std::size_t>(b - a));
+    if (a > u0 - 1) row[0] = kOutside;
+    if (b < u1 + 1) row[pw - 1] = kOutside;
+    std::memcpy(row + (a - u0 + 1), depth_rows + static_cast<std::size_t>(v) * w + a, sizeof(float) * static_cast<std::size_t>(b - a));
   }
   // A local pointer: the thread_local vector's members could alias the image writes below, which
   // would make the compiler reload them on every read.

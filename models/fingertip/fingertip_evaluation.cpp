@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
+#include <limits>
+#include <opencv2/imgproc.hpp>
 
 namespace hf::fingertip {
 
@@ -61,6 +63,16 @@ bool depth_agrees_with_annotation(const Frame& frame, const Eigen::Vector3d& tip
   Eigen::Vector3d seen = frame.camera.uvd_to_xyz(Eigen::Vector3d(uvd.x(), uvd.y(), depth));
   seen += seen.normalized() * radius_mm;
   return (seen - tip_mm).norm() <= eval::kFingertipRadiusMm;
+}
+
+// Distance in pixels from `p` to the blob outlined by `contour`: 0 inside, else to the outline.
+double image_distance_to_outline_px(const std::vector<Eigen::Vector2i>& contour, const Eigen::Vector2d& p) {
+  if (contour.size() < 3) return std::numeric_limits<double>::infinity();
+  std::vector<cv::Point> pts;
+  pts.reserve(contour.size());
+  for (const auto& c : contour) pts.emplace_back(c.x(), c.y());
+  const double signed_px = cv::pointPolygonTest(pts, cv::Point2f(static_cast<float>(p.x()), static_cast<float>(p.y())), true);
+  return signed_px >= 0 ? 0.0 : -signed_px;
 }
 
 void add_frame(FolderFingertipAccuracy& a, const Frame& frame, const HandModel& model,
@@ -124,7 +136,11 @@ void add_frame(FolderFingertipAccuracy& a, const Frame& frame, const HandModel& 
         for (const auto& c : model.report.candidate_records)
           if (c.xyz_mm.z() > 0 && (c.xyz_mm * (gt[t].z() / c.xyz_mm.z()) - gt[t]).norm() <= eval::kFingertipRadiusMm)
             on_ray = true;
-        stage = on_ray ? (image_agrees ? "candidate_depth_off" : "candidate_depth_off_beyond_ceiling") : "no_candidate";
+        if (on_ray) stage = image_agrees ? "candidate_depth_off" : "candidate_depth_off_beyond_ceiling";
+        else if (image_distance_to_outline_px(model.report.hand_contour_px, frame.camera.xyz_to_uvd(gt[t]).head<2>()) >
+                 eval::kFingertipRadiusMm * frame.camera.fx_px / gt[t].z())
+          stage = "tip_off_the_chosen_blob";
+        else stage = "no_candidate";
       }
     }
     ++a.missed_by_stage[stage];

@@ -15,7 +15,10 @@
 //                     the image's depth at the annotated pixel agrees with the annotation
 //   candidate_depth_off_beyond_ceiling  the same, where even the image's depth at the annotated
 //                     pixel is more than 15 mm from the annotation (no depth read can fix these)
-//   no_candidate      no hull/curvature candidate near the tip even in the image (stage 5 missed the finger)
+//   tip_off_the_chosen_blob  no candidate near the tip, which lies more than 15 mm (at its depth) outside
+//                     the chosen blob's outline: stage 2 kept the wrong cluster or cut the hand away
+//   no_candidate      no hull/curvature candidate near the tip even in the image, the tip on the
+//                     chosen blob (stage 5 missed the finger)
 //   localisation      an accepted candidate within 15 mm, but the 3D tip after the inset is not
 //   merged_or_capped  an accepted candidate within 15 mm lost to merging or the five-tip cap
 #include "datasets/frame.hpp"

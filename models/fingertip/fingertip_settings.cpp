@@ -30,6 +30,9 @@ void visit(EstimatorSettings& s, F&& f) {
   f("blobs", "min_area_m2", b.min_area_m2);
   f("blobs", "max_area_m2", b.max_area_m2);
   f("blobs", "max_arm_length_mm", b.max_arm_length_mm);
+  f("blobs", "far_end_candidates", b.far_end_candidates);
+  f("blobs", "max_cluster_area_m2", b.max_cluster_area_m2);
+  f("blobs", "min_far_end_geodesic_fraction", b.min_far_end_geodesic_fraction);
   f("blobs", "min_pixels", b.min_pixels);
   auto& c = s.classifier;
   f("classifier", "ray_count", c.ray_count);
@@ -143,6 +146,8 @@ EstimatorSettings EstimatorSettings::from_json(const nlohmann::json& j, const st
     throw Error(fmt::format("{}: fingertips.tip_depth_disc_px must be within 0-6, not {}", where,
                             s.fingertips.tip_depth_disc_px));
   if (s.classifier.ray_count < 1) throw Error(fmt::format("{}: classifier.ray_count must be >= 1", where));
+  if (s.blobs.far_end_candidates < 1)
+    throw Error(fmt::format("{}: blobs.far_end_candidates must be >= 1", where));
   if (s.blobs.min_area_m2 > s.blobs.max_area_m2)
     throw Error(fmt::format("{}: blobs.min_area_m2 exceeds blobs.max_area_m2", where));
   return s;

@@ -32,6 +32,14 @@ struct BlobSettings {
   double min_area_m2 = 0.012;
   double max_area_m2 = 0.040;
   double max_arm_length_mm = 250;   // pixels farther than this from the blob's far end are cut (forearm)
+  // Far ends per cluster, each cut into its own blob: the geodesically farthest pixel, then the
+  // farthest more than max_arm_length_mm from the earlier ends with at least this fraction of the
+  // farthest's geodesic distance (a forearm resting on a table joins the table's cluster).
+  int far_end_candidates = 3;
+  // Further ends only for clusters larger than this: merged with a surface. Twice the largest hand +
+  // forearm cluster of P1/P3 (0.049 m^2; p99 0.048 / 0.044).
+  double max_cluster_area_m2 = 0.1;
+  double min_far_end_geodesic_fraction = 0.5;
   int min_pixels = 200;
 };
 

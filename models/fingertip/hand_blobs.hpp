@@ -17,6 +17,7 @@ struct HandBlob {
   cv::Mat base;                   // CV_8U, 255 where the blob is cut from the rest of the arm or meets the bottom edge
   std::vector<cv::Point> contour; // outer contour of the largest part, every pixel (CHAIN_APPROX_NONE)
   double area_m2 = 0;             // surface area of the kept pixels (each pixel d^2 / (fx fy))
+  double cluster_area_m2 = 0;     // surface area of the whole bottom-seeded cluster before the cut
   int pixel_count = 0;
   cv::Point far_end_px;           // geodesically farthest pixel from the bottom seeds
   cv::Point2d arm_anchor_px;      // centroid of the base pixels: where the arm comes from

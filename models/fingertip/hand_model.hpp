@@ -34,6 +34,8 @@ struct StageReport {
   int candidates = 0;
   int candidates_accepted = 0;
   std::vector<CandidateRecord> candidate_records;
+  // The chosen blob's outer contour in the image (u, v), for the error analysis; not in to_json().
+  std::vector<Eigen::Vector2i> hand_contour_px;
   nlohmann::json to_json() const;
 };
 

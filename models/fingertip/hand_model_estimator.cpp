@@ -91,6 +91,8 @@ HandModel HandModelEstimator::estimate(const DepthImage& depth, const Camera& ca
   model.confidence = model.report.blob_confidences[chosen];
   model.palm_center = keypoint_at(palm.center_mm, palm.center_px);
   model.palm_radius_mm = palm.radius_mm;
+  model.report.hand_contour_px.reserve(blob.contour.size());
+  for (const cv::Point& p : blob.contour) model.report.hand_contour_px.emplace_back(p.x, p.y);
   // Stage 4.
   const WristPoints wrist = find_wrist_points(blob, contour, palm, settings_.wrist, cloud.height_px);
   if (wrist.found)

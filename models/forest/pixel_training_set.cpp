@@ -4,6 +4,7 @@
 #include "datasets/error.hpp"
 #include "models/forest/random_stream.hpp"
 
+#include <algorithm>
 #include <array>
 #include <exception>
 #include <fmt/format.h>
@@ -17,6 +18,36 @@ std::uint64_t fnv1a(std::uint64_t h, const void* data, std::size_t n) {
   const auto* p = static_cast<const unsigned char*>(data);
   for (std::size_t i = 0; i < n; ++i) h = (h ^ p[i]) * kFnvPrime;
   return h;
+}
+
+// Water-filling: classes in ascending pixel count each take min(count, equal share of what is
+// left), so the frame's budget is spent in full when it has enough pixels and no class gets more
+// than a class with fewer pixels could have used.
+std::vector<std::size_t> stratified_quotas(const std::vector<std::vector<std::uint32_t>>& eligible,
+                                           std::size_t budget) {
+  std::vector<std::size_t> order;
+  for (std::size_t c = 0; c < eligible.size(); ++c)
+    if (!eligible[c].empty()) order.push_back(c);
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return eligible[a].size() < eligible[b].size(); });
+  std::vector<std::size_t> quota(eligible.size(), 0);
+  std::size_t left = budget, classes_left = order.size();
+  for (std::size_t c : order) {
+    quota[c] = std::min(eligible[c].size(), left / classes_left);
+    left -= quota[c], --classes_left;
+  }
+  return quota;
+}
+
+// Algorithm R over one class's pixels (raster order), `k` slots.
+std::vector<std::uint32_t> reservoir_sample(const std::vector<std::uint32_t>& pixels, std::size_t k,
+                                            RandomStream& rng) {
+  std::vector<std::uint32_t> slots(pixels.begin(), pixels.begin() + static_cast<std::ptrdiff_t>(std::min(k, pixels.size())));
+  for (std::size_t j = slots.size(); j < pixels.size(); ++j) {
+    const std::uint64_t slot = rng.below(j + 1);
+    if (slot < k) slots[slot] = pixels[j];
+  }
+  return slots;
 }
 
 struct FrameSamples {
@@ -62,12 +93,13 @@ PixelTrainingSet build_pixel_training_set(const FrameSource& source, const Pixel
       const auto depth = f.depth.depth_mm();
       out.hash = fnv1a(out.hash, depth.data(), depth.size_bytes());
       out.hash = fnv1a(out.hash, f.parts->labels.data(), f.parts->labels.size());
-      // Algorithm R: the k-th eligible pixel replaces a random reservoir slot with probability R/k.
       RandomStream rng = RandomStream::derive(seed, 0, StreamPurpose::kPixelSampling, i);
       const std::size_t capacity = static_cast<std::size_t>(std::max(0, sampling.pixels_per_image));
-      std::uint64_t seen = 0;
       Eigen::Matrix<double, 3, 17> sum = Eigen::Matrix<double, 3, 17>::Zero();
       std::array<std::uint64_t, 17> count{};
+      std::vector<std::vector<std::uint32_t>> eligible(sampling.class_stratified ? sampling.class_count : 0);
+      // Algorithm R: the k-th eligible pixel replaces a random reservoir slot with probability R/k.
+      std::uint64_t seen = 0;
       for (int y = 0; y < f.depth.height(); ++y)
         for (int x = 0; x < f.depth.width(); ++x) {
           const std::size_t p = static_cast<std::size_t>(y) * out.width + x;
@@ -76,6 +108,10 @@ PixelTrainingSet build_pixel_training_set(const FrameSource& source, const Pixel
           if (l < 17) {
             sum.col(l) += f.camera.uvd_to_xyz(Eigen::Vector3d(x, y, f.depth.depth_mm(x, y)));
             ++count[l];
+          }
+          if (sampling.class_stratified) {
+            eligible[l].push_back(static_cast<std::uint32_t>(p));
+            continue;
           }
           ++seen;
           if (out.pixel.size() < capacity) {
@@ -86,6 +122,14 @@ PixelTrainingSet build_pixel_training_set(const FrameSource& source, const Pixel
             if (slot < capacity) out.pixel[slot] = static_cast<std::uint32_t>(p), out.label[slot] = l;
           }
         }
+      if (sampling.class_stratified) {
+        const std::vector<std::size_t> quota = stratified_quotas(eligible, capacity);
+        for (std::size_t c = 0; c < eligible.size(); ++c) {
+          const std::vector<std::uint32_t> chosen = reservoir_sample(eligible[c], quota[c], rng);
+          out.pixel.insert(out.pixel.end(), chosen.begin(), chosen.end());
+          out.label.insert(out.label.end(), chosen.size(), static_cast<std::uint8_t>(c));
+        }
+      }
       for (int p = 0; p < 17; ++p)
         if (count[p] > 0) out.centres.xyz_mm.col(p) = sum.col(p) / static_cast<double>(count[p]), out.centres.valid[p] = 1;
       out.canonical = f.layout ? benchmark_joints(f.layout->name()).to_canonical.apply(f.joints) : JointPositions(21);

@@ -2,7 +2,11 @@
 // The training pixels of a per-pixel forest: the segmented probe image of every frame and, per
 // frame, up to `pixels_per_image` labelled hand pixels chosen by reservoir sampling (Vitter's
 // Algorithm R) from a stream seeded by (seed, frame index) — so the choice does not depend on
-// the thread that loads the frame.
+// the thread that loads the frame. With `class_stratified` the frame's budget is shared out among
+// the classes present (water-filling: a class with fewer pixels than its equal share gives the rest
+// to the others) and each class has its own reservoir: uniform sampling spends ~40 % of the samples
+// on the forearm and ~1.5 % on each finger segment, so the small distal parts run out of samples
+// (min_samples_to_split) long before their nodes are pure (train/docs/accuracy.md).
 #include "datasets/frame.hpp"
 #include "datasets/progress.hpp"
 #include "models/forest/hand_segmentation.hpp"
@@ -18,6 +22,7 @@ struct PixelSampling {
   int pixels_per_image = 500;          // the paper's reference point: 10,000 (Shotton et al. 2,000)
   int class_count = 17;                // labels 0 .. class_count-1 are trained; 18 includes background
   std::uint16_t background_depth_mm = 10000;
+  bool class_stratified = false;       // per-class reservoirs with water-filled quotas
   HandSegmentation segmentation;
 };
 

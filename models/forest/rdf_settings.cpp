@@ -19,6 +19,7 @@ PixelSampling RdfSettings::pixel_sampling() const {
   p.pixels_per_image = pixels_per_image;
   p.class_count = class_count();
   p.background_depth_mm = static_cast<std::uint16_t>(background_depth_mm);
+  p.class_stratified = class_stratified;
   p.segmentation.radius_mm = segment_radius_mm;
   return p;
 }
@@ -35,6 +36,7 @@ void RdfSettings::validate(const std::string& where) const {
   check(min_samples_per_child >= 1, "forest.min_samples_per_child", ">= 1");
   check(min_gain_bits >= 0, "forest.min_gain_bits", ">= 0");
   check(bag_fraction > 0 && bag_fraction <= 10, "forest.bag_fraction", "in (0, 10]");
+  check(max_scoring_samples >= 0, "forest.max_scoring_samples", ">= 0 (0: all samples)");
   check(offset_radius_px_m > 0 && offset_radius_px_m <= 1000, "feature.offset_radius_px_m", "in (0, 1000]");
   check(unary_fraction >= 0 && unary_fraction <= 1, "feature.unary_fraction", "in [0, 1]");
   check(background_depth_mm >= 1000 && background_depth_mm <= 65535, "feature.background_depth_mm", "in [1000, 65535]");
@@ -52,7 +54,8 @@ nlohmann::json RdfSettings::to_json() const {
             {"min_samples_to_split", min_samples_to_split},
             {"min_samples_per_child", min_samples_per_child},
             {"min_gain_bits", min_gain_bits},
-            {"bag_fraction", bag_fraction}}},
+            {"bag_fraction", bag_fraction},
+            {"max_scoring_samples", max_scoring_samples}}},
           {"feature",
            {{"offset_radius_px_m", offset_radius_px_m},
             {"unary_fraction", unary_fraction},
@@ -61,6 +64,7 @@ nlohmann::json RdfSettings::to_json() const {
            {{"pixels_per_image", pixels_per_image},
             {"include_background", include_background},
             {"balance_classes", balance_classes},
+            {"class_stratified", class_stratified},
             {"segment_radius_mm", segment_radius_mm}}}};
 }
 
@@ -73,12 +77,14 @@ RdfSettings RdfSettings::from_json(const nlohmann::json& j, const std::string& w
     s.candidate_thresholds = f.at("candidate_thresholds"), s.min_samples_to_split = f.at("min_samples_to_split");
     s.min_samples_per_child = f.at("min_samples_per_child"), s.min_gain_bits = f.at("min_gain_bits");
     s.bag_fraction = f.at("bag_fraction");
+    s.max_scoring_samples = f.value("max_scoring_samples", 0);  // absent in files written before the setting
     const auto& fe = j.at("feature");
     s.offset_radius_px_m = fe.at("offset_radius_px_m"), s.background_depth_mm = fe.at("background_depth_mm");
     s.unary_fraction = fe.value("unary_fraction", 0.0);  // absent in files written before the setting
     const auto& p = j.at("pixels");
     s.pixels_per_image = p.at("pixels_per_image"), s.include_background = p.at("include_background");
     s.balance_classes = p.at("balance_classes"), s.segment_radius_mm = p.at("segment_radius_mm");
+    s.class_stratified = p.value("class_stratified", false);  // absent in files written before the setting
   } catch (const nlohmann::json::exception& e) {
     throw Error(fmt::format("{}: settings are incomplete or mistyped ({})", where, e.what()));
   }
@@ -127,12 +133,14 @@ RdfSettings load_rdf_settings(const std::filesystem::path& toml_path) {
       {"forest.min_samples_per_child", integer_into(s.min_samples_per_child)},
       {"forest.min_gain_bits", real_into(s.min_gain_bits)},
       {"forest.bag_fraction", real_into(s.bag_fraction)},
+      {"forest.max_scoring_samples", integer_into(s.max_scoring_samples)},
       {"feature.offset_radius_px_m", real_into(s.offset_radius_px_m)},
       {"feature.background_depth_mm", integer_into(s.background_depth_mm)},
       {"feature.unary_fraction", real_into(s.unary_fraction)},
       {"pixels.pixels_per_image", integer_into(s.pixels_per_image)},
       {"pixels.include_background", bool_into(s.include_background)},
       {"pixels.balance_classes", bool_into(s.balance_classes)},
+      {"pixels.class_stratified", bool_into(s.class_stratified)},
       {"pixels.segment_radius_mm", real_into(s.segment_radius_mm)},
   };
   toml::table root;

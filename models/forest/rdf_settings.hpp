@@ -12,6 +12,8 @@
 //   forest.min_samples_per_child  5       —      splits leaving fewer samples are rejected
 //   forest.min_gain_bits       1e-4       —      smaller best gains make a leaf
 //   forest.bag_fraction         1.0       —      images per tree, drawn with replacement, × frame count
+//   forest.max_scoring_samples    0       —      larger nodes score their splits on this many random
+//                                                 samples, then partition all (0: score on all samples)
 //   feature.offset_radius_px_m  27.5      60     offsets uniform in a disc of this radius (pixel·metres)
 //   feature.unary_fraction      0.5       0      share of features with v = 0: I(x+u/I(x)) - I(x)
 //
@@ -23,6 +25,8 @@
 //   pixels.pixels_per_image     500    10000     reservoir-sampled training pixels per frame
 //   pixels.include_background  false      —      also learn label 17 (background) as a class
 //   pixels.balance_classes     true       —      weight classes by inverse frequency in gain and leaves
+//   pixels.class_stratified   false       —      share each frame's pixel budget among its classes (see
+//                                                 pixel_training_set.hpp) instead of sampling uniformly
 //   pixels.segment_radius_mm      0       —      hand = valid pixels within this 3D radius of the joints' centre (0: all)
 //   seed                          1       —      the run's seed (bagging, pixel sampling, candidates)
 #include "models/forest/pixel_training_set.hpp"
@@ -42,12 +46,14 @@ struct RdfSettings {
   int min_samples_per_child = 5;
   double min_gain_bits = 1e-4;
   double bag_fraction = 1.0;
+  int max_scoring_samples = 0;
   double offset_radius_px_m = 27.5;
   double unary_fraction = 0.5;
   int background_depth_mm = 10000;
   int pixels_per_image = 500;
   bool include_background = false;
   bool balance_classes = true;
+  bool class_stratified = false;
   double segment_radius_mm = 0.0;
   std::uint64_t seed = 1;
 

@@ -1,6 +1,7 @@
 #include "models/fingertip/tip_annotation_stats.hpp"
 
 #include "datasets/error.hpp"
+#include "models/fingertip/tip_surface_depth.hpp"
 
 #include <algorithm>
 #include <array>
@@ -15,17 +16,6 @@ constexpr std::array<const char*, 5> kFingerNames{"thumb", "index", "middle", "r
 
 bool in_mask(const cv::Mat& mask, const DepthImage& depth, int u, int v) {
   return u >= 0 && v >= 0 && u < mask.cols && v < mask.rows && mask.at<std::uint8_t>(v, u) && depth.valid(u, v);
-}
-
-// Median depth of the mask pixels within `r` px of (u, v); 0 when there is none.
-double surface_depth_mm(const cv::Mat& mask, const DepthImage& depth, int u, int v, int r) {
-  std::vector<float> d;
-  for (int dv = -r; dv <= r; ++dv)
-    for (int du = -r; du <= r; ++du)
-      if (du * du + dv * dv <= r * r && in_mask(mask, depth, u + du, v + dv)) d.push_back(depth.depth_mm(u + du, v + dv));
-  if (d.empty()) return 0;
-  std::nth_element(d.begin(), d.begin() + d.size() / 2, d.end());
-  return d[d.size() / 2];
 }
 
 // The blob holding most of the visible annotated tips (ties: the larger blob).
@@ -89,7 +79,9 @@ std::vector<TipAnnotationSample> measure_tip_annotations(const Frame& frame, con
     const double z = frame.joints.xyz_mm.col(tips[f]).z();
     const Eigen::Vector2d a = tip_px[f];
     const int au = static_cast<int>(std::lround(a.x())), av = static_cast<int>(std::lround(a.y()));
-    const double surface = surface_depth_mm(mask, depth, au, av, s.surface_radius_px);
+    const double surface = median_surface_depth_mm(au, av, s.surface_radius_px, [&](int u, int v) {
+      return in_mask(mask, depth, u, v) ? depth.depth_mm(u, v) : 0.0f;
+    });
     k.has_surface = surface > 0;
     if (k.has_surface) k.depth_behind_surface_mm = z - surface;
     Eigen::Vector2d dir = tip_px[f] - dip_px[f];

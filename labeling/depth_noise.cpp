@@ -74,8 +74,8 @@ double quantise(double x_steps, double step) {
 
 // The noise of one frame. `ray_x[u]`, `ray_y[v]` give pixel (u, v)'s view ray (ray_x, ray_y, 1)
 // (Camera::ray_direction) for the grazing test.
-void apply_noise(const DepthNoiseSettings& s, const Camera& c, const float* ray_x, const float* ray_y,
-                 const std::vector<float>& normals, FrameRng& rng, DepthImage& depth, PartLabelImage* parts) {
+void apply_noise(const DepthNoiseSettings& s, const Camera& c, const float* ray_x, const float* ray_y, FrameRng& rng,
+                 DepthImage& depth, PartLabelImage* parts) {
   if (s.model == "none") return;
   const int w = depth.width(), h = depth.height();
   // Only the box around the valid pixels is visited, and only it is kept noise-free for the edge and
@@ -117,11 +117,11 @@ void apply_noise(const DepthNoiseSettings& s, const Camera& c, const float* ray_
   // would make the compiler reload them on every read.
   const float* const clean_px = clean.data();
   const bool sl = s.model == "structured_light";
-  // Grazing: the angle between the (unit, camera-facing) normal n and the view ray d exceeds the
-  // limit when -n.d / |d| < cos(limit); with a = -n.d that is a < 0, or a^2 < cos^2(limit) |d|^2.
+  // Grazing: the surface normal n (from the clean depth's own gradient, below) and the view ray d
+  // are more than the limit apart when |n.d| < cos(limit) |n| |d|, compared squared.
   const float cos_grazing = static_cast<float>(std::cos(s.grazing_angle_deg * std::numbers::pi / 180.0));
   const float cos2_grazing = cos_grazing * cos_grazing;
-  const bool grazing = !normals.empty();
+  const bool grazing = s.grazing_drop_probability > 0;
   const std::uint64_t dropout = FrameRng::threshold53(s.dropout_probability);
   const std::uint64_t grazing_drop = FrameRng::threshold53(s.grazing_drop_probability);
   const std::uint64_t edge_drop = FrameRng::threshold53(s.edge_drop_probability);
@@ -149,13 +149,26 @@ void apply_noise(const DepthNoiseSettings& s, const Camera& c, const float* ray_
         continue;
       }
       if (grazing) {
-        const float* n = normals.data() + 3 * (static_cast<std::size_t>(v) * w + u);
-        // A zero normal (no surface was rendered there) never drops.
-        if (n[2] != 0.0f) {
-          const float rx = ray_x[u];
-          const float a = -(n[0] * rx + n[1] * ry + n[2]);
-          const bool beyond = a < 0 || a * a < cos2_grazing * (rx * rx + ry * ry + 1.0f);
-          if (beyond && rng.below(grazing_drop)) {
+        // Tangents of the measured surface: differences of back-projected neighbours, P = z (x, y, 1):
+        // central where both neighbours are within edge_jump_mm, otherwise one-sided towards the
+        // neighbour nearer in depth (the side of the same surface; a steep surface's steps exceed
+        // the jump on both sides alike); a pixel with no valid neighbour in u or in v is not tested.
+        const float rx = ray_x[u];
+        const float zr = mid[u + 1], zl = mid[u - 1], zd = down[u], zu = up[u];
+        bool r_ok = zr > 0, l_ok = zl > 0, d_ok = zd > 0, u_ok = zu > 0;
+        if (r_ok && l_ok && std::max(std::abs(zr - z), std::abs(zl - z)) > edge_jump)
+          (std::abs(zr - z) <= std::abs(zl - z) ? l_ok : r_ok) = false;
+        if (d_ok && u_ok && std::max(std::abs(zd - z), std::abs(zu - z)) > edge_jump)
+          (std::abs(zd - z) <= std::abs(zu - z) ? u_ok : d_ok) = false;
+        if ((r_ok || l_ok) && (d_ok || u_ok)) {
+          const float xr = r_ok ? zr * ray_x[u + 1] : z * rx, xl = l_ok ? zl * ray_x[u - 1] : z * rx;
+          const float tu_x = xr - xl, tu_y = ((r_ok ? zr : z) - (l_ok ? zl : z)) * ry, tu_z = (r_ok ? zr : z) - (l_ok ? zl : z);
+          const float yd = d_ok ? zd * ray_y[v + 1] : z * ry, yu = u_ok ? zu * ray_y[v - 1] : z * ry;
+          const float tv_x = ((d_ok ? zd : z) - (u_ok ? zu : z)) * rx, tv_y = yd - yu, tv_z = (d_ok ? zd : z) - (u_ok ? zu : z);
+          const float nx = tu_y * tv_z - tu_z * tv_y, ny = tu_z * tv_x - tu_x * tv_z, nz = tu_x * tv_y - tu_y * tv_x;
+          const float nd = nx * rx + ny * ry + nz;
+          const float n2 = nx * nx + ny * ny + nz * nz, d2 = rx * rx + ry * ry + 1.0f;
+          if (nd * nd < cos2_grazing * n2 * d2 && rng.below(grazing_drop)) {
             depth.invalidate(u, v);
             relabel(u, v, kBackgroundLabel);
             continue;
@@ -198,9 +211,8 @@ void apply_noise(const DepthNoiseSettings& s, const Camera& c, const float* ray_
 
 }  // namespace
 
-void apply_depth_noise(const DepthNoiseSettings& s, const Camera& c, const std::vector<float>& normals, FrameRng& rng,
-                       DepthImage& depth, PartLabelImage* parts) {
-  DepthNoiseModel(s, c).apply(normals, rng, depth, parts);
+void apply_depth_noise(const DepthNoiseSettings& s, const Camera& c, FrameRng& rng, DepthImage& depth, PartLabelImage* parts) {
+  DepthNoiseModel(s, c).apply(rng, depth, parts);
 }
 
 DepthNoiseModel::DepthNoiseModel(DepthNoiseSettings settings, const Camera& camera)
@@ -213,15 +225,12 @@ DepthNoiseModel::DepthNoiseModel(DepthNoiseSettings settings, const Camera& came
   for (int v = 0; v < camera_.height_px; ++v) ray_y_[v] = static_cast<float>(camera_.ray_direction(0, v).y());
 }
 
-void DepthNoiseModel::apply(const std::vector<float>& normals, FrameRng& rng, DepthImage& depth, PartLabelImage* parts) const {
+void DepthNoiseModel::apply(FrameRng& rng, DepthImage& depth, PartLabelImage* parts) const {
   if (settings_.model == "none") return;
   if (depth.width() != camera_.width_px || depth.height() != camera_.height_px)
     throw Error(fmt::format("noise: depth image {}x{} does not match camera '{}' ({}x{})", depth.width(), depth.height(),
                             camera_.name, camera_.width_px, camera_.height_px));
-  if (!normals.empty() && normals.size() != 3 * depth.size())
-    throw Error(fmt::format("noise: {} normal values for a {}x{} image (3 per pixel expected)", normals.size(),
-                            depth.width(), depth.height()));
-  apply_noise(settings_, camera_, ray_x_.data(), ray_y_.data(), normals, rng, depth, parts);
+  apply_noise(settings_, camera_, ray_x_.data(), ray_y_.data(), rng, depth, parts);
 }
 
 }  // namespace hf

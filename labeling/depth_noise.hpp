@@ -5,8 +5,10 @@
 //     (Khoshelham & Oude Elberink, Sensors 2012, for structured light; ToF noise grows likewise);
 //   - quantisation: ToF to a fixed step; structured light to the depth step of one disparity step,
 //     dz = z^2 * disparity_step_px / (f_px * baseline_mm) (same paper, Eq. 10);
-//   - missing pixels at grazing angles (the normal more than grazing_angle_deg from the view ray)
-//     and at silhouette edges (a 4-neighbour is missing or lies more than edge_jump_mm away);
+//   - missing pixels at grazing angles (the surface normal more than grazing_angle_deg from the view
+//     ray; the normal comes from the clean depth's own gradient, as a sensor sees the surface, so the
+//     noise needs no renderer normals and treats hand, plane and distractors alike) and at silhouette
+//     edges (a 4-neighbour is missing or lies more than edge_jump_mm away);
 //   - flying pixels at silhouette edges: the depth slides towards the far side of the jump;
 //   - random dropout.
 // Missing pixels become invalid (each dataset's own invalid sentinel is applied when it is written).
@@ -55,9 +57,8 @@ class DepthNoiseModel {
   DepthNoiseModel() = default;
   DepthNoiseModel(DepthNoiseSettings settings, const Camera& camera);
   const DepthNoiseSettings& settings() const { return settings_; }
-  // As apply_depth_noise(settings(), camera, ...); throws hf::Error when `depth` is not the camera's
-  // size or `normals` is neither empty nor 3 per pixel.
-  void apply(const std::vector<float>& normals, FrameRng& rng, DepthImage& depth, PartLabelImage* parts) const;
+  // As apply_depth_noise(settings(), camera, ...); throws hf::Error when `depth` is not the camera's size.
+  void apply(FrameRng& rng, DepthImage& depth, PartLabelImage* parts) const;
 
  private:
   DepthNoiseSettings settings_;
@@ -65,10 +66,9 @@ class DepthNoiseModel {
   std::vector<float> ray_x_, ray_y_;  // Camera::ray_direction(u, v) = (ray_x_[u], ray_y_[v], 1)
 };
 
-// Applies the noise in place. `normals` (3 per pixel, unit, facing the camera) drive the grazing-angle
-// dropout and may be empty (then no grazing dropout). `parts` is relabelled as described above and may
-// be null. Pixels are visited in a fixed order, so the result depends only on the rng's stream.
-void apply_depth_noise(const DepthNoiseSettings& settings, const Camera& camera, const std::vector<float>& normals,
-                       FrameRng& rng, DepthImage& depth, PartLabelImage* parts);
+// Applies the noise in place. `parts` is relabelled as described above and may be null. Pixels are
+// visited in a fixed order, so the result depends only on the rng's stream.
+void apply_depth_noise(const DepthNoiseSettings& settings, const Camera& camera, FrameRng& rng, DepthImage& depth,
+                       PartLabelImage* parts);
 
 }  // namespace hf

@@ -59,13 +59,11 @@ SyntheticFrame SyntheticFrameGenerator::generate(std::size_t index, HandRenderer
   renderer.set_pose(out.pose);
   RenderSettings rs;
   rs.packet_width = settings_.packet_width;
-  rs.normals = noise_.model != "none" && noise_.grazing_drop_probability > 0;
   RenderedFrame r = renderer.render(camera_, rs);
   FrameRng scene_rng(settings_.seed, stream_of(index, kSceneStream));
   add_scene_geometry(settings_.scene, camera_, renderer, scene_rng, r);
   FrameRng noise_rng(settings_.seed, stream_of(index, kNoiseStream));
-  noise_model_.apply(r.normals, noise_rng, r.depth, &r.parts);
-  renderer.recycle_normals(r);  // the renderer is this thread's: its next frame reuses the buffer
+  noise_model_.apply(noise_rng, r.depth, &r.parts);
   Frame& f = out.frame;
   f.id = fmt::format("synth/{:07d}", index);
   f.sequence = "synth";

@@ -102,7 +102,7 @@ TEST(DepthNoise, NoiseIsBoundedDepthDependentAndQuantised) {
   s.dropout_probability = 0;
   DepthImage noisy = flat;
   FrameRng rng(1, 0);
-  apply_depth_noise(s, cam, {}, rng, noisy, nullptr);
+  apply_depth_noise(s, cam, rng, noisy, nullptr);
   double sum = 0, sum2 = 0;
   int n = 0, dropped = 0, edge = 0;
   const double sigma = s.sigma_base_mm + s.sigma_quadratic_mm * 0.16;
@@ -128,13 +128,14 @@ TEST(DepthNoise, NoiseIsBoundedDepthDependentAndQuantised) {
   EXPECT_NEAR(std::sqrt(sum2 / n), std::sqrt(sigma * sigma + 1.0 / 12), 0.15);
   // The "none" model leaves the image untouched.
   DepthImage same = flat;
-  apply_depth_noise(DepthNoiseSettings::preset("none"), cam, {}, rng, same, nullptr);
+  apply_depth_noise(DepthNoiseSettings::preset("none"), cam, rng, same, nullptr);
   EXPECT_TRUE(std::equal(same.depth_mm().begin(), same.depth_mm().end(), flat.depth_mm().begin()));
   EXPECT_THROW(DepthNoiseSettings::preset("lidar"), Error);
 }
 
-TEST(DepthNoise, GrazingDropoutFollowsTheAngleToTheViewRay) {
-  // A flat patch whose normals lean away from each pixel's own view ray by a known angle: with
+TEST(DepthNoise, GrazingDropoutFollowsTheAngleBetweenSurfaceAndViewRay) {
+  // A plane through (0, 0, 500 mm) tilted 70 degrees about the camera's y axis: across the image the
+  // angle between its normal and each pixel's view ray sweeps through the 78-degree limit. With
   // certain grazing dropout and every other effect off, exactly the pixels beyond the limit go.
   const Camera cam = icvl_camera();
   DepthNoiseSettings s = DepthNoiseSettings::preset("tof");
@@ -142,49 +143,50 @@ TEST(DepthNoise, GrazingDropoutFollowsTheAngleToTheViewRay) {
   s.edge_drop_probability = 0;
   s.flying_pixel_probability = 0;
   s.sigma_base_mm = s.sigma_quadratic_mm = 0;
+  s.quantisation_mm = 0;
   s.grazing_drop_probability = 1;
-  DepthImage flat(cam.width_px, cam.height_px);
-  std::vector<float> normals(3 * flat.size(), 0.0f);
-  int beyond = 0, kept = 0;
-  for (int v = 40; v < 200; ++v)
-    for (int u = 40; u < 280; ++u) {
-      flat.set(u, v, 500.0f);
-      // Tilt from the reversed view ray by an angle that sweeps 60..90 degrees across the columns,
-      // about an axis perpendicular to the ray.
-      const Eigen::Vector3d ray = cam.ray_direction(u, v).normalized();
-      const double angle_deg = 60.0 + 30.0 * (u - 40) / 239.0;
-      const Eigen::Vector3d axis = ray.cross(Eigen::Vector3d::UnitX()).normalized();
-      const Eigen::Vector3d n = Eigen::AngleAxisd(angle_deg * std::numbers::pi / 180.0, axis) * (-ray);
-      for (int k = 0; k < 3; ++k) normals[3 * (static_cast<std::size_t>(v) * cam.width_px + u) + k] = static_cast<float>(n[k]);
-      const bool far_beyond = angle_deg > s.grazing_angle_deg + 0.05, well_within = angle_deg < s.grazing_angle_deg - 0.05;
-      beyond += far_beyond;
-      kept += well_within;
+  const double tilt = 70.0 * std::numbers::pi / 180.0;
+  const Eigen::Vector3d n(std::sin(tilt), 0.0, -std::cos(tilt));  // unit, towards the camera side
+  const Eigen::Vector3d on_plane(0, 0, 500);
+  DepthImage plane(cam.width_px, cam.height_px);
+  std::vector<double> angle_deg(plane.size(), 0.0);
+  for (int v = 0; v < cam.height_px; ++v)
+    for (int u = 0; u < cam.width_px; ++u) {
+      const Eigen::Vector3d d = cam.ray_direction(u, v);  // z = 1: the hit's t is its depth
+      const double z_mm = n.dot(on_plane) / n.dot(d);
+      if (!(z_mm > 100 && z_mm < 5000)) continue;
+      plane.set(u, v, static_cast<float>(z_mm));
+      angle_deg[static_cast<std::size_t>(v) * cam.width_px + u] =
+          std::acos(std::abs(n.dot(d.normalized()))) * 180.0 / std::numbers::pi;
     }
-  DepthImage noisy = flat;
+  DepthImage noisy = plane;
   FrameRng rng(3, 2);
-  apply_depth_noise(s, cam, normals, rng, noisy, nullptr);
-  int dropped_beyond = 0, dropped_within = 0;
-  for (int v = 40; v < 200; ++v)
-    for (int u = 40; u < 280; ++u) {
-      const double angle_deg = 60.0 + 30.0 * (u - 40) / 239.0;
-      if (noisy.valid(u, v)) continue;
-      dropped_beyond += angle_deg > s.grazing_angle_deg + 0.05;
-      dropped_within += angle_deg < s.grazing_angle_deg - 0.05;
+  apply_depth_noise(s, cam, rng, noisy, nullptr);
+  int beyond = 0, within = 0, dropped_beyond = 0, dropped_within = 0;
+  for (int v = 1; v + 1 < cam.height_px; ++v)
+    for (int u = 1; u + 1 < cam.width_px; ++u) {
+      if (!plane.valid(u, v)) continue;
+      const double a = angle_deg[static_cast<std::size_t>(v) * cam.width_px + u];
+      const bool far_beyond = a > s.grazing_angle_deg + 0.2, well_within = a < s.grazing_angle_deg - 0.2;
+      beyond += far_beyond;
+      within += well_within;
+      dropped_beyond += far_beyond && !noisy.valid(u, v);
+      dropped_within += well_within && !noisy.valid(u, v);
     }
+  ASSERT_GT(beyond, 1000);
+  ASSERT_GT(within, 1000);
   EXPECT_EQ(dropped_beyond, beyond);
   EXPECT_EQ(dropped_within, 0);
-  EXPECT_GT(kept, 1000);
   // The prepared model gives the free function's bytes and draws.
-  DepthImage by_model = flat;
+  DepthImage by_model = plane;
   FrameRng rng_model(3, 2);
   const DepthNoiseModel prepared(s, cam);
-  prepared.apply(normals, rng_model, by_model, nullptr);
+  prepared.apply(rng_model, by_model, nullptr);
   EXPECT_TRUE(std::equal(noisy.depth_mm().begin(), noisy.depth_mm().end(), by_model.depth_mm().begin()));
   EXPECT_EQ(rng.next(), rng_model.next());
-  // Wrong sizes are errors, not out-of-bounds reads.
+  // A wrong size is an error, not an out-of-bounds read.
   DepthImage wrong(cam.width_px / 2, cam.height_px);
-  EXPECT_THROW(prepared.apply({}, rng_model, wrong, nullptr), Error);
-  EXPECT_THROW(prepared.apply(std::vector<float>(10, 0.0f), rng_model, by_model, nullptr), Error);
+  EXPECT_THROW(prepared.apply(rng_model, wrong, nullptr), Error);
 }
 
 TEST(FrameRng, IntegerBernoulliMatchesTheDoubleComparison) {

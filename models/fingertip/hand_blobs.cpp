@@ -2,7 +2,7 @@
 
 #include <opencv2/imgproc.hpp>
 #include <cmath>
-#include <deque>
+#include <vector>
 
 namespace hf::fingertip {
 
@@ -25,7 +25,7 @@ BlobSearchResult find_hand_blobs(const PixelCloud& cloud, const Camera& camera, 
   const double area_scale = 1e-6 / (camera.fx_px * camera.fy_px);
   int next_label = 0;
   std::vector<int> members;
-  std::deque<int> queue;
+  std::vector<int> queue;  // breadth-first: read from `head`, append at the back
   for (int v0 = h - 1; v0 >= std::max(0, h - settings.seed_rows_px); --v0)
     for (int u0 = 0; u0 < w; ++u0) {
       if (!usable(cloud, u0, v0, settings) || label[cloud.index(u0, v0)] >= 0) continue;
@@ -37,9 +37,8 @@ BlobSearchResult find_hand_blobs(const PixelCloud& cloud, const Camera& camera, 
       const int start = static_cast<int>(cloud.index(u0, v0));
       label[start] = id;
       queue.push_back(start);
-      while (!queue.empty()) {
-        const int i = queue.front();
-        queue.pop_front();
+      for (std::size_t head = 0; head < queue.size(); ++head) {
+        const int i = queue[head];
         members.push_back(i);
         const int u = i % w, v = i / w;
         const float d = cloud.xyz_mm[i].z();
@@ -49,11 +48,31 @@ BlobSearchResult find_hand_blobs(const PixelCloud& cloud, const Camera& camera, 
           const int k = static_cast<int>(cloud.index(a, b));
           if (label[k] >= 0 || std::abs(cloud.xyz_mm[k].z() - d) > jump) continue;
           label[k] = id;
-          geodesic[k] = b >= h - settings.seed_rows_px ? 0 : geodesic[i] + 1;
-          if (geodesic[k] == 0)
-            queue.push_front(k);
-          else
-            queue.push_back(k);
+          queue.push_back(k);
+        }
+      }
+      // Geodesic distance (8-neighbour steps inside the cluster) from all of its pixels in the seed
+      // rows at once: a second breadth-first pass, because seed pixels reached late in the flood
+      // (a forearm found through a desk) must still count as distance 0.
+      queue.clear();
+      for (int i : members) {
+        geodesic[i] = -1;
+        if (i / w >= h - settings.seed_rows_px) {
+          geodesic[i] = 0;
+          queue.push_back(i);
+        }
+      }
+      for (std::size_t head = 0; head < queue.size(); ++head) {
+        const int i = queue[head];
+        const int u = i % w, v = i / w;
+        const float d = cloud.xyz_mm[i].z();
+        for (const auto& o : kNeighbours) {
+          const int a = u + o[0], b = v + o[1];
+          if (a < 0 || b < 0 || a >= w || b >= h) continue;
+          const int k = static_cast<int>(cloud.index(a, b));
+          if (label[k] != id || geodesic[k] >= 0 || std::abs(cloud.xyz_mm[k].z() - d) > jump) continue;
+          geodesic[k] = geodesic[i] + 1;
+          queue.push_back(k);
         }
       }
       if (static_cast<int>(members.size()) < settings.min_pixels) continue;

@@ -93,38 +93,45 @@ TEST(HandBlobs, WithoutPlaneRemovalTheTouchingHandMergesIntoTheWall) {
 }
 
 TEST(HandBlobs, AHandMergedWithASurfaceIsKeptAroundAFurtherFarEnd) {
-  // As on CVAR P4's desk (which stage 1 does not find): a surface 300 mm behind the hand, right of
-  // the forearm, from the bottom edge to the top, joined to the forearm by a ramp (depth continuous,
-  // so one cluster). The cluster's geodesically farthest pixel is the surface's top, and the cut
-  // around it alone drops the hand.
+  // As on CVAR P4's desk (which stage 1 does not find): a surface 300 mm behind the hand, beside
+  // the forearm (either side: the geodesic distance does not depend on the scan order), from the
+  // bottom edge to the top, joined to the forearm by a ramp (depth continuous, so one cluster). The
+  // cluster's geodesically farthest pixel is the surface's top, and the cut around it alone drops
+  // the hand.
+  for (const double side : {-1.0, 1.0}) {
+    SCOPED_TRACE(side < 0 ? "desk left of the forearm" : "desk right of the forearm");
+    const Camera cam = cvar_camera();
+    const SyntheticHandPose pose = open_hand();
+    DepthScene scene(cam);
+    const Eigen::Vector3d& c = pose.palm_center_mm;
+    const double desk_z = c.z() + 300;
+    const double near_x = c.x() + side * 170, far_x = c.x() + side * 700;
+    scene.add_box({std::min(near_x, far_x), -1000, desk_z}, {std::max(near_x, far_x), 1000, desk_z + 50});
+    scene.add_capsule(c + Eigen::Vector3d(0, 215, -27), Eigen::Vector3d(c.x() + side * 260, c.y() + 215, desk_z), 25);
+    const SyntheticHand hand = add_synthetic_hand(scene, pose);
+    const PixelCloud cloud(hand.scene.render(), cam);
+    auto hand_kept = [&](const BlobSearchResult& r) {
+      for (const auto& b : r.kept)
+        if (blob_contains(b, cam, hand.palm_center_mm)) return true;
+      return false;
+    };
+    BlobSettings one_end;
+    one_end.far_end_candidates = 1;
+    const BlobSearchResult before = find_hand_blobs(cloud, cam, one_end);
+    EXPECT_FALSE(hand_kept(before));
+    const BlobSearchResult after = find_hand_blobs(cloud, cam, BlobSettings{});
+    EXPECT_TRUE(hand_kept(after));
+    for (const auto& b : after.kept) EXPECT_GT(b.cluster_area_m2, BlobSettings{}.max_cluster_area_m2);
+    // End to end (stage 1 off, as when it misses the desk): the hand, not a piece of the desk.
+    EstimatorSettings es;
+    es.planes.enabled = false;
+    const HandModel m = HandModelEstimator(es).estimate(hand.scene.render(), cam);
+    ASSERT_TRUE(m.found);
+    EXPECT_LT((m.palm_center.xyz_mm - hand.palm_center_mm).norm(), 40.0);
+  }
+  // A cluster no larger than a hand and forearm gets one far end only.
   const Camera cam = cvar_camera();
   const SyntheticHandPose pose = open_hand();
-  DepthScene scene(cam);
-  const Eigen::Vector3d& c = pose.palm_center_mm;
-  const double desk_z = c.z() + 300;
-  scene.add_box({c.x() + 170, -1000, desk_z}, {c.x() + 700, 1000, desk_z + 50});
-  scene.add_capsule(c + Eigen::Vector3d(0, 215, -27), Eigen::Vector3d(c.x() + 260, c.y() + 215, desk_z), 25);
-  const SyntheticHand hand = add_synthetic_hand(scene, pose);
-  const PixelCloud cloud(hand.scene.render(), cam);
-  auto hand_kept = [&](const BlobSearchResult& r) {
-    for (const auto& b : r.kept)
-      if (blob_contains(b, cam, hand.palm_center_mm)) return true;
-    return false;
-  };
-  BlobSettings one_end;
-  one_end.far_end_candidates = 1;
-  const BlobSearchResult before = find_hand_blobs(cloud, cam, one_end);
-  EXPECT_FALSE(hand_kept(before));
-  const BlobSearchResult after = find_hand_blobs(cloud, cam, BlobSettings{});
-  EXPECT_TRUE(hand_kept(after));
-  for (const auto& b : after.kept) EXPECT_GT(b.cluster_area_m2, BlobSettings{}.max_cluster_area_m2);
-  // End to end (stage 1 off, as when it misses the desk): the hand, not a piece of the desk.
-  EstimatorSettings es;
-  es.planes.enabled = false;
-  const HandModel m = HandModelEstimator(es).estimate(hand.scene.render(), cam);
-  ASSERT_TRUE(m.found);
-  EXPECT_LT((m.palm_center.xyz_mm - hand.palm_center_mm).norm(), 40.0);
-  // A cluster no larger than a hand and forearm gets one far end only.
   DepthScene alone(cam);
   const BlobSearchResult single = find_hand_blobs(PixelCloud(add_synthetic_hand(alone, pose).scene.render(), cam), cam,
                                                   BlobSettings{});

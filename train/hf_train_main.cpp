@@ -19,7 +19,7 @@ int main(int argc, char** argv) {
   CLI::App* rdf = app.add_subcommand("rdf", "the per-pixel hand-part random decision forest (Keskin et al. 2012)");
   hf::train::RdfTrainingJob job;
   std::string config, json_path;
-  std::optional<int> trees, depth, features, pixels;
+  std::optional<int> trees, depth, features, pixels, scoring;
   std::optional<std::uint64_t> seed;
   rdf->add_option("--config", config, "TOML settings (see train/configs/rdf_default.toml); flags override it");
   rdf->add_option("--data", job.data, "training dataset pack(s) with part labels (repeatable, read in order)")->required();
@@ -29,6 +29,7 @@ int main(int argc, char** argv) {
   rdf->add_option("--max-depth", depth, "override forest.max_depth");
   rdf->add_option("--candidate-features", features, "override forest.candidate_features");
   rdf->add_option("--pixels-per-image", pixels, "override pixels.pixels_per_image");
+  rdf->add_option("--max-scoring-samples", scoring, "override forest.max_scoring_samples (0: score splits on all samples)");
   rdf->add_option("--json", json_path, "also write the training figures as JSON to this file");
 
   CLI::App* bench = app.add_subcommand("bench", "train our forest and cv::ml::RTrees on the same pixels; report time, accuracy, size, memory, throughput");
@@ -40,6 +41,8 @@ int main(int argc, char** argv) {
   bench->add_option("--max-depth", b.max_depth, "depth of both forests (default 12)");
   bench->add_option("--features", b.features, "candidate features per node = OpenCV feature-matrix columns (default 100)");
   bench->add_option("--pixels-per-image", b.pixels_per_image, "sampled pixels per frame (default 300)");
+  bench->add_option("--max-scoring-samples", b.max_scoring_samples,
+                    "ours: nodes score splits on at most this many random samples, 0 = all (default 10000)");
   bench->add_option("--seed", b.seed, "seed (default 1)");
   bench->add_option("--json", bench_json, "also write the figures as JSON to this file");
   CLI::App* svm = app.add_subcommand("svm", "the AR-glasses false-positive rejection SVR (EPS_SVR, RBF) on 48 contour distances");
@@ -67,6 +70,7 @@ int main(int argc, char** argv) {
       if (depth) job.settings.max_depth = *depth;
       if (features) job.settings.candidate_features = *features;
       if (pixels) job.settings.pixels_per_image = *pixels;
+      if (scoring) job.settings.max_scoring_samples = *scoring;
       job.settings.validate(config.empty() ? "command line" : config + " with flags");
       const hf::train::RdfTrainingSummary s = hf::train::run_rdf_training(job);
       fmt::print("{}", s.table());

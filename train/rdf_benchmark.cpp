@@ -8,9 +8,12 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdlib>
+#include <ctime>
 #include <fmt/format.h>
 #include <malloc.h>
 #include <omp.h>
+#include <opencv2/core/utility.hpp>
 #include <opencv2/ml.hpp>
 
 namespace hf::train {
@@ -18,6 +21,16 @@ namespace hf::train {
 namespace {
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+// CPU seconds of all the process's threads: on the shared machine the training runs' own work.
+double process_cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+double load_average_1min() {
+  double load[1] = {0};
+  return getloadavg(load, 1) == 1 ? load[0] : -1.0;
+}
 std::size_t heap_bytes() { return mallinfo2().uordblks + mallinfo2().hblkhd; }
 
 forest::RdfSettings our_settings(const RdfBenchmarkSettings& b) {
@@ -28,6 +41,7 @@ forest::RdfSettings our_settings(const RdfBenchmarkSettings& b) {
   s.pixels_per_image = b.pixels_per_image;
   s.min_samples_to_split = b.min_samples_to_split;
   s.min_samples_per_child = 1;
+  s.max_scoring_samples = b.max_scoring_samples;
   s.offset_radius_px_m = b.offset_radius_px_m;
   s.unary_fraction = b.unary_fraction;
   s.balance_classes = false;  // RTrees has no class weighting here either
@@ -64,8 +78,10 @@ nlohmann::json run_rdf_benchmark(const RdfBenchmarkSettings& b) {
   r["settings"] = {{"train_pack", b.train_pack.string()}, {"test_pack", b.test_pack.string()}, {"trees", b.trees},
                    {"max_depth", b.max_depth}, {"features", b.features}, {"pixels_per_image", b.pixels_per_image},
                    {"min_samples_to_split", b.min_samples_to_split}, {"offset_radius_px_m", b.offset_radius_px_m},
-                   {"unary_fraction", b.unary_fraction},
+                   {"unary_fraction", b.unary_fraction}, {"ours_max_scoring_samples", b.max_scoring_samples},
+                   {"ours_candidate_thresholds", s.candidate_thresholds},
                    {"seed", b.seed}, {"threads_available", omp_get_max_threads()}};
+  r["load_average_1min_at_start"] = load_average_1min();
   r["train_pixels"] = train.sample_count();
   r["test_pixels"] = test.sample_count();
 
@@ -73,8 +89,10 @@ nlohmann::json run_rdf_benchmark(const RdfBenchmarkSettings& b) {
   const int threads = omp_get_max_threads();
   omp_set_num_threads(1);
   auto t0 = Clock::now();
+  double c0 = process_cpu_seconds();
   forest::HandPartForest ours = forest::train_hand_part_forest(train, s);
   r["ours_train_seconds_one_core"] = seconds_since(t0);
+  r["ours_train_cpu_seconds_one_core"] = process_cpu_seconds() - c0;
   omp_set_num_threads(threads);
   t0 = Clock::now();
   ours = forest::train_hand_part_forest(train, s);
@@ -116,9 +134,14 @@ nlohmann::json run_rdf_benchmark(const RdfBenchmarkSettings& b) {
   rt->setCVFolds(0);
   rt->setCalculateVarImportance(false);
   rt->setTermCriteria(cv::TermCriteria(cv::TermCriteria::MAX_ITER, b.trees, 0));
+  const int cv_threads = cv::getNumThreads();
+  cv::setNumThreads(1);  // one core, as ours
   t0 = Clock::now();
+  c0 = process_cpu_seconds();
   rt->train(cv::ml::TrainData::create(x_train, cv::ml::ROW_SAMPLE, y_train));
   r["opencv_train_seconds"] = seconds_since(t0);
+  r["opencv_train_cpu_seconds"] = process_cpu_seconds() - c0;
+  cv::setNumThreads(cv_threads);
   const cv::Mat x_test = feature_matrix(test, features);
   forest::ConfusionMatrix cv_m(C);
   for (int i = 0; i < x_test.rows; ++i) cv_m.add(test.label[i], static_cast<int>(std::lround(rt->predict(x_test.row(i)))));
@@ -135,6 +158,8 @@ nlohmann::json run_rdf_benchmark(const RdfBenchmarkSettings& b) {
   std::filesystem::remove(cv_path);
   r["train_time_ratio_opencv_over_ours_one_core"] =
       r["opencv_train_seconds"].get<double>() / r["ours_train_seconds_one_core"].get<double>();
+  r["train_cpu_time_ratio_opencv_over_ours_one_core"] =
+      r["opencv_train_cpu_seconds"].get<double>() / r["ours_train_cpu_seconds_one_core"].get<double>();
   r["train_time_ratio_opencv_with_matrix_over_ours_one_core"] =
       (r["opencv_train_seconds"].get<double>() + r["opencv_feature_matrix_seconds"].get<double>()) /
       r["ours_train_seconds_one_core"].get<double>();
@@ -207,9 +232,22 @@ std::string rdf_benchmark_table(const nlohmann::json& r) {
                               r["train_pixels"].get<std::size_t>(), r["test_pixels"].get<std::size_t>(),
                               r["settings"]["trees"].get<int>(), r["settings"]["max_depth"].get<int>(),
                               r["settings"]["features"].get<int>());
+  const auto& st = r["settings"];
+  o += fmt::format("  handforge: {} random features drawn per node x {} thresholds from node responses, splits scored on\n"
+                   "             at most {} random samples of a node (0: all), all samples partitioned; one thread\n",
+                   st["features"].get<int>(), st["ours_candidate_thresholds"].get<int>(), st["ours_max_scoring_samples"].get<int>());
+  o += fmt::format("  RTrees:    a precomputed matrix of {} random features of the same family, all active per node\n"
+                   "             (exact best threshold per feature on all node samples), no surrogates; one thread\n",
+                   st["features"].get<int>());
+  o += fmt::format("  both:      the same pixels, depth {}, {} tree(s), nodes below {} samples become leaves\n",
+                   st["max_depth"].get<int>(), st["trees"].get<int>(), st["min_samples_to_split"].get<int>());
+  o += fmt::format("  load average (1 min) at the start: {:.2f} on {} core(s)\n\n", r["load_average_1min_at_start"].get<double>(),
+                   st["threads_available"].get<int>());
   o += fmt::format("  {:<34} {:>14} {:>14}\n", "", "handforge", "cv::ml::RTrees");
   o += fmt::format("  {:<34} {:>14.2f} {:>14.2f}\n", "train seconds (one core)", r["ours_train_seconds_one_core"].get<double>(),
                    r["opencv_train_seconds"].get<double>());
+  o += fmt::format("  {:<34} {:>14.2f} {:>14.2f}\n", "train CPU seconds (one core)", r["ours_train_cpu_seconds_one_core"].get<double>(),
+                   r["opencv_train_cpu_seconds"].get<double>());
   o += fmt::format("  {:<34} {:>14.2f} {:>14.2f}\n", "  + feature matrix seconds", 0.0, r["opencv_feature_matrix_seconds"].get<double>());
   o += fmt::format("  {:<34} {:>14.2f} {:>14}\n", "train seconds (all cores)", r["ours_train_seconds_all_cores"].get<double>(), "-");
   o += fmt::format("  {:<34} {:>13.1f}% {:>13.1f}%\n", "mean per-class accuracy",
@@ -221,7 +259,8 @@ std::string rdf_benchmark_table(const nlohmann::json& r) {
                    r["opencv_model_file_bytes"].get<std::size_t>());
   o += fmt::format("  {:<34} {:>14} {:>14}\n", "heap bytes after load", r["ours_load_heap_bytes"].get<std::int64_t>(),
                    r["opencv_load_heap_bytes"].get<std::int64_t>());
-  o += fmt::format("\n  training-time ratio OpenCV / ours (one core): {:.1f}x ({:.1f}x with the feature matrix)\n",
+  o += fmt::format("\n  training-time ratio OpenCV / ours (one core): {:.1f}x in CPU time; wall {:.1f}x ({:.1f}x with the feature matrix)\n",
+                   r["train_cpu_time_ratio_opencv_over_ours_one_core"].get<double>(),
                    r["train_time_ratio_opencv_over_ours_one_core"].get<double>(),
                    r["train_time_ratio_opencv_with_matrix_over_ours_one_core"].get<double>());
   o += fmt::format("  inference: {:.3g} pixel-tree evaluations per second on one core\n",

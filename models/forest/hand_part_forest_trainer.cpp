@@ -16,6 +16,7 @@ TreeTrainerSettings tree_trainer_settings(const RdfSettings& s) {
   t.stop.min_gain = s.min_gain_bits;
   t.candidate_features = s.candidate_features;
   t.candidate_thresholds = s.candidate_thresholds;
+  t.max_scoring_samples = static_cast<std::uint32_t>(s.max_scoring_samples);
   t.seed = s.seed;
   return t;
 }

@@ -3,6 +3,7 @@
 // features, class histograms, (optionally class-weighted) Shannon information gain.
 #include "models/forest/class_histogram.hpp"
 #include "models/forest/depth_difference_feature.hpp"
+#include "models/forest/depth_probe_block.hpp"
 #include "models/forest/information_gain.hpp"
 #include "models/forest/pixel_training_set.hpp"
 
@@ -25,6 +26,18 @@ class HandPartTrainingContext {
   float response(const Feature& f, std::uint32_t s) const {
     return depth_difference_at_scale_mm(f, set_.images[set_.image_of[s]], set_.x_px[s], set_.y_px[s], offset_scale_[s]);
   }
+  // Block evaluation (BlockResponses), the trainer's inner loop: a block of samples is laid out
+  // once (depth_probe_block.hpp) and every candidate feature is evaluated on it in one loop.
+  using SampleBlock = DepthProbeBlock;
+  void load_block(const std::uint32_t* samples, std::size_t count, SampleBlock& block) const {
+    block.clear();
+    block.reserve(count);
+    for (std::size_t i = 0; i < count; ++i) {
+      const std::uint32_t s = samples[i];
+      block.push(set_.images[set_.image_of[s]], set_.x_px[s], set_.y_px[s]);
+    }
+  }
+  void responses(const Feature& f, const SampleBlock& block, float* out) const { depth_differences(f, block, out); }
   Statistics empty_statistics() const { return {}; }
   void accumulate(Statistics& h, std::uint32_t s) const { h.add(set_.label[s]); }
   double gain(const Statistics& parent, const Statistics& left, const Statistics& right) const {

@@ -20,7 +20,9 @@ ProbeImage::ProbeImage(const DepthImage& depth, std::span<const std::uint8_t> ma
       }
   if (x1 < 0) return;  // nothing kept: every probe reads background
   x0_ = x0, y0_ = y0, width_ = x1 - x0 + 1, height_ = y1 - y0 + 1;
-  depth_mm_.assign(static_cast<std::size_t>(width_) * height_, background_mm_);
+  // One element past the crop, so that a 32-bit gather of the last pixel stays inside
+  // (depth_probe_block.cpp).
+  depth_mm_.assign(static_cast<std::size_t>(width_) * height_ + 1, background_mm_);
   const float max_mm = static_cast<float>(background_mm_) - 1.0f;
   for (int y = y0; y <= y1; ++y)
     for (int x = x0; x <= x1; ++x)

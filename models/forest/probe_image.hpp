@@ -30,6 +30,8 @@ class ProbeImage {
   int crop_y0() const { return y0_; }
   int crop_width() const { return width_; }
   int crop_height() const { return height_; }
+  // The crop, row-major, crop_width() × crop_height() (null when nothing was kept).
+  const std::uint16_t* crop_data() const { return depth_mm_.empty() ? nullptr : depth_mm_.data(); }
   std::size_t memory_bytes() const { return depth_mm_.size() * sizeof(std::uint16_t); }
 
  private:

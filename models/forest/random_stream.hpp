@@ -9,7 +9,8 @@
 namespace hf::forest {
 
 // What a stream is used for; part of the derived seed so that streams never overlap.
-enum class StreamPurpose : std::uint64_t { kBagging = 1, kPixelSampling = 2, kNodeCandidates = 3, kInference = 4 };
+enum class StreamPurpose : std::uint64_t { kBagging = 1, kPixelSampling = 2, kNodeCandidates = 3, kInference = 4,
+                                          kNodeSubsample = 5 };
 
 class RandomStream {
  public:

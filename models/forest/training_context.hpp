@@ -46,4 +46,17 @@ concept TrainingContext = requires(const C& c, RandomStream& rng, const typename
   { c.impurity(cs) } -> std::convertible_to<double>;
 };
 
+// Optional: a context may evaluate features on blocks of samples. The trainer lays a block of a
+// node's samples out once (load_block) and then evaluates every candidate feature on the whole
+// block in one call (responses, writing sample i's response to out[i]), so that the inner loop
+// runs inside the context over a layout it chose (e.g. structure of arrays for SIMD probes). It
+// must return exactly what response() returns.
+template <typename C>
+concept BlockResponses = requires(const C& c, const typename C::Feature& f, const std::uint32_t* samples,
+                                  std::size_t count, typename C::SampleBlock& block,
+                                  const typename C::SampleBlock& loaded, float* out) {
+  { c.load_block(samples, count, block) };
+  { c.responses(f, loaded, out) };
+};
+
 }  // namespace hf::forest

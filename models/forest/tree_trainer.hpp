@@ -5,20 +5,22 @@
 //   1. every open node either stops (TerminationRule) or draws its candidates: `candidate_features`
 //      features from the node's own random stream (seed, tree, node id), and per feature up to
 //      `candidate_thresholds` thresholds taken from the responses of randomly chosen node samples;
-//   2. each node's samples are cut into jobs of at most `chunk_samples` samples; a job evaluates all
-//      the node's candidates on its samples (sample-major, so one pixel's probes stay in cache) and
-//      bins each response between that candidate's sorted thresholds into Statistics. All jobs of a
-//      batch run in one OpenMP loop (parallel over nodes and samples); the bins of a (node,
-//      candidate) pair are merged in chunk order, in parallel over pairs;
-//   3. prefix/suffix merges of the bins give the left/right statistics of every threshold; the best
-//      gain wins (ties: lowest candidate, then lowest threshold), and the TerminationRule accepts
-//      the split or turns the node into a leaf;
-//   4. accepted nodes partition their sample range stably (parallel over nodes) and open two
+//      a node with more than `max_scoring_samples` samples scores its candidates on that many of
+//      them, drawn from its own stream (Shotton et al. 2011; Criminisi et al. 2012);
+//   2. jobs of one node and a block of its candidates (several blocks per node near the root, one
+//      per node deep down; all in one OpenMP loop) evaluate each candidate on blocks of
+//      `chunk_samples` scoring samples into a response buffer, then bin the responses between the
+//      candidate's sorted thresholds into its own Statistics, each in a tight loop;
+//   3. prefix merges and parent-minus-left (or suffix merges) of the bins give the left/right
+//      statistics of every threshold; the best gain wins (ties: lowest candidate, then lowest
+//      threshold), and the TerminationRule accepts the split or turns the node into a leaf;
+//   4. accepted nodes partition all their samples stably (parallel over nodes) and open two
 //      children at the next depth.
-// Random draws depend only on (seed, tree, node id) and sums are merged in a fixed order, so the
-// tree is the same on any number of threads. Working memory is the sample index array (twice), the
-// bins of one batch (bounded by `max_jobs_per_batch`) and the statistics of one level; it is
-// reported in TrainedTree::peak_working_bytes.
+// Random draws depend only on (seed, tree, node id), each (node, candidate) pair is counted by one
+// job in sample order, and integer statistics merge exactly, so the tree is the same on any number
+// of threads. Working memory is the sample index array (twice), the scoring subsets of one level,
+// the bins of one batch (bounded by `max_bins_per_batch`), one response buffer per thread and the
+// statistics of one level; it is reported in TrainedTree::peak_working_bytes.
 #include "datasets/progress.hpp"
 #include "models/forest/random_stream.hpp"
 #include "models/forest/termination_rule.hpp"
@@ -28,6 +30,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <limits>
+#include <omp.h>
 #include <vector>
 
 namespace hf::forest {
@@ -36,7 +39,13 @@ struct TreeTrainerSettings {
   TerminationRule stop;
   int candidate_features = 200;   // features drawn per node
   int candidate_thresholds = 10;  // thresholds tried per feature
-  std::uint32_t chunk_samples = 4096;
+  // Samples a node scores its candidates on (0: all of them); larger nodes score a random subset
+  // of this size and then partition all their samples by the winning split.
+  std::uint32_t max_scoring_samples = 0;
+  std::uint32_t chunk_samples = 1024;  // samples per response block (a few images' worth)
+  // Sample-candidate evaluations a job aims at: a node with more work is cut into several
+  // candidate blocks, so that the top levels (one or few nodes) keep every thread busy.
+  std::uint64_t evaluations_per_job = std::uint64_t{1} << 17;
   std::size_t max_jobs_per_batch = 4096;
   std::size_t max_bins_per_batch = std::size_t{1} << 18;  // bounds the bin memory of one batch
   std::uint64_t seed = 0;
@@ -60,6 +69,11 @@ struct TrainedTree {
 
 namespace detail {
 
+// Loops with less work than this (sample evaluations or so) run on the calling thread: a parallel
+// region costs a barrier, which on a loaded machine can wait a whole scheduler time slice. Which
+// thread runs what never changes the result.
+inline constexpr std::size_t kParallelWork = std::size_t{1} << 15;
+
 template <typename Feature, typename Stats>
 struct OpenNode {
   NodeRef parent = -1;  // split node whose child this is (-1: the root)
@@ -76,10 +90,49 @@ struct Candidate {
 };
 
 struct Job {
-  std::uint32_t pair = 0;         // index into the batch's (node, candidate) pairs
-  std::uint32_t begin = 0, end = 0;
-  std::size_t bins_offset = 0;    // first bin of this job in the batch buffer
+  std::uint32_t pair = 0;         // the node's index among the level's splitting nodes
+  std::uint32_t begin = 0, end = 0;  // its block of candidates
+  std::size_t bins_offset = 0;    // the node's first bin in the batch buffer
 };
+
+template <typename C>
+struct BlockType {
+  using type = int;  // unused placeholder for contexts without BlockResponses
+};
+template <BlockResponses C>
+struct BlockType<C> {
+  using type = typename C::SampleBlock;
+};
+template <typename C>
+using BlockOf = typename BlockType<C>::type;
+
+// Calls add(i, bin) for i < count, bin = the number of `thresholds` (ascending) <= r[i]: threshold
+// q sends bins 0..q to the left. Counted without branches (a binary search over a dozen
+// thresholds mispredicts on almost every sample), four responses at a time against one threshold
+// in 4-float vectors (GCC/Clang vector extensions; SSE on x86-64).
+using Float4 = float __attribute__((vector_size(16)));
+using Int4 = std::int32_t __attribute__((vector_size(16)));
+template <typename Add>
+inline void bin_responses(const float* r, std::uint32_t count, const std::vector<float>& thresholds, Add&& add) {
+  const std::size_t nt = thresholds.size();
+  const float* t = thresholds.data();
+  std::uint32_t i = 0;
+  for (; i + 4 <= count; i += 4) {
+    Float4 v;
+    __builtin_memcpy(&v, r + i, sizeof v);
+    Int4 bins = {0, 0, 0, 0};
+    for (std::size_t q = 0; q < nt; ++q) bins -= (Float4{t[q], t[q], t[q], t[q]} <= v);  // true is -1
+    add(i, static_cast<std::uint32_t>(bins[0]));
+    add(i + 1, static_cast<std::uint32_t>(bins[1]));
+    add(i + 2, static_cast<std::uint32_t>(bins[2]));
+    add(i + 3, static_cast<std::uint32_t>(bins[3]));
+  }
+  for (; i < count; ++i) {
+    std::uint32_t bin = 0;
+    for (std::size_t q = 0; q < nt; ++q) bin += t[q] <= r[i];
+    add(i, bin);
+  }
+}
 
 struct BestSplit {
   double gain = -std::numeric_limits<double>::infinity();
@@ -98,6 +151,7 @@ TrainedTree<typename C::Feature, typename C::Statistics> train_tree(const C& ctx
   using Feature = typename C::Feature;
   using Stats = typename C::Statistics;
   using Open = detail::OpenNode<Feature, Stats>;
+  using detail::kParallelWork;
   TrainedTree<Feature, Stats> out;
   auto& table = out.table;
   std::vector<std::uint32_t> scratch(samples.size());
@@ -135,7 +189,7 @@ TrainedTree<typename C::Feature, typename C::Statistics> train_tree(const C& ctx
       if (!settings.stop.stop_before_split(depth, frontier[i].end - frontier[i].begin) && ctx.impurity(frontier[i].stats) > 0)
         splitting.push_back(i);
     std::vector<std::vector<detail::Candidate<Feature>>> candidates(splitting.size());
-#pragma omp parallel for schedule(dynamic)
+#pragma omp parallel for schedule(dynamic) if (splitting.size() * static_cast<std::size_t>(K * T) >= kParallelWork)
     for (int si = 0; si < static_cast<int>(splitting.size()); ++si) {
       const Open& n = frontier[splitting[si]];
       RandomStream rng = RandomStream::derive(settings.seed, tree_index, StreamPurpose::kNodeCandidates, n.id);
@@ -151,11 +205,54 @@ TrainedTree<typename C::Feature, typename C::Statistics> train_tree(const C& ctx
       }
     }
 
-    // 2-3. Score all (node, candidate) pairs, in batches of whole nodes of bounded memory. A job is
-    // one chunk of one node's samples and evaluates every candidate of the node on it, sample by
-    // sample: the K features of one pixel probe the same neighbourhood of the same image, which
-    // stays in cache, whereas one candidate at a time over the node walks every image K times.
-    // Bins of candidate k of node si start at bin_offset[si][k] within each job's block.
+    // Scoring samples per node: all of them, or at large nodes at most max_scoring_samples drawn
+    // without replacement from the node's own stream (Knuth's selection sampling, Algorithm S,
+    // which keeps them in sample order, i.e. grouped by image). Shotton et al. (CVPR 2011, Sec. 3)
+    // and Criminisi et al. (2012, Sec. 2.3) score splits on such a subset and then partition all
+    // samples by the winner; the gain is taken on the subset's own statistics.
+    const std::uint32_t M = settings.max_scoring_samples;
+    std::vector<const std::uint32_t*> score_ptr(splitting.size());
+    std::vector<std::uint32_t> score_n(splitting.size());
+    std::vector<std::size_t> subsample_at(splitting.size(), 0);
+    std::size_t subsample_total = 0;
+    for (std::size_t si = 0; si < splitting.size(); ++si) {
+      const Open& n = frontier[splitting[si]];
+      const std::uint32_t count = n.end - n.begin;
+      score_n[si] = (M > 0 && count > M) ? M : count;
+      subsample_at[si] = subsample_total;
+      if (score_n[si] < count) subsample_total += score_n[si];
+    }
+    std::vector<std::uint32_t> subsample(subsample_total);
+    std::vector<Stats> score_stats(splitting.size());
+#pragma omp parallel for schedule(dynamic) if (subsample_total >= kParallelWork)
+    for (int si = 0; si < static_cast<int>(splitting.size()); ++si) {
+      const Open& n = frontier[splitting[si]];
+      const std::uint32_t count = n.end - n.begin, m = score_n[si];
+      if (m == count) {
+        score_ptr[si] = samples.data() + n.begin;
+        score_stats[si] = n.stats;
+        continue;
+      }
+      RandomStream rng = RandomStream::derive(settings.seed, tree_index, StreamPurpose::kNodeSubsample, n.id);
+      std::uint32_t* dst = subsample.data() + subsample_at[si];
+      std::uint32_t taken = 0;
+      for (std::uint32_t i = 0; i < count && taken < m; ++i)
+        if (rng.below(count - i) < m - taken) dst[taken++] = samples[n.begin + i];
+      score_ptr[si] = dst;
+      score_stats[si] = ctx.empty_statistics();
+      for (std::uint32_t i = 0; i < m; ++i) ctx.accumulate(score_stats[si], dst[i]);
+    }
+
+    // 2-3. Score all (node, candidate) pairs, in batches of whole nodes of bounded bin memory. A job
+    // is one node and a block of its candidates, over all the node's scoring samples; it owns the
+    // bins of its candidates, so no merging is needed and the counts do not depend on the thread
+    // that ran the job. Large nodes are cut into several candidate blocks (parallel over the
+    // features of a node near the root), small nodes make one job each (parallel over nodes deep
+    // down). Within a job the samples are taken in blocks of chunk_samples, which run in image
+    // order (a block covers a few images, whose probes stay in cache); per candidate, one tight loop
+    // evaluates it on the block into a response buffer (inside the context when it offers
+    // BatchResponses), and a second bins the responses between the sorted thresholds into the
+    // candidate's few Statistics, which stay in L1.
     std::vector<std::vector<std::uint32_t>> bin_offset(splitting.size());
     std::vector<std::size_t> node_bins(splitting.size());
     for (std::size_t si = 0; si < splitting.size(); ++si) {
@@ -166,72 +263,84 @@ TrainedTree<typename C::Feature, typename C::Statistics> train_tree(const C& ctx
       bin_offset[si][K] = o;
       node_bins[si] = o;
     }
+    const std::uint32_t chunk = std::max<std::uint32_t>(1, settings.chunk_samples);
     std::vector<detail::BestSplit> best(splitting.size());
     std::size_t node_begin = 0;
     while (node_begin < splitting.size()) {
-      std::vector<detail::Job> jobs;            // Job::pair holds the node's index in `splitting`
-      std::vector<std::size_t> node_first_job;  // per node of the batch, plus one past the end
+      std::vector<detail::Job> jobs;          // Job::pair: node index in `splitting`; begin/end: candidates
+      std::vector<std::size_t> node_base;     // per node of the batch: its first bin in the batch buffer
       std::size_t bins_needed = 0, node_end = node_begin;
       while (node_end < splitting.size() &&
              (jobs.empty() || (jobs.size() < settings.max_jobs_per_batch && bins_needed < settings.max_bins_per_batch))) {
-        const Open& n = frontier[splitting[node_end]];
-        node_first_job.push_back(jobs.size());
-        for (std::uint32_t b = n.begin; b < n.end; b += settings.chunk_samples) {
-          jobs.push_back({static_cast<std::uint32_t>(node_end), b, std::min(n.end, b + settings.chunk_samples), bins_needed});
-          bins_needed += node_bins[node_end];
-        }
+        const std::uint64_t work = static_cast<std::uint64_t>(score_n[node_end]) * static_cast<std::uint64_t>(K);
+        const std::uint64_t blocks =
+            std::clamp<std::uint64_t>((work + settings.evaluations_per_job - 1) / std::max<std::uint64_t>(1, settings.evaluations_per_job),
+                                      1, static_cast<std::uint64_t>(K));
+        const std::uint32_t per_block = static_cast<std::uint32_t>((K + blocks - 1) / blocks);
+        for (std::uint32_t k0 = 0; k0 < static_cast<std::uint32_t>(K); k0 += per_block)
+          jobs.push_back({static_cast<std::uint32_t>(node_end), k0, std::min<std::uint32_t>(K, k0 + per_block), bins_needed});
+        node_base.push_back(bins_needed);
+        bins_needed += node_bins[node_end];
         ++node_end;
       }
-      node_first_job.push_back(jobs.size());
       if (bins.size() < bins_needed) bins.resize(bins_needed, ctx.empty_statistics());
-      out.peak_working_bytes = std::max(out.peak_working_bytes, bins.size() * sizeof(Stats));
+      std::uint64_t batch_work = 0;
+      for (std::size_t si = node_begin; si < node_end; ++si) batch_work += static_cast<std::uint64_t>(score_n[si]) * K;
 
-#pragma omp parallel for schedule(dynamic)
-      for (std::size_t j = 0; j < jobs.size(); ++j) {
-        const detail::Job& job = jobs[j];
-        const auto& cands = candidates[job.pair];
-        const std::uint32_t* offsets = bin_offset[job.pair].data();
-        Stats* b = bins.data() + job.bins_offset;
-        for (std::size_t k = 0; k < node_bins[job.pair]; ++k) b[k].clear();
-        for (std::uint32_t i = job.begin; i < job.end; ++i) {
-          const std::uint32_t s = samples[i];
-          for (int k = 0; k < K; ++k) {
-            const auto& cand = cands[k];
-            const float r = ctx.response(cand.feature, s);
-            // bin = number of thresholds <= r; threshold k sends bins 0..k to the left. Counted without
-            // branches: a binary search over a dozen thresholds mispredicts on almost every sample.
-            std::uint32_t bin = 0;
-            for (const float t : cand.thresholds) bin += t <= r;
-            ctx.accumulate(b[offsets[k] + bin], s);
+      std::size_t response_bytes = 0;
+#pragma omp parallel reduction(max : response_bytes) if (batch_work >= kParallelWork)
+      {
+        std::vector<float> responses(chunk);  // per thread: one candidate's responses on one block
+        [[maybe_unused]] detail::BlockOf<C> block;
+        response_bytes = responses.size() * sizeof(float);
+#pragma omp for schedule(dynamic)
+        for (std::size_t j = 0; j < jobs.size(); ++j) {
+          const detail::Job& job = jobs[j];
+          const std::size_t si = job.pair;
+          const auto& cands = candidates[si];
+          const std::uint32_t* offsets = bin_offset[si].data();
+          const std::uint32_t k0 = job.begin, k1 = job.end;
+          Stats* b = bins.data() + job.bins_offset;
+          for (std::uint32_t q = offsets[k0]; q < offsets[k1]; ++q) b[q].clear();
+          const std::uint32_t* pts = score_ptr[si];
+          const std::uint32_t m = score_n[si];
+          float* resp = responses.data();
+          for (std::uint32_t c0 = 0; c0 < m; c0 += chunk) {
+            const std::uint32_t len = std::min(chunk, m - c0);
+            if constexpr (BlockResponses<C>) ctx.load_block(pts + c0, len, block);
+            for (std::uint32_t k = k0; k < k1; ++k) {
+              if constexpr (BlockResponses<C>)
+                ctx.responses(cands[k].feature, block, resp);
+              else
+                for (std::uint32_t i = 0; i < len; ++i) resp[i] = ctx.response(cands[k].feature, pts[c0 + i]);
+              detail::bin_responses(resp, len, cands[k].thresholds, [&](std::uint32_t i, std::uint32_t bin) {
+                ctx.accumulate(b[offsets[k] + bin], pts[c0 + i]);
+              });
+            }
           }
         }
+        if constexpr (requires { block.memory_bytes(); }) response_bytes += block.memory_bytes();
       }
+      out.peak_working_bytes =
+          std::max(out.peak_working_bytes, bins.size() * sizeof(Stats) + subsample.size() * sizeof(std::uint32_t) +
+                                               static_cast<std::size_t>(omp_get_max_threads()) * response_bytes);
 
       // Threshold sweep per pair: left grows bin by bin; right is the parent minus left when the
       // statistics can subtract exactly (integer counts), else a suffix merge.
       constexpr bool kSubtract = requires(Stats a, const Stats& o) { a.subtract(o); };
       const std::size_t pairs = (node_end - node_begin) * static_cast<std::size_t>(K);
       std::vector<detail::BestSplit> pair_best(pairs);
-#pragma omp parallel
+#pragma omp parallel if (pairs * static_cast<std::size_t>(T) >= kParallelWork / 16)
       {
-        std::vector<Stats> merged, suffix;  // per thread, reused across pairs
+        std::vector<Stats> suffix;  // per thread, reused across pairs
 #pragma omp for schedule(dynamic, 16)
         for (std::size_t p = 0; p < pairs; ++p) {
           const std::size_t si = node_begin + p / K;
           const int k = static_cast<int>(p % K);
-          const Open& n = frontier[splitting[si]];
+          const Stats& parent = score_stats[si];
           const auto& cand = candidates[si][k];
           const std::size_t nb = cand.thresholds.size() + 1;
-          const std::size_t j0 = node_first_job[si - node_begin], j1 = node_first_job[si - node_begin + 1];
-          const Stats* bin = bins.data() + jobs[j0].bins_offset + bin_offset[si][k];
-          if (j1 - j0 > 1) {  // several chunks: merge their bins in chunk order
-            merged.assign(bin, bin + nb);
-            for (std::size_t j = j0 + 1; j < j1; ++j) {
-              const Stats* src = bins.data() + jobs[j].bins_offset + bin_offset[si][k];
-              for (std::size_t q = 0; q < nb; ++q) merged[q].merge(src[q]);
-            }
-            bin = merged.data();
-          }
+          const Stats* bin = bins.data() + node_base[si - node_begin] + bin_offset[si][k];
           if constexpr (!kSubtract) {
             suffix.assign(nb, ctx.empty_statistics());
             for (std::size_t q = nb - 1; q-- > 0;) {
@@ -239,7 +348,7 @@ TrainedTree<typename C::Feature, typename C::Statistics> train_tree(const C& ctx
               suffix[q].merge(bin[q + 1]);
             }
           }
-          Stats left = ctx.empty_statistics(), right = n.stats;
+          Stats left = ctx.empty_statistics(), right = parent;
           detail::BestSplit& pb = pair_best[p];
           for (std::size_t q = 0; q + 1 < nb; ++q) {
             left.merge(bin[q]);
@@ -249,7 +358,7 @@ TrainedTree<typename C::Feature, typename C::Statistics> train_tree(const C& ctx
             if constexpr (!kSubtract) r = &suffix[q];
             const std::uint64_t nl = left.sample_count(), nr = r->sample_count();
             if (nl == 0 || nr == 0) continue;
-            const double g = ctx.gain(n.stats, left, *r);
+            const double g = ctx.gain(parent, left, *r);
             if (g > pb.gain) pb = {g, k, cand.thresholds[q], nl, nr};
           }
         }
@@ -259,6 +368,18 @@ TrainedTree<typename C::Feature, typename C::Statistics> train_tree(const C& ctx
         if (pair_best[p].gain > nb.gain) nb = pair_best[p];  // strict: the lower candidate wins ties
       }
       node_begin = node_end;
+    }
+    // A subsampled node's winner sends an unknown share of all its samples left: count it.
+#pragma omp parallel for schedule(dynamic) if (subsample_total > 0)
+    for (int si = 0; si < static_cast<int>(splitting.size()); ++si) {
+      const Open& n = frontier[splitting[si]];
+      detail::BestSplit& b = best[si];
+      if (b.candidate < 0 || score_n[si] == n.end - n.begin) continue;
+      const Feature& f = candidates[si][b.candidate].feature;
+      std::uint64_t left = 0;
+      for (std::uint32_t k = n.begin; k < n.end; ++k) left += ctx.response(f, samples[k]) < b.threshold;
+      b.left = left;
+      b.right = (n.end - n.begin) - left;
     }
 
     // 4. Split or stop; partition accepted nodes and open their children.
@@ -292,7 +413,7 @@ TrainedTree<typename C::Feature, typename C::Statistics> train_tree(const C& ctx
       next.push_back(std::move(l));
       next.push_back(std::move(r));
     }
-#pragma omp parallel for schedule(dynamic)
+#pragma omp parallel for schedule(dynamic) if (level.samples >= kParallelWork)
     for (std::size_t i = 0; i < frontier.size(); ++i) {
       if (split_index[i] < 0) continue;
       const Open& n = frontier[i];
@@ -306,7 +427,7 @@ TrainedTree<typename C::Feature, typename C::Statistics> train_tree(const C& ctx
       std::copy(scratch.begin() + n.begin, scratch.begin() + n.end, samples.begin() + n.begin);
     }
     // Child statistics, accumulated in sample order (parallel over children).
-#pragma omp parallel for schedule(dynamic)
+#pragma omp parallel for schedule(dynamic) if (level.samples >= kParallelWork)
     for (std::size_t c = 0; c < next.size(); ++c)
       for (std::uint32_t k = next[c].begin; k < next[c].end; ++k) ctx.accumulate(next[c].stats, samples[k]);
 

@@ -2,10 +2,12 @@
 #include "datasets/dataset_pack.hpp"
 #include "datasets/error.hpp"
 #include "models/forest/confusion_matrix.hpp"
+#include "models/forest/depth_probe_block.hpp"
 #include "models/forest/frame_labelling.hpp"
 #include "models/forest/hand_part_forest_trainer.hpp"
 #include "toy_hand_pack.hpp"
 
+#include <bit>
 #include <cmath>
 #include <gtest/gtest.h>
 #include <omp.h>
@@ -86,6 +88,70 @@ TEST(DepthDifferenceFeature, UnaryFractionZeroesTheSecondOffset) {
   f.u_dx_px_m = 1.0f;  // 2 px at 0.5 m
   EXPECT_FLOAT_EQ(depth_difference_mm(f, im, 2, 0, 500.0f), 40.0f);
   EXPECT_FLOAT_EQ(depth_difference_mm(f, im, 0, 0, 500.0f), 0.0f);
+}
+
+TEST(DepthProbeBlock, VectorProbesEqualTheScalarFeatureBitForBit) {
+  // A real training set (toy frames: crops of several sizes, probes inside, on the crop border and
+  // far off it), blocks of 37 pixels (two full 16-lane steps and a scalar tail), features of every
+  // radius including unary ones and offsets that land exactly on pixel boundaries.
+  const ToyPacks packs;
+  const DatasetPack train(packs.train);
+  RdfSettings s = toy_settings();
+  s.pixels_per_image = 40;
+  const PixelTrainingSet set = build_pixel_training_set(train, s.pixel_sampling(), s.seed);
+  ASSERT_GT(set.sample_count(), 200u);
+  RandomStream rng(3);
+  std::vector<DepthDifferenceFeature> features;
+  for (int i = 0; i < 60; ++i) features.push_back(draw_depth_difference_feature(rng, i < 30 ? 8.0 : 200.0, 0.5));
+  features.push_back({0.5f, -0.5f, 0.0f, 0.0f});
+  features.push_back({0.0f, 0.0f, 0.0f, 0.0f});
+  std::size_t compared = 0, off_crop = 0;
+  for (std::size_t b0 = 0; b0 + 37 <= set.sample_count(); b0 += 37) {
+    DepthProbeBlock block;
+    for (std::size_t k = b0; k < b0 + 37; ++k) block.push(set.images[set.image_of[k]], set.x_px[k], set.y_px[k]);
+    std::vector<float> vec(37), ref(37);
+    for (const auto& f : features) {
+      depth_differences(f, block, vec.data());
+      depth_differences_portable(f, block, ref.data());
+      for (std::size_t i = 0; i < 37; ++i) {
+        const std::size_t k = b0 + i;
+        const ProbeImage& im = set.images[set.image_of[k]];
+        const float want = depth_difference_mm(f, im, set.x_px[k], set.y_px[k], im.at(set.x_px[k], set.y_px[k]));
+        ASSERT_EQ(std::bit_cast<std::uint32_t>(vec[i]), std::bit_cast<std::uint32_t>(want)) << "sample " << k;
+        ASSERT_EQ(std::bit_cast<std::uint32_t>(ref[i]), std::bit_cast<std::uint32_t>(want)) << "sample " << k;
+        off_crop += want <= -5000.0f || want >= 5000.0f;
+        ++compared;
+      }
+    }
+  }
+  EXPECT_GT(compared, 10000u);
+  EXPECT_GT(off_crop, 100u);  // the far probes did leave the crops
+}
+
+TEST(HandPartForest, SubsampledSplitScoringLearnsTheToyPartsOnAnyThreadCount) {
+  const ToyPacks packs;
+  const DatasetPack train(packs.train);
+  RdfSettings s = toy_settings();
+  s.max_scoring_samples = 500;  // the root has 3,600 samples: the top levels score on subsets
+  const PixelTrainingSet set = build_pixel_training_set(train, s.pixel_sampling(), s.seed);
+  const int saved = omp_get_max_threads();
+  omp_set_num_threads(1);
+  RdfTrainingReport report;
+  const HandPartForest one = train_hand_part_forest(set, s, &report);
+  omp_set_num_threads(2);
+  const HandPartForest two = train_hand_part_forest(set, s);
+  omp_set_num_threads(saved);
+  EXPECT_TRUE(one == two);
+  s.max_scoring_samples = 0;
+  EXPECT_FALSE(train_hand_part_forest(set, s) == one);  // the subsets did change the splits
+  // The forest still labels its training pixels.
+  std::vector<float> p(one.class_count());
+  ConfusionMatrix m(one.class_count());
+  for (std::size_t k = 0; k < set.sample_count(); ++k) {
+    one.posterior(set.images[set.image_of[k]], set.x_px[k], set.y_px[k], p.data());
+    m.add(set.label[k], HandPartForest::argmax(p.data(), one.class_count()));
+  }
+  EXPECT_GE(m.mean_class_accuracy(), 0.97);
 }
 
 TEST(HandPartForest, LearnsToyPartsFromDepthDifferences) {

@@ -85,6 +85,21 @@ struct SuffixOnlyPointContext : PointContext {
   double impurity(const Statistics& s) const { return shannon_entropy_bits(s.h, classes); }
 };
 static_assert(TrainingContext<SuffixOnlyPointContext>);
+// The same problem evaluated through BlockResponses (blocks of samples, one call per feature).
+struct BlockPointContext : PointContext {
+  struct SampleBlock {
+    std::vector<float> x, y;
+  };
+  void load_block(const std::uint32_t* samples, std::size_t count, SampleBlock& b) const {
+    b.x.clear(), b.y.clear();
+    for (std::size_t i = 0; i < count; ++i) b.x.push_back(x[samples[i]]), b.y.push_back(y[samples[i]]);
+  }
+  void responses(const Feature& f, const SampleBlock& b, float* out) const {
+    for (std::size_t i = 0; i < b.x.size(); ++i) out[i] = f.a * b.x[i] + f.b * b.y[i];
+  }
+};
+static_assert(BlockResponses<BlockPointContext>);
+static_assert(!BlockResponses<PointContext>);
 }  // namespace
 
 TEST(ClassHistogram, SubtractUndoesMerge) {
@@ -168,7 +183,7 @@ TEST(TreeTrainer, SameSeedSameTreeOnAnyThreadCount) {
   TreeTrainerSettings s;
   s.stop.max_depth = 12;
   s.candidate_features = 30;
-  s.chunk_samples = 512;  // many jobs per pair, so that chunk merging is exercised
+  s.chunk_samples = 512;  // several blocks per node, and several candidate blocks per job batch
   s.max_jobs_per_batch = 64;
   s.seed = 11;
   const int saved = omp_get_max_threads();
@@ -184,6 +199,67 @@ TEST(TreeTrainer, SameSeedSameTreeOnAnyThreadCount) {
   // A different seed or tree index gives a different tree.
   s.seed = 12;
   EXPECT_FALSE(train_tree(c, all_samples(c.x.size()), s, 4).table == tables[0]);
+}
+
+}  // namespace hf::forest
+
+namespace hf::forest {
+
+TEST(TreeTrainer, BlockResponsesGrowTheSameTree) {
+  PointContext c =
+      grid_points(9000, [](float x, float y) { return static_cast<int>(6 * std::hypot(x - 0.5f, y - 0.4f)) % 3; }, 3, false);
+  BlockPointContext cb;
+  static_cast<PointContext&>(cb) = c;
+  TreeTrainerSettings s;
+  s.stop.max_depth = 10;
+  s.candidate_features = 16;
+  s.chunk_samples = 333;  // blocks that end mid-node
+  s.seed = 9;
+  const auto plain = train_tree(c, all_samples(c.x.size()), s, 1);
+  const auto blocked = train_tree(cb, all_samples(cb.x.size()), s, 1);
+  EXPECT_GT(plain.table.split_count(), 50u);
+  EXPECT_TRUE(plain.table == blocked.table);
+}
+
+TEST(TreeTrainer, SubsampledScoringPartitionsAllSamplesDeterministically) {
+  const PointContext c =
+      grid_points(30000, [](float x, float y) { return static_cast<int>(7 * std::hypot(x - 0.4f, y - 0.6f)) % 5; }, 5, false);
+  TreeTrainerSettings s;
+  s.stop.max_depth = 10;
+  s.stop.min_samples_per_child = 3;
+  s.candidate_features = 20;
+  s.max_scoring_samples = 2000;  // the top four levels score on subsets
+  s.evaluations_per_job = 5000;  // several candidate blocks per node
+  s.seed = 21;
+  const int saved = omp_get_max_threads();
+  std::vector<TrainedTree<Projection, ClassHistogram>> trees;
+  for (int threads : {1, 2, 3}) {
+    omp_set_num_threads(threads);
+    trees.push_back(train_tree(c, all_samples(c.x.size()), s, 2));
+  }
+  omp_set_num_threads(saved);
+  EXPECT_TRUE(trees[0].table == trees[1].table);
+  EXPECT_TRUE(trees[0].table == trees[2].table);
+  // Every sample ends in exactly one leaf, the root level counts all of them, the child-size
+  // rule holds on the real partition, and the leaves agree with the tree's own routing.
+  const auto& t = trees[0];
+  std::uint64_t total = 0;
+  for (const auto& h : t.leaf_statistics) {
+    total += h.sample_count();
+    EXPECT_GE(h.sample_count(), 3u);
+  }
+  EXPECT_EQ(total, c.x.size());
+  EXPECT_EQ(t.levels[0].samples, c.x.size());
+  std::vector<ClassHistogram> routed(t.leaf_statistics.size());
+  for (std::uint32_t i = 0; i < c.x.size(); ++i)
+    routed[t.table.find_leaf([&](const Projection& f) { return c.response(f, i); })].add(c.label[i]);
+  for (std::size_t l = 0; l < routed.size(); ++l) EXPECT_TRUE(routed[l] == t.leaf_statistics[l]) << "leaf " << l;
+  // Scoring on subsets changes the tree; scoring on subsets at least as large as every node does not.
+  s.max_scoring_samples = 0;
+  const auto full = train_tree(c, all_samples(c.x.size()), s, 2);
+  EXPECT_FALSE(full.table == t.table);
+  s.max_scoring_samples = 30000;
+  EXPECT_TRUE(train_tree(c, all_samples(c.x.size()), s, 2).table == full.table);
 }
 
 }  // namespace hf::forest

@@ -135,7 +135,7 @@ int fill_block_packet(const Camera& c, const PixelBox& box, int u0, int v0, floa
     p.dir_x[i] = (static_cast<float>(u) - cx) / fx;
     p.dir_y[i] = ysign * (static_cast<float>(v) - cy) / fy;
     p.dir_z[i] = 1.0f;
-    p.t_far[i] = t_far;
+    p.t[i] = t_far;
     n += in;
   }
   return n;
@@ -168,7 +168,7 @@ int fill_packed_packet(const float* dir_x, const float* dir_y, const std::int32_
     p.dir_x[i] = dir_x[packed_u(e)];
     p.dir_y[i] = dir_y[packed_v(e)];
     p.dir_z[i] = 1.0f;
-    p.t_far[i] = t_far;
+    p.t[i] = t_far;
   }
   return active;
 }

@@ -2,6 +2,7 @@
 
 #include "datasets/error.hpp"
 
+#include <cstddef>
 #include <embree3/rtcore.h>
 #include <fmt/format.h>
 #include <limits>
@@ -28,6 +29,55 @@ void check(RTCDevice device, const char* what) {
   if (e != RTC_ERROR_NONE) throw Error(fmt::format("embree: {} failed (error {})", what, static_cast<int>(e)));
 }
 
+// RayPacket mirrors RTCRayHit16 field for field, so rtcIntersect16 can take it as it is.
+static_assert(offsetof(RayPacket, org_x) == offsetof(RTCRayHit16, ray.org_x));
+static_assert(offsetof(RayPacket, t_near) == offsetof(RTCRayHit16, ray.tnear));
+static_assert(offsetof(RayPacket, dir_x) == offsetof(RTCRayHit16, ray.dir_x));
+static_assert(offsetof(RayPacket, time) == offsetof(RTCRayHit16, ray.time));
+static_assert(offsetof(RayPacket, t) == offsetof(RTCRayHit16, ray.tfar));
+static_assert(offsetof(RayPacket, mask) == offsetof(RTCRayHit16, ray.mask));
+static_assert(offsetof(RayPacket, ray_id) == offsetof(RTCRayHit16, ray.id));
+static_assert(offsetof(RayPacket, flags) == offsetof(RTCRayHit16, ray.flags));
+static_assert(offsetof(RayPacket, normal_x) == offsetof(RTCRayHit16, hit.Ng_x));
+static_assert(offsetof(RayPacket, normal_z) == offsetof(RTCRayHit16, hit.Ng_z));
+static_assert(offsetof(RayPacket, bary_u) == offsetof(RTCRayHit16, hit.u));
+static_assert(offsetof(RayPacket, triangle) == offsetof(RTCRayHit16, hit.primID));
+static_assert(offsetof(RayPacket, geometry) == offsetof(RTCRayHit16, hit.geomID));
+static_assert(offsetof(RayPacket, instance) == offsetof(RTCRayHit16, hit.instID));
+static_assert(offsetof(RayPacket, active) >= sizeof(RTCRayHit16));
+
+// The fields Embree reads besides origin, direction and far end, and the "no hit yet" mark.
+void prepare_lanes(RayPacket& p) {
+  for (int i = 0; i < RayPacket::kLanes; ++i) {
+    p.t_near[i] = 0.0f;
+    p.time[i] = 0.0f;
+    p.mask[i] = 0xFFFFFFFFu;
+    p.ray_id[i] = static_cast<unsigned>(i);
+    p.flags[i] = 0;
+    p.geometry[i] = RTC_INVALID_GEOMETRY_ID;
+  }
+}
+
+// Misses (and inactive lanes) report triangle -1, t 0 and a zero normal.
+void finish_lanes(RayPacket& p) {
+  for (int i = 0; i < RayPacket::kLanes; ++i) {
+    const bool hit = p.active[i] && p.geometry[i] != RTC_INVALID_GEOMETRY_ID;
+    p.triangle[i] = hit ? p.triangle[i] : -1;
+    p.t[i] = hit ? p.t[i] : 0.0f;
+    p.normal_x[i] = hit ? p.normal_x[i] : 0.0f;
+    p.normal_y[i] = hit ? p.normal_y[i] : 0.0f;
+    p.normal_z[i] = hit ? p.normal_z[i] : 0.0f;
+  }
+}
+
+RTCIntersectContext coherent_context() {
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;  // neighbouring pixels: coherent primary rays
+  return context;
+}
+
+// The narrower kernels take their own N-wide structures: lanes first..first+N-1 are copied in and out.
 template <int N, typename Call>
 void trace_lanes(RTCScene scene, RayPacket& p, int first, Call call) {
   alignas(64) RTCRayHitNt<N> rh;
@@ -41,26 +91,24 @@ void trace_lanes(RTCScene scene, RayPacket& p, int first, Call call) {
     rh.ray.dir_x[i] = p.dir_x[l];
     rh.ray.dir_y[i] = p.dir_y[l];
     rh.ray.dir_z[i] = p.dir_z[l];
-    rh.ray.tnear[i] = 0.0f;
-    rh.ray.tfar[i] = p.t_far[l];
-    rh.ray.time[i] = 0.0f;
-    rh.ray.mask[i] = 0xFFFFFFFFu;
+    rh.ray.tnear[i] = p.t_near[l];
+    rh.ray.tfar[i] = p.t[l];
+    rh.ray.time[i] = p.time[l];
+    rh.ray.mask[i] = p.mask[l];
     rh.ray.id[i] = static_cast<unsigned>(i);
-    rh.ray.flags[i] = 0;
+    rh.ray.flags[i] = p.flags[l];
     rh.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
   }
-  RTCIntersectContext context;
-  rtcInitIntersectContext(&context);
-  context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;  // neighbouring pixels: coherent primary rays
+  RTCIntersectContext context = coherent_context();
   call(valid, scene, &context, &rh);
   for (int i = 0; i < N; ++i) {
     const int l = first + i;
-    const bool hit = p.active[l] && rh.hit.geomID[i] != RTC_INVALID_GEOMETRY_ID;
-    p.triangle[l] = hit ? static_cast<int>(rh.hit.primID[i]) : -1;
-    p.t[l] = hit ? rh.ray.tfar[i] : 0.0f;
-    p.normal_x[l] = hit ? rh.hit.Ng_x[i] : 0.0f;
-    p.normal_y[l] = hit ? rh.hit.Ng_y[i] : 0.0f;
-    p.normal_z[l] = hit ? rh.hit.Ng_z[i] : 0.0f;
+    p.geometry[l] = rh.hit.geomID[i];
+    p.triangle[l] = static_cast<int>(rh.hit.primID[i]);
+    p.t[l] = rh.ray.tfar[i];
+    p.normal_x[l] = rh.hit.Ng_x[i];
+    p.normal_y[l] = rh.hit.Ng_y[i];
+    p.normal_z[l] = rh.hit.Ng_z[i];
   }
 }
 }  // namespace
@@ -149,12 +197,15 @@ RayHit RayScene::intersect(const Eigen::Vector3f& o, const Eigen::Vector3f& d, f
 
 void RayScene::intersect(RayPacket& p, PacketWidth width) const {
   RTCScene scene = impl_->scene;
+  prepare_lanes(p);
   switch (width) {
-    case PacketWidth::k16:
-      trace_lanes<16>(scene, p, 0, [](const int* v, RTCScene s, RTCIntersectContext* c, RTCRayHitNt<16>* r) {
-        rtcIntersect16(v, s, c, reinterpret_cast<RTCRayHit16*>(r));
-      });
+    case PacketWidth::k16: {
+      alignas(64) int valid[RayPacket::kLanes];
+      for (int i = 0; i < RayPacket::kLanes; ++i) valid[i] = p.active[i] ? -1 : 0;
+      RTCIntersectContext context = coherent_context();
+      rtcIntersect16(valid, scene, &context, reinterpret_cast<RTCRayHit16*>(&p));
       break;
+    }
     case PacketWidth::k8:
       for (int first = 0; first < RayPacket::kLanes; first += 8)
         trace_lanes<8>(scene, p, first, [](const int* v, RTCScene s, RTCIntersectContext* c, RTCRayHitNt<8>* r) {
@@ -169,13 +220,9 @@ void RayScene::intersect(RayPacket& p, PacketWidth width) const {
       break;
     case PacketWidth::k1:
       for (int l = 0; l < RayPacket::kLanes; ++l) {
-        if (!p.active[l]) {
-          p.triangle[l] = -1;
-          p.t[l] = 0.0f;
-          p.normal_x[l] = p.normal_y[l] = p.normal_z[l] = 0.0f;
-          continue;
-        }
-        const RayHit h = intersect({p.org_x[l], p.org_y[l], p.org_z[l]}, {p.dir_x[l], p.dir_y[l], p.dir_z[l]}, p.t_far[l]);
+        if (!p.active[l]) continue;
+        const RayHit h = intersect({p.org_x[l], p.org_y[l], p.org_z[l]}, {p.dir_x[l], p.dir_y[l], p.dir_z[l]}, p.t[l]);
+        p.geometry[l] = h.triangle >= 0 ? 0u : RTC_INVALID_GEOMETRY_ID;
         p.triangle[l] = h.triangle;
         p.t[l] = h.t;
         p.normal_x[l] = h.normal.x();
@@ -184,6 +231,7 @@ void RayScene::intersect(RayPacket& p, PacketWidth width) const {
       }
       break;
   }
+  finish_lanes(p);
 }
 
 }  // namespace hf

@@ -20,18 +20,22 @@ struct RayHit {
   Eigen::Vector3f normal = Eigen::Vector3f::Zero();  // geometric normal, not normalised
 };
 
-// Up to 16 rays traced together (structure of arrays). `active[i]` != 0 marks lane i as in use;
-// results land in t, triangle and the normal arrays (triangle -1 = miss).
+// Up to 16 rays traced together (structure of arrays). `active[i]` != 0 marks lane i as in use.
+// The fields up to `active` follow the layout of Embree's 16-wide ray-hit structure (checked in
+// ray_scene.cpp), so that 16-wide tracing passes the packet itself instead of copying every lane in
+// and out: fill org, dir and t (the far end); intersect() sets the rest. Results: triangle (-1 = miss),
+// t (the hit distance; 0 on a miss) and the geometric normal (not normalised; 0 on a miss).
 struct alignas(64) RayPacket {
   static constexpr int kLanes = 16;
-  float org_x[kLanes], org_y[kLanes], org_z[kLanes];
-  float dir_x[kLanes], dir_y[kLanes], dir_z[kLanes];
-  float t_far[kLanes];
-  int active[kLanes];
-  // results
-  float t[kLanes];
-  int triangle[kLanes];
+  float org_x[kLanes], org_y[kLanes], org_z[kLanes], t_near[kLanes];
+  float dir_x[kLanes], dir_y[kLanes], dir_z[kLanes], time[kLanes];
+  float t[kLanes];  // in: each ray's far end; out: the hit distance
+  unsigned mask[kLanes], ray_id[kLanes], flags[kLanes];
   float normal_x[kLanes], normal_y[kLanes], normal_z[kLanes];
+  float bary_u[kLanes], bary_v[kLanes];
+  int triangle[kLanes];
+  unsigned geometry[kLanes], instance[kLanes];
+  int active[kLanes];
 };
 
 // How many lanes a packet call traces at once: single rays in a loop, or Embree's 4-, 8- and 16-wide

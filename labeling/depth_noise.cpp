@@ -122,6 +122,8 @@ void apply_noise(const DepthNoiseSettings& s, const Camera& c, const float* ray_
   const float cos_grazing = static_cast<float>(std::cos(s.grazing_angle_deg * std::numbers::pi / 180.0));
   const float cos2_grazing = cos_grazing * cos_grazing;
   const bool grazing = s.grazing_drop_probability > 0;
+  // The view ray's x and y change per pixel step (1/fx, +-1/fy), from the tables themselves.
+  const float x_step = w > 1 ? ray_x[1] - ray_x[0] : 0.0f, y_step = h > 1 ? ray_y[1] - ray_y[0] : 0.0f;
   const std::uint64_t dropout = FrameRng::threshold53(s.dropout_probability);
   const std::uint64_t grazing_drop = FrameRng::threshold53(s.grazing_drop_probability);
   const std::uint64_t edge_drop = FrameRng::threshold53(s.edge_drop_probability);
@@ -148,27 +150,31 @@ void apply_noise(const DepthNoiseSettings& s, const Camera& c, const float* ray_
         relabel(u, v, kBackgroundLabel);
         continue;
       }
+      const float zr = mid[u + 1], zl = mid[u - 1], zd = down[u], zu = up[u];
       if (grazing) {
-        // Tangents of the measured surface: differences of back-projected neighbours, P = z (x, y, 1):
-        // central where both neighbours are within edge_jump_mm, otherwise one-sided towards the
-        // neighbour nearer in depth (the side of the same surface; a steep surface's steps exceed
-        // the jump on both sides alike); a pixel with no valid neighbour in u or in v is not tested.
-        const float rx = ray_x[u];
-        const float zr = mid[u + 1], zl = mid[u - 1], zd = down[u], zu = up[u];
+        // The measured surface's normal from back-projected neighbours P = z d, d = (x, y, 1): central
+        // differences where both neighbours are within edge_jump_mm, otherwise one-sided towards the
+        // neighbour nearer in depth (the side of the same surface: a steep surface's steps exceed the
+        // jump on both sides alike); a pixel with no valid neighbour in u or in v is not tested.
+        // Along u, the tangent is T_u = du d + a e_x (du the depth difference, a the summed neighbour
+        // depths times the ray's x step per pixel); along v, T_v = dv d + b e_y. Their cross product
+        // is n = (-du b, -a dv, du b x + a dv y + a b), with n.d = a b: the angle to the ray passes the
+        // limit when (a b)^2 < cos^2(limit) |n|^2 |d|^2.
         bool r_ok = zr > 0, l_ok = zl > 0, d_ok = zd > 0, u_ok = zu > 0;
         if (r_ok && l_ok && std::max(std::abs(zr - z), std::abs(zl - z)) > edge_jump)
           (std::abs(zr - z) <= std::abs(zl - z) ? l_ok : r_ok) = false;
         if (d_ok && u_ok && std::max(std::abs(zd - z), std::abs(zu - z)) > edge_jump)
           (std::abs(zd - z) <= std::abs(zu - z) ? u_ok : d_ok) = false;
         if ((r_ok || l_ok) && (d_ok || u_ok)) {
-          const float xr = r_ok ? zr * ray_x[u + 1] : z * rx, xl = l_ok ? zl * ray_x[u - 1] : z * rx;
-          const float tu_x = xr - xl, tu_y = ((r_ok ? zr : z) - (l_ok ? zl : z)) * ry, tu_z = (r_ok ? zr : z) - (l_ok ? zl : z);
-          const float yd = d_ok ? zd * ray_y[v + 1] : z * ry, yu = u_ok ? zu * ray_y[v - 1] : z * ry;
-          const float tv_x = ((d_ok ? zd : z) - (u_ok ? zu : z)) * rx, tv_y = yd - yu, tv_z = (d_ok ? zd : z) - (u_ok ? zu : z);
-          const float nx = tu_y * tv_z - tu_z * tv_y, ny = tu_z * tv_x - tu_x * tv_z, nz = tu_x * tv_y - tu_y * tv_x;
-          const float nd = nx * rx + ny * ry + nz;
-          const float n2 = nx * nx + ny * ny + nz * nz, d2 = rx * rx + ry * ry + 1.0f;
-          if (nd * nd < cos2_grazing * n2 * d2 && rng.below(grazing_drop)) {
+          const float du = (r_ok ? zr : z) - (l_ok ? zl : z);
+          const float a = ((r_ok ? zr : 0.0f) + (l_ok ? zl : 0.0f)) * x_step;
+          const float dv = (d_ok ? zd : z) - (u_ok ? zu : z);
+          const float b = ((d_ok ? zd : 0.0f) + (u_ok ? zu : 0.0f)) * y_step;
+          const float rx = ray_x[u];
+          const float p = du * b, q = a * dv, r = a * b;
+          const float m = p * rx + q * ry + r;
+          const float n2 = p * p + q * q + m * m, d2 = rx * rx + ry * ry + 1.0f;
+          if (r * r < cos2_grazing * n2 * d2 && rng.below(grazing_drop)) {
             depth.invalidate(u, v);
             relabel(u, v, kBackgroundLabel);
             continue;
@@ -178,7 +184,7 @@ void apply_noise(const DepthNoiseSettings& s, const Camera& c, const float* ray_
       // Largest jump to a farther 4-neighbour (a missing neighbour counts as the far side).
       float far_jump = 0;
       bool far_missing = false;
-      for (const float zz : {mid[u + 1], mid[u - 1], down[u], up[u]}) {
+      for (const float zz : {zr, zl, zd, zu}) {
         far_missing |= zz == 0.0f;
         far_jump = std::max(far_jump, zz > 0 ? zz - z : 0.0f);
       }

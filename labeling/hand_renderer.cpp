@@ -24,6 +24,7 @@ void HandRenderer::set_pose(const HandPose& pose) {
   kinematics_->skin_matrices(pose_, world_, skin_);
   kinematics_->skin_into(skin_, scene_.vertices(), RayScene::kVertexStride);
   scene_.commit();
+  ++pose_generation_;  // invalidates the cached projection
   posed_ = true;
 }
 
@@ -45,19 +46,13 @@ std::pair<float, float> HandRenderer::depth_range_mm() const {
 
 PixelBox HandRenderer::projected_box(const Camera& c, int margin_px) const {
   const PixelBox whole{0, 0, c.width_px, c.height_px};
-  const float* p = scene_.vertices();
-  const float fx = static_cast<float>(c.fx_px), fy = static_cast<float>(c.fy_px);
-  const float cx = static_cast<float>(c.cx_px), cy = static_cast<float>(c.cy_px);
-  const float ysign = c.y_up ? -1.0f : 1.0f;
+  if (!project_vertices(c)) return whole;  // part of the mesh at or behind the camera plane
   float umin = std::numeric_limits<float>::max(), vmin = umin, umax = std::numeric_limits<float>::lowest(), vmax = umax;
-  for (int v = 0; v < scene_.vertex_count(); ++v) {
-    const float* q = p + v * RayScene::kVertexStride;
-    if (q[2] <= 1.0f) return whole;  // part of the mesh at or behind the camera plane
-    const float u = cx + fx * q[0] / q[2], w = cy + ysign * fy * q[1] / q[2];
-    umin = std::min(umin, u);
-    umax = std::max(umax, u);
-    vmin = std::min(vmin, w);
-    vmax = std::max(vmax, w);
+  for (std::size_t k = 0; k < uv_.size(); k += 2) {
+    umin = std::min(umin, uv_[k]);
+    umax = std::max(umax, uv_[k]);
+    vmin = std::min(vmin, uv_[k + 1]);
+    vmax = std::max(vmax, uv_[k + 1]);
   }
   // Pixel (u, v) is the ray through the integer coordinates, so the box spans floor..ceil.
   PixelBox b;
@@ -116,8 +111,11 @@ void HandRenderer::mark_occupied_blocks(const Camera& c, const PixelBox& box, st
     const int pv1 = std::min(box.v1 - 1, floor_int(std::max(std::max(a[1], b[1]), q[1]) + m));
     if (pu0 > pu1 || pv0 > pv1) continue;  // no pixel centre near the triangle
     const int c0 = (pu0 - box.u0) / 4, c1 = (pu1 - box.u0) / 4;
-    for (int r = (pv0 - box.v0) / 4; r <= (pv1 - box.v0) / 4; ++r)
-      std::memset(occ.data() + static_cast<std::size_t>(r) * cols + c0, 1, static_cast<std::size_t>(c1 - c0 + 1));
+    // A triangle spans one or two blocks each way: a plain loop, not a memset call per row.
+    for (int r = (pv0 - box.v0) / 4; r <= (pv1 - box.v0) / 4; ++r) {
+      std::uint8_t* row = occ.data() + static_cast<std::size_t>(r) * cols;
+      for (int col = c0; col <= c1; ++col) row[col] = 1;
+    }
   }
 }
 
@@ -175,20 +173,25 @@ int fill_packed_packet(const float* dir_x, const float* dir_y, const std::int32_
 }  // namespace
 
 bool HandRenderer::project_vertices(const Camera& c) const {
+  // One projection per pose and camera, shared by the box, the block culling and the coverage test.
+  if (projection_pose_ == pose_generation_ && projection_camera_ == c) return projection_ok_;
   const int n = scene_.vertex_count();
   const float* p = scene_.vertices();
   const float fx = static_cast<float>(c.fx_px), fy = static_cast<float>(c.fy_px);
   const float cx = static_cast<float>(c.cx_px), cy = static_cast<float>(c.cy_px);
   const float ysign = c.y_up ? -1.0f : 1.0f;
   uv_.resize(2 * static_cast<std::size_t>(n));
-  for (int v = 0; v < n; ++v) {
+  projection_ok_ = true;
+  for (int v = 0; v < n && projection_ok_; ++v) {
     const float* q = p + v * RayScene::kVertexStride;
-    if (q[2] <= 1.0f) return false;
+    projection_ok_ = q[2] > 1.0f;
     const float inv_z = 1.0f / q[2];
     uv_[2 * v] = cx + fx * q[0] * inv_z;
     uv_[2 * v + 1] = cy + ysign * fy * q[1] * inv_z;
   }
-  return true;
+  projection_pose_ = pose_generation_;
+  projection_camera_ = c;
+  return projection_ok_;
 }
 
 void HandRenderer::cover_pixels(const PixelBox& box, std::vector<std::uint8_t>& mask) const {

@@ -104,6 +104,7 @@ class HandRenderer {
   HandPose pose_;
   RigTransforms world_, skin_;
   bool posed_ = false;
+  std::uint64_t pose_generation_ = 0;  // counts set_pose() calls
   // occupied_blocks() into `occ` (scratch reused across frames).
   void mark_occupied_blocks(const Camera& camera, const PixelBox& box, std::vector<std::uint8_t>& occ) const;
   // The view-ray x per column and y per row of `camera` into dir_x_ / dir_y_ (once per camera).
@@ -112,6 +113,9 @@ class HandRenderer {
   void build_ray_list(const Camera& camera, const RenderSettings& settings, const PixelBox& box) const;
   // Per-frame scratch, reused so that a frame allocates only its outputs.
   mutable std::vector<float> uv_;
+  mutable std::uint64_t projection_pose_ = ~0ull;  // the pose_generation_ uv_ was projected for
+  mutable Camera projection_camera_;
+  mutable bool projection_ok_ = false;
   mutable std::vector<std::uint8_t> mask_;
   mutable std::vector<std::uint8_t> occupied_;
   mutable std::vector<float> dir_x_, dir_y_;

@@ -64,17 +64,18 @@ void DepthNoiseSettings::validate() const {
 
 namespace {
 
-// Depth / step rounded half away from zero, times step, for x_steps = depth / step. Only positive
-// depths are kept (a result <= 0 becomes invalid), so non-positive inputs may map to 0; for positive
-// ones truncating x + 0.5 (in double, exact for a float x) is round-half-away, without std::round's
-// libm call on baseline x86-64 or its sign handling. It runs once per hand pixel.
-double quantise(double x_steps, double step) {
-  return x_steps > 0 ? static_cast<double>(static_cast<std::int64_t>(x_steps + 0.5)) * step : 0.0;
+// Depth in steps, rounded to the nearest step (halves up), times step. Only positive depths are kept
+// (a result <= 0 becomes invalid), so non-positive inputs may map to 0. In float: x + 0.5 may round
+// within one float ulp (~1e-5 mm at hand depths) of a half step, which no sensor model can tell apart,
+// and the conversions to and from double sat on the per-pixel dependency chain.
+float quantise(float x_steps, float step) {
+  if (!(x_steps < 0x1p30f)) return x_steps * step;  // steps far below a float's resolution of the depth
+  return x_steps > 0 ? static_cast<float>(static_cast<std::int32_t>(x_steps + 0.5f)) * step : 0.0f;
 }
 
 // The noise of one frame. `ray_x[u]`, `ray_y[v]` give pixel (u, v)'s view ray (ray_x, ray_y, 1)
 // (Camera::ray_direction) for the grazing test.
-void apply_noise(const DepthNoiseSettings& s, const Camera& c, const float* ray_x, const float* ray_y, FrameRng& rng,
+void apply_noise(const DepthNoiseSettings& s, const Camera& c, const float* ray_x, const float* ray_y, FrameRng& frame_rng,
                  DepthImage& depth, PartLabelImage* parts) {
   if (s.model == "none") return;
   const int w = depth.width(), h = depth.height();
@@ -132,8 +133,11 @@ void apply_noise(const DepthNoiseSettings& s, const Camera& c, const float* ray_
   const float edge_jump = static_cast<float>(s.edge_jump_mm), spread = static_cast<float>(s.flying_pixel_spread_mm);
   const float sigma_base = static_cast<float>(s.sigma_base_mm), sigma_quadratic = static_cast<float>(s.sigma_quadratic_mm);
   const double sl_step_per_mm2 = s.disparity_step_px / (c.fx_px * s.baseline_mm);
-  const double tof_step = s.quantisation_mm, tof_steps_per_mm = tof_step > 0 ? 1.0 / tof_step : 0.0;
+  const float tof_step = static_cast<float>(s.quantisation_mm), tof_steps_per_mm = tof_step > 0 ? 1.0f / tof_step : 0.0f;
   std::uint8_t* labels = parts ? parts->labels.data() : nullptr;
+  // A local copy of the generator: the label and mask writes go through byte pointers, which may
+  // alias anything, so the caller's generator would be reloaded and stored around every draw.
+  FrameRng rng = frame_rng;
   auto relabel = [&](int u, int v, std::uint8_t l) {
     if (labels) labels[static_cast<std::size_t>(v) * w + u] = l;
   };
@@ -204,15 +208,16 @@ void apply_noise(const DepthNoiseSettings& s, const Camera& c, const float* ray_
       const float zm = zn * 1e-3f;
       zn += (sigma_base + sigma_quadratic * zm * zm) * rng.fast_normal();
       if (sl) {  // the depth step of one disparity step grows with z^2
-        const double step = static_cast<double>(zn) * zn * sl_step_per_mm2;
-        if (step > 0) zn = static_cast<float>(quantise(zn / step, step));
+        const float step = static_cast<float>(static_cast<double>(zn) * zn * sl_step_per_mm2);
+        if (step > 0) zn = quantise(zn / step, step);
       } else if (tof_step > 0) {
-        zn = static_cast<float>(quantise(zn * tof_steps_per_mm, tof_step));
+        zn = quantise(zn * tof_steps_per_mm, tof_step);
       }
       if (zn > 0) depth.set(u, v, zn);
       else depth.invalidate(u, v);
     }
   }
+  frame_rng = rng;
 }
 
 }  // namespace

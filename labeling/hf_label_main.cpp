@@ -276,21 +276,26 @@ int main(int argc, char** argv) {
       fmt::print("{:<34} {:>16}\n", "covered pixels per frame", j["covered_pixels_per_frame"].get<std::size_t>());
       fmt::print("{:<34} {:>16}\n", "mesh triangles / vertices",
                  fmt::format("{} / {}", j["mesh_triangles"].get<int>(), j["mesh_vertices"].get<int>()));
-      const auto& sy = j["synthetic"];
-      fmt::print("\n{:<48} {:>12.1f}  (target {})\n", "synthetic frames/s (pose+skin+refit+render+noise)",
-                 sy["frames_per_second"].get<double>(), sy["target_frames_per_second"].get<int>());
-      fmt::print("{:<48} {:>12.1f}\n", "  on idle cores (from thread CPU time)", sy["frames_per_second_on_idle_cores"].get<double>());
-      fmt::print("{:<48} {:>12.3f}\n", "CPU ms per synthetic frame", sy["cpu_ms_per_frame"].get<double>());
-      fmt::print("{:<48} {:>12.1f}\n", "labelled pixels per synthetic frame", sy["labelled_pixels_per_frame"].get<double>());
-      fmt::print("{:<48} {:>12.1f}\n", "rays per synthetic frame", sy["rays_per_frame"].get<double>());
-      fmt::print("{:<48} {:>12.1f}\n", "  with the per-pixel coverage test", sy["pixel_coverage_rays_per_frame"].get<double>());
-      fmt::print("{:<48} {:>12.3f}\n", "one thread: generate ms/frame", sy["one_thread_generate_ms_per_frame"].get<double>());
-      fmt::print("{:<48} {:>12.3f}\n", "one thread: pose + skin + refit ms/frame", sy["one_thread_pose_skin_refit_ms_per_frame"].get<double>());
-      fmt::print("{:<48} {:>12.3f}\n", "one thread: render (ray casting) ms/frame", sy["one_thread_render_ms_per_frame"].get<double>());
-      fmt::print("{:<48} {:>12.3f}\n", "  with the per-pixel coverage test", sy["one_thread_render_pixel_coverage_ms_per_frame"].get<double>());
-      fmt::print("{:<48} {:>12.3f}\n", "one thread: sampling + scene + noise ms/frame", sy["one_thread_sampling_scene_noise_ms_per_frame"].get<double>());
-      fmt::print("{:<48} {:>12.3f}\n", "  of which inside Embree's intersect calls", sy["one_thread_embree_traversal_ms_per_frame"].get<double>());
-      fmt::print("{:<48} {:>11.1f}%\n", "time beyond Embree's traversal (target < 50%)", 100.0 * sy["overhead_beyond_ray_casting_share"].get<double>());
+      for (const char* key : {"synthetic", "synthetic_with_forearm"}) {
+        const auto& sy = j[key];
+        const bool target = std::string(key) == "synthetic";
+        fmt::print("\n{:<48} {:>12.1f}{}\n",
+                   target ? "synthetic frames/s, hand (pose+skin+refit+render+noise)" : "synthetic frames/s with the forearm",
+                   sy["frames_per_second"].get<double>(),
+                   target ? fmt::format("  (target {})", sy["target_frames_per_second"].get<int>()) : std::string());
+        fmt::print("{:<48} {:>12.1f}\n", "  on idle cores (from thread CPU time)", sy["frames_per_second_on_idle_cores"].get<double>());
+        fmt::print("{:<48} {:>12.3f}\n", "CPU ms per synthetic frame", sy["cpu_ms_per_frame"].get<double>());
+        fmt::print("{:<48} {:>12.1f}\n", "labelled pixels per synthetic frame", sy["labelled_pixels_per_frame"].get<double>());
+        fmt::print("{:<48} {:>12.1f}\n", "rays per synthetic frame", sy["rays_per_frame"].get<double>());
+        fmt::print("{:<48} {:>12.1f}\n", "  with the per-pixel coverage test", sy["pixel_coverage_rays_per_frame"].get<double>());
+        fmt::print("{:<48} {:>12.3f}\n", "one thread: generate ms/frame", sy["one_thread_generate_ms_per_frame"].get<double>());
+        fmt::print("{:<48} {:>12.3f}\n", "one thread: pose + skin + refit ms/frame", sy["one_thread_pose_skin_refit_ms_per_frame"].get<double>());
+        fmt::print("{:<48} {:>12.3f}\n", "one thread: render (ray casting) ms/frame", sy["one_thread_render_ms_per_frame"].get<double>());
+        fmt::print("{:<48} {:>12.3f}\n", "  of which inside Embree's intersect calls", sy["one_thread_embree_traversal_ms_per_frame"].get<double>());
+        fmt::print("{:<48} {:>12.3f}\n", "  with the per-pixel coverage test", sy["one_thread_render_pixel_coverage_ms_per_frame"].get<double>());
+        fmt::print("{:<48} {:>12.3f}\n", "one thread: sampling + scene + noise ms/frame", sy["one_thread_sampling_scene_noise_ms_per_frame"].get<double>());
+        fmt::print("{:<48} {:>11.1f}%\n", "time beyond Embree's traversal (target < 50%)", 100.0 * sy["overhead_beyond_ray_casting_share"].get<double>());
+      }
       if (j.contains("relabel")) {
         const auto& rl = j["relabel"];
         fmt::print("\n{:<48} {:>12.1f}\n", "CVAR relabel frames/s (IK + ray labelling)", rl["frames_per_second"].get<double>());

@@ -23,6 +23,95 @@ double thread_cpu_seconds() {
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
   return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
+
+// 2. Synthetic frames, the whole pipeline except file writing, on all threads (one renderer per
+// thread, frames in parallel, as generate_all does).
+nlohmann::json measure_synthetic(const SyntheticFrameGenerator& gen, const LabelBenchSettings& s, int threads) {
+  const SynthSettings& synth = gen.settings();
+  std::vector<std::unique_ptr<HandRenderer>> renderers(static_cast<std::size_t>(threads));
+  for (auto& r : renderers) r = gen.make_renderer();
+  std::size_t rays = 0, hand_pixels = 0;
+  double cpu = 0;
+  const auto t0 = std::chrono::steady_clock::now();
+#pragma omp parallel reduction(+ : rays, hand_pixels, cpu)
+  {
+    const double c0 = thread_cpu_seconds();
+#pragma omp for schedule(dynamic, 8) nowait
+    for (std::size_t i = 0; i < s.synth_frames; ++i) {
+      const SyntheticFrame f = gen.generate(i, *renderers[static_cast<std::size_t>(omp_get_thread_num())]);
+      rays += f.rays_cast;
+      for (std::uint8_t l : f.frame.parts->labels) hand_pixels += l < kLabelledPartCount;
+    }
+    cpu += thread_cpu_seconds() - c0;
+  }
+  const double t = seconds_since(t0);
+  // Where one frame's time goes, measured on one thread (as inside generate_all, where each
+  // thread renders its own frames serially) over the first frames, in thread CPU time: the whole
+  // generate(), posing alone (forward kinematics, skinning, BVH refit) and render() alone (ray
+  // culling, packet set-up and Embree traversal) with the default 4x4-block culling and with the
+  // per-pixel coverage test, on the same poses. The remainder of generate() is pose sampling, scene geometry and noise.
+  const std::size_t probe = std::min<std::size_t>(s.synth_frames, 400);
+  HandRenderer& r0 = *renderers[0];
+  double t_generate = 0, t_pose = 0, t_render = 0, t_render_pixels = 0, t_traversal = 0;
+  std::size_t rays_pixels = 0;
+  const int saved = omp_get_max_threads();
+  omp_set_num_threads(1);
+  {
+    RenderSettings rs;
+    rs.packet_width = synth.packet_width;
+    rs.normals = true;
+    RenderSettings pixels = rs;
+    pixels.pixel_coverage = true;
+    // Interleaved per frame, so that a change in the machine's load affects every figure alike.
+    for (std::size_t i = 0; i < probe; ++i) {
+      const double g0 = thread_cpu_seconds();
+      const SyntheticFrame f = gen.generate(i, r0);
+      const double p0 = thread_cpu_seconds();
+      r0.set_pose(f.pose);
+      const double r1 = thread_cpu_seconds();
+      RenderedFrame rf = r0.render(gen.camera(), rs);
+      r0.recycle_normals(rf);  // as generate() does: every render below, and the next frame's, reuses it
+      const double r2 = thread_cpu_seconds();
+      RenderedFrame rp = r0.render(gen.camera(), pixels);
+      t_render_pixels += thread_cpu_seconds() - r2;
+      rays_pixels += rp.rays_cast;
+      r0.recycle_normals(rp);
+      // Embree's own time: the frame's packets, set up beforehand, traced again back to back.
+      std::vector<RayPacket> packets = r0.ray_packets(gen.camera(), rs);
+      const double e0 = thread_cpu_seconds();
+      for (RayPacket& p : packets) r0.trace(p, rs.packet_width);
+      t_traversal += thread_cpu_seconds() - e0;
+      t_generate += p0 - g0;
+      t_pose += r1 - p0;
+      t_render += r2 - r1;
+    }
+  }
+  omp_set_num_threads(saved);
+  const double ray_share = std::min(1.0, t_render / t_generate);
+  const double traversal_share = std::min(1.0, t_traversal / t_generate);
+  return nlohmann::json{{"frames", s.synth_frames},
+                      {"forearm", synth.forearm},
+                      {"frames_per_second", s.synth_frames / t},
+                      {"cpu_ms_per_frame", 1e3 * cpu / s.synth_frames},
+                      // What the threads would reach with their cores to themselves.
+                      {"frames_per_second_on_idle_cores", threads * s.synth_frames / cpu},
+                      {"rays_per_frame", static_cast<double>(rays) / s.synth_frames},
+                      {"labelled_pixels_per_frame", static_cast<double>(hand_pixels) / s.synth_frames},
+                      {"one_thread_generate_ms_per_frame", 1e3 * t_generate / probe},
+                      {"one_thread_pose_skin_refit_ms_per_frame", 1e3 * t_pose / probe},
+                      {"one_thread_render_ms_per_frame", 1e3 * t_render / probe},
+                      {"one_thread_render_pixel_coverage_ms_per_frame", 1e3 * t_render_pixels / probe},
+                      {"pixel_coverage_rays_per_frame", static_cast<double>(rays_pixels) / probe},
+                      {"one_thread_sampling_scene_noise_ms_per_frame", 1e3 * std::max(0.0, t_generate - t_pose - t_render) / probe},
+                      {"one_thread_embree_traversal_ms_per_frame", 1e3 * t_traversal / probe},
+                      {"embree_traversal_share_of_time", traversal_share},
+                      {"render_share_of_time", ray_share},
+                      // Everything that is not Embree's traversal: sampling, skinning, refit, ray
+                      // set-up and output writing in render(), scene geometry and noise.
+                      {"overhead_beyond_ray_casting_share", 1.0 - traversal_share},
+                      {"target_frames_per_second", 2000}};
+}
+
 }  // namespace
 
 nlohmann::json run_label_bench(const LabelBenchSettings& s, const FrameSource* real_frames) {
@@ -103,90 +192,16 @@ nlohmann::json run_label_bench(const LabelBenchSettings& s, const FrameSource* r
                                                    rays["packet16_whole_image"]["frames_per_second"].get<double>();
   }
 
-  // 2. Synthetic frames, the whole pipeline except file writing, on all threads (one renderer per
-  // thread, frames in parallel, as generate_all does).
+  // 2. Synthetic frames: the pipeline (pose + skin + refit + render + label + noise), i.e. the
+  // hand without the optional scene geometry, is the target figure; the same with the generated
+  // forearm (scene geometry the demo's sets use) is reported beside it.
   {
-    std::vector<std::unique_ptr<HandRenderer>> renderers(static_cast<std::size_t>(threads));
-    for (auto& r : renderers) r = gen.make_renderer();
-    std::size_t rays = 0, hand_pixels = 0;
-    double cpu = 0;
-    const auto t0 = std::chrono::steady_clock::now();
-#pragma omp parallel reduction(+ : rays, hand_pixels, cpu)
-    {
-      const double c0 = thread_cpu_seconds();
-#pragma omp for schedule(dynamic, 8) nowait
-      for (std::size_t i = 0; i < s.synth_frames; ++i) {
-        const SyntheticFrame f = gen.generate(i, *renderers[static_cast<std::size_t>(omp_get_thread_num())]);
-        rays += f.rays_cast;
-        for (std::uint8_t l : f.frame.parts->labels) hand_pixels += l < kLabelledPartCount;
-      }
-      cpu += thread_cpu_seconds() - c0;
-    }
-    const double t = seconds_since(t0);
-    // Where one frame's time goes, measured on one thread (as inside generate_all, where each
-    // thread renders its own frames serially) over the first frames, in thread CPU time: the whole
-    // generate(), posing alone (forward kinematics, skinning, BVH refit) and render() alone (ray
-    // culling, packet set-up and Embree traversal) with the default 4x4-block culling and with the
-    // per-pixel coverage test, on the same poses. The remainder of generate() is pose sampling, scene geometry and noise.
-    const std::size_t probe = std::min<std::size_t>(s.synth_frames, 400);
-    HandRenderer& r0 = *renderers[0];
-    double t_generate = 0, t_pose = 0, t_render = 0, t_render_pixels = 0, t_traversal = 0;
-    std::size_t rays_pixels = 0;
-    const int saved = omp_get_max_threads();
-    omp_set_num_threads(1);
-    {
-      RenderSettings rs;
-      rs.packet_width = synth.packet_width;
-      rs.normals = true;
-      RenderSettings pixels = rs;
-      pixels.pixel_coverage = true;
-      // Interleaved per frame, so that a change in the machine's load affects every figure alike.
-      for (std::size_t i = 0; i < probe; ++i) {
-        const double g0 = thread_cpu_seconds();
-        const SyntheticFrame f = gen.generate(i, r0);
-        const double p0 = thread_cpu_seconds();
-        r0.set_pose(f.pose);
-        const double r1 = thread_cpu_seconds();
-        RenderedFrame rf = r0.render(gen.camera(), rs);
-        r0.recycle_normals(rf);  // as generate() does: every render below, and the next frame's, reuses it
-        const double r2 = thread_cpu_seconds();
-        RenderedFrame rp = r0.render(gen.camera(), pixels);
-        t_render_pixels += thread_cpu_seconds() - r2;
-        rays_pixels += rp.rays_cast;
-        r0.recycle_normals(rp);
-        // Embree's own time: the frame's packets, set up beforehand, traced again back to back.
-        std::vector<RayPacket> packets = r0.ray_packets(gen.camera(), rs);
-        const double e0 = thread_cpu_seconds();
-        for (RayPacket& p : packets) r0.trace(p, rs.packet_width);
-        t_traversal += thread_cpu_seconds() - e0;
-        t_generate += p0 - g0;
-        t_pose += r1 - p0;
-        t_render += r2 - r1;
-      }
-    }
-    omp_set_num_threads(saved);
-    const double ray_share = std::min(1.0, t_render / t_generate);
-    const double traversal_share = std::min(1.0, t_traversal / t_generate);
-    out["synthetic"] = {{"frames", s.synth_frames},
-                        {"frames_per_second", s.synth_frames / t},
-                        {"cpu_ms_per_frame", 1e3 * cpu / s.synth_frames},
-                        // What the threads would reach with their cores to themselves.
-                        {"frames_per_second_on_idle_cores", threads * s.synth_frames / cpu},
-                        {"rays_per_frame", static_cast<double>(rays) / s.synth_frames},
-                        {"labelled_pixels_per_frame", static_cast<double>(hand_pixels) / s.synth_frames},
-                        {"one_thread_generate_ms_per_frame", 1e3 * t_generate / probe},
-                        {"one_thread_pose_skin_refit_ms_per_frame", 1e3 * t_pose / probe},
-                        {"one_thread_render_ms_per_frame", 1e3 * t_render / probe},
-                        {"one_thread_render_pixel_coverage_ms_per_frame", 1e3 * t_render_pixels / probe},
-                        {"pixel_coverage_rays_per_frame", static_cast<double>(rays_pixels) / probe},
-                        {"one_thread_sampling_scene_noise_ms_per_frame", 1e3 * std::max(0.0, t_generate - t_pose - t_render) / probe},
-                        {"one_thread_embree_traversal_ms_per_frame", 1e3 * t_traversal / probe},
-                        {"embree_traversal_share_of_time", traversal_share},
-                        {"render_share_of_time", ray_share},
-                        // Everything that is not Embree's traversal: sampling, skinning, refit, ray
-                        // set-up and output writing in render(), scene geometry and noise.
-                        {"overhead_beyond_ray_casting_share", 1.0 - traversal_share},
-                        {"target_frames_per_second", 2000}};
+    SynthSettings hand_only = synth;
+    hand_only.forearm = false;
+    SynthSettings with_forearm = synth;
+    with_forearm.forearm = true;
+    out["synthetic"] = measure_synthetic(SyntheticFrameGenerator(hand_only), s, threads);
+    out["synthetic_with_forearm"] = measure_synthetic(SyntheticFrameGenerator(with_forearm), s, threads);
   }
 
   // 3. Relabelling real frames (decoded beforehand: the figure is IK + labelling, not PNG reading).

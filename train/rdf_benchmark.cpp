@@ -164,16 +164,36 @@ nlohmann::json run_rdf_benchmark(const RdfBenchmarkSettings& b) {
       (r["opencv_train_seconds"].get<double>() + r["opencv_feature_matrix_seconds"].get<double>()) /
       r["ours_train_seconds_one_core"].get<double>();
 
-  // --- inference throughput of ours on one core.
+  // --- inference throughput of ours on one core: every test pixel, batched per image as a
+  // labeller meets them (posteriors), with the fastest walk and with the scalar pool of walks.
   omp_set_num_threads(1);
-  t0 = Clock::now();
-  std::uint64_t evals = 0;
-  std::int64_t checksum = 0;
-  while (seconds_since(t0) < 1.0)
-    for (std::size_t k = 0; k < test.sample_count(); ++k)
-      for (std::size_t t = 0; t < ours.trees.size(); ++t, ++evals)
-        checksum += ours.leaf_at(t, test.images[test.image_of[k]], test.x_px[k], test.y_px[k]);
-  r["ours_pixel_tree_evaluations_per_second_one_core"] = static_cast<double>(evals) / seconds_since(t0);
+  std::int64_t checksum = 0;  // keeps the labelling from being optimised away
+  std::vector<float> batch_post;
+  auto label_runs = [&](const forest::HandPartForest& f, std::size_t points) {
+    for (std::size_t k = 0; k < points;) {
+      std::size_t e = k + 1;
+      while (e < points && test.image_of[e] == test.image_of[k]) ++e;
+      batch_post.resize((e - k) * C);
+      f.posteriors(test.images[test.image_of[k]], test.x_px.data() + k, test.y_px.data() + k, e - k, batch_post.data());
+      for (std::size_t i = k; i < e; ++i) checksum += forest::HandPartForest::argmax(batch_post.data() + (i - k) * C, C);
+      k = e;
+    }
+  };
+  auto throughput = [&](const forest::HandPartForest& f) {
+    t0 = Clock::now();
+    const double c = process_cpu_seconds();
+    std::uint64_t evals = 0;
+    while (seconds_since(t0) < 1.0) {
+      label_runs(f, test.sample_count());
+      evals += test.sample_count() * f.trees.size();
+    }
+    return static_cast<double>(evals) / (process_cpu_seconds() - c);
+  };
+  forest::HandPartForest ours_pool = ours;
+  ours_pool.prepare_inference(false);
+  r["ours_inference_walk"] = ours.uses_lockstep_walk() ? "16 pixels in lockstep (AVX-512)" : "scalar pool of 16 walks";
+  r["ours_pixel_tree_evaluations_per_cpu_second_one_core"] = throughput(ours);
+  r["ours_pixel_tree_evaluations_per_cpu_second_one_core_scalar_pool"] = throughput(ours_pool);
 
   // --- latency: 1,000 points through 3 trees of depth 20.
   forest::RdfSettings deep = s;
@@ -187,21 +207,27 @@ nlohmann::json run_rdf_benchmark(const RdfBenchmarkSettings& b) {
   int reached = 0;
   for (const auto& t : big.trees) reached = std::max(reached, t.depth());
   const std::size_t points = std::min<std::size_t>(b.latency_points, test.sample_count());
-  std::vector<double> runs;
-  std::vector<float> batch_post;
-  for (int rep = 0; rep < b.latency_repeats; ++rep) {
-    t0 = Clock::now();
-    // The points as a labeller meets them: runs of pixels of one image, labelled together.
-    for (std::size_t k = 0; k < points;) {
-      std::size_t e = k + 1;
-      while (e < points && test.image_of[e] == test.image_of[k]) ++e;
-      batch_post.resize((e - k) * C);
-      big.posteriors(test.images[test.image_of[k]], test.x_px.data() + k, test.y_px.data() + k, e - k, batch_post.data());
-      for (std::size_t i = k; i < e; ++i) checksum += forest::HandPartForest::argmax(batch_post.data() + (i - k) * C, C);
-      k = e;
+  // Wall-clock per repetition (CPU time has too coarse a clock for 1 ms); median and best of many.
+  auto time_runs = [&](const forest::HandPartForest& f) {
+    std::vector<double> runs;
+    for (int rep = 0; rep < b.latency_repeats; ++rep) {
+      t0 = Clock::now();
+      label_runs(f, points);
+      runs.push_back(seconds_since(t0));
     }
-    runs.push_back(seconds_since(t0));
+    std::sort(runs.begin(), runs.end());
+    return runs;
+  };
+  forest::HandPartForest big_pool = big;
+  big_pool.prepare_inference(false);
+  // Interleaved, so that both see the same machine state.
+  std::vector<double> runs, runs_pool;
+  for (int round = 0; round < 4; ++round) {
+    for (double x : time_runs(big)) runs.push_back(x);
+    for (double x : time_runs(big_pool)) runs_pool.push_back(x);
   }
+  std::sort(runs.begin(), runs.end());
+  std::sort(runs_pool.begin(), runs_pool.end());
   // The same points one pixel at a time (posterior()), the reference the batched call is
   // measured against in the same run.
   std::vector<double> runs_one;
@@ -223,6 +249,9 @@ nlohmann::json run_rdf_benchmark(const RdfBenchmarkSettings& b) {
   r["latency_median_ms_one_core"] = runs[runs.size() / 2] * 1e3;
   r["latency_best_ms_one_core"] = runs.front() * 1e3;
   r["latency_pixel_by_pixel_median_ms_one_core"] = runs_one[runs_one.size() / 2] * 1e3;
+  r["latency_scalar_pool_median_ms_one_core"] = runs_pool[runs_pool.size() / 2] * 1e3;
+  r["latency_scalar_pool_best_ms_one_core"] = runs_pool.front() * 1e3;
+  r["load_average_1min_at_end"] = load_average_1min();
   r["checksum_ignore"] = checksum;
   return r;
 }
@@ -263,13 +292,17 @@ std::string rdf_benchmark_table(const nlohmann::json& r) {
                    r["train_cpu_time_ratio_opencv_over_ours_one_core"].get<double>(),
                    r["train_time_ratio_opencv_over_ours_one_core"].get<double>(),
                    r["train_time_ratio_opencv_with_matrix_over_ours_one_core"].get<double>());
-  o += fmt::format("  inference: {:.3g} pixel-tree evaluations per second on one core\n",
-                   r["ours_pixel_tree_evaluations_per_second_one_core"].get<double>());
+  o += fmt::format("  inference ({}): {:.3g} pixel-tree evaluations per CPU second on one core (scalar pool: {:.3g})\n",
+                   r["ours_inference_walk"].get<std::string>(),
+                   r["ours_pixel_tree_evaluations_per_cpu_second_one_core"].get<double>(),
+                   r["ours_pixel_tree_evaluations_per_cpu_second_one_core_scalar_pool"].get<double>());
   o += fmt::format("  1,000 points through {} trees (depth reached {}): median {:.3f} ms, best {:.3f} ms on one core\n",
                    r["latency_forest"]["trees"].get<int>(), r["latency_forest"]["depth_reached"].get<int>(),
                    r["latency_median_ms_one_core"].get<double>(), r["latency_best_ms_one_core"].get<double>());
-  o += fmt::format("  the same points one pixel at a time: median {:.3f} ms\n",
+  o += fmt::format("  the same points with the scalar pool of walks: median {:.3f} ms, best {:.3f} ms; one pixel at a time: median {:.3f} ms\n",
+                   r["latency_scalar_pool_median_ms_one_core"].get<double>(), r["latency_scalar_pool_best_ms_one_core"].get<double>(),
                    r["latency_pixel_by_pixel_median_ms_one_core"].get<double>());
+  o += fmt::format("  load average (1 min) at the end: {:.2f}\n", r["load_average_1min_at_end"].get<double>());
   return o;
 }
 

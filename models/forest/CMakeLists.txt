@@ -4,6 +4,7 @@
 add_library(hf_forest
   depth_difference_feature.cpp
   depth_probe_block.cpp
+  lockstep_tree_walk.cpp
   probe_image.cpp
   hand_segmentation.cpp
   information_gain.cpp
@@ -19,6 +20,6 @@ add_library(hf_forest
   confusion_matrix.cpp)
 handforge_target_options(hf_forest)
 # The vector probes must round each product as the scalar reference does: no contraction into FMA.
-set_source_files_properties(depth_probe_block.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
+set_source_files_properties(depth_probe_block.cpp lockstep_tree_walk.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
 target_link_libraries(hf_forest PUBLIC hf_model_file hf_hand hf_datasets Eigen3::Eigen OpenMP::OpenMP_CXX
                       PRIVATE PkgConfig::TOMLPP)

@@ -10,22 +10,18 @@
 
 namespace hf::forest {
 
-void DepthProbeBlock::clear() {
-  crop.clear(), cx.clear(), cy.clear(), width.clear(), height.clear(), scale.clear(), depth_mm.clear();
+void DepthProbeBlock::resize(std::size_t n) {
+  crop.resize(n), cx.resize(n), cy.resize(n), width.resize(n), height.resize(n), scale.resize(n), depth_mm.resize(n);
 }
 
-void DepthProbeBlock::reserve(std::size_t n) {
-  crop.reserve(n), cx.reserve(n), cy.reserve(n), width.reserve(n), height.reserve(n), scale.reserve(n), depth_mm.reserve(n);
-}
-
-void DepthProbeBlock::push(const ProbeImage& image, int x, int y) {
+void DepthProbeBlock::set(std::size_t i, const ProbeImage& image, int x, int y) {
   const std::uint16_t d = image.at(x, y);
   background_mm = image.background_mm();
-  crop.push_back(image.crop_data());
-  cx.push_back(x - image.crop_x0()), cy.push_back(y - image.crop_y0());
-  width.push_back(image.crop_width()), height.push_back(image.crop_height());
-  scale.push_back(1000.0f / static_cast<float>(d));  // the expression of depth_difference_mm
-  depth_mm.push_back(static_cast<float>(d));
+  crop[i] = image.crop_data();
+  cx[i] = x - image.crop_x0(), cy[i] = y - image.crop_y0();
+  width[i] = image.crop_width(), height[i] = image.crop_height();
+  scale[i] = 1000.0f / static_cast<float>(d);  // the expression of depth_difference_mm
+  depth_mm[i] = static_cast<float>(d);
 }
 
 std::size_t DepthProbeBlock::memory_bytes() const {

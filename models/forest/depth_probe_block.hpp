@@ -23,10 +23,15 @@ struct DepthProbeBlock {
   std::uint16_t background_mm = 10000;
 
   std::size_t size() const { return scale.size(); }
-  void clear();
-  void reserve(std::size_t n);
+  void clear() { resize(0); }
+  void resize(std::size_t n);
+  // Entry i (< size()) becomes foreground pixel (x, y) of `image`.
+  void set(std::size_t i, const ProbeImage& image, int x, int y);
   // Appends foreground pixel (x, y) of `image`.
-  void push(const ProbeImage& image, int x, int y);
+  void push(const ProbeImage& image, int x, int y) {
+    resize(size() + 1);
+    set(size() - 1, image, x, y);
+  }
   std::size_t memory_bytes() const;
 };
 

@@ -27,6 +27,10 @@ void HandPartForest::posteriors(const ProbeImage& image, const std::uint16_t* x_
     for (std::size_t i = 0; i < count; ++i) posterior(image, x_px[i], y_px[i], out + i * C);
     return;
   }
+  if (lockstep_.size() == T) {
+    lockstep_posteriors(image, x_px, y_px, count, out);
+    return;
+  }
   const float inv = 1.0f / static_cast<float>(T);
   for (std::size_t t = 0; t < T; ++t) {
     const float* leaves = leaf_posterior.data() + static_cast<std::size_t>(leaf_offset[t]) * C;
@@ -86,11 +90,38 @@ void HandPartForest::posteriors(const ProbeImage& image, const std::uint16_t* x_
   }
 }
 
+void HandPartForest::lockstep_posteriors(const ProbeImage& image, const std::uint16_t* x_px, const std::uint16_t* y_px,
+                                         std::size_t count, float* out) const {
+  const std::size_t C = static_cast<std::size_t>(class_count());
+  const std::size_t T = trees.size();
+  const float inv = 1.0f / static_cast<float>(T);
+  constexpr std::size_t kBatch = 256;  // pixels whose rows stay in L1 while every tree adds to them
+  NodeRef leaves[kBatch];
+  for (std::size_t b0 = 0; b0 < count; b0 += kBatch) {
+    const std::size_t n = std::min(kBatch, count - b0);
+    for (std::size_t t = 0; t < T; ++t) {
+      lockstep_walk(lockstep_[t], image, x_px + b0, y_px + b0, n, leaves);
+      const float* rows = leaf_posterior.data() + static_cast<std::size_t>(leaf_offset[t]) * C;
+      // Eq. (4) in posterior()'s order: 0 + P_1, + P_2, ..., then * 1/T.
+      for (std::size_t i = 0; i < n; ++i) {
+        const float* row = rows + static_cast<std::size_t>(leaf_of_ref(leaves[i])) * C;
+        float* o = out + (b0 + i) * C;
+        if (t == 0)
+          for (std::size_t c = 0; c < C; ++c) o[c] = 0.0f + row[c];
+        else
+          for (std::size_t c = 0; c < C; ++c) o[c] += row[c];
+        if (t + 1 == T)
+          for (std::size_t c = 0; c < C; ++c) o[c] *= inv;
+      }
+    }
+  }
+}
+
 int HandPartForest::argmax(const float* p, int class_count) {
   return static_cast<int>(std::max_element(p, p + class_count) - p);
 }
 
-void HandPartForest::prepare_inference() {
+void HandPartForest::prepare_inference(bool lockstep) {
   packed_.assign(trees.size(), {});
   for (std::size_t t = 0; t < trees.size(); ++t) {
     const auto& tree = trees[t];
@@ -98,12 +129,28 @@ void HandPartForest::prepare_inference() {
     p.resize(tree.split_count());
     for (std::size_t i = 0; i < p.size(); ++i) p[i] = {tree.feature[i], tree.threshold[i], {tree.left[i], tree.right[i]}};
   }
+  lockstep_.clear();
+  if (!lockstep || !lockstep_walk_available() || trees.empty()) return;
+  lockstep_.resize(trees.size());
+  for (std::size_t t = 0; t < trees.size(); ++t) {
+    const auto& tree = trees[t];
+    LockstepTreeTable& l = lockstep_[t];
+    l.root = tree.root;
+    for (std::size_t i = 0; i < tree.split_count(); ++i) {
+      const DepthDifferenceFeature& f = tree.feature[i];
+      l.u_dx_px_m.push_back(f.u_dx_px_m), l.u_dy_px_m.push_back(f.u_dy_px_m);
+      l.v_dx_px_m.push_back(f.v_dx_px_m), l.v_dy_px_m.push_back(f.v_dy_px_m);
+      l.threshold_mm.push_back(tree.threshold[i]);
+      l.child.push_back(tree.left[i]), l.child.push_back(tree.right[i]);
+    }
+  }
 }
 
 std::size_t HandPartForest::memory_bytes() const {
   std::size_t b = leaf_posterior.size() * sizeof(float) + leaf_offset.size() * sizeof(std::int32_t);
   for (const auto& t : trees) b += t.memory_bytes();
   for (const auto& p : packed_) b += p.size() * sizeof(PackedSplit);
+  for (const auto& l : lockstep_) b += l.memory_bytes();
   return b;
 }
 

@@ -4,6 +4,7 @@
 // trained with, its per-depth training metrics and the part-to-joint regressor.
 #include "datasets/provenance.hpp"
 #include "models/forest/depth_difference_feature.hpp"
+#include "models/forest/lockstep_tree_walk.hpp"
 #include "models/forest/part_joint_regressor.hpp"
 #include "models/forest/rdf_settings.hpp"
 #include "models/forest/tree_table.hpp"
@@ -40,9 +41,11 @@ struct HandPartForest {
   int class_count() const { return settings.class_count(); }
   std::size_t leaf_count() const { return leaf_posterior.size() / static_cast<std::size_t>(class_count()); }
 
-  // Builds the packed traversal copy of the trees; the trainer and the loader call it, and it must
-  // be called again after editing `trees`.
-  void prepare_inference();
+  // Builds the packed traversal copies of the trees (the lockstep tables when the CPU runs them and
+  // `lockstep`; false keeps the scalar pool, for tests and the bench's comparison); the trainer and
+  // the loader call it, and it must be called again after editing `trees`.
+  void prepare_inference(bool lockstep = true);
+  bool uses_lockstep_walk() const { return !lockstep_.empty(); }
 
   // The shared-table leaf that tree t reaches at foreground pixel (x, y) of `image`.
   std::int32_t leaf_at(std::size_t tree, const ProbeImage& image, int x, int y) const {
@@ -65,11 +68,12 @@ struct HandPartForest {
   // Eq. (4) of Shotton et al.: P(c | I, x) = 1/T sum_t P_t(c | I, x), written to out[class_count].
   void posterior(const ProbeImage& image, int x, int y, float* out) const;
   // The same posterior for `count` foreground pixels (x_px[i], y_px[i]) of one image, written to
-  // out[i * class_count ...]; same values as posterior() pixel by pixel. Each tree is walked by a
-  // pool of traversals in flight at once, so the cache misses of several walks overlap instead of
-  // following one another; a walk that reaches its leaf adds the leaf's row and hands its slot to
-  // the next pixel, so the pool stays full however uneven the leaf depths. No allocation, no
-  // OpenMP: one call is one core's work (1,000 points take well under a millisecond).
+  // out[i * class_count ...]; same values as posterior() pixel by pixel. With AVX-512, each tree is
+  // walked by sixteen pixels in lockstep (lockstep_tree_walk.hpp), 256 pixels at a time; otherwise
+  // by a pool of scalar traversals in flight at once, so the cache misses of several walks overlap
+  // instead of following one another; a walk that reaches its leaf adds the leaf's row and hands
+  // its slot to the next pixel, so the pool stays full however uneven the leaf depths. No
+  // allocation, no OpenMP: one call is one core's work.
   void posteriors(const ProbeImage& image, const std::uint16_t* x_px, const std::uint16_t* y_px, std::size_t count,
                   float* out) const;
   // Eq. (5): the most probable class (lowest label on ties).
@@ -82,7 +86,10 @@ struct HandPartForest {
   }
 
  private:
+  void lockstep_posteriors(const ProbeImage& image, const std::uint16_t* x_px, const std::uint16_t* y_px,
+                           std::size_t count, float* out) const;
   std::vector<std::vector<PackedSplit>> packed_;
+  std::vector<LockstepTreeTable> lockstep_;  // empty unless lockstep_walk_available()
 };
 
 }  // namespace hf::forest

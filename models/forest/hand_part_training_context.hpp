@@ -30,11 +30,10 @@ class HandPartTrainingContext {
   // once (depth_probe_block.hpp) and every candidate feature is evaluated on it in one loop.
   using SampleBlock = DepthProbeBlock;
   void load_block(const std::uint32_t* samples, std::size_t count, SampleBlock& block) const {
-    block.clear();
-    block.reserve(count);
+    block.resize(count);
     for (std::size_t i = 0; i < count; ++i) {
       const std::uint32_t s = samples[i];
-      block.push(set_.images[set_.image_of[s]], set_.x_px[s], set_.y_px[s]);
+      block.set(i, set_.images[set_.image_of[s]], set_.x_px[s], set_.y_px[s]);
     }
   }
   void responses(const Feature& f, const SampleBlock& block, float* out) const { depth_differences(f, block, out); }

@@ -273,6 +273,12 @@ TEST(HandPartForest, BatchedPosteriorsEqualPixelByPixelForEveryBatchSize) {
   unprepared.trees = forest.trees;
   unprepared.leaf_offset = forest.leaf_offset;
   unprepared.leaf_posterior = forest.leaf_posterior;
+  // The scalar pool of walks (what CPUs without AVX-512 run; on this one the prepared forest walks
+  // in lockstep when it can).
+  HandPartForest pooled = forest;
+  pooled.prepare_inference(false);
+  EXPECT_FALSE(pooled.uses_lockstep_walk());
+  EXPECT_EQ(forest.uses_lockstep_walk(), lockstep_walk_available());
   const std::size_t C = static_cast<std::size_t>(forest.class_count());
   const std::size_t k0 = set.first_sample[2], run = set.first_sample[3] - k0;
   ASSERT_EQ(run, 300u);
@@ -280,7 +286,7 @@ TEST(HandPartForest, BatchedPosteriorsEqualPixelByPixelForEveryBatchSize) {
   // Pool sizes below, at and above the 16 walks in flight, and a whole frame's run of pixels.
   for (const std::size_t n : {std::size_t{0}, std::size_t{1}, std::size_t{9}, std::size_t{15}, std::size_t{16},
                               std::size_t{17}, std::size_t{61}, run}) {
-    const HandPartForest* forests[] = {&forest, &unprepared};
+    const HandPartForest* forests[] = {&forest, &unprepared, &pooled};
     for (const HandPartForest* f : forests) {
       std::vector<float> batch(n * C + 1, -1.0f);  // one guard value past the end
       f->posteriors(set.images[2], set.x_px.data() + k0, set.y_px.data() + k0, n, batch.data());

@@ -25,6 +25,7 @@
 #include "datasets/progress.hpp"
 #include "models/forest/random_stream.hpp"
 #include "models/forest/termination_rule.hpp"
+#include "models/forest/threshold_bins.hpp"
 #include "models/forest/training_context.hpp"
 #include "models/forest/tree_table.hpp"
 
@@ -46,7 +47,7 @@ struct TreeTrainerSettings {
   std::uint32_t chunk_samples = 1024;  // samples per response block (a few images' worth)
   // Sample-candidate evaluations a job aims at: a node with more work is cut into several
   // candidate blocks, so that the top levels (one or few nodes) keep every thread busy.
-  std::uint64_t evaluations_per_job = std::uint64_t{1} << 17;
+  std::uint64_t evaluations_per_job = std::uint64_t{1} << 19;
   std::size_t max_jobs_per_batch = 4096;
   std::size_t max_bins_per_batch = std::size_t{1} << 18;  // bounds the bin memory of one batch
   std::uint64_t seed = 0;
@@ -106,34 +107,6 @@ struct BlockType<C> {
 };
 template <typename C>
 using BlockOf = typename BlockType<C>::type;
-
-// Calls add(i, bin) for i < count, bin = the number of `thresholds` (ascending) <= r[i]: threshold
-// q sends bins 0..q to the left. Counted without branches (a binary search over a dozen
-// thresholds mispredicts on almost every sample), four responses at a time against one threshold
-// in 4-float vectors (GCC/Clang vector extensions; SSE on x86-64).
-using Float4 = float __attribute__((vector_size(16)));
-using Int4 = std::int32_t __attribute__((vector_size(16)));
-template <typename Add>
-inline void bin_responses(const float* r, std::uint32_t count, const std::vector<float>& thresholds, Add&& add) {
-  const std::size_t nt = thresholds.size();
-  const float* t = thresholds.data();
-  std::uint32_t i = 0;
-  for (; i + 4 <= count; i += 4) {
-    Float4 v;
-    __builtin_memcpy(&v, r + i, sizeof v);
-    Int4 bins = {0, 0, 0, 0};
-    for (std::size_t q = 0; q < nt; ++q) bins -= (Float4{t[q], t[q], t[q], t[q]} <= v);  // true is -1
-    add(i, static_cast<std::uint32_t>(bins[0]));
-    add(i + 1, static_cast<std::uint32_t>(bins[1]));
-    add(i + 2, static_cast<std::uint32_t>(bins[2]));
-    add(i + 3, static_cast<std::uint32_t>(bins[3]));
-  }
-  for (; i < count; ++i) {
-    std::uint32_t bin = 0;
-    for (std::size_t q = 0; q < nt; ++q) bin += t[q] <= r[i];
-    add(i, bin);
-  }
-}
 
 struct BestSplit {
   double gain = -std::numeric_limits<double>::infinity();
@@ -306,8 +279,9 @@ TrainedTree<typename C::Feature, typename C::Statistics> train_tree(const C& ctx
 #pragma omp parallel reduction(max : response_bytes) if (batch_work >= kParallelWork)
       {
         std::vector<float> responses(chunk);  // per thread: one candidate's responses on one block
+        std::vector<std::uint32_t> bin_of(chunk);  // and their bins
         [[maybe_unused]] detail::BlockOf<C> block;
-        response_bytes = responses.size() * sizeof(float);
+        response_bytes = responses.size() * sizeof(float) + bin_of.size() * sizeof(std::uint32_t);
 #pragma omp for schedule(dynamic)
         for (std::size_t j = 0; j < jobs.size(); ++j) {
           const detail::Job& job = jobs[j];
@@ -328,9 +302,9 @@ TrainedTree<typename C::Feature, typename C::Statistics> train_tree(const C& ctx
                 ctx.responses(cands[k].feature, block, resp);
               else
                 for (std::uint32_t i = 0; i < len; ++i) resp[i] = ctx.response(cands[k].feature, pts[c0 + i]);
-              detail::bin_responses(resp, len, cands[k].thresholds, [&](std::uint32_t i, std::uint32_t bin) {
-                ctx.accumulate(b[offsets[k] + bin], pts[c0 + i]);
-              });
+              threshold_bins(resp, len, cands[k].thresholds.data(), cands[k].thresholds.size(), bin_of.data());
+              Stats* kbins = b + offsets[k];
+              for (std::uint32_t i = 0; i < len; ++i) ctx.accumulate(kbins[bin_of[i]], pts[c0 + i]);
             }
           }
         }

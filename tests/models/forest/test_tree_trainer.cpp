@@ -1,8 +1,10 @@
 // The engine on toy problems that do not involve images: 2-D points with random linear features.
 #include "models/forest/class_histogram.hpp"
 #include "models/forest/information_gain.hpp"
+#include "models/forest/threshold_bins.hpp"
 #include "models/forest/tree_trainer.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <gtest/gtest.h>
 #include <numeric>
@@ -260,6 +262,34 @@ TEST(TreeTrainer, SubsampledScoringPartitionsAllSamplesDeterministically) {
   EXPECT_FALSE(full.table == t.table);
   s.max_scoring_samples = 30000;
   EXPECT_TRUE(train_tree(c, all_samples(c.x.size()), s, 2).table == full.table);
+}
+
+}  // namespace hf::forest
+
+namespace hf::forest {
+
+TEST(ThresholdBins, VectorBinsEqualTheDefinitionIncludingTies) {
+  // Integer-valued responses and thresholds (as depth differences in mm are), so that many
+  // responses equal a threshold exactly: bin = #{q : t_q <= r}.
+  RandomStream rng(17);
+  for (const std::size_t nt : {std::size_t{0}, std::size_t{1}, std::size_t{12}, std::size_t{33}}) {
+    std::vector<float> t(nt);
+    for (float& x : t) x = static_cast<float>(static_cast<int>(rng.below(41)) - 20);
+    std::sort(t.begin(), t.end());
+    for (const std::size_t n : {std::size_t{0}, std::size_t{5}, std::size_t{16}, std::size_t{37}, std::size_t{1000}}) {
+      std::vector<float> r(n);
+      for (float& x : r) x = static_cast<float>(static_cast<int>(rng.below(51)) - 25);
+      std::vector<std::uint32_t> fast(n + 1, 99), plain(n + 1, 99);
+      threshold_bins(r.data(), n, t.data(), nt, fast.data());
+      threshold_bins_portable(r.data(), n, t.data(), nt, plain.data());
+      for (std::size_t i = 0; i < n; ++i) {
+        const auto want = static_cast<std::uint32_t>(std::upper_bound(t.begin(), t.end(), r[i]) - t.begin());
+        ASSERT_EQ(fast[i], want) << "nt " << nt << " n " << n << " i " << i;
+        ASSERT_EQ(plain[i], want);
+      }
+      EXPECT_EQ(fast[n], 99u);  // nothing written past the end
+    }
+  }
 }
 
 }  // namespace hf::forest

@@ -190,16 +190,20 @@ int run_bench(const Common& c, std::size_t frames, int repeats) {
   const HandModelEstimator est = make_estimator(c);
   const auto results = run_speed_benchmark(est, cvar_camera(), frames, repeats, c.seed);
   fmt::print("single thread, synthetic 320x240 scenes (CVAR camera); paper: Intel i5-9600K, single thread\n");
-  fmt::print("{:<20} {:>8} {:>10} {:>11} {:>10} {:>10}\n", "configuration", "frames", "fps", "paper fps", "hand found",
-             "tips/frame");
+  fmt::print("fps: frames over wall time; fps (CPU): over the thread's CPU time (what a shared machine does not inflate)\n");
+  fmt::print("{:<20} {:>8} {:>10} {:>12} {:>11} {:>10} {:>10}\n", "configuration", "frames", "fps", "fps (CPU)",
+             "paper fps", "hand found", "tips/frame");
   nlohmann::json j{{"provenance", Provenance{"hf-fingertips bench", tool_version(), git_revision(), c.seed,
                                              effective_config(c, est)}.to_json()},
                    {"paper_hardware", "Intel i5-9600K, single thread, no GPU (Table 2)"}};
   for (const auto& r : results) {
-    fmt::print("{:<20} {:>8} {:>10.1f} {:>11.0f} {:>9.1f}% {:>10.2f}\n", r.configuration, r.frames, r.frames_per_second,
-               r.paper_fps, 100 * r.hand_found_fraction, r.mean_fingertips);
+    fmt::print("{:<20} {:>8} {:>10.1f} {:>12.1f} {:>11.0f} {:>9.1f}% {:>10.2f}\n", r.configuration, r.frames,
+               r.frames_per_second, r.frames_per_cpu_second, r.paper_fps, 100 * r.hand_found_fraction, r.mean_fingertips);
     j["configurations"].push_back({{"configuration", r.configuration}, {"frames", r.frames}, {"seconds", r.seconds},
-                                   {"frames_per_second", r.frames_per_second}, {"paper_frames_per_second", r.paper_fps},
+                                   {"frames_per_second", r.frames_per_second},
+                                   {"thread_cpu_seconds", r.cpu_seconds},
+                                   {"frames_per_thread_cpu_second", r.frames_per_cpu_second},
+                                   {"paper_frames_per_second", r.paper_fps},
                                    {"hand_found_fraction", r.hand_found_fraction},
                                    {"mean_fingertips_per_frame", r.mean_fingertips}});
   }

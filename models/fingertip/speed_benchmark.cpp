@@ -3,9 +3,22 @@
 #include "models/fingertip/synthetic_hand.hpp"
 
 #include <chrono>
+#include <ctime>
 #include <random>
 
 namespace hf::fingertip {
+
+namespace {
+
+// CPU time of the calling thread: on a shared machine the wall clock also counts the time the
+// thread waited for a core, which is not the estimator's cost.
+double thread_cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+}  // namespace
 
 double paper_frames_per_second(const std::string& configuration) {
   if (configuration == "hand") return 45;
@@ -26,6 +39,7 @@ std::vector<SpeedResult> run_speed_benchmark(const HandModelEstimator& estimator
     r.paper_fps = paper_frames_per_second(config);
     std::size_t found = 0, tips = 0;
     const auto start = std::chrono::steady_clock::now();
+    const double cpu_start = thread_cpu_seconds();
     for (int k = 0; k < repeats; ++k)
       for (const DepthImage& d : scenes) {
         const HandModel m = estimator.estimate(d, camera);
@@ -33,8 +47,10 @@ std::vector<SpeedResult> run_speed_benchmark(const HandModelEstimator& estimator
         tips += m.detected_fingertips;
       }
     r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    r.cpu_seconds = thread_cpu_seconds() - cpu_start;
     r.frames = scenes.size() * static_cast<std::size_t>(repeats);
     r.frames_per_second = r.seconds > 0 ? r.frames / r.seconds : 0;
+    r.frames_per_cpu_second = r.cpu_seconds > 0 ? r.frames / r.cpu_seconds : 0;
     r.hand_found_fraction = r.frames ? static_cast<double>(found) / r.frames : 0;
     r.mean_fingertips = r.frames ? static_cast<double>(tips) / r.frames : 0;
     out.push_back(r);

@@ -14,7 +14,9 @@ struct SpeedResult {
   std::string configuration;
   std::size_t frames = 0;
   double seconds = 0;
-  double frames_per_second = 0;
+  double frames_per_second = 0;       // wall clock
+  double cpu_seconds = 0;             // CPU time of the benchmark thread
+  double frames_per_cpu_second = 0;   // frames over the thread's CPU time (less sensitive to load)
   double hand_found_fraction = 0;
   double mean_fingertips = 0;
   double paper_fps = 0;  // Table 2 of the paper, Intel i5-9600K, single thread

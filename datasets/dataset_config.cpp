@@ -13,54 +13,7 @@
 namespace hf {
 
 namespace {
-
 using Setter = TomlSetter;
-
-[[noreturn]] void wrong_type(const std::string& at, const char* expected) {
-  throw Error(fmt::format("{} must be {}", at, expected));
-}
-
-Setter string_into(std::string& out) {
-  return [&out](const toml::node& n, const std::string& at) {
-    const auto v = n.value<std::string>();
-    if (!v) wrong_type(at, "a string");
-    out = *v;
-  };
-}
-Setter bool_into(bool& out) {
-  return [&out](const toml::node& n, const std::string& at) {
-    if (!n.is_boolean()) wrong_type(at, "true or false");
-    out = *n.value<bool>();
-  };
-}
-Setter real_into(double& out) {
-  return [&out](const toml::node& n, const std::string& at) {
-    if (!n.is_number()) wrong_type(at, "a number");
-    out = *n.value<double>();
-  };
-}
-template <typename Int>
-Setter integer_into(Int& out, long long lo, long long hi) {
-  return [&out, lo, hi](const toml::node& n, const std::string& at) {
-    if (!n.is_integer()) wrong_type(at, "a whole number");
-    const long long v = *n.value<long long>();
-    if (v < lo || v > hi) throw Error(fmt::format("{} must be in [{}, {}], not {}", at, lo, hi, v));
-    out = static_cast<Int>(v);
-  };
-}
-Setter strings_into(std::vector<std::string>& out) {
-  return [&out](const toml::node& n, const std::string& at) {
-    const toml::array* a = n.as_array();
-    if (!a) wrong_type(at, "an array of strings");
-    out.clear();
-    for (const toml::node& e : *a) {
-      const auto v = e.value<std::string>();
-      if (!v) wrong_type(at, "an array of strings");
-      out.push_back(*v);
-    }
-  };
-}
-
 }  // namespace
 
 DatasetConfig parse_dataset_config(std::string_view text, const std::string& file) {
@@ -71,63 +24,63 @@ DatasetConfig parse_dataset_config(std::string_view text, const std::string& fil
   bool has_intrinsics = false;
   ImageSequenceOptions& seq = o.image_sequence;
   const std::map<std::string, Setter> setters = {
-      {"dataset", string_into(c.dataset)},
-      {"root", string_into(root)},
-      {"split", string_into(o.split)},
-      {"subset", string_into(o.subset)},
-      {"sequences", strings_into(o.sequences)},
-      {"labels_only", bool_into(o.labels_only)},
-      {"camera", string_into(preset_name)},
-      {"camera_intrinsics.fx_px", real_into(intrinsics.fx_px)},
-      {"camera_intrinsics.fy_px", real_into(intrinsics.fy_px)},
-      {"camera_intrinsics.cx_px", real_into(intrinsics.cx_px)},
-      {"camera_intrinsics.cy_px", real_into(intrinsics.cy_px)},
-      {"camera_intrinsics.width_px", integer_into(intrinsics.width_px, 1, 1 << 15)},
-      {"camera_intrinsics.height_px", integer_into(intrinsics.height_px, 1, 1 << 15)},
-      {"camera_intrinsics.y_up", bool_into(intrinsics.y_up)},
-      {"icvl.skip_malformed_lines", bool_into(o.icvl.skip_malformed_lines)},
-      {"nyu.kinect", integer_into(o.nyu.kinect, 1, 3)},
-      {"nyu.joint_set", string_into(o.nyu.joint_set)},
-      {"nyu.joint_source", string_into(o.nyu.joint_source)},
-      {"nyu.max_label_disagreement_mm", real_into(o.nyu.max_label_disagreement_mm)},
-      {"cvar.fold", integer_into(o.cvar.fold, 0, 1000)},
-      {"cvar.fold_count", integer_into(o.cvar.fold_count, 2, 1000)},
-      {"dexter1.mirror_x", bool_into(o.dexter1.mirror_x)},
-      {"dexter1.background_mm", real_into(o.dexter1.background_mm)},
-      {"image_sequence.name", string_into(seq.name)},
-      {"image_sequence.depth_pattern", string_into(seq.depth_pattern)},
-      {"image_sequence.labels_pattern", string_into(seq.labels_pattern)},
-      {"image_sequence.labels_required", bool_into(seq.labels_required)},
-      {"image_sequence.depth_scale_mm", real_into(seq.depth_scale_mm)},
-      {"image_sequence.max_valid_mm", real_into(seq.max_valid_mm)},
-      {"image_sequence.joints_file", string_into(seq.joints_file)},
-      {"image_sequence.joint_layout", string_into(seq.joint_layout)},
-      {"image_sequence.joints_uvd", bool_into(seq.joints_uvd)},
-      {"image_sequence.unmapped_colour_part", integer_into(seq.unmapped_colour_part, 0, 255)},
+      {"dataset", toml_into::string(c.dataset)},
+      {"root", toml_into::string(root)},
+      {"split", toml_into::string(o.split)},
+      {"subset", toml_into::string(o.subset)},
+      {"sequences", toml_into::strings(o.sequences)},
+      {"labels_only", toml_into::boolean(o.labels_only)},
+      {"camera", toml_into::string(preset_name)},
+      {"camera_intrinsics.fx_px", toml_into::real(intrinsics.fx_px)},
+      {"camera_intrinsics.fy_px", toml_into::real(intrinsics.fy_px)},
+      {"camera_intrinsics.cx_px", toml_into::real(intrinsics.cx_px)},
+      {"camera_intrinsics.cy_px", toml_into::real(intrinsics.cy_px)},
+      {"camera_intrinsics.width_px", toml_into::integer(intrinsics.width_px, 1, 1 << 15)},
+      {"camera_intrinsics.height_px", toml_into::integer(intrinsics.height_px, 1, 1 << 15)},
+      {"camera_intrinsics.y_up", toml_into::boolean(intrinsics.y_up)},
+      {"icvl.skip_malformed_lines", toml_into::boolean(o.icvl.skip_malformed_lines)},
+      {"nyu.kinect", toml_into::integer(o.nyu.kinect, 1, 3)},
+      {"nyu.joint_set", toml_into::string(o.nyu.joint_set)},
+      {"nyu.joint_source", toml_into::string(o.nyu.joint_source)},
+      {"nyu.max_label_disagreement_mm", toml_into::real(o.nyu.max_label_disagreement_mm)},
+      {"cvar.fold", toml_into::integer(o.cvar.fold, 0, 1000)},
+      {"cvar.fold_count", toml_into::integer(o.cvar.fold_count, 2, 1000)},
+      {"dexter1.mirror_x", toml_into::boolean(o.dexter1.mirror_x)},
+      {"dexter1.background_mm", toml_into::real(o.dexter1.background_mm)},
+      {"image_sequence.name", toml_into::string(seq.name)},
+      {"image_sequence.depth_pattern", toml_into::string(seq.depth_pattern)},
+      {"image_sequence.labels_pattern", toml_into::string(seq.labels_pattern)},
+      {"image_sequence.labels_required", toml_into::boolean(seq.labels_required)},
+      {"image_sequence.depth_scale_mm", toml_into::real(seq.depth_scale_mm)},
+      {"image_sequence.max_valid_mm", toml_into::real(seq.max_valid_mm)},
+      {"image_sequence.joints_file", toml_into::string(seq.joints_file)},
+      {"image_sequence.joint_layout", toml_into::string(seq.joint_layout)},
+      {"image_sequence.joints_uvd", toml_into::boolean(seq.joints_uvd)},
+      {"image_sequence.unmapped_colour_part", toml_into::integer(seq.unmapped_colour_part, 0, 255)},
       {"image_sequence.invalid_raw",
        [&seq](const toml::node& n, const std::string& at) {
          const toml::array* a = n.as_array();
-         if (!a) wrong_type(at, "an array of raw values in [0, 65535]");
+         if (!a) toml_into::wrong_type(at, "an array of raw values in [0, 65535]");
          seq.invalid_raw.clear();
          for (const toml::node& e : *a) {
            if (!e.is_integer() || *e.value<long long>() < 0 || *e.value<long long>() > 65535)
-             wrong_type(at, "an array of raw values in [0, 65535]");
+             toml_into::wrong_type(at, "an array of raw values in [0, 65535]");
            seq.invalid_raw.push_back(static_cast<std::uint16_t>(*e.value<long long>()));
          }
        }},
       {"image_sequence.label_colours",
        [&seq](const toml::node& n, const std::string& at) {
          const toml::array* a = n.as_array();
-         if (!a) wrong_type(at, "an array of [r, g, b, part] entries in [0, 255]");
+         if (!a) toml_into::wrong_type(at, "an array of [r, g, b, part] entries in [0, 255]");
          seq.label_colours.clear();
          for (const toml::node& e : *a) {
            const toml::array* q = e.as_array();
-           if (!q || q->size() != 4) wrong_type(at, "an array of [r, g, b, part] entries in [0, 255]");
+           if (!q || q->size() != 4) toml_into::wrong_type(at, "an array of [r, g, b, part] entries in [0, 255]");
            std::array<std::uint8_t, 4> v{};
            for (std::size_t k = 0; k < 4; ++k) {
              const toml::node& x = *q->get(k);
              if (!x.is_integer() || *x.value<long long>() < 0 || *x.value<long long>() > 255)
-               wrong_type(at, "an array of [r, g, b, part] entries in [0, 255]");
+               toml_into::wrong_type(at, "an array of [r, g, b, part] entries in [0, 255]");
              v[k] = static_cast<std::uint8_t>(*x.value<long long>());
            }
            seq.label_colours.push_back({v[0], v[1], v[2], v[3]});

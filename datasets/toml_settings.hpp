@@ -10,6 +10,7 @@
 #include <map>
 #include <string>
 #include <toml++/toml.h>
+#include <vector>
 
 namespace hf {
 
@@ -35,5 +36,55 @@ inline void apply_toml_settings(const toml::table& table, const std::string& fil
   };
   walk(table, "");
 }
+
+// Typed setters for apply_toml_settings: each checks its node's TOML type and reports
+// "<file>:<line>: setting '<name>' must be <what>".
+namespace toml_into {
+
+[[noreturn]] inline void wrong_type(const std::string& at, const char* expected) {
+  throw Error(fmt::format("{} must be {}", at, expected));
+}
+inline TomlSetter string(std::string& out) {
+  return [&out](const toml::node& n, const std::string& at) {
+    const auto v = n.value<std::string>();
+    if (!v) wrong_type(at, "a string");
+    out = *v;
+  };
+}
+inline TomlSetter boolean(bool& out) {
+  return [&out](const toml::node& n, const std::string& at) {
+    if (!n.is_boolean()) wrong_type(at, "true or false");
+    out = *n.value<bool>();
+  };
+}
+inline TomlSetter real(double& out) {
+  return [&out](const toml::node& n, const std::string& at) {
+    if (!n.is_number()) wrong_type(at, "a number");
+    out = *n.value<double>();
+  };
+}
+template <typename Int>
+TomlSetter integer(Int& out, long long lo, long long hi) {
+  return [&out, lo, hi](const toml::node& n, const std::string& at) {
+    if (!n.is_integer()) wrong_type(at, "a whole number");
+    const long long v = *n.value<long long>();
+    if (v < lo || v > hi) throw Error(fmt::format("{} must be in [{}, {}], not {}", at, lo, hi, v));
+    out = static_cast<Int>(v);
+  };
+}
+inline TomlSetter strings(std::vector<std::string>& out) {
+  return [&out](const toml::node& n, const std::string& at) {
+    const toml::array* a = n.as_array();
+    if (!a) wrong_type(at, "an array of strings");
+    out.clear();
+    for (const toml::node& e : *a) {
+      const auto v = e.value<std::string>();
+      if (!v) wrong_type(at, "an array of strings");
+      out.push_back(*v);
+    }
+  };
+}
+
+}  // namespace toml_into
 
 }  // namespace hf

@@ -2,10 +2,9 @@
 // The one training loop of every handforge forest: level-wise (breadth-first) growth of one tree.
 //
 // Per level, in this order:
-//   1. every open node either stops (TerminationRule) or draws its candidates from its own random
-//      stream (seed, tree, node id): `candidate_thresholds` random node samples, then
-//      `candidate_features` features, each with its distinct responses at those samples as its
-//      thresholds;
+//   1. every open node either stops (TerminationRule) or draws its candidates: `candidate_features`
+//      features from the node's own random stream (seed, tree, node id), and per feature up to
+//      `candidate_thresholds` thresholds taken from the responses of randomly chosen node samples;
 //      a node with more than `max_scoring_samples` samples scores its candidates on that many of
 //      them, drawn from its own stream (Shotton et al. 2011; Criminisi et al. 2012);
 //   2. jobs of one node and a block of its candidates (several blocks per node near the root, one
@@ -163,34 +162,20 @@ TrainedTree<typename C::Feature, typename C::Statistics> train_tree(const C& ctx
       if (!settings.stop.stop_before_split(depth, frontier[i].end - frontier[i].begin) && ctx.impurity(frontier[i].stats) > 0)
         splitting.push_back(i);
     std::vector<std::vector<detail::Candidate<Feature>>> candidates(splitting.size());
-#pragma omp parallel if (splitting.size() * static_cast<std::size_t>(K * T) >= kParallelWork)
-    {
-      std::vector<std::uint32_t> picks(T);
-      std::vector<float> picked(T);
-      [[maybe_unused]] detail::BlockOf<C> pick_block;
-#pragma omp for schedule(dynamic)
-      for (int si = 0; si < static_cast<int>(splitting.size()); ++si) {
-        const Open& n = frontier[splitting[si]];
-        RandomStream rng = RandomStream::derive(settings.seed, tree_index, StreamPurpose::kNodeCandidates, n.id);
-        const std::uint32_t count = n.end - n.begin;
-        // The thresholds of every candidate are its responses at the same T random node samples, so
-        // that they are evaluated as one block (in image order) rather than as K T scattered probes.
-        for (std::uint32_t& p : picks) p = samples[n.begin + rng.below(count)];
-        std::sort(picks.begin(), picks.end());
-        if constexpr (BlockResponses<C>) ctx.load_block(picks.data(), picks.size(), pick_block);
-        auto& cands = candidates[si];
-        cands.resize(K);
-        for (auto& c : cands) {
-          c.feature = ctx.draw_feature(rng);
-          if constexpr (BlockResponses<C>)
-            ctx.responses(c.feature, pick_block, picked.data());
-          else
-            for (int t = 0; t < T; ++t) picked[t] = ctx.response(c.feature, picks[t]);
-          c.thresholds.assign(picked.begin(), picked.end());
-          std::sort(c.thresholds.begin(), c.thresholds.end());
-          c.thresholds.erase(std::unique(c.thresholds.begin(), c.thresholds.end()), c.thresholds.end());
-        }
-    }
+#pragma omp parallel for schedule(dynamic) if (splitting.size() * static_cast<std::size_t>(K * T) >= kParallelWork)
+    for (int si = 0; si < static_cast<int>(splitting.size()); ++si) {
+      const Open& n = frontier[splitting[si]];
+      RandomStream rng = RandomStream::derive(settings.seed, tree_index, StreamPurpose::kNodeCandidates, n.id);
+      const std::uint32_t count = n.end - n.begin;
+      auto& cands = candidates[si];
+      cands.resize(K);
+      for (auto& c : cands) {
+        c.feature = ctx.draw_feature(rng);
+        c.thresholds.resize(T);
+        for (float& t : c.thresholds) t = ctx.response(c.feature, samples[n.begin + rng.below(count)]);
+        std::sort(c.thresholds.begin(), c.thresholds.end());
+        c.thresholds.erase(std::unique(c.thresholds.begin(), c.thresholds.end()), c.thresholds.end());
+      }
     }
 
     // Scoring samples per node: all of them, or at large nodes at most max_scoring_samples drawn

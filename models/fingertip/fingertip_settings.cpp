@@ -2,7 +2,11 @@
 
 #include "datasets/error.hpp"
 
+#include "datasets/toml_settings.hpp"
+
 #include <fmt/format.h>
+#include <limits>
+#include <map>
 #include <toml++/toml.h>
 
 namespace hf::fingertip {
@@ -75,18 +79,23 @@ void visit(EstimatorSettings& s, F&& f) {
   f("tracker", "max_missed_frames", k.max_missed_frames);
 }
 
-nlohmann::json toml_to_json(const toml::node& n, const std::string& where) {
-  if (auto t = n.as_table()) {
-    nlohmann::json j = nlohmann::json::object();
-    for (auto&& [k, v] : *t) j[std::string(k.str())] = toml_to_json(v, where);
-    return j;
-  }
-  if (auto v = n.as_boolean()) return v->get();
-  if (auto v = n.as_integer()) return v->get();
-  if (auto v = n.as_floating_point()) return v->get();
-  if (auto v = n.as_string()) return v->get();
-  throw Error(fmt::format("{}: line {}: unsupported TOML value (arrays and dates are not settings)", where,
-                          n.source().begin.line));
+// The checks every source of settings (a TOML file, a model file's JSON) passes through.
+void validate(const EstimatorSettings& s, const std::string& where) {
+  if (s.planes.normal_method != "cross" && s.planes.normal_method != "pcl_integral")
+    throw Error(fmt::format("{}: planes.normal_method must be \"cross\" or \"pcl_integral\", not \"{}\"", where,
+                            s.planes.normal_method));
+  if (s.planes.grid_step_px < 1 || s.planes.normal_step_px < 1)
+    throw Error(fmt::format("{}: planes.grid_step_px and planes.normal_step_px must be >= 1", where));
+  if (s.fingertips.median_window_px < 1 || s.fingertips.median_window_px % 2 == 0)
+    throw Error(fmt::format("{}: fingertips.median_window_px must be odd and >= 1", where));
+  if (s.fingertips.tip_depth_disc_px < 0 || s.fingertips.tip_depth_disc_px > 6)
+    throw Error(fmt::format("{}: fingertips.tip_depth_disc_px must be within 0-6, not {}", where,
+                            s.fingertips.tip_depth_disc_px));
+  if (s.classifier.ray_count < 1) throw Error(fmt::format("{}: classifier.ray_count must be >= 1", where));
+  if (s.blobs.far_end_candidates < 1)
+    throw Error(fmt::format("{}: blobs.far_end_candidates must be >= 1", where));
+  if (s.blobs.min_area_m2 > s.blobs.max_area_m2)
+    throw Error(fmt::format("{}: blobs.min_area_m2 exceeds blobs.max_area_m2", where));
 }
 
 }  // namespace
@@ -135,21 +144,7 @@ EstimatorSettings EstimatorSettings::from_json(const nlohmann::json& j, const st
         if (!defaults.contains(table) || !defaults[table].contains(key))
           throw Error(fmt::format("{}: unknown setting {}.{}", where, table, key));
   }
-  if (s.planes.normal_method != "cross" && s.planes.normal_method != "pcl_integral")
-    throw Error(fmt::format("{}: planes.normal_method must be \"cross\" or \"pcl_integral\", not \"{}\"", where,
-                            s.planes.normal_method));
-  if (s.planes.grid_step_px < 1 || s.planes.normal_step_px < 1)
-    throw Error(fmt::format("{}: planes.grid_step_px and planes.normal_step_px must be >= 1", where));
-  if (s.fingertips.median_window_px < 1 || s.fingertips.median_window_px % 2 == 0)
-    throw Error(fmt::format("{}: fingertips.median_window_px must be odd and >= 1", where));
-  if (s.fingertips.tip_depth_disc_px < 0 || s.fingertips.tip_depth_disc_px > 6)
-    throw Error(fmt::format("{}: fingertips.tip_depth_disc_px must be within 0-6, not {}", where,
-                            s.fingertips.tip_depth_disc_px));
-  if (s.classifier.ray_count < 1) throw Error(fmt::format("{}: classifier.ray_count must be >= 1", where));
-  if (s.blobs.far_end_candidates < 1)
-    throw Error(fmt::format("{}: blobs.far_end_candidates must be >= 1", where));
-  if (s.blobs.min_area_m2 > s.blobs.max_area_m2)
-    throw Error(fmt::format("{}: blobs.min_area_m2 exceeds blobs.max_area_m2", where));
+  validate(s, where);
   return s;
 }
 
@@ -158,9 +153,23 @@ EstimatorSettings EstimatorSettings::from_toml_file(const std::filesystem::path&
   try {
     t = toml::parse_file(path.string());
   } catch (const toml::parse_error& e) {
-    throw Error(fmt::format("{}: line {}: {}", path.string(), e.source().begin.line, e.description()));
+    throw Error(fmt::format("{}:{}: {}", path.string(), e.source().begin.line, e.description()));
   }
-  return from_json(toml_to_json(t, path.string()), path.string());
+  // The same (table, key, value) list as to_json/from_json, as typed setters for the shared walker:
+  // errors name the file, the line and the dotted setting.
+  EstimatorSettings s;
+  std::map<std::string, TomlSetter> setters;
+  visit(s, [&](const char* table, const char* key, auto& value) {
+    using T = std::decay_t<decltype(value)>;
+    const std::string name = fmt::format("{}.{}", table, key);
+    if constexpr (std::is_same_v<T, bool>) setters[name] = toml_into::boolean(value);
+    else if constexpr (std::is_same_v<T, std::string>) setters[name] = toml_into::string(value);
+    else if constexpr (std::is_same_v<T, int>) setters[name] = toml_into::integer(value, std::numeric_limits<int>::min(), std::numeric_limits<int>::max());
+    else setters[name] = toml_into::real(value);
+  });
+  apply_toml_settings(t, path.string(), setters);
+  validate(s, path.string());
+  return s;
 }
 
 }  // namespace hf::fingertip

@@ -1,9 +1,10 @@
 #include "eval/eval_config.hpp"
 
 #include "datasets/error.hpp"
+#include "datasets/toml_settings.hpp"
 
 #include <fmt/format.h>
-#include <set>
+#include <map>
 #include <toml++/toml.h>
 
 namespace hf::eval {
@@ -36,43 +37,20 @@ nlohmann::json EvalConfig::to_json() const {
 }
 
 namespace {
-struct Reader {
-  std::string file;
-  fs::path base;
-
-  [[noreturn]] void fail(const std::string& key, const std::string& what) const {
-    throw Error(fmt::format("{}: key '{}': {}", file, key, what));
-  }
-  void check_keys(const toml::table& t, const std::set<std::string>& known, const std::string& where) const {
-    for (const auto& [k, v] : t)
-      if (!known.count(std::string(k.str())))
-        fail(where.empty() ? std::string(k.str()) : where + "." + std::string(k.str()), "unknown key");
-  }
-  std::string string(const toml::node& n, const std::string& key) const {
-    if (auto s = n.value<std::string>()) return *s;
-    fail(key, "expected a string");
-  }
-  double number(const toml::node& n, const std::string& key) const {
-    if (auto d = n.value<double>()) return *d;
-    fail(key, "expected a number");
-  }
-  bool boolean(const toml::node& n, const std::string& key) const {
-    if (auto b = n.value<bool>()) return *b;
-    fail(key, "expected true or false");
-  }
-  fs::path path(const toml::node& n, const std::string& key) const {
-    const fs::path p = string(n, key);
-    return p.is_absolute() ? p : base / p;
-  }
-  std::vector<std::string> strings(const toml::node& n, const std::string& key) const {
-    std::vector<std::string> out;
-    if (n.is_string()) return {string(n, key)};
-    const toml::array* a = n.as_array();
-    if (!a) fail(key, "expected a string or a list of strings");
-    for (std::size_t i = 0; i < a->size(); ++i) out.push_back(string(*a->get(i), fmt::format("{}[{}]", key, i)));
-    return out;
-  }
-};
+// A path from the file's folder when relative.
+fs::path from_base(const fs::path& base, const std::string& p) {
+  return fs::path(p).is_absolute() ? fs::path(p) : base / p;
+}
+// A string or an array of strings (gt, visibility and joints take either).
+TomlSetter string_or_strings(std::vector<std::string>& out) {
+  return [&out](const toml::node& n, const std::string& at) {
+    if (const auto v = n.value<std::string>()) {
+      out = {*v};
+      return;
+    }
+    toml_into::strings(out)(n, at);
+  };
+}
 }  // namespace
 
 EvalConfig read_eval_config(const fs::path& path) {
@@ -82,53 +60,57 @@ EvalConfig read_eval_config(const fs::path& path) {
   } catch (const toml::parse_error& e) {
     throw Error(fmt::format("{}:{}: {}", path.string(), e.source().begin.line, e.description()));
   }
-  const Reader r{path.string(), path.parent_path()};
-  r.check_keys(t,
-               {"dataset", "gt", "split", "method", "out", "frames", "thresholds", "joints", "fingertip_radius_mm",
-                "visibility", "plots", "html"},
-               "");
+  const std::string file = path.string();
+  const fs::path base = path.parent_path();
   EvalConfig c;
-  if (auto n = t.get("dataset")) c.dataset = r.string(*n, "dataset");
-  if (auto n = t.get("gt"))
-    for (const std::string& s : r.strings(*n, "gt")) c.gt.push_back(fs::path(s).is_absolute() ? fs::path(s) : r.base / s);
-  if (auto n = t.get("split")) c.split = r.string(*n, "split");
-  if (auto n = t.get("out")) c.out = r.path(*n, "out");
-  if (auto n = t.get("frames")) c.frames = parse_frame_range(r.string(*n, "frames"), path.string() + ": key 'frames'");
-  if (auto n = t.get("joints")) c.joints = r.strings(*n, "joints");
-  if (auto n = t.get("fingertip_radius_mm")) c.fingertip_radius_mm = r.number(*n, "fingertip_radius_mm");
-  if (auto n = t.get("visibility"))
-    for (const std::string& s : r.strings(*n, "visibility"))
-      c.visibility.push_back(fs::path(s).is_absolute() ? fs::path(s) : r.base / s);
-  if (auto n = t.get("plots")) c.plots = r.boolean(*n, "plots");
-  if (auto n = t.get("html")) c.html = r.boolean(*n, "html");
-  if (auto n = t.get("thresholds")) {
-    const toml::table* th = n->as_table();
-    if (!th) r.fail("thresholds", "expected a table with min_mm, max_mm, step_mm");
-    r.check_keys(*th, {"min_mm", "max_mm", "step_mm"}, "thresholds");
-    if (auto v = th->get("min_mm")) c.thresholds.min_mm = r.number(*v, "thresholds.min_mm");
-    if (auto v = th->get("max_mm")) c.thresholds.max_mm = r.number(*v, "thresholds.max_mm");
-    if (auto v = th->get("step_mm")) c.thresholds.step_mm = r.number(*v, "thresholds.step_mm");
-  }
-  if (auto n = t.get("method")) {
-    const toml::array* a = n->as_array();
-    if (!a) r.fail("method", "expected [[method]] tables");
-    for (std::size_t i = 0; i < a->size(); ++i) {
-      const std::string key = fmt::format("method[{}]", i);
-      const toml::table* m = a->get(i)->as_table();
-      if (!m) r.fail(key, "expected a table with name and file");
-      r.check_keys(*m, {"name", "file", "frames", "joint_set"}, key);
-      MethodSpec spec;
-      const toml::node* name = m->get("name");
-      const toml::node* file = m->get("file");
-      if (!name || !file) r.fail(key, "needs both 'name' and 'file'");
-      spec.name = r.string(*name, key + ".name");
-      spec.file = r.path(*file, key + ".file");
-      if (auto v = m->get("frames"))
-        spec.frames = parse_frame_range(r.string(*v, key + ".frames"), path.string() + ": key '" + key + ".frames'");
-      if (auto v = m->get("joint_set")) spec.joint_set = r.string(*v, key + ".joint_set");
-      c.methods.push_back(spec);
-    }
-  }
+  std::string out, frames;
+  bool has_out = false, has_frames = false;
+  std::vector<std::string> gt, visibility;
+  using namespace toml_into;
+  const std::map<std::string, TomlSetter> setters = {
+      {"dataset", string(c.dataset)},
+      {"gt", string_or_strings(gt)},
+      {"split", string(c.split)},
+      {"out", [&](const toml::node& n, const std::string& at) { string(out)(n, at); has_out = true; }},
+      {"frames", [&](const toml::node& n, const std::string& at) { string(frames)(n, at); has_frames = true; }},
+      {"joints", string_or_strings(c.joints)},
+      {"fingertip_radius_mm", real(c.fingertip_radius_mm)},
+      {"visibility", string_or_strings(visibility)},
+      {"plots", boolean(c.plots)},
+      {"html", boolean(c.html)},
+      {"thresholds.min_mm", real(c.thresholds.min_mm)},
+      {"thresholds.max_mm", real(c.thresholds.max_mm)},
+      {"thresholds.step_mm", real(c.thresholds.step_mm)},
+      {"method",
+       [&](const toml::node& n, const std::string& at) {
+         const toml::array* a = n.as_array();
+         if (!a) throw Error(fmt::format("{} must be [[method]] tables", at));
+         for (std::size_t i = 0; i < a->size(); ++i) {
+           const toml::table* m = a->get(i)->as_table();
+           const std::string where = fmt::format("{}:{}: method[{}]", file, a->get(i)->source().begin.line, i);
+           if (!m) throw Error(fmt::format("{} must be a table with name and file", where));
+           MethodSpec spec;
+           std::string method_file, method_frames;
+           bool has_name = false, has_file = false;
+           const std::map<std::string, TomlSetter> fields = {
+               {"name", [&](const toml::node& v, const std::string& at2) { string(spec.name)(v, at2); has_name = true; }},
+               {"file", [&](const toml::node& v, const std::string& at2) { string(method_file)(v, at2); has_file = true; }},
+               {"frames", string(method_frames)},
+               {"joint_set", string(spec.joint_set)},
+           };
+           apply_toml_settings(*m, file, fields);
+           if (!has_name || !has_file) throw Error(fmt::format("{} needs both 'name' and 'file'", where));
+           spec.file = from_base(base, method_file);
+           if (!method_frames.empty()) spec.frames = parse_frame_range(method_frames, where + ".frames");
+           c.methods.push_back(spec);
+         }
+       }},
+  };
+  apply_toml_settings(t, file, setters);
+  for (const std::string& g : gt) c.gt.push_back(from_base(base, g));
+  for (const std::string& v : visibility) c.visibility.push_back(from_base(base, v));
+  if (has_out) c.out = from_base(base, out);
+  if (has_frames) c.frames = parse_frame_range(frames, file + ": setting 'frames'");
   return c;
 }
 

@@ -204,7 +204,7 @@ TEST(EvalConfig, TomlWithFlagsLikeKeysAndErrors) {
     read_eval_config(fx.dir / "typo.toml");
     FAIL() << "no error";
   } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("key 'threshold': unknown key"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("typo.toml:2: setting 'threshold' is not a known setting"), std::string::npos) << e.what();
   }
 }
 

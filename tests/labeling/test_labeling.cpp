@@ -110,17 +110,31 @@ TEST(HandIk, FewerThanThreePalmJointsIsAnError) {
   EXPECT_THROW(ik.fit(j), Error);
 }
 
+// Noise-free synthetic ICVL frames with the IK that fits their joints (the round trips below).
+struct NoiseFreeFrames {
+  static SynthSettings settings(std::size_t frames, std::uint64_t seed) {
+    SynthSettings s;
+    s.camera = "icvl";
+    s.frames = frames;
+    s.seed = seed;
+    s.noise = DepthNoiseSettings::preset("none");
+    return s;
+  }
+  NoiseFreeFrames(std::size_t frames, std::uint64_t seed)
+      : gen(settings(frames, seed)), renderer(gen.make_renderer()), ik(gen.kinematics(), JointLimits::anatomical()) {}
+  SyntheticFrameGenerator gen;
+  std::unique_ptr<HandRenderer> renderer;
+  HandIk ik;
+};
+
 // The acceptance round trip: synthesise, keep only the joints, fit by IK, relabel by ray casting.
 TEST(RoundTrip, RelabellingSynthesisedJointsReproducesTheRenderersLabels) {
-  SynthSettings s;
-  s.camera = "icvl";
-  s.frames = 24;
-  s.seed = 11;
-  s.noise = DepthNoiseSettings::preset("none");
-  const SyntheticFrameGenerator gen(s);
-  auto renderer = gen.make_renderer();
+  const NoiseFreeFrames fx(24, 11);
+  const SyntheticFrameGenerator& gen = fx.gen;
+  auto& renderer = fx.renderer;
   HandRenderer fit_renderer(gen.kinematics());
-  const HandIk ik(gen.kinematics(), JointLimits::anatomical());
+  const HandIk& ik = fx.ik;
+  const SynthSettings& s = gen.settings();
   LabelAgreement total;
   double joint_error_sum = 0;
   int joints = 0;
@@ -146,15 +160,12 @@ TEST(RoundTrip, RelabellingSynthesisedJointsReproducesTheRenderersLabels) {
 TEST(RoundTrip, DepthAlignmentSlidesAHandFittedTooNearBackOntoTheMeasuredSurface) {
   // Annotations 15 mm in front of the true joints (as skin-surface annotations are): the IK fit puts
   // the model in front of the measured surface; the depth alignment slides it back by about that.
-  SynthSettings s;
-  s.camera = "icvl";
-  s.frames = 6;
-  s.seed = 12;
-  s.noise = DepthNoiseSettings::preset("none");
-  const SyntheticFrameGenerator gen(s);
-  auto renderer = gen.make_renderer();
+  const NoiseFreeFrames fx(6, 12);
+  const SyntheticFrameGenerator& gen = fx.gen;
+  auto& renderer = fx.renderer;
   HandRenderer fit_renderer(gen.kinematics());
-  const HandIk ik(gen.kinematics(), JointLimits::anatomical());
+  const HandIk& ik = fx.ik;
+  const SynthSettings& s = gen.settings();
   RelabelSettings plain;
   plain.label.agreement_tolerance_mm = 10.0;  // the 15 mm offset then shows as disagreement
   RelabelSettings aligned = plain;

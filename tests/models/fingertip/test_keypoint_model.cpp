@@ -6,6 +6,7 @@
 #include "models/fingertip/distribution.hpp"
 #include "models/fingertip/fingertip_evaluation.hpp"
 #include "models/fingertip/synthetic_hand.hpp"
+#include "cvar_sized_hand.hpp"
 #include "models/fingertip/tip_annotation_stats.hpp"
 #include "models/fingertip/tip_surface_depth.hpp"
 
@@ -14,12 +15,7 @@
 namespace hf::fingertip {
 namespace {
 
-SyntheticHandPose open_hand() {
-  SyntheticHandPose p;
-  p.palm_center_mm = {0, -30, 520};
-  p.scale = 1.25;
-  return p;
-}
+SyntheticHandPose open_hand() { return test::cvar_sized_open_hand(); }
 
 // CVAR layout (MSRA order): tips 20 (thumb), 4, 8, 12, 16; each DIP is the joint before.
 const std::vector<int> kTips{20, 4, 8, 12, 16};

@@ -4,19 +4,14 @@
 #include "models/fingertip/palm_center.hpp"
 #include "models/fingertip/plane_removal.hpp"
 #include "models/fingertip/synthetic_hand.hpp"
+#include "cvar_sized_hand.hpp"
 
 #include <gtest/gtest.h>
 
 namespace hf::fingertip {
 namespace {
 
-// CVAR's hands are large at their working distance; the synthetic hand is scaled to match.
-SyntheticHandPose open_hand() {
-  SyntheticHandPose p;
-  p.palm_center_mm = {0, -30, 520};
-  p.scale = 1.25;
-  return p;
-}
+SyntheticHandPose open_hand() { return test::cvar_sized_open_hand(); }
 
 bool blob_contains(const HandBlob& b, const Camera& cam, const Eigen::Vector3d& xyz) {
   const Eigen::Vector3d uvd = cam.xyz_to_uvd(xyz);

@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 #include <functional>
+#include <limits>
 #include <map>
 #include <string>
 #include <toml++/toml.h>
@@ -71,6 +72,15 @@ TomlSetter integer(Int& out, long long lo, long long hi) {
     if (v < lo || v > hi) throw Error(fmt::format("{} must be in [{}, {}], not {}", at, lo, hi, v));
     out = static_cast<Int>(v);
   };
+}
+// Any whole number the target type holds (range checks that mean something are the settings' own).
+template <typename Int>
+TomlSetter integer(Int& out) {
+  constexpr long long lo = std::numeric_limits<Int>::is_signed ? static_cast<long long>(std::numeric_limits<Int>::min()) : 0;
+  constexpr long long hi = std::numeric_limits<Int>::max() > static_cast<unsigned long long>(std::numeric_limits<long long>::max())
+                               ? std::numeric_limits<long long>::max()
+                               : static_cast<long long>(std::numeric_limits<Int>::max());
+  return integer(out, lo, hi);
 }
 inline TomlSetter strings(std::vector<std::string>& out) {
   return [&out](const toml::node& n, const std::string& at) {

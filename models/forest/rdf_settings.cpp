@@ -93,55 +93,30 @@ RdfSettings RdfSettings::from_json(const nlohmann::json& j, const std::string& w
 }
 
 namespace {
-// A setter per dotted key; each checks the TOML type of its node.
 using Setter = TomlSetter;
-
-template <typename T>
-Setter integer_into(T& dst) {
-  return [&dst](const toml::node& n, const std::string& at) {
-    if (!n.is_integer()) throw Error(fmt::format("{}: expected an integer", at));
-    dst = static_cast<T>(n.as_integer()->get());
-  };
-}
-Setter real_into(double& dst) {
-  return [&dst](const toml::node& n, const std::string& at) {
-    if (n.is_integer())
-      dst = static_cast<double>(n.as_integer()->get());
-    else if (n.is_floating_point())
-      dst = n.as_floating_point()->get();
-    else
-      throw Error(fmt::format("{}: expected a number", at));
-  };
-}
-Setter bool_into(bool& dst) {
-  return [&dst](const toml::node& n, const std::string& at) {
-    if (!n.is_boolean()) throw Error(fmt::format("{}: expected true or false", at));
-    dst = n.as_boolean()->get();
-  };
-}
 }  // namespace
 
 RdfSettings load_rdf_settings(const std::filesystem::path& toml_path) {
   RdfSettings s;
   const std::map<std::string, Setter> setters = {
-      {"seed", integer_into(s.seed)},
-      {"forest.trees", integer_into(s.trees)},
-      {"forest.max_depth", integer_into(s.max_depth)},
-      {"forest.candidate_features", integer_into(s.candidate_features)},
-      {"forest.candidate_thresholds", integer_into(s.candidate_thresholds)},
-      {"forest.min_samples_to_split", integer_into(s.min_samples_to_split)},
-      {"forest.min_samples_per_child", integer_into(s.min_samples_per_child)},
-      {"forest.min_gain_bits", real_into(s.min_gain_bits)},
-      {"forest.bag_fraction", real_into(s.bag_fraction)},
-      {"forest.max_scoring_samples", integer_into(s.max_scoring_samples)},
-      {"feature.offset_radius_px_m", real_into(s.offset_radius_px_m)},
-      {"feature.background_depth_mm", integer_into(s.background_depth_mm)},
-      {"feature.unary_fraction", real_into(s.unary_fraction)},
-      {"pixels.pixels_per_image", integer_into(s.pixels_per_image)},
-      {"pixels.include_background", bool_into(s.include_background)},
-      {"pixels.balance_classes", bool_into(s.balance_classes)},
-      {"pixels.class_stratified", bool_into(s.class_stratified)},
-      {"pixels.segment_radius_mm", real_into(s.segment_radius_mm)},
+      {"seed", toml_into::integer(s.seed)},
+      {"forest.trees", toml_into::integer(s.trees)},
+      {"forest.max_depth", toml_into::integer(s.max_depth)},
+      {"forest.candidate_features", toml_into::integer(s.candidate_features)},
+      {"forest.candidate_thresholds", toml_into::integer(s.candidate_thresholds)},
+      {"forest.min_samples_to_split", toml_into::integer(s.min_samples_to_split)},
+      {"forest.min_samples_per_child", toml_into::integer(s.min_samples_per_child)},
+      {"forest.min_gain_bits", toml_into::real(s.min_gain_bits)},
+      {"forest.bag_fraction", toml_into::real(s.bag_fraction)},
+      {"forest.max_scoring_samples", toml_into::integer(s.max_scoring_samples)},
+      {"feature.offset_radius_px_m", toml_into::real(s.offset_radius_px_m)},
+      {"feature.background_depth_mm", toml_into::integer(s.background_depth_mm)},
+      {"feature.unary_fraction", toml_into::real(s.unary_fraction)},
+      {"pixels.pixels_per_image", toml_into::integer(s.pixels_per_image)},
+      {"pixels.include_background", toml_into::boolean(s.include_background)},
+      {"pixels.balance_classes", toml_into::boolean(s.balance_classes)},
+      {"pixels.class_stratified", toml_into::boolean(s.class_stratified)},
+      {"pixels.segment_radius_mm", toml_into::real(s.segment_radius_mm)},
   };
   toml::table root;
   try {

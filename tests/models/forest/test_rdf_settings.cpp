@@ -50,7 +50,7 @@ TEST(RdfSettings, UnaryFractionIsReadCheckedAndOptionalInOldFiles) {
 TEST(RdfSettings, BadFilesNameTheLineAndKey) {
   EXPECT_NE(error_of("[forest]\n\ntress = 3\n").find(":3: setting 'forest.tress' is not a known setting"), std::string::npos)
       << error_of("[forest]\n\ntress = 3\n");
-  EXPECT_NE(error_of("[forest]\ntrees = \"three\"\n").find(":2: setting 'forest.trees': expected an integer"),
+  EXPECT_NE(error_of("[forest]\ntrees = \"three\"\n").find(":2: setting 'forest.trees' must be a whole number"),
             std::string::npos);
   EXPECT_NE(error_of("[forest]\ntrees = 0\n").find("'forest.trees' must be in [1, 1000]"), std::string::npos);
   EXPECT_NE(error_of("[forest\n").find("hf_rdf_settings.toml:1:"), std::string::npos) << error_of("[forest\n");

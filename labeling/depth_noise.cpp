@@ -146,7 +146,14 @@ void apply_noise(const DepthNoiseSettings& s, const Camera& c, const float* ray_
     const float* up = mid - pw;
     const float* down = mid + pw;
     const float ry = ray_y[v];
-    for (int u = u0; u < u1; ++u) {
+    // Only the row's span of valid pixels (the box of a diagonal forearm is mostly empty); the row's
+    // mask is still the clean one here, since a row's writes happen while it is visited.
+    const std::uint8_t* mask_row = mask.data() + static_cast<std::size_t>(v) * w;
+    const void* first = std::memchr(mask_row + u0, 1, static_cast<std::size_t>(u1 - u0));
+    if (!first) continue;
+    const int ua = static_cast<int>(static_cast<const std::uint8_t*>(first) - mask_row);
+    const int ub = static_cast<int>(static_cast<const std::uint8_t*>(memrchr(mask_row + u0, 1, static_cast<std::size_t>(u1 - u0))) - mask_row) + 1;
+    for (int u = ua; u < ub; ++u) {
       const float z = mid[u];
       if (!(z > 0)) continue;
       if (any_dropout && rng.below(dropout)) {

@@ -57,9 +57,7 @@ nlohmann::json measure_synthetic(const SyntheticFrameGenerator& gen, const Label
   const int saved = omp_get_max_threads();
   omp_set_num_threads(1);
   {
-    RenderSettings rs;
-    rs.packet_width = synth.packet_width;
-    rs.normals = true;
+    const RenderSettings rs = gen.render_settings();
     RenderSettings pixels = rs;
     pixels.pixel_coverage = true;
     // Interleaved per frame, so that a change in the machine's load affects every figure alike.
@@ -69,13 +67,10 @@ nlohmann::json measure_synthetic(const SyntheticFrameGenerator& gen, const Label
       const double p0 = thread_cpu_seconds();
       r0.set_pose(f.pose);
       const double r1 = thread_cpu_seconds();
-      RenderedFrame rf = r0.render(gen.camera(), rs);
-      r0.recycle_normals(rf);  // as generate() does: every render below, and the next frame's, reuses it
+      r0.render(gen.camera(), rs);
       const double r2 = thread_cpu_seconds();
-      RenderedFrame rp = r0.render(gen.camera(), pixels);
+      rays_pixels += r0.render(gen.camera(), pixels).rays_cast;
       t_render_pixels += thread_cpu_seconds() - r2;
-      rays_pixels += rp.rays_cast;
-      r0.recycle_normals(rp);
       // Embree's own time: the frame's packets, set up beforehand, traced again back to back.
       std::vector<RayPacket> packets = r0.ray_packets(gen.camera(), rs);
       const double e0 = thread_cpu_seconds();
@@ -155,8 +150,8 @@ nlohmann::json run_label_bench(const LabelBenchSettings& s, const FrameSource* r
     // The other culling choices with 16-wide packets, timed in thread CPU time like the renders
     // above would be on an idle core: 4x4 blocks any triangle's bounding box touches (no per-pixel
     // test), and covered pixels packed 16 to a packet across blocks.
-    // The last also fills the per-pixel normals the noise model needs (zeroing and writing 3 floats
-    // per pixel of the image).
+    // The last also fills the optional per-pixel normals (RenderSettings::normals; synthesis does
+    // not ask for them).
     for (const auto& [name, coverage, compact, normals] : std::vector<std::tuple<std::string, bool, bool, bool>>{
              {"packet16_hand_pixels", true, false, false},
              {"packet16_hand_blocks", false, false, false},

@@ -52,14 +52,18 @@ SyntheticFrameGenerator::SyntheticFrameGenerator(SynthSettings settings) : setti
 
 std::unique_ptr<HandRenderer> SyntheticFrameGenerator::make_renderer() const { return std::make_unique<HandRenderer>(kinematics_); }
 
+RenderSettings SyntheticFrameGenerator::render_settings() const {
+  RenderSettings rs;
+  rs.packet_width = settings_.packet_width;
+  return rs;  // no normals: the noise takes the surface's orientation from the depth itself
+}
+
 SyntheticFrame SyntheticFrameGenerator::generate(std::size_t index, HandRenderer& renderer) const {
   FrameRng pose_rng(settings_.seed, stream_of(index, kPoseStream));
   SyntheticFrame out;
   out.pose = sampler_->sample(pose_rng);
   renderer.set_pose(out.pose);
-  RenderSettings rs;
-  rs.packet_width = settings_.packet_width;
-  RenderedFrame r = renderer.render(camera_, rs);
+  RenderedFrame r = renderer.render(camera_, render_settings());
   FrameRng scene_rng(settings_.seed, stream_of(index, kSceneStream));
   add_scene_geometry(settings_.scene, camera_, renderer, scene_rng, r);
   FrameRng noise_rng(settings_.seed, stream_of(index, kNoiseStream));

@@ -48,6 +48,8 @@ class SyntheticFrameGenerator {
   explicit SyntheticFrameGenerator(SynthSettings settings);
   const SynthSettings& settings() const { return settings_; }
   const Camera& camera() const { return camera_; }
+  // How generate() renders (benchmarks time the same render on its own).
+  RenderSettings render_settings() const;
   const DepthNoiseSettings& noise() const { return noise_; }
   std::shared_ptr<const HandKinematics> kinematics() const { return kinematics_; }
   std::unique_ptr<HandRenderer> make_renderer() const;

@@ -81,15 +81,22 @@ void apply_noise(const DepthNoiseSettings& s, const Camera& c, const float* ray_
   const int w = depth.width(), h = depth.height();
   // Only the box around the valid pixels is visited, and only it is kept noise-free for the edge and
   // flying-pixel tests (0 = no reading, as in DepthImage). memchr / memrchr: most rows are empty.
+  // Each row's span of valid pixels [span_begin, span_end) is kept for the visit below (the box of a
+  // diagonal forearm is mostly empty); no row changes before it is visited.
   int u0 = w, u1 = 0, v0 = h, v1 = 0;
   const std::span<const std::uint8_t> mask = depth.valid_mask();
+  thread_local std::vector<int> span_begin, span_end;  // scratch reused by the thread across frames
+  span_begin.assign(static_cast<std::size_t>(h), 0);
+  span_end.assign(static_cast<std::size_t>(h), 0);
   for (int v = 0; v < h; ++v) {
     const std::uint8_t* row = mask.data() + static_cast<std::size_t>(v) * w;
     const void* first = std::memchr(row, 1, static_cast<std::size_t>(w));
     if (!first) continue;
     const void* last = memrchr(row, 1, static_cast<std::size_t>(w));
-    u0 = std::min(u0, static_cast<int>(static_cast<const std::uint8_t*>(first) - row));
-    u1 = std::max(u1, static_cast<int>(static_cast<const std::uint8_t*>(last) - row) + 1);
+    span_begin[v] = static_cast<int>(static_cast<const std::uint8_t*>(first) - row);
+    span_end[v] = static_cast<int>(static_cast<const std::uint8_t*>(last) - row) + 1;
+    u0 = std::min(u0, span_begin[v]);
+    u1 = std::max(u1, span_end[v]);
     v0 = std::min(v0, v);
     v1 = v + 1;
   }
@@ -146,14 +153,7 @@ void apply_noise(const DepthNoiseSettings& s, const Camera& c, const float* ray_
     const float* up = mid - pw;
     const float* down = mid + pw;
     const float ry = ray_y[v];
-    // Only the row's span of valid pixels (the box of a diagonal forearm is mostly empty); the row's
-    // mask is still the clean one here, since a row's writes happen while it is visited.
-    const std::uint8_t* mask_row = mask.data() + static_cast<std::size_t>(v) * w;
-    const void* first = std::memchr(mask_row + u0, 1, static_cast<std::size_t>(u1 - u0));
-    if (!first) continue;
-    const int ua = static_cast<int>(static_cast<const std::uint8_t*>(first) - mask_row);
-    const int ub = static_cast<int>(static_cast<const std::uint8_t*>(memrchr(mask_row + u0, 1, static_cast<std::size_t>(u1 - u0))) - mask_row) + 1;
-    for (int u = ua; u < ub; ++u) {
+    for (int u = span_begin[v], ub = span_end[v]; u < ub; ++u) {
       const float z = mid[u];
       if (!(z > 0)) continue;
       if (any_dropout && rng.below(dropout)) {

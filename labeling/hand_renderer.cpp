@@ -80,6 +80,17 @@ int ceil_int(float x) {
   const int i = static_cast<int>(x);
   return i + (static_cast<float>(i) < x);
 }
+
+// The pixel centres (integer coordinates) within m of the bounding box of the projected triangle
+// (a, b, q), clipped to `box`: the only pixels whose rays can hit it. Empty when there are none.
+PixelBox centres_near(const float* a, const float* b, const float* q, const PixelBox& box, float m) {
+  PixelBox r;
+  r.u0 = std::max(box.u0, ceil_int(std::min(std::min(a[0], b[0]), q[0]) - m));
+  r.u1 = std::min(box.u1, floor_int(std::max(std::max(a[0], b[0]), q[0]) + m) + 1);
+  r.v0 = std::max(box.v0, ceil_int(std::min(std::min(a[1], b[1]), q[1]) - m));
+  r.v1 = std::min(box.v1, floor_int(std::max(std::max(a[1], b[1]), q[1]) + m) + 1);
+  return r;
+}
 }  // namespace
 
 void HandRenderer::mark_occupied_blocks(const Camera& c, const PixelBox& box, std::vector<std::uint8_t>& occ) const {
@@ -102,17 +113,11 @@ void HandRenderer::mark_occupied_blocks(const Camera& c, const PixelBox& box, st
   const int* idx = tri.data();
   const float m = kCoverageMarginPx;
   for (int t = 0; t < tri.cols(); ++t, idx += 3) {
-    const float* a = uv + 2 * idx[0];
-    const float* b = uv + 2 * idx[1];
-    const float* q = uv + 2 * idx[2];
-    const int pu0 = std::max(box.u0, ceil_int(std::min(std::min(a[0], b[0]), q[0]) - m));
-    const int pu1 = std::min(box.u1 - 1, floor_int(std::max(std::max(a[0], b[0]), q[0]) + m));
-    const int pv0 = std::max(box.v0, ceil_int(std::min(std::min(a[1], b[1]), q[1]) - m));
-    const int pv1 = std::min(box.v1 - 1, floor_int(std::max(std::max(a[1], b[1]), q[1]) + m));
-    if (pu0 > pu1 || pv0 > pv1) continue;  // no pixel centre near the triangle
-    const int c0 = (pu0 - box.u0) / 4, c1 = (pu1 - box.u0) / 4;
+    const PixelBox near = centres_near(uv + 2 * idx[0], uv + 2 * idx[1], uv + 2 * idx[2], box, m);
+    if (near.empty()) continue;  // no pixel centre near the triangle
+    const int c0 = (near.u0 - box.u0) / 4, c1 = (near.u1 - 1 - box.u0) / 4;
     // A triangle spans one or two blocks each way: a plain loop, not a memset call per row.
-    for (int r = (pv0 - box.v0) / 4; r <= (pv1 - box.v0) / 4; ++r) {
+    for (int r = (near.v0 - box.v0) / 4; r <= (near.v1 - 1 - box.v0) / 4; ++r) {
       std::uint8_t* row = occ.data() + static_cast<std::size_t>(r) * cols;
       for (int col = c0; col <= c1; ++col) row[col] = 1;
     }
@@ -200,16 +205,13 @@ void HandRenderer::cover_pixels(const PixelBox& box, std::vector<std::uint8_t>& 
   const Eigen::Matrix3Xi& tri = rig().mesh.triangles;
   const float m = kCoverageMarginPx;
   for (int t = 0; t < tri.cols(); ++t) {
-    const float ax = uv_[2 * tri(0, t)], ay = uv_[2 * tri(0, t) + 1];
-    const float bx = uv_[2 * tri(1, t)], by = uv_[2 * tri(1, t) + 1];
-    const float qx = uv_[2 * tri(2, t)], qy = uv_[2 * tri(2, t) + 1];
-    // Pixel centres are the integer coordinates: those within the margin-grown bounding box.
-    const int u0 = std::max(box.u0, ceil_int(std::min(std::min(ax, bx), qx) - m));
-    const int u1 = std::min(box.u1 - 1, floor_int(std::max(std::max(ax, bx), qx) + m));
-    if (u0 > u1) continue;
-    const int v0 = std::max(box.v0, ceil_int(std::min(std::min(ay, by), qy) - m));
-    const int v1 = std::min(box.v1 - 1, floor_int(std::max(std::max(ay, by), qy) + m));
-    if (u0 > u1 || v0 > v1) continue;
+    const float* pa = uv_.data() + 2 * tri(0, t);
+    const float* pb = uv_.data() + 2 * tri(1, t);
+    const float* pq = uv_.data() + 2 * tri(2, t);
+    const float ax = pa[0], ay = pa[1], bx = pb[0], by = pb[1], qx = pq[0], qy = pq[1];
+    const PixelBox near = centres_near(pa, pb, pq, box, m);
+    if (near.empty()) continue;
+    const int u0 = near.u0, u1 = near.u1 - 1, v0 = near.v0, v1 = near.v1 - 1;  // inclusive
     // A triangle whose grown box holds one pixel centre covers it (the box is within the margin of
     // the triangle only when the triangle is that small: mark it; the ray decides).
     if (u0 == u1 && v0 == v1) {

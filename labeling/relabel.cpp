@@ -106,20 +106,9 @@ FrameRelabel relabel_frame(const Frame& frame, HandRenderer& renderer, const Han
   }
   if (out.depth_shift_mm != 0) {
     // The residuals of the pose that labels the frame, against the same targets as the fit.
-    out.ik.pose = aligned;
-    const JointPositions fitted = HandKinematics::canonical_joints(renderer.joint_transforms());
-    double sum = 0, worst = 0;
-    int n = 0;
-    for (int c = 0; c < targets.size(); ++c) {
-      if (!targets.valid[c]) continue;
-      const double r = (fitted.xyz_mm.col(c) - targets.xyz_mm.col(c)).norm();
-      out.ik.residual_mm[c] = r;
-      sum += r;
-      worst = std::max(worst, r);
-      ++n;
-    }
-    out.ik.mean_residual_mm = n ? sum / n : 0.0;
-    out.ik.max_residual_mm = worst;
+    const int iterations = out.ik.iterations;
+    out.ik = ik.evaluate(aligned, targets);
+    out.ik.iterations = iterations;
   }
   LabelResult l = label_by_ray_casting(renderer, frame.depth, frame.camera, s.label);
   std::vector<std::uint8_t> mask(l.outcome.size());

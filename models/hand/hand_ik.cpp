@@ -154,23 +154,26 @@ HandIkResult HandIk::fit(const JointPositions& targets) const {
     }
   }
 
+  HandIkResult out = evaluate(pose, targets);
+  out.iterations = it;
+  return out;
+}
+
+HandIkResult HandIk::evaluate(const HandPose& pose, const JointPositions& targets) const {
   HandIkResult out;
   out.pose = pose;
-  out.iterations = it;
   out.residual_mm.assign(canonical::kCount, -1.0);
-  const JointPositions fitted = k.canonical_joints(pose);
+  const JointPositions fitted = kinematics_->canonical_joints(pose);
   double sum = 0;
-  std::vector<int> reported;
-  for (int c = 0; c < canonical::kCount; ++c)
-    if (targets.valid[c]) reported.push_back(c);
-  for (int c : reported) {
+  for (int c = 0; c < canonical::kCount; ++c) {
+    if (!targets.valid[c]) continue;
     const double e = (fitted.xyz_mm.col(c) - targets.xyz_mm.col(c)).norm();
     out.residual_mm[c] = e;
     sum += e;
     out.max_residual_mm = std::max(out.max_residual_mm, e);
+    ++out.valid_joints;
   }
-  out.valid_joints = static_cast<int>(reported.size());
-  out.mean_residual_mm = reported.empty() ? 0.0 : sum / reported.size();
+  out.mean_residual_mm = out.valid_joints ? sum / out.valid_joints : 0.0;
   return out;
 }
 

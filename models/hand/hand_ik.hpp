@@ -52,6 +52,8 @@ class HandIk {
   // `targets` in the canonical layout (21 joints). Throws hf::Error when fewer than three palm joints
   // are valid (the global transform is then undetermined).
   HandIkResult fit(const JointPositions& targets) const;
+  // The residuals of a given pose against `targets` (what fit() reports for its own pose; 0 iterations).
+  HandIkResult evaluate(const HandPose& pose, const JointPositions& targets) const;
   const HandIkSettings& settings() const { return settings_; }
 
  private:

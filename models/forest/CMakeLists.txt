@@ -6,6 +6,7 @@ add_library(hf_forest
   depth_probe_block.cpp
   lockstep_tree_walk.cpp
   threshold_bins.cpp
+  cpu_features.cpp
   probe_image.cpp
   hand_segmentation.cpp
   information_gain.cpp

@@ -1,5 +1,7 @@
 #include "models/forest/depth_probe_block.hpp"
 
+#include "models/forest/cpu_features.hpp"
+
 #if defined(__x86_64__) && defined(__GNUC__)
 #include <immintrin.h>
 #define HF_PROBE_AVX512 1
@@ -96,10 +98,6 @@ __attribute__((target("avx512f"))) void avx512_range(const DepthDifferenceFeatur
   *done = n;
 }
 
-bool cpu_has_avx512() {
-  static const bool has = __builtin_cpu_supports("avx512f");
-  return has;
-}
 #endif
 }  // namespace
 
@@ -110,7 +108,7 @@ void depth_differences_portable(const DepthDifferenceFeature& f, const DepthProb
 void depth_differences(const DepthDifferenceFeature& f, const DepthProbeBlock& block, float* out) {
   std::size_t done = 0;
 #ifdef HF_PROBE_AVX512
-  if (cpu_has_avx512()) avx512_range(f, block, out, &done);
+  if (cpu_has_avx512f()) avx512_range(f, block, out, &done);
 #endif
   portable_range(f, block, done, out);
 }

@@ -1,5 +1,7 @@
 #include "models/forest/lockstep_tree_walk.hpp"
 
+#include "models/forest/cpu_features.hpp"
+
 #if defined(__x86_64__) && defined(__GNUC__)
 #include <immintrin.h>
 #define HF_LOCKSTEP_AVX512 1
@@ -11,10 +13,7 @@
 namespace hf::forest {
 
 #ifdef HF_LOCKSTEP_AVX512
-bool lockstep_walk_available() {
-  static const bool has = __builtin_cpu_supports("avx512f");
-  return has;
-}
+bool lockstep_walk_available() { return cpu_has_avx512f(); }
 
 namespace {
 struct Lanes {

@@ -1,5 +1,7 @@
 #include "models/forest/threshold_bins.hpp"
 
+#include "models/forest/cpu_features.hpp"
+
 #if defined(__x86_64__) && defined(__GNUC__)
 #include <immintrin.h>
 #define HF_BINS_AVX512 1
@@ -31,10 +33,6 @@ __attribute__((target("avx512f"))) std::size_t avx512_range(const float* r, std:
   return n;
 }
 
-bool cpu_has_avx512() {
-  static const bool has = __builtin_cpu_supports("avx512f");
-  return has;
-}
 #endif
 }  // namespace
 
@@ -47,7 +45,7 @@ void threshold_bins(const float* responses, std::size_t count, const float* thre
                     std::uint32_t* bins) {
   std::size_t done = 0;
 #ifdef HF_BINS_AVX512
-  if (cpu_has_avx512()) done = avx512_range(responses, count, thresholds, threshold_count, bins);
+  if (cpu_has_avx512f()) done = avx512_range(responses, count, thresholds, threshold_count, bins);
 #endif
   portable_range(responses, done, count, thresholds, threshold_count, bins);
 }

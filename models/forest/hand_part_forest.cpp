@@ -23,11 +23,7 @@ void HandPartForest::posteriors(const ProbeImage& image, const std::uint16_t* x_
     std::fill(out, out + count * C, 0.0f);
     return;
   }
-  if (packed_.size() != T) {  // no packed copy (prepare_inference not called): pixel by pixel
-    for (std::size_t i = 0; i < count; ++i) posterior(image, x_px[i], y_px[i], out + i * C);
-    return;
-  }
-  if (lockstep_.size() == T) {
+  if (lockstep_) {
     lockstep_posteriors(image, x_px, y_px, count, out);
     return;
   }
@@ -52,7 +48,7 @@ void HandPartForest::posteriors(const ProbeImage& image, const std::uint16_t* x_
       for (std::size_t i = 0; i < count; ++i) add_leaf(i, root);
       continue;
     }
-    const PackedSplit* nodes = packed_[t].data();
+    const SplitNode<DepthDifferenceFeature>* nodes = trees[t].nodes.data();
     struct Walk {
       NodeRef node;
       int x, y;
@@ -72,7 +68,7 @@ void HandPartForest::posteriors(const ProbeImage& image, const std::uint16_t* x_
     while (active > 0) {
       for (std::size_t s = 0; s < active;) {
         Walk& w = pool[s];
-        const PackedSplit& p = nodes[w.node];
+        const SplitNode<DepthDifferenceFeature>& p = nodes[w.node];
         w.node = p.next(depth_difference_at_scale_mm(p.feature, image, w.x, w.y, w.scale));
         if (w.node >= 0) {
           ++s;
@@ -100,7 +96,7 @@ void HandPartForest::lockstep_posteriors(const ProbeImage& image, const std::uin
   for (std::size_t b0 = 0; b0 < count; b0 += kBatch) {
     const std::size_t n = std::min(kBatch, count - b0);
     for (std::size_t t = 0; t < T; ++t) {
-      lockstep_walk(lockstep_[t], image, x_px + b0, y_px + b0, n, leaves);
+      lockstep_walk(trees[t], image, x_px + b0, y_px + b0, n, leaves);
       const float* rows = leaf_posterior.data() + static_cast<std::size_t>(leaf_offset[t]) * C;
       // Eq. (4) in posterior()'s order: 0 + P_1, + P_2, ..., then * 1/T.
       for (std::size_t i = 0; i < n; ++i) {
@@ -122,35 +118,16 @@ int HandPartForest::argmax(const float* p, int class_count) {
 }
 
 void HandPartForest::prepare_inference(bool lockstep) {
-  packed_.assign(trees.size(), {});
-  for (std::size_t t = 0; t < trees.size(); ++t) {
-    const auto& tree = trees[t];
-    auto& p = packed_[t];
-    p.resize(tree.split_count());
-    for (std::size_t i = 0; i < p.size(); ++i) p[i] = {tree.feature[i], tree.threshold[i], {tree.left[i], tree.right[i]}};
-  }
-  lockstep_.clear();
-  if (!lockstep || !lockstep_walk_available() || trees.empty()) return;
-  lockstep_.resize(trees.size());
-  for (std::size_t t = 0; t < trees.size(); ++t) {
-    const auto& tree = trees[t];
-    LockstepTreeTable& l = lockstep_[t];
-    l.root = tree.root;
-    for (std::size_t i = 0; i < tree.split_count(); ++i) {
-      const DepthDifferenceFeature& f = tree.feature[i];
-      l.u_dx_px_m.push_back(f.u_dx_px_m), l.u_dy_px_m.push_back(f.u_dy_px_m);
-      l.v_dx_px_m.push_back(f.v_dx_px_m), l.v_dy_px_m.push_back(f.v_dy_px_m);
-      l.threshold_mm.push_back(tree.threshold[i]);
-      l.child.push_back(tree.left[i]), l.child.push_back(tree.right[i]);
-    }
-  }
+  for (auto& t : trees) t.shrink_to_fit();
+  leaf_offset.shrink_to_fit();
+  leaf_posterior.shrink_to_fit();
+  lockstep_ = lockstep && lockstep_walk_available() && !trees.empty() &&
+              std::all_of(trees.begin(), trees.end(), [](const auto& t) { return lockstep_walk_fits(t); });
 }
 
 std::size_t HandPartForest::memory_bytes() const {
-  std::size_t b = leaf_posterior.size() * sizeof(float) + leaf_offset.size() * sizeof(std::int32_t);
+  std::size_t b = leaf_posterior.capacity() * sizeof(float) + leaf_offset.capacity() * sizeof(std::int32_t);
   for (const auto& t : trees) b += t.memory_bytes();
-  for (const auto& p : packed_) b += p.size() * sizeof(PackedSplit);
-  for (const auto& l : lockstep_) b += l.memory_bytes();
   return b;
 }
 

@@ -16,18 +16,6 @@
 
 namespace hf::forest {
 
-// One split node packed into 28 bytes for traversal: the SoA tables are what is stored and
-// compared, this copy puts everything a node test reads side by side. The children are an array
-// so that the walk indexes child[response >= threshold] instead of branching on a comparison
-// that goes either way half the time (a mispredicted branch per node flushes the other walks in
-// flight).
-struct PackedSplit {
-  DepthDifferenceFeature feature;
-  float threshold_mm;
-  NodeRef child[2];  // left (response < threshold), right
-  NodeRef next(float response_mm) const { return child[static_cast<int>(!(response_mm < threshold_mm))]; }
-};
-
 struct HandPartForest {
   RdfSettings settings;
   std::vector<TreeTable<DepthDifferenceFeature>> trees;
@@ -41,27 +29,25 @@ struct HandPartForest {
   int class_count() const { return settings.class_count(); }
   std::size_t leaf_count() const { return leaf_posterior.size() / static_cast<std::size_t>(class_count()); }
 
-  // Builds the packed traversal copies of the trees (the lockstep tables when the CPU runs them and
-  // `lockstep`; false keeps the scalar pool, for tests and the bench's comparison); the trainer and
-  // the loader call it, and it must be called again after editing `trees`.
+  // Chooses the walk of posteriors(): sixteen pixels in lockstep when the CPU runs it and
+  // `lockstep` (false keeps the scalar pool, for tests and the bench's comparison). Both walks
+  // and leaf_at read `trees` themselves, there is no traversal copy: this only returns the
+  // trainer's growth slack to the heap. The trainer and the loader call it; a forest never
+  // prepared walks with the scalar pool.
   void prepare_inference(bool lockstep = true);
-  bool uses_lockstep_walk() const { return !lockstep_.empty(); }
+  bool uses_lockstep_walk() const { return lockstep_; }
 
   // The shared-table leaf that tree t reaches at foreground pixel (x, y) of `image`.
   std::int32_t leaf_at(std::size_t tree, const ProbeImage& image, int x, int y) const {
     // The offset scale 1000 / I(x) of Eq. (1), once per pixel instead of once per node (the
     // same float expression as depth_difference_mm, so the same leaves).
     const float scale = 1000.0f / static_cast<float>(image.at(x, y));
-    if (packed_.size() != trees.size())
-      return leaf_offset[tree] + trees[tree].find_leaf([&](const DepthDifferenceFeature& f) {
-               return depth_difference_at_scale_mm(f, image, x, y, scale);
-             });
-    const PackedSplit* nodes = packed_[tree].data();
+    const SplitNode<DepthDifferenceFeature>* nodes = trees[tree].nodes.data();
     NodeRef n = trees[tree].root;
     while (n >= 0) {
-      const PackedSplit& p = nodes[n];
+      const SplitNode<DepthDifferenceFeature>& p = nodes[n];
       // A branch, not next(): one walk alone gains from speculating down the predicted child.
-      n = depth_difference_at_scale_mm(p.feature, image, x, y, scale) < p.threshold_mm ? p.child[0] : p.child[1];
+      n = depth_difference_at_scale_mm(p.feature, image, x, y, scale) < p.threshold ? p.child[0] : p.child[1];
     }
     return leaf_offset[tree] + leaf_of_ref(n);
   }
@@ -79,7 +65,7 @@ struct HandPartForest {
   // Eq. (5): the most probable class (lowest label on ties).
   static int argmax(const float* posterior, int class_count);
 
-  // Bytes held by the trees, their packed copy and the leaf table (what loading the model costs).
+  // Bytes held by the trees and the leaf table (what loading the model costs).
   std::size_t memory_bytes() const;
   bool operator==(const HandPartForest& o) const {
     return trees == o.trees && leaf_offset == o.leaf_offset && leaf_posterior == o.leaf_posterior;
@@ -88,8 +74,7 @@ struct HandPartForest {
  private:
   void lockstep_posteriors(const ProbeImage& image, const std::uint16_t* x_px, const std::uint16_t* y_px,
                            std::size_t count, float* out) const;
-  std::vector<std::vector<PackedSplit>> packed_;
-  std::vector<LockstepTreeTable> lockstep_;  // empty unless lockstep_walk_available()
+  bool lockstep_ = false;  // lockstep_walk_available() and prepare_inference(true)
 };
 
 }  // namespace hf::forest

@@ -62,14 +62,21 @@ void save_hand_part_forest(const std::filesystem::path& path, const HandPartFore
       h5::write_attribute(g, "root", static_cast<std::int64_t>(tree.root));
       h5::write_attribute(g, "leaf_offset", static_cast<std::int64_t>(forest.leaf_offset[t]));
       h5::write_attribute(g, "leaf_count", static_cast<std::int64_t>(tree.leaf_count));
+      // The node records as the schema's columns.
+      const std::size_t S = tree.split_count();
+      std::vector<std::int32_t> left(S), right(S);
+      std::vector<float> threshold(S), offsets(4 * S);
+      for (std::size_t i = 0; i < S; ++i) {
+        const auto& n = tree.nodes[i];
+        left[i] = n.child[0], right[i] = n.child[1], threshold[i] = n.threshold;
+        const DepthDifferenceFeature& f = n.feature;
+        offsets[4 * i] = f.u_dx_px_m, offsets[4 * i + 1] = f.u_dy_px_m;
+        offsets[4 * i + 2] = f.v_dx_px_m, offsets[4 * i + 3] = f.v_dy_px_m;
+      }
       write_column(g, "kind", tree.kind);
-      write_column(g, "left", tree.left);
-      write_column(g, "right", tree.right);
-      write_column(g, "threshold_mm", tree.threshold);
-      std::vector<float> offsets;
-      offsets.reserve(tree.feature.size() * 4);
-      for (const auto& f : tree.feature)
-        offsets.insert(offsets.end(), {f.u_dx_px_m, f.u_dy_px_m, f.v_dx_px_m, f.v_dy_px_m});
+      write_column(g, "left", left);
+      write_column(g, "right", right);
+      write_column(g, "threshold_mm", threshold);
       write_column(g, "offsets_px_m", offsets, 4);
     }
     write_column(root, "leaf_posterior", forest.leaf_posterior, static_cast<hsize_t>(forest.class_count()));
@@ -129,12 +136,14 @@ HandPartForest load_hand_part_forest(const std::filesystem::path& path) {
       std::vector<hsize_t> kd;
       tree.kind = h5::read_dataset<std::uint8_t>(g, "kind", &kd, tw);
       const std::size_t S = tree.kind.size();
-      tree.left = read_column<std::int32_t>(g, "left", S, tw);
-      tree.right = read_column<std::int32_t>(g, "right", S, tw);
-      tree.threshold = read_column<float>(g, "threshold_mm", S, tw);
-      const std::vector<float> off = read_column<float>(g, "offsets_px_m", 4 * S, tw);
-      tree.feature.resize(S);
-      for (std::size_t i = 0; i < S; ++i) tree.feature[i] = {off[4 * i], off[4 * i + 1], off[4 * i + 2], off[4 * i + 3]};
+      {  // the schema's columns, gathered into the node records (the columns are freed here)
+        const auto left = read_column<std::int32_t>(g, "left", S, tw), right = read_column<std::int32_t>(g, "right", S, tw);
+        const auto threshold = read_column<float>(g, "threshold_mm", S, tw);
+        const auto off = read_column<float>(g, "offsets_px_m", 4 * S, tw);
+        tree.nodes.resize(S);
+        for (std::size_t i = 0; i < S; ++i)
+          tree.nodes[i] = {{off[4 * i], off[4 * i + 1], off[4 * i + 2], off[4 * i + 3]}, threshold[i], {left[i], right[i]}};
+      }
       // Children must point forward (breadth-first order), so traversal always terminates.
       auto check_ref = [&](NodeRef r, std::int64_t from, const char* field) {
         if (is_leaf(r) ? leaf_of_ref(r) >= tree.leaf_count : (r >= static_cast<NodeRef>(S) || r <= from))
@@ -144,8 +153,8 @@ HandPartForest load_hand_part_forest(const std::filesystem::path& path) {
       for (std::size_t i = 0; i < S; ++i) {
         if (tree.kind[i] != static_cast<std::uint8_t>(NodeKind::kBinaryTest))
           throw Error(fmt::format("{}: node {} has unknown kind {}", tw, i, tree.kind[i]));
-        check_ref(tree.left[i], static_cast<std::int64_t>(i), "left");
-        check_ref(tree.right[i], static_cast<std::int64_t>(i), "right");
+        check_ref(tree.nodes[i].child[0], static_cast<std::int64_t>(i), "left");
+        check_ref(tree.nodes[i].child[1], static_cast<std::int64_t>(i), "right");
       }
       forest.leaf_offset.push_back(static_cast<std::int32_t>(offset));
       forest.trees.push_back(std::move(tree));

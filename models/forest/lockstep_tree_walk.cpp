@@ -2,6 +2,10 @@
 
 #include "models/forest/cpu_features.hpp"
 
+#include <cstddef>
+#include <limits>
+#include <type_traits>
+
 #if defined(__x86_64__) && defined(__GNUC__)
 #include <immintrin.h>
 #define HF_LOCKSTEP_AVX512 1
@@ -11,6 +15,25 @@
 #endif
 
 namespace hf::forest {
+
+namespace {
+using Node = SplitNode<DepthDifferenceFeature>;
+static_assert(std::is_standard_layout_v<Node> && sizeof(Node) % 4 == 0, "node records are gathered 4 bytes at a time");
+constexpr int kNodeWords = sizeof(Node) / 4;  // 7: the record stride of the gathers, in 4-byte words
+static_assert(kNodeWords == 7, "the kernel multiplies by 7 as (n << 3) - n");
+// Word offsets of the fields in a record (the gathers' base pointers).
+constexpr std::size_t word(std::size_t byte_offset) { return byte_offset / 4; }
+constexpr std::size_t kUdx = word(offsetof(Node, feature) + offsetof(DepthDifferenceFeature, u_dx_px_m));
+constexpr std::size_t kUdy = word(offsetof(Node, feature) + offsetof(DepthDifferenceFeature, u_dy_px_m));
+constexpr std::size_t kVdx = word(offsetof(Node, feature) + offsetof(DepthDifferenceFeature, v_dx_px_m));
+constexpr std::size_t kVdy = word(offsetof(Node, feature) + offsetof(DepthDifferenceFeature, v_dy_px_m));
+constexpr std::size_t kThreshold = word(offsetof(Node, threshold));
+constexpr std::size_t kChild = word(offsetof(Node, child));
+}  // namespace
+
+bool lockstep_walk_fits(const TreeTable<DepthDifferenceFeature>& tree) {
+  return tree.split_count() < static_cast<std::size_t>(std::numeric_limits<std::int32_t>::max() / kNodeWords);
+}
 
 #ifdef HF_LOCKSTEP_AVX512
 bool lockstep_walk_available() { return cpu_has_avx512f(); }
@@ -37,7 +60,7 @@ __attribute__((target("avx512f"), always_inline)) inline __m512i probe_depth(__m
 }
 }  // namespace
 
-__attribute__((target("avx512f"))) void lockstep_walk(const LockstepTreeTable& tree, const ProbeImage& image,
+__attribute__((target("avx512f"))) void lockstep_walk(const TreeTable<DepthDifferenceFeature>& tree, const ProbeImage& image,
                                                       const std::uint16_t* x_px, const std::uint16_t* y_px,
                                                       std::size_t count, NodeRef* leaf) {
   if (tree.root < 0) {
@@ -62,22 +85,27 @@ __attribute__((target("avx512f"))) void lockstep_walk(const LockstepTreeTable& t
   };
   for (int l = 0; l < 16 && next < count; ++l) start(l);
   __m512i node = _mm512_loadu_si512(lanes.node);
+  // The fields of one record, as words from the start of the table: the lane's word index is
+  // node * 7 (the record), each gather's base pointer adds the field.
+  const float* words = reinterpret_cast<const float*>(tree.nodes.data());
+  const std::int32_t* child_words = reinterpret_cast<const std::int32_t*>(tree.nodes.data()) + kChild;
   while (active) {
     const __m512i cx = _mm512_loadu_si512(lanes.cx), cy = _mm512_loadu_si512(lanes.cy);
     const __m512 scale = _mm512_loadu_ps(lanes.scale);
     const __m512 zero = _mm512_setzero_ps();
-    const __m512 udx = _mm512_mask_i32gather_ps(zero, active, node, tree.u_dx_px_m.data(), 4);
-    const __m512 udy = _mm512_mask_i32gather_ps(zero, active, node, tree.u_dy_px_m.data(), 4);
-    const __m512 vdx = _mm512_mask_i32gather_ps(zero, active, node, tree.v_dx_px_m.data(), 4);
-    const __m512 vdy = _mm512_mask_i32gather_ps(zero, active, node, tree.v_dy_px_m.data(), 4);
-    const __m512 t = _mm512_mask_i32gather_ps(zero, active, node, tree.threshold_mm.data(), 4);
+    const __m512i record = _mm512_sub_epi32(_mm512_slli_epi32(node, 3), node);  // node * 7
+    const __m512 udx = _mm512_mask_i32gather_ps(zero, active, record, words + kUdx, 4);
+    const __m512 udy = _mm512_mask_i32gather_ps(zero, active, record, words + kUdy, 4);
+    const __m512 vdx = _mm512_mask_i32gather_ps(zero, active, record, words + kVdx, 4);
+    const __m512 vdy = _mm512_mask_i32gather_ps(zero, active, record, words + kVdy, 4);
+    const __m512 t = _mm512_mask_i32gather_ps(zero, active, record, words + kThreshold, 4);
     const __m512i a = probe_depth(udx, udy, scale, cx, cy, w, h, crop, active, background);
     const __m512i b = probe_depth(vdx, vdy, scale, cx, cy, w, h, crop, active, background);
     const __m512 response = _mm512_sub_ps(_mm512_cvtepi32_ps(a), _mm512_cvtepi32_ps(b));
+    // child[1] (right) unless response < threshold, as SplitNode::next.
     const __mmask16 right = static_cast<__mmask16>(~_mm512_cmp_ps_mask(response, t, _CMP_LT_OQ));
-    const __m512i slot = _mm512_mask_add_epi32(_mm512_add_epi32(node, node), right, _mm512_add_epi32(node, node),
-                                                _mm512_set1_epi32(1));
-    node = _mm512_mask_i32gather_epi32(node, active, slot, tree.child.data(), 4);
+    const __m512i slot = _mm512_mask_add_epi32(record, right, record, _mm512_set1_epi32(1));
+    node = _mm512_mask_i32gather_epi32(node, active, slot, child_words, 4);
     const __mmask16 done = active & _mm512_cmplt_epi32_mask(node, _mm512_setzero_si512());
     if (!done) continue;
     _mm512_storeu_si512(lanes.node, node);
@@ -92,7 +120,7 @@ __attribute__((target("avx512f"))) void lockstep_walk(const LockstepTreeTable& t
 }
 #else
 bool lockstep_walk_available() { return false; }
-void lockstep_walk(const LockstepTreeTable&, const ProbeImage&, const std::uint16_t*, const std::uint16_t*, std::size_t,
+void lockstep_walk(const TreeTable<DepthDifferenceFeature>&, const ProbeImage&, const std::uint16_t*, const std::uint16_t*, std::size_t,
                    NodeRef*) {}
 #endif
 

@@ -142,7 +142,7 @@ TrainedTree<typename C::Feature, typename C::Statistics> train_tree(const C& ctx
     if (n.parent < 0)
       table.root = ref;
     else
-      (n.is_left ? table.left : table.right)[n.parent] = ref;
+      table.set_child(n.parent, n.is_left, ref);
   };
 
   for (int depth = 0; !frontier.empty(); ++depth) {

@@ -179,7 +179,7 @@ TEST(HandPartForest, LearnsToyPartsFromDepthDifferences) {
     train_m.add(set.label[k], HandPartForest::argmax(p.data(), forest.class_count()));
   }
   EXPECT_GE(train_m.mean_class_accuracy(), 0.98);
-  // The packed traversal copy reaches the same leaves as the stored tables.
+  // leaf_at (offset scale once per pixel) reaches the leaves of find_leaf (Eq. 1 node by node).
   for (std::size_t k = 0; k < set.sample_count(); k += 7)
     for (std::size_t t = 0; t < forest.trees.size(); ++t) {
       const ProbeImage& im = set.images[set.image_of[k]];
@@ -266,8 +266,8 @@ TEST(HandPartForest, BatchedPosteriorsEqualPixelByPixelForEveryBatchSize) {
   s.max_depth = 16;
   const PixelTrainingSet set = build_pixel_training_set(train, s.pixel_sampling(), s.seed);
   const HandPartForest forest = train_hand_part_forest(set, s);
-  // The same trees without the packed traversal copy (a forest whose trees were edited and not
-  // prepared again): the batched call must fall back to the stored tables, same values.
+  // The same tables in a forest never prepared (assembled by hand, as a loader of another format
+  // would): the walks read the tables themselves, so it labels with the scalar pool, same values.
   HandPartForest unprepared;
   unprepared.settings = forest.settings;
   unprepared.trees = forest.trees;
@@ -278,6 +278,7 @@ TEST(HandPartForest, BatchedPosteriorsEqualPixelByPixelForEveryBatchSize) {
   HandPartForest pooled = forest;
   pooled.prepare_inference(false);
   EXPECT_FALSE(pooled.uses_lockstep_walk());
+  EXPECT_FALSE(unprepared.uses_lockstep_walk());
   EXPECT_EQ(forest.uses_lockstep_walk(), lockstep_walk_available());
   const std::size_t C = static_cast<std::size_t>(forest.class_count());
   const std::size_t k0 = set.first_sample[2], run = set.first_sample[3] - k0;

@@ -112,7 +112,7 @@ TEST(HandPartForestFile, CorruptFilesAreClearErrors) {
   // A child reference pointing backwards (a cycle) is refused.
   HandPartForest bad = f;
   ASSERT_GT(bad.trees[0].split_count(), 1u);
-  bad.trees[0].left[1] = 0;
+  bad.trees[0].nodes[1].child[0] = 0;
   save_hand_part_forest(p, bad);
   EXPECT_NE(load_error(p).find("'left' of node 1 is 0, out of range"), std::string::npos) << load_error(p);
   fs::remove(p);

@@ -37,6 +37,8 @@ add_library(hf_loaders
   cvar_labels.cpp
   dexter1_labels.cpp
   mat_file.cpp
+  mat_file_bytes.cpp
+  mat_file_check.cpp
   nyu_labels.cpp
   image_io.cpp
   depth_png.cpp

@@ -1,12 +1,10 @@
 #include "datasets/mat_file.hpp"
 
 #include "datasets/error.hpp"
+#include "datasets/mat_file_check.hpp"
 
 #include <cstdint>
-#include <cstdio>
-#include <cstring>
 #include <fmt/format.h>
-#include <zlib.h>
 #include <matio.h>
 #include <mutex>
 #include <system_error>
@@ -74,130 +72,6 @@ std::vector<std::string> char_rows(const matvar_t* v, const std::string& where) 
   return out;
 }
 
-// The header of one variable (a miMATRIX element: array flags, dimensions, name) must be
-// consistent with the space it has: matio allocates what these sub-element tags declare before
-// reading any data, so a crafted tag would otherwise ask for gigabytes. `data` holds the start of
-// the (inflated) element, `limit` the most bytes the whole element can occupy.
-template <typename U32>
-void check_matrix_header(const std::vector<unsigned char>& data, double limit, const U32& u32, const std::string& where) {
-  if (data.size() < 8) return;  // too short to say more; matio reports it
-  const std::uint32_t type = u32(data.data()), bytes = u32(data.data() + 4);
-  if (type != 14) return;  // not miMATRIX: matio decides
-  if (bytes > limit) throw Error(fmt::format("{}: a variable declares {} bytes, more than the file can hold", where, bytes));
-  std::size_t at = 8;
-  // Sub-element tag at `at`: (type, bytes) or the small format (bytes << 16 | type) with <= 4 data bytes.
-  // Reads the sub-element tag at `at`; sets its byte count and where its data starts, moves on.
-  auto sub = [&](std::uint32_t& sub_bytes, std::size_t& data_at) -> bool {
-    if (at + 8 > data.size()) return false;
-    const std::uint32_t first = u32(data.data() + at);
-    if (first >> 16) {
-      sub_bytes = first >> 16;
-      if (sub_bytes > 4) throw Error(fmt::format("{}: a small data element declares {} bytes (at most 4)", where, sub_bytes));
-      data_at = at + 4;
-      at += 8;
-      return true;
-    }
-    sub_bytes = u32(data.data() + at + 4);
-    if (sub_bytes > bytes) throw Error(fmt::format("{}: a variable's sub-element declares {} bytes of its {}", where, sub_bytes, bytes));
-    data_at = at + 8;
-    at += 8 + ((static_cast<std::size_t>(sub_bytes) + 7) / 8) * 8;
-    return true;
-  };
-  std::uint32_t flags_bytes = 0, dims_bytes = 0, name_bytes = 0;
-  std::size_t flags_at = 0, dims_at = 0, name_at = 0;
-  if (!sub(flags_bytes, flags_at) || !sub(dims_bytes, dims_at)) return;
-  if (dims_bytes % 4 || dims_bytes > 4 * 64)
-    throw Error(fmt::format("{}: a variable declares {} bytes of dimensions", where, dims_bytes));
-  if (!sub(name_bytes, name_at)) return;
-  if (name_bytes > 65536) throw Error(fmt::format("{}: a variable name of {} bytes", where, name_bytes));
-  if (dims_at + dims_bytes <= data.size()) {
-    double elements = 1;
-    for (std::uint32_t k = 0; k < dims_bytes / 4; ++k) elements *= static_cast<double>(u32(data.data() + dims_at + 4 * k));
-    // Every element takes at least one byte (an empty cell still has a header), so no more
-    // elements than bytes the variable can take.
-    if (elements > limit) throw Error(fmt::format("{}: a variable declares {:.0f} elements, more than the file can hold", where, elements));
-  }
-}
-
-// matio reads a cut-short compressed variable without complaint (it inflates what is there), so the
-// top-level element tags of a Level-5 file are walked first: each is (type, byte count) and must end
-// inside the file (MAT-File Format, "Level 5 MAT-File Format", data element tags).
-void check_level5_extent(const std::filesystem::path& path) {
-  std::FILE* f = std::fopen(path.string().c_str(), "rb");
-  if (!f) return;
-  unsigned char header[128];
-  const bool full_header = std::fread(header, 1, sizeof header, f) == sizeof header;
-  std::fseek(f, 0, SEEK_END);
-  const long size = std::ftell(f);
-  const bool level5 = (header[124] == 0x00 && header[125] == 0x01) || (header[124] == 0x01 && header[125] == 0x00);
-  if (!full_header || !level5) {
-    std::fclose(f);
-    // Level 4 files have no header text and let a few bytes declare any matrix size (matio then
-    // allocates it): the datasets all use Level 5, so anything else is refused here.
-    throw Error(fmt::format("{}: not a MAT file of Level 5 (no 128-byte Level-5 header)", path.string()));
-  }
-  const bool little_endian = header[126] == 'I';  // the 16-bit 'MI' marker reads 'IM' when written little-endian
-  auto u32 = [&](const unsigned char* p) {
-    return little_endian ? std::uint32_t{p[0]} | std::uint32_t{p[1]} << 8 | std::uint32_t{p[2]} << 16 | std::uint32_t{p[3]} << 24
-                : std::uint32_t{p[3]} | std::uint32_t{p[2]} << 8 | std::uint32_t{p[1]} << 16 | std::uint32_t{p[0]} << 24;
-  };
-  long offset = 128;
-  int element = 0;
-  while (offset < size) {
-    unsigned char tag[8];
-    std::fseek(f, offset, SEEK_SET);
-    if (std::fread(tag, 1, 8, f) != 8) {
-      std::fclose(f);
-      throw Error(fmt::format("{}: MAT file is truncated (element {} has no complete tag)", path.string(), element));
-    }
-    const std::uint32_t type = u32(tag), bytes = u32(tag + 4);
-    long next = offset + 8 + static_cast<long>(bytes);
-    if (type != 15 && bytes % 8) next += 8 - bytes % 8;  // uncompressed elements are padded to 8 bytes
-    if (offset + 8 + static_cast<long>(bytes) > size) {
-      std::fclose(f);
-      throw Error(fmt::format("{}: MAT file is truncated (element {} needs {} bytes at offset {}, the file has {})",
-                              path.string(), element, bytes, offset + 8, size));
-    }
-    // Deflate expands at most 1032:1, which bounds what a compressed variable can hold.
-    const std::string where = fmt::format("{}: element {}", path.string(), element);
-    if (type == 15 && bytes > 0) {
-      std::vector<unsigned char> packed(std::min<std::uint32_t>(bytes, 1u << 16));
-      std::fseek(f, offset + 8, SEEK_SET);
-      packed.resize(std::fread(packed.data(), 1, packed.size(), f));
-      std::vector<unsigned char> head(4096);
-      z_stream z{};
-      if (inflateInit(&z) == Z_OK) {
-        z.next_in = packed.data();
-        z.avail_in = static_cast<uInt>(packed.size());
-        z.next_out = head.data();
-        z.avail_out = static_cast<uInt>(head.size());
-        inflate(&z, Z_SYNC_FLUSH);
-        head.resize(head.size() - z.avail_out);
-        inflateEnd(&z);
-        try {
-          check_matrix_header(head, 1032.0 * bytes + 4096.0, u32, where);
-        } catch (...) {
-          std::fclose(f);
-          throw;
-        }
-      }
-    } else if (type == 14) {
-      std::vector<unsigned char> head(8 + std::min<std::uint32_t>(bytes, 4096));
-      std::fseek(f, offset, SEEK_SET);
-      head.resize(std::fread(head.data(), 1, head.size(), f));
-      try {
-        check_matrix_header(head, static_cast<double>(bytes) + 8.0, u32, where);
-      } catch (...) {
-        std::fclose(f);
-        throw;
-      }
-    }
-    offset = next;
-    ++element;
-  }
-  std::fclose(f);
-}
-
 }  // namespace
 
 std::size_t MatArray::offset(const std::vector<std::size_t>& index) const {
@@ -231,7 +105,8 @@ MatFile::MatFile(const std::filesystem::path& path) : path_(path), handle_(std::
   install_matio_log();
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) throw Error(fmt::format("{}: cannot open (no such file)", path.string()));
-  check_level5_extent(path);
+  // matio trusts every size a file declares: the whole structure is checked before it reads any.
+  check_mat_file_structure(path);
   handle_->mat = Mat_Open(path.string().c_str(), MAT_ACC_RDONLY);
   if (!handle_->mat) throw Error(fmt::format("{}: not a MAT file{}", path.string(), matio_detail()));
 }
@@ -256,27 +131,7 @@ bool MatFile::has(const std::string& name) const {
   return false;
 }
 
-void MatFile::check_declared_size(const std::string& name) const {
-  // A variable cannot hold more than deflate's largest expansion (1032:1) of the whole file; a
-  // header that declares more is corrupt, and reading it would only exhaust memory.
-  VarPtr info;
-  {
-    std::lock_guard lock(handle_->mutex);
-    Mat_Rewind(handle_->mat);
-    info.reset(Mat_VarReadInfo(handle_->mat, name.c_str()));
-  }
-  if (!info) return;  // the read below reports it
-  std::error_code ec;
-  const double file_bytes = static_cast<double>(std::filesystem::file_size(path_, ec));
-  double declared = static_cast<double>(std::max<std::size_t>(Mat_SizeOfClass(info->class_type), 1));
-  for (int i = 0; i < info->rank; ++i) declared *= static_cast<double>(info->dims[i]);
-  if (declared > 1032.0 * file_bytes + 4096.0)
-    throw Error(fmt::format("{}: variable '{}' declares shape {} ({:.0f} bytes), more than a {:.0f}-byte file can hold",
-                            path_.string(), name, shape_of(info.get()), declared, file_bytes));
-}
-
 matvar_t* MatFile::read_variable(const std::string& name, const std::string& where) const {
-  check_declared_size(name);
   VarPtr v;
   {
     std::lock_guard lock(handle_->mutex);

@@ -1,6 +1,7 @@
 #pragma once
 // Reading and writing MATLAB MAT files through matio (Level 5, including zlib-compressed
-// variables, and v7.3). Arrays come back column-major, exactly as MATLAB stores them: element
+// variables; Level 4 and v7.3 files are refused). A file is read only after its whole structure has
+// passed check_mat_file_structure() (mat_file_check.hpp). Arrays come back column-major, exactly as MATLAB stores them: element
 // (i0, i1, ..., ik) of an array with dims (d0, d1, ..., dk) is at i0 + d0 (i1 + d1 (i2 + ...)).
 // Every failure is an hf::Error naming the file and the variable.
 #include <cstddef>
@@ -39,7 +40,6 @@ class MatFile {
   const std::filesystem::path& path() const { return path_; }
 
  private:
-  void check_declared_size(const std::string& name) const;  // throws when a header declares an impossible size
   // The variable read whole (caller owns it); throws naming the file and variable.
   ::matvar_t* read_variable(const std::string& name, const std::string& where) const;
   std::filesystem::path path_;

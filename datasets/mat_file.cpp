@@ -131,6 +131,21 @@ bool MatFile::has(const std::string& name) const {
   return false;
 }
 
+std::vector<std::size_t> MatFile::dims(const std::string& name) const {
+  VarPtr info;
+  {
+    std::lock_guard lock(handle_->mutex);
+    Mat_Rewind(handle_->mat);
+    info.reset(Mat_VarReadInfo(handle_->mat, name.c_str()));
+  }
+  if (!info) {
+    const std::string detail = matio_detail();
+    if (!has(name)) throw Error(fmt::format("{}: no variable '{}'", path_.string(), name));
+    throw Error(fmt::format("{}: variable '{}' cannot be read{}", path_.string(), name, detail));
+  }
+  return std::vector<std::size_t>(info->dims, info->dims + info->rank);
+}
+
 matvar_t* MatFile::read_variable(const std::string& name, const std::string& where) const {
   VarPtr v;
   {

@@ -33,6 +33,8 @@ class MatFile {
 
   std::vector<std::string> variable_names() const;
   bool has(const std::string& name) const;
+  // A variable's dimensions from its header alone, before any of its data is read.
+  std::vector<std::size_t> dims(const std::string& name) const;
   // A real numeric array (any class) as doubles.
   MatArray read_array(const std::string& name) const;
   // A cell array of char rows, as strings in column-major cell order.

@@ -7,23 +7,35 @@
 namespace hf {
 
 namespace {
-void check_shape(const MatArray& a, const std::filesystem::path& path) {
-  const bool ok = a.dims.size() == 4 && a.dims[0] >= 1 && a.dims[2] == kNyuJointCount && a.dims[3] == 3;
+std::string shape_string(const std::vector<std::size_t>& dims) {
+  std::string s;
+  for (std::size_t i = 0; i < dims.size(); ++i) s += fmt::format("{}{}", i ? "x" : "", dims[i]);
+  return s;
+}
+
+void check_shape(const std::string& name, const std::vector<std::size_t>& dims, const std::filesystem::path& path) {
+  const bool ok = dims.size() == 4 && dims[0] >= 1 && dims[2] == kNyuJointCount && dims[3] == 3;
   if (!ok)
-    throw Error(fmt::format("{}: variable '{}' has shape {}, expected [kinects, frames, {}, 3]", path.string(), a.name,
-                            a.shape_string(), kNyuJointCount));
+    throw Error(fmt::format("{}: variable '{}' has shape {}, expected [kinects, frames, {}, 3]", path.string(), name,
+                            shape_string(dims), kNyuJointCount));
 }
 }  // namespace
 
 NyuLabels::NyuLabels(const std::filesystem::path& path) : path_(path) {
   const MatFile mat(path);
+  // Both shapes from the headers first: a file of the wrong layout is refused before any data is read.
+  const std::vector<std::size_t> uvd_dims = mat.dims("joint_uvd");
+  check_shape("joint_uvd", uvd_dims, path);
+  const std::vector<std::size_t> xyz_dims = mat.dims("joint_xyz");
+  check_shape("joint_xyz", xyz_dims, path);
+  if (uvd_dims != xyz_dims)
+    throw Error(fmt::format("{}: variable 'joint_xyz' has shape {} but 'joint_uvd' has {}", path.string(),
+                            shape_string(xyz_dims), shape_string(uvd_dims)));
   MatArray uvd = mat.read_array("joint_uvd");
   MatArray xyz = mat.read_array("joint_xyz");
-  check_shape(uvd, path);
-  check_shape(xyz, path);
-  if (uvd.dims != xyz.dims)
-    throw Error(fmt::format("{}: variable 'joint_xyz' has shape {} but 'joint_uvd' has {}", path.string(),
-                            xyz.shape_string(), uvd.shape_string()));
+  if (uvd.dims != uvd_dims || xyz.dims != xyz_dims)  // the header read and the full read must agree
+    throw Error(fmt::format("{}: variable 'joint_uvd' or 'joint_xyz' changed shape between its header and its data",
+                            path.string()));
   kinects_ = static_cast<int>(uvd.dims[0]);
   frames_ = uvd.dims[1];
   uvd_ = std::move(uvd.data);

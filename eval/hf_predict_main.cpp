@@ -19,7 +19,7 @@ int main(int argc, char** argv) {
   hf::eval::FingertipPredictionJob tips;
   std::string json_path, out, text_out;
   std::vector<std::string> folders;
-  std::optional<double> radius;
+  std::optional<double> radius, filter_radius, filter_gate;
   app.add_option("--method", method, "rdf (default) or fingertips")->check(CLI::IsMember({"rdf", "fingertips"}));
   app.add_option("--out", out, "HDF5 predictions for hf-eval (joints in the data's joint layout)")->required();
   app.add_option("--text", text_out, "also write the joints as community-format text (J x u v d per line)");
@@ -31,6 +31,9 @@ int main(int argc, char** argv) {
   app.add_option("--max-pixels", job.labelling.max_pixels, "rdf: classify a random subset of this many hand pixels per frame (0 = all)");
   app.add_option("--seed", job.labelling.seed, "rdf: seed of the pixel subset");
   app.add_option("--segment-radius-mm", radius, "rdf: hand = valid pixels within this radius of the joints' centre (default: the model's)");
+  app.add_option("--filter-radius-mm", filter_radius,
+                 "rdf: radius of the depth-gated posterior filter before the argmax, 0 = off (default: the model's)");
+  app.add_option("--filter-depth-gate-mm", filter_gate, "rdf: the filter's depth gate (default: the model's)");
   app.add_option("--bandwidth-mm", job.mean_shift.bandwidth_mm, "rdf: mean-shift kernel bandwidth (default 20)");
   app.add_option("--min-probability", job.mean_shift.min_probability, "rdf: points below this part probability are left out (default 0.2)");
   // fingertips
@@ -57,6 +60,9 @@ int main(int argc, char** argv) {
     job.out = out;
     job.text_out = text_out;
     if (radius) job.segment_like_training = false, job.labelling.segmentation.radius_mm = *radius;
+    if (filter_radius && (*filter_radius < 0 || *filter_radius > 200)) throw hf::Error("--filter-radius-mm must be in [0, 200]");
+    if (filter_gate && *filter_gate <= 0) throw hf::Error("--filter-depth-gate-mm must be > 0");
+    job.filter_radius_mm = filter_radius, job.filter_depth_gate_mm = filter_gate;
     if (job.mean_shift.bandwidth_mm <= 0) throw hf::Error("--bandwidth-mm must be > 0");
     if (job.labelling.max_pixels < 0) throw hf::Error("--max-pixels must be >= 0");
     const hf::eval::RdfPredictionSummary s = hf::eval::run_rdf_prediction(job);

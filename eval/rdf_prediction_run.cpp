@@ -25,6 +25,9 @@ RdfPredictionSummary run_rdf_prediction(const RdfPredictionJob& job) {
   const PackList data(job.data);
   forest::LabellingSettings labelling = job.labelling;
   if (job.segment_like_training) labelling.segmentation.radius_mm = model.settings.segment_radius_mm;
+  labelling.filter = model.settings.posterior_filter();
+  if (job.filter_radius_mm) labelling.filter.radius_mm = *job.filter_radius_mm;
+  if (job.filter_depth_gate_mm) labelling.filter.depth_gate_mm = *job.filter_depth_gate_mm;
   const std::string layout = data.layout().name();
   const JointMapping to_layout = map_between("canonical", layout);
   const int J = data.layout().size();
@@ -34,9 +37,12 @@ RdfPredictionSummary run_rdf_prediction(const RdfPredictionJob& job) {
   s.frames = n;
   s.joint_layout = layout;
   s.confusion = forest::ConfusionMatrix(model.class_count());
+  s.forest_confusion = forest::ConfusionMatrix(model.class_count());
+  s.filter = labelling.filter;
   std::vector<JointPositions> joints(n);
   std::vector<Frame> frames_for_pack;  // only when writing the label pack
   std::vector<forest::ConfusionMatrix> per_frame(n, forest::ConfusionMatrix(model.class_count()));
+  std::vector<forest::ConfusionMatrix> per_frame_forest(n, forest::ConfusionMatrix(model.class_count()));
   std::vector<std::size_t> classified(n, 0);
   std::vector<std::string> ids(n), sequences(n);
   std::vector<std::optional<PartLabelImage>> labels(job.labels_out.empty() ? 0 : n);
@@ -53,7 +59,10 @@ RdfPredictionSummary run_rdf_prediction(const RdfPredictionJob& job) {
         classified[i] = l.pixel.size();
         if (f.parts) {
           has_truth[i] = 1;
-          for (std::size_t k = 0; k < l.pixel.size(); ++k) per_frame[i].add(f.parts->labels[l.pixel[k]], l.label[k]);
+          for (std::size_t k = 0; k < l.pixel.size(); ++k) {
+            per_frame[i].add(f.parts->labels[l.pixel[k]], l.label[k]);
+            per_frame_forest[i].add(f.parts->labels[l.pixel[k]], l.forest_label[k]);
+          }
         }
         joints[i] = to_layout.apply(model.joints.apply(forest::part_modes(l, f, job.mean_shift)));
         ids[i] = f.id, sequences[i] = f.sequence;
@@ -68,6 +77,7 @@ RdfPredictionSummary run_rdf_prediction(const RdfPredictionJob& job) {
   if (failure) std::rethrow_exception(failure);
   for (std::size_t i = 0; i < n; ++i) {
     s.confusion.merge(per_frame[i]);
+    s.forest_confusion.merge(per_frame_forest[i]);
     s.classified_pixels += classified[i];
     s.scored = s.scored || has_truth[i];
   }
@@ -75,6 +85,8 @@ RdfPredictionSummary run_rdf_prediction(const RdfPredictionJob& job) {
   nlohmann::json config = {{"model", job.model.string()},
                            {"segment_radius_mm", labelling.segmentation.radius_mm},
                            {"max_pixels", labelling.max_pixels},
+                           {"posterior_filter",
+                            {{"radius_mm", labelling.filter.radius_mm}, {"depth_gate_mm", labelling.filter.depth_gate_mm}}},
                            {"mean_shift",
                             {{"bandwidth_mm", job.mean_shift.bandwidth_mm},
                              {"min_probability", job.mean_shift.min_probability},
@@ -135,7 +147,11 @@ nlohmann::json RdfPredictionSummary::to_json() const {
   j["joint_layout"] = joint_layout;
   j["seconds"] = seconds;
   j["scored_against_pack_labels"] = scored;
-  if (scored) j["per_pixel"] = confusion.to_json();
+  j["posterior_filter"] = {{"radius_mm", filter.radius_mm}, {"depth_gate_mm", filter.depth_gate_mm}};
+  if (scored) {
+    j["per_pixel"] = confusion.to_json();
+    if (filter.enabled()) j["per_pixel_before_filter"] = forest_confusion.to_json();
+  }
   return j;
 }
 
@@ -143,14 +159,21 @@ std::string RdfPredictionSummary::table() const {
   std::string o = fmt::format("labelled {} frames, {} pixels, in {:.1f} s; joints in layout '{}'\n", frames,
                               classified_pixels, seconds, joint_layout);
   if (!scored) return o + "no part labels in the data: per-pixel accuracy not scored\n";
-  o += fmt::format("\n  {:<12} {:>10} {:>10}\n", "part", "pixels", "accuracy");
+  const bool f = filter.enabled();
+  if (f)
+    o += fmt::format("posterior filter: radius {:g} mm, depth gate {:g} mm (the 'Eq. 5' column is the forest's argmax before it)\n",
+                     filter.radius_mm, filter.depth_gate_mm);
+  o += fmt::format("\n  {:<12} {:>10} {:>10}{}\n", "part", "pixels", "accuracy", f ? fmt::format(" {:>10}", "Eq. 5") : "");
+  auto row = [&](std::string_view name, const std::string& count, double a, double b) {
+    o += fmt::format("  {:<12} {:>10} {:>9.1f}%{}\n", name, count, 100 * a, f ? fmt::format(" {:>9.1f}%", 100 * b) : "");
+  };
   for (int c = 0; c < confusion.class_count(); ++c) {
     if (!confusion.truth_total(c)) continue;
-    o += fmt::format("  {:<12} {:>10} {:>9.1f}%\n", part_name(static_cast<std::uint8_t>(c)), confusion.truth_total(c),
-                     100 * confusion.class_accuracy(c));
+    row(part_name(static_cast<std::uint8_t>(c)), std::to_string(confusion.truth_total(c)), confusion.class_accuracy(c),
+        forest_confusion.class_accuracy(c));
   }
-  o += fmt::format("  {:<12} {:>10} {:>9.1f}%\n  {:<12} {:>10} {:>9.1f}%\n", "mean (class)", "", 100 * confusion.mean_class_accuracy(),
-                   "all pixels", confusion.total(), 100 * confusion.pixel_accuracy());
+  row("mean (class)", "", confusion.mean_class_accuracy(), forest_confusion.mean_class_accuracy());
+  row("all pixels", std::to_string(confusion.total()), confusion.pixel_accuracy(), forest_confusion.pixel_accuracy());
   o += "\n  confusion (rows: truth, columns: predicted, % of the row)\n  " + fmt::format("{:<10}", "");
   for (int p = 0; p < confusion.class_count(); ++p) o += fmt::format("{:>5}", p);
   o += "\n";

@@ -11,6 +11,7 @@
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -24,13 +25,17 @@ struct RdfPredictionJob {
   std::filesystem::path labels_out;   // label pack ("" = none)
   forest::LabellingSettings labelling;
   bool segment_like_training = true;  // use the model's pixels.segment_radius_mm
+  // The posterior filter: each unset value is the model's inference.posterior_filter_*.
+  std::optional<double> filter_radius_mm, filter_depth_gate_mm;
   forest::MeanShiftSettings mean_shift;
 };
 
 struct RdfPredictionSummary {
   std::size_t frames = 0, classified_pixels = 0;
   bool scored = false;  // the data carried part labels
-  forest::ConfusionMatrix confusion{17};
+  forest::ConfusionMatrix confusion{17};         // the labels written (after the posterior filter)
+  forest::ConfusionMatrix forest_confusion{17};  // Eq. (5) on Eq. (4), before the filter
+  forest::PosteriorFilter filter;                // as applied
   double seconds = 0;
   std::string joint_layout;
   nlohmann::json to_json() const;

@@ -18,6 +18,7 @@ add_library(hf_forest
   hand_part_forest_file.cpp
   part_joint_regressor.cpp
   frame_labelling.cpp
+  posterior_filter.cpp
   part_mean_shift.cpp
   confusion_matrix.cpp)
 handforge_target_options(hf_forest)

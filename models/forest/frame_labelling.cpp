@@ -33,6 +33,12 @@ FrameLabelling label_frame(const HandPartForest& forest, const Frame& frame, con
   for (std::size_t i = 0; i < out.pixel.size(); ++i)
     x_px[i] = static_cast<std::uint16_t>(out.pixel[i] % out.width_px), y_px[i] = static_cast<std::uint16_t>(out.pixel[i] / out.width_px);
   forest.posteriors(image, x_px.data(), y_px.data(), out.pixel.size(), out.posterior.data());
+  out.forest_label.resize(out.pixel.size());
+  for (std::size_t i = 0; i < out.pixel.size(); ++i)
+    out.forest_label[i] = static_cast<std::uint8_t>(HandPartForest::argmax(out.posterior.data() + i * C, C));
+  if (settings.filter.enabled())
+    filter_posteriors(settings.filter, frame.depth.depth_mm(), frame.depth.width(), frame.depth.height(),
+                      frame.camera.fx_px, out.pixel, C, out.posterior);
   for (std::size_t i = 0; i < out.pixel.size(); ++i) {
     out.label[i] = static_cast<std::uint8_t>(HandPartForest::argmax(out.posterior.data() + i * C, C));
     out.image.labels[out.pixel[i]] = out.label[i];

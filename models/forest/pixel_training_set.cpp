@@ -54,6 +54,7 @@ struct FrameSamples {
   ProbeImage image;
   std::vector<std::uint32_t> pixel;  // y * width + x
   std::vector<std::uint8_t> label;
+  std::vector<std::size_t> draw_end;  // end of each draw in pixel/label
   std::uint64_t hash = kFnvOffset;
   int width = 0;
   PartCentres centres;
@@ -93,13 +94,11 @@ PixelTrainingSet build_pixel_training_set(const FrameSource& source, const Pixel
       const auto depth = f.depth.depth_mm();
       out.hash = fnv1a(out.hash, depth.data(), depth.size_bytes());
       out.hash = fnv1a(out.hash, f.parts->labels.data(), f.parts->labels.size());
-      RandomStream rng = RandomStream::derive(seed, 0, StreamPurpose::kPixelSampling, i);
       const std::size_t capacity = static_cast<std::size_t>(std::max(0, sampling.pixels_per_image));
       Eigen::Matrix<double, 3, 17> sum = Eigen::Matrix<double, 3, 17>::Zero();
       std::array<std::uint64_t, 17> count{};
-      std::vector<std::vector<std::uint32_t>> eligible(sampling.class_stratified ? sampling.class_count : 0);
-      // Algorithm R: the k-th eligible pixel replaces a random reservoir slot with probability R/k.
-      std::uint64_t seen = 0;
+      // Eligible pixels in raster order: one list (uniform) or one per class (stratified).
+      std::vector<std::vector<std::uint32_t>> eligible(sampling.class_stratified ? sampling.class_count : 1);
       for (int y = 0; y < f.depth.height(); ++y)
         for (int x = 0; x < f.depth.width(); ++x) {
           const std::size_t p = static_cast<std::size_t>(y) * out.width + x;
@@ -109,26 +108,20 @@ PixelTrainingSet build_pixel_training_set(const FrameSource& source, const Pixel
             sum.col(l) += f.camera.uvd_to_xyz(Eigen::Vector3d(x, y, f.depth.depth_mm(x, y)));
             ++count[l];
           }
-          if (sampling.class_stratified) {
-            eligible[l].push_back(static_cast<std::uint32_t>(p));
-            continue;
-          }
-          ++seen;
-          if (out.pixel.size() < capacity) {
-            out.pixel.push_back(static_cast<std::uint32_t>(p));
-            out.label.push_back(l);
-          } else {
-            const std::uint64_t slot = rng.below(seen);
-            if (slot < capacity) out.pixel[slot] = static_cast<std::uint32_t>(p), out.label[slot] = l;
-          }
+          eligible[sampling.class_stratified ? l : 0].push_back(static_cast<std::uint32_t>(p));
         }
-      if (sampling.class_stratified) {
-        const std::vector<std::size_t> quota = stratified_quotas(eligible, capacity);
+      const std::vector<std::size_t> quota =
+          sampling.class_stratified ? stratified_quotas(eligible, capacity) : std::vector<std::size_t>{capacity};
+      for (int k = 0; k < std::max(1, sampling.draws); ++k) {
+        // Algorithm R per list: the j-th eligible pixel (j > k slots) replaces a random slot with
+        // probability slots / j; draw k has its own stream, so draw 0 does not depend on the count.
+        RandomStream rng = RandomStream::derive(seed, static_cast<std::uint64_t>(k), StreamPurpose::kPixelSampling, i);
         for (std::size_t c = 0; c < eligible.size(); ++c) {
           const std::vector<std::uint32_t> chosen = reservoir_sample(eligible[c], quota[c], rng);
           out.pixel.insert(out.pixel.end(), chosen.begin(), chosen.end());
-          out.label.insert(out.label.end(), chosen.size(), static_cast<std::uint8_t>(c));
+          for (std::uint32_t p : chosen) out.label.push_back(f.parts->labels[p]);
         }
+        out.draw_end.push_back(out.pixel.size());
       }
       for (int p = 0; p < 17; ++p)
         if (count[p] > 0) out.centres.xyz_mm.col(p) = sum.col(p) / static_cast<double>(count[p]), out.centres.valid[p] = 1;
@@ -144,6 +137,8 @@ PixelTrainingSet build_pixel_training_set(const FrameSource& source, const Pixel
   PixelTrainingSet set;
   set.content_fingerprint = kFnvOffset;
   set.first_sample.push_back(0);
+  set.draws = std::max(1, sampling.draws);
+  set.first_sample_of_draw.push_back(0);
   for (std::size_t i = 0; i < n; ++i) {
     FrameSamples& f = frames[i];
     set.content_fingerprint = fnv1a(set.content_fingerprint, &f.hash, sizeof f.hash);
@@ -153,6 +148,7 @@ PixelTrainingSet build_pixel_training_set(const FrameSource& source, const Pixel
       set.y_px.push_back(static_cast<std::uint16_t>(f.pixel[k] / f.width));
       set.label.push_back(f.label[k]);
     }
+    for (std::size_t e : f.draw_end) set.first_sample_of_draw.push_back(set.first_sample[i] + static_cast<std::uint32_t>(e));
     set.first_sample.push_back(static_cast<std::uint32_t>(set.label.size()));
     set.images.push_back(std::move(f.image));
     set.part_centres.push_back(f.centres);

@@ -27,9 +27,15 @@
 //   pixels.balance_classes     true       —      weight classes by inverse frequency in gain and leaves
 //   pixels.class_stratified   false       —      share each frame's pixel budget among its classes (see
 //                                                 pixel_training_set.hpp) instead of sampling uniformly
+//   pixels.resample_per_tree  false       —      each tree draws its own pixels of every frame (the
+//                                                 trees share the frames, not the pixels)
 //   pixels.segment_radius_mm      0       —      hand = valid pixels within this 3D radius of the joints' centre (0: all)
+//   inference.posterior_filter_radius_mm  0  —   depth-gated box filter of the posteriors before the
+//                                                 argmax (posterior_filter.hpp); 0: Eq. (5) on Eq. (4) as is
+//   inference.posterior_filter_depth_gate_mm 15 — neighbours further in depth do not vote
 //   seed                          1       —      the run's seed (bagging, pixel sampling, candidates)
 #include "models/forest/pixel_training_set.hpp"
+#include "models/forest/posterior_filter.hpp"
 
 #include <cstdint>
 #include <filesystem>
@@ -54,11 +60,15 @@ struct RdfSettings {
   bool include_background = false;
   bool balance_classes = true;
   bool class_stratified = false;
+  bool resample_per_tree = false;
   double segment_radius_mm = 0.0;
+  double posterior_filter_radius_mm = 0.0;
+  double posterior_filter_depth_gate_mm = 15.0;
   std::uint64_t seed = 1;
 
   int class_count() const;  // 17 hand parts + forearm, 18 with background
   PixelSampling pixel_sampling() const;
+  PosteriorFilter posterior_filter() const { return {posterior_filter_radius_mm, posterior_filter_depth_gate_mm}; }
   // Throws hf::Error naming `where` and the first out-of-range setting.
   void validate(const std::string& where) const;
   nlohmann::json to_json() const;

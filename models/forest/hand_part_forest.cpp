@@ -1,16 +1,23 @@
 #include "models/forest/hand_part_forest.hpp"
 
+#include "datasets/error.hpp"
+
 #include <algorithm>
 
 namespace hf::forest {
 
+namespace {
+void require_prepared(const HandPartForest& f) {
+  if (!f.leaf_posterior.empty())
+    throw Error("hand-part forest: prepare_inference() was not called after the leaf rows were added");
+}
+}  // namespace
+
 void HandPartForest::posterior(const ProbeImage& image, int x, int y, float* out) const {
+  require_prepared(*this);
   const int C = class_count();
   std::fill(out, out + C, 0.0f);
-  for (std::size_t t = 0; t < trees.size(); ++t) {
-    const float* row = leaf_posterior.data() + static_cast<std::size_t>(leaf_at(t, image, x, y)) * C;
-    for (int c = 0; c < C; ++c) out[c] += row[c];
-  }
+  for (std::size_t t = 0; t < trees.size(); ++t) leaves.add_to(leaf_at(t, image, x, y), out);
   const float inv = trees.empty() ? 0.0f : 1.0f / static_cast<float>(trees.size());
   for (int c = 0; c < C; ++c) out[c] *= inv;
 }
@@ -19,6 +26,7 @@ void HandPartForest::posteriors(const ProbeImage& image, const std::uint16_t* x_
                                 std::size_t count, float* out) const {
   const std::size_t C = static_cast<std::size_t>(class_count());
   const std::size_t T = trees.size();
+  require_prepared(*this);
   if (T == 0) {
     std::fill(out, out + count * C, 0.0f);
     return;
@@ -28,18 +36,15 @@ void HandPartForest::posteriors(const ProbeImage& image, const std::uint16_t* x_
     return;
   }
   const float inv = 1.0f / static_cast<float>(T);
+  // Eq. (4) accumulated in posterior()'s order: 0, + P_1, + P_2, ..., then * 1/T, each pixel's
+  // row touched once per tree while it is still in L1.
   for (std::size_t t = 0; t < T; ++t) {
-    const float* leaves = leaf_posterior.data() + static_cast<std::size_t>(leaf_offset[t]) * C;
+    const std::int32_t first_leaf = leaf_offset[t];
     const bool first = t == 0, last = t + 1 == T;
-    // Eq. (4) accumulated in posterior()'s order: 0 + P_1, + P_2, ..., then * 1/T, each pixel's
-    // row touched once per tree while it is still in L1.
     auto add_leaf = [&](std::size_t i, NodeRef leaf) {
-      const float* row = leaves + static_cast<std::size_t>(leaf_of_ref(leaf)) * C;
       float* o = out + i * C;
-      if (first)
-        for (std::size_t c = 0; c < C; ++c) o[c] = 0.0f + row[c];
-      else
-        for (std::size_t c = 0; c < C; ++c) o[c] += row[c];
+      if (first) std::fill(o, o + C, 0.0f);
+      leaves.add_to(first_leaf + leaf_of_ref(leaf), o);
       if (last)
         for (std::size_t c = 0; c < C; ++c) o[c] *= inv;
     };
@@ -92,20 +97,16 @@ void HandPartForest::lockstep_posteriors(const ProbeImage& image, const std::uin
   const std::size_t T = trees.size();
   const float inv = 1.0f / static_cast<float>(T);
   constexpr std::size_t kBatch = 256;  // pixels whose rows stay in L1 while every tree adds to them
-  NodeRef leaves[kBatch];
+  NodeRef reached[kBatch];
   for (std::size_t b0 = 0; b0 < count; b0 += kBatch) {
     const std::size_t n = std::min(kBatch, count - b0);
     for (std::size_t t = 0; t < T; ++t) {
-      lockstep_walk(trees[t], image, x_px + b0, y_px + b0, n, leaves);
-      const float* rows = leaf_posterior.data() + static_cast<std::size_t>(leaf_offset[t]) * C;
-      // Eq. (4) in posterior()'s order: 0 + P_1, + P_2, ..., then * 1/T.
+      lockstep_walk(trees[t], image, x_px + b0, y_px + b0, n, reached);
+      // Eq. (4) in posterior()'s order: 0, + P_1, + P_2, ..., then * 1/T.
       for (std::size_t i = 0; i < n; ++i) {
-        const float* row = rows + static_cast<std::size_t>(leaf_of_ref(leaves[i])) * C;
         float* o = out + (b0 + i) * C;
-        if (t == 0)
-          for (std::size_t c = 0; c < C; ++c) o[c] = 0.0f + row[c];
-        else
-          for (std::size_t c = 0; c < C; ++c) o[c] += row[c];
+        if (t == 0) std::fill(o, o + C, 0.0f);
+        leaves.add_to(leaf_offset[t] + leaf_of_ref(reached[i]), o);
         if (t + 1 == T)
           for (std::size_t c = 0; c < C; ++c) o[c] *= inv;
       }
@@ -120,13 +121,17 @@ int HandPartForest::argmax(const float* p, int class_count) {
 void HandPartForest::prepare_inference(bool lockstep) {
   for (auto& t : trees) t.shrink_to_fit();
   leaf_offset.shrink_to_fit();
-  leaf_posterior.shrink_to_fit();
+  if (!leaf_posterior.empty()) {
+    leaves = LeafPosteriorTable(leaf_posterior, class_count());
+    std::vector<float>().swap(leaf_posterior);  // release the dense rows, not only clear them
+  }
   lockstep_ = lockstep && lockstep_walk_available() && !trees.empty() &&
               std::all_of(trees.begin(), trees.end(), [](const auto& t) { return lockstep_walk_fits(t); });
 }
 
 std::size_t HandPartForest::memory_bytes() const {
-  std::size_t b = leaf_posterior.capacity() * sizeof(float) + leaf_offset.capacity() * sizeof(std::int32_t);
+  std::size_t b = leaves.memory_bytes() + leaf_posterior.capacity() * sizeof(float) +
+                  leaf_offset.capacity() * sizeof(std::int32_t);
   for (const auto& t : trees) b += t.memory_bytes();
   return b;
 }

@@ -1,9 +1,13 @@
 #pragma once
 // The trained per-pixel hand-part classifier: trees of depth-difference tests over one shared
 // table of leaf class posteriors (the full posterior, not only its argmax), the settings it was
-// trained with, its per-depth training metrics and the part-to-joint regressor.
+// trained with, its per-depth training metrics and the part-to-joint regressor. In memory it is
+// one node table per tree (tree_table.hpp), which every walk reads, and the sparse leaf table
+// (leaf_posterior_table.hpp): about 29 bytes per split node and 4 per leaf plus 5 per distinct
+// (class, probability) entry, near the size of the deflated model file.
 #include "datasets/provenance.hpp"
 #include "models/forest/depth_difference_feature.hpp"
+#include "models/forest/leaf_posterior_table.hpp"
 #include "models/forest/lockstep_tree_walk.hpp"
 #include "models/forest/part_joint_regressor.hpp"
 #include "models/forest/rdf_settings.hpp"
@@ -19,21 +23,29 @@ namespace hf::forest {
 struct HandPartForest {
   RdfSettings settings;
   std::vector<TreeTable<DepthDifferenceFeature>> trees;
-  std::vector<std::int32_t> leaf_offset;  // first row of tree t in leaf_posterior
-  std::vector<float> leaf_posterior;      // [leaves][class_count], each row sums to 1
+  std::vector<std::int32_t> leaf_offset;  // first leaf of tree t in the shared leaf table
+  // P(c | leaf), each row sums to 1: what every walk reads once the forest is prepared.
+  LeafPosteriorTable leaves;
+  // The same rows dense, [leaves][class_count], as a trainer or a loader appends them;
+  // prepare_inference() moves them into `leaves` and empties this.
+  std::vector<float> leaf_posterior;
   std::vector<std::vector<LevelMetrics>> levels;  // per tree, per depth
   PartJointRegressor joints = PartJointRegressor::skeleton_prior();
   Provenance provenance;
   nlohmann::json training_data = nlohmann::json::object();
 
   int class_count() const { return settings.class_count(); }
-  std::size_t leaf_count() const { return leaf_posterior.size() / static_cast<std::size_t>(class_count()); }
+  std::size_t leaf_count() const {
+    return leaf_posterior.empty() ? leaves.leaf_count() : leaf_posterior.size() / static_cast<std::size_t>(class_count());
+  }
+  // The leaf rows dense, [leaves][class_count] (the model file's dataset).
+  std::vector<float> dense_leaf_posterior() const { return leaf_posterior.empty() ? leaves.dense() : leaf_posterior; }
 
-  // Chooses the walk of posteriors(): sixteen pixels in lockstep when the CPU runs it and
+  // Makes the forest ready to label: moves the dense leaf rows into the sparse `leaves` and
+  // chooses the walk of posteriors(), sixteen pixels in lockstep when the CPU runs it and
   // `lockstep` (false keeps the scalar pool, for tests and the bench's comparison). Both walks
-  // and leaf_at read `trees` themselves, there is no traversal copy: this only returns the
-  // trainer's growth slack to the heap. The trainer and the loader call it; a forest never
-  // prepared walks with the scalar pool.
+  // and leaf_at read `trees` themselves, there is no traversal copy. The trainer and the loader
+  // call it; the walks need it (they read `leaves`), and it may be called again.
   void prepare_inference(bool lockstep = true);
   bool uses_lockstep_walk() const { return lockstep_; }
 
@@ -65,10 +77,10 @@ struct HandPartForest {
   // Eq. (5): the most probable class (lowest label on ties).
   static int argmax(const float* posterior, int class_count);
 
-  // Bytes held by the trees and the leaf table (what loading the model costs).
+  // Bytes held by the trees and the leaf tables (what loading the model costs).
   std::size_t memory_bytes() const;
   bool operator==(const HandPartForest& o) const {
-    return trees == o.trees && leaf_offset == o.leaf_offset && leaf_posterior == o.leaf_posterior;
+    return trees == o.trees && leaf_offset == o.leaf_offset && leaves == o.leaves && leaf_posterior == o.leaf_posterior;
   }
 
  private:

@@ -79,7 +79,7 @@ void save_hand_part_forest(const std::filesystem::path& path, const HandPartFore
       write_column(g, "threshold_mm", threshold);
       write_column(g, "offsets_px_m", offsets, 4);
     }
-    write_column(root, "leaf_posterior", forest.leaf_posterior, static_cast<hsize_t>(forest.class_count()));
+    write_column(root, "leaf_posterior", forest.dense_leaf_posterior(), static_cast<hsize_t>(forest.class_count()));
     H5::Group jr = root.createGroup("joint_regressor");
     const auto& r = forest.joints;
     write_column(jr, "part_a", std::vector<std::int32_t>(r.part_a.begin(), r.part_a.end()));

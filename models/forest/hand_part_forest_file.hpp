@@ -18,7 +18,9 @@
 //                         fitted_frames (models/forest/part_joint_regressor.hpp)
 //
 // Version history: 1 — first version.
-// Loading reads the tables once; memory is about the model's size (HandPartForest::memory_bytes).
+// Loading reads each table once into the forest's own tables: one record per split node, which
+// every walk reads, and the dense leaf rows turned into the sparse leaf table; memory after
+// loading is about the model's size (HandPartForest::memory_bytes).
 #include "models/forest/hand_part_forest.hpp"
 
 #include <filesystem>

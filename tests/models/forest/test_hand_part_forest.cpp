@@ -166,9 +166,11 @@ TEST(HandPartForest, LearnsToyPartsFromDepthDifferences) {
   EXPECT_GT(report.peak_working_bytes, 0u);
   EXPECT_EQ(report.model_bytes, forest.memory_bytes());
   // Leaf posteriors are distributions.
+  const std::vector<float> dense = forest.dense_leaf_posterior();
+  ASSERT_EQ(dense.size(), forest.leaf_count() * forest.class_count());
   for (std::size_t l = 0; l < forest.leaf_count(); ++l) {
     double sum = 0;
-    for (int c = 0; c < forest.class_count(); ++c) sum += forest.leaf_posterior[l * forest.class_count() + c];
+    for (int c = 0; c < forest.class_count(); ++c) sum += dense[l * forest.class_count() + c];
     EXPECT_NEAR(sum, 1.0, 1e-5);
   }
   // Training pixels (each tree saw a bootstrap bag of the frames, so not all of them).
@@ -266,34 +268,53 @@ TEST(HandPartForest, BatchedPosteriorsEqualPixelByPixelForEveryBatchSize) {
   s.max_depth = 16;
   const PixelTrainingSet set = build_pixel_training_set(train, s.pixel_sampling(), s.seed);
   const HandPartForest forest = train_hand_part_forest(set, s);
-  // The same tables in a forest never prepared (assembled by hand, as a loader of another format
-  // would): the walks read the tables themselves, so it labels with the scalar pool, same values.
-  HandPartForest unprepared;
-  unprepared.settings = forest.settings;
-  unprepared.trees = forest.trees;
-  unprepared.leaf_offset = forest.leaf_offset;
-  unprepared.leaf_posterior = forest.leaf_posterior;
+  // The same forest assembled from dense leaf rows, as a trainer or a loader does: it refuses to
+  // label until prepared, then equals the trained one.
+  HandPartForest assembled;
+  assembled.settings = forest.settings;
+  assembled.trees = forest.trees;
+  assembled.leaf_offset = forest.leaf_offset;
+  assembled.leaf_posterior = forest.dense_leaf_posterior();
+  EXPECT_EQ(assembled.leaf_count(), forest.leaf_count());
+  std::vector<float> scratch(forest.class_count());
+  EXPECT_THROW(assembled.posterior(set.images[2], set.x_px[0], set.y_px[0], scratch.data()), Error);
+  assembled.prepare_inference();
+  EXPECT_TRUE(assembled == forest);
+  EXPECT_TRUE(assembled.leaf_posterior.empty());
+  EXPECT_EQ(assembled.memory_bytes(), forest.memory_bytes());
   // The scalar pool of walks (what CPUs without AVX-512 run; on this one the prepared forest walks
   // in lockstep when it can).
   HandPartForest pooled = forest;
   pooled.prepare_inference(false);
   EXPECT_FALSE(pooled.uses_lockstep_walk());
-  EXPECT_FALSE(unprepared.uses_lockstep_walk());
   EXPECT_EQ(forest.uses_lockstep_walk(), lockstep_walk_available());
   const std::size_t C = static_cast<std::size_t>(forest.class_count());
+  const std::vector<float> dense = forest.dense_leaf_posterior();
   const std::size_t k0 = set.first_sample[2], run = set.first_sample[3] - k0;
   ASSERT_EQ(run, 300u);
   std::vector<float> one(C);
   // Pool sizes below, at and above the 16 walks in flight, and a whole frame's run of pixels.
   for (const std::size_t n : {std::size_t{0}, std::size_t{1}, std::size_t{9}, std::size_t{15}, std::size_t{16},
                               std::size_t{17}, std::size_t{61}, run}) {
-    const HandPartForest* forests[] = {&forest, &unprepared, &pooled};
+    const HandPartForest* forests[] = {&forest, &pooled};
     for (const HandPartForest* f : forests) {
       std::vector<float> batch(n * C + 1, -1.0f);  // one guard value past the end
       f->posteriors(set.images[2], set.x_px.data() + k0, set.y_px.data() + k0, n, batch.data());
       for (std::size_t i = 0; i < n; ++i) {
         forest.posterior(set.images[2], set.x_px[k0 + i], set.y_px[k0 + i], one.data());
-        for (std::size_t c = 0; c < C; ++c) ASSERT_EQ(batch[i * C + c], one[c]) << "n " << n << " pixel " << i;
+        // Eq. (4) on the dense rows as the forest held them before the sparse table: 0 + P_1 +
+        // P_2 + P_3, then * 1/T; the sparse sums must have the same bits.
+        std::vector<float> want(C, 0.0f);
+        for (std::size_t t = 0; t < forest.trees.size(); ++t) {
+          const std::size_t leaf = static_cast<std::size_t>(forest.leaf_at(t, set.images[2], set.x_px[k0 + i], set.y_px[k0 + i]));
+          for (std::size_t c = 0; c < C; ++c) want[c] += dense[leaf * C + c];
+        }
+        for (std::size_t c = 0; c < C; ++c) want[c] *= 1.0f / static_cast<float>(forest.trees.size());
+        for (std::size_t c = 0; c < C; ++c) {
+          ASSERT_EQ(std::bit_cast<std::uint32_t>(one[c]), std::bit_cast<std::uint32_t>(want[c])) << "pixel " << i;
+          ASSERT_EQ(std::bit_cast<std::uint32_t>(batch[i * C + c]), std::bit_cast<std::uint32_t>(one[c]))
+              << "n " << n << " pixel " << i;
+        }
         // Eq. (4) averages distributions, so each posterior is one too.
         float sum = 0;
         for (std::size_t c = 0; c < C; ++c) sum += one[c];
@@ -311,8 +332,32 @@ TEST(HandPartForest, BatchedPosteriorsEqualPixelByPixelForEveryBatchSize) {
       const std::int32_t soa = forest.trees[t].find_leaf(
           [&](const DepthDifferenceFeature& f) { return depth_difference_mm(f, im, set.x_px[k], set.y_px[k], d); });
       ASSERT_EQ(forest.leaf_at(t, im, set.x_px[k], set.y_px[k]), forest.leaf_offset[t] + soa);
-      ASSERT_EQ(unprepared.leaf_at(t, im, set.x_px[k], set.y_px[k]), forest.leaf_offset[t] + soa);
     }
+}
+
+TEST(LeafPosteriorTable, SparseRowsHoldTheDenseFloatsAndShareIdenticalRows) {
+  // Four classes: a pure leaf twice, a mixed row twice, a row of the smallest positive float, a
+  // row with a negative zero (a zero: left out, read back as +0).
+  const std::vector<float> dense = {0, 1, 0, 0,       0.25f, 0, 0.75f, 0,  0, 1, 0, 0,
+                                    0.25f, 0, 0.75f, 0, 1e-45f, 0, 0, 1.0f - 1e-7f, -0.0f, 0, 0.5f, 0.5f};
+  const LeafPosteriorTable t(dense, 4);
+  ASSERT_EQ(t.leaf_count(), 6u);
+  EXPECT_EQ(t.entry_count(), 1u + 2u + 2u + 2u);  // the repeated rows share their entries
+  const std::vector<float> back = t.dense();
+  ASSERT_EQ(back.size(), dense.size());
+  for (std::size_t i = 0; i < dense.size(); ++i)
+    EXPECT_EQ(std::bit_cast<std::uint32_t>(back[i]), std::bit_cast<std::uint32_t>(dense[i] == 0.0f ? 0.0f : dense[i]))
+        << "value " << i;
+  // add_to: the dense row added to a running sum, bit for bit.
+  float sum[4] = {0.1f, 0.2f, 0.3f, 0.4f}, want[4] = {0.1f, 0.2f, 0.3f, 0.4f};
+  t.add_to(1, sum);
+  for (int c = 0; c < 4; ++c) want[c] += dense[4 + c];
+  for (int c = 0; c < 4; ++c) EXPECT_EQ(std::bit_cast<std::uint32_t>(sum[c]), std::bit_cast<std::uint32_t>(want[c]));
+  EXPECT_LT(t.memory_bytes(), dense.size() * sizeof(float));
+  EXPECT_TRUE(t == LeafPosteriorTable(back, 4));
+  EXPECT_THROW(LeafPosteriorTable(dense, 5), Error);  // 24 values are not rows of 5
+  EXPECT_THROW(LeafPosteriorTable(dense, 0), Error);
+  EXPECT_THROW(LeafPosteriorTable(std::vector<float>(33), 33), Error);
 }
 
 }  // namespace hf::forest

@@ -69,6 +69,14 @@ TEST(HandPartForestFile, RoundTripVersion1) {
   EXPECT_EQ(g.joints.part_a, f.joints.part_a);
   EXPECT_EQ(g.joints.t, f.joints.t);
   EXPECT_EQ(g.memory_bytes(), f.memory_bytes());
+  // Loaded, the forest holds one node table per tree and the sparse leaf table, nothing else.
+  std::size_t nodes = 0;
+  for (const auto& t : g.trees) nodes += t.split_count();
+  EXPECT_TRUE(g.leaf_posterior.empty());
+  EXPECT_EQ(g.memory_bytes(), nodes * (sizeof(SplitNode<DepthDifferenceFeature>) + 1) +
+                                  g.trees.size() * sizeof(std::int32_t) + g.leaves.memory_bytes());
+  EXPECT_LT(g.leaves.memory_bytes(), g.leaf_count() * g.class_count() * sizeof(float));
+  EXPECT_EQ(g.dense_leaf_posterior(), f.dense_leaf_posterior());
   // Same forest, same bytes.
   const fs::path q = fs::temp_directory_path() / "hf_forest_rt2.h5";
   save_hand_part_forest(q, g);

@@ -104,6 +104,7 @@ class MatrixWalker {
         throw Error(fmt::format("field name length is of type {} with {} bytes (expected miINT32, 4 bytes)",
                                 length_tag.type, length_tag.bytes));
       const std::uint32_t name_length = u32(take(length_tag, left).data());
+      if (name_length > kMaxNameBytes) throw Error(fmt::format("field names of {} bytes each", name_length));
       const Tag names_tag = tag(left, "field names");
       if (names_tag.type != miINT8 || (name_length == 0 ? names_tag.bytes != 0 : names_tag.bytes % name_length != 0))
         throw Error(fmt::format("field names are of type {} with {} bytes for names of {} bytes", names_tag.type,
@@ -301,6 +302,10 @@ void check_mat_file_structure(const std::filesystem::path& path) {
         if (u32(inner) != miMATRIX)
           throw Error(fmt::format("compressed data hold an element of type {} (expected miMATRIX)", u32(inner)));
         matrix_bytes = u32(inner + 4);
+        // Deflate expands at most 1032:1 (a 258-byte match coded in 2 bits): a larger claim is corrupt.
+        if (matrix_bytes > 1032ull * bytes + 64)
+          throw Error(fmt::format("compressed data of {} bytes declare an array of {} bytes (deflate expands at most 1032:1)",
+                                  bytes, matrix_bytes));
       } else {
         in = std::make_unique<MatStoredBytes>(f, offset + 8, bytes);
       }

@@ -10,6 +10,7 @@
 
 #include <cstdint>
 #include <cstring>
+#include <fmt/format.h>
 #include <fstream>
 #include <iterator>
 #include <string>
@@ -67,6 +68,22 @@ struct Mat5Writer {
     std::string s;
     for (double v : values) s += f64(v);
     return element(9, s);
+  }
+  // A miCOMPRESSED element holding `inner` as one stored deflate block (RFC 1950/1951), with
+  // its Adler-32, big-endian as zlib writes it.
+  std::string compressed(const std::string& inner) const {
+    std::uint32_t a = 1, b = 0;
+    for (unsigned char c : inner) {
+      a = (a + c) % 65521;
+      b = (b + a) % 65521;
+    }
+    const std::uint32_t adler = b << 16 | a;
+    const auto n = static_cast<std::uint16_t>(inner.size());
+    std::string z = {'\x78', '\x01', '\x01', static_cast<char>(n & 0xff), static_cast<char>(n >> 8),
+                     static_cast<char>(~n & 0xff), static_cast<char>((~n >> 8) & 0xff)};
+    z += inner;
+    for (int i = 3; i >= 0; --i) z += static_cast<char>((adler >> (8 * i)) & 0xff);
+    return u32(15) + u32(static_cast<std::uint32_t>(z.size())) + z;
   }
   std::string file(const std::string& elements) const {
     std::string header = "MATLAB 5.0 MAT-file, written by the handforge tests";
@@ -185,6 +202,27 @@ TEST(MatFileCheck, CorruptCompressedVariablesAreRefused) {
   const std::string cut = error_of([&] { NyuLabels l(dir / "short.mat"); });
   EXPECT_EQ(cut.rfind((dir / "short.mat").string() + ": variable 'joint_uvd' (element 0): ", 0), 0u) << cut;
   EXPECT_NE(cut.find("cut short"), std::string::npos) << cut;
+}
+
+TEST(MatFileCheck, HandBuiltCompressedVariables) {
+  test::TempDir dir("mat_check_stored_block");
+  const Mat5Writer w;
+  const std::string array = w.matrix(kDouble, {1, 3}, "v", w.doubles({1.5, 2.5, 3.5}));
+  test::write_text(dir / "ok.mat", w.file(w.compressed(array)));
+  EXPECT_EQ(MatFile(dir / "ok.mat").read_array("v").data, (std::vector<double>{1.5, 2.5, 3.5}));
+  // An array tag inside the stream that claims a gigabyte.
+  std::string huge = array;
+  huge.replace(4, 4, w.u32(1000000000u));
+  test::write_text(dir / "huge.mat", w.file(w.compressed(huge)));
+  const std::size_t stream_bytes = 2 + 5 + array.size() + 4;
+  EXPECT_EQ(error_of([&] { MatFile m(dir / "huge.mat"); }),
+            fmt::format("{}: element 0: compressed data of {} bytes declare an array of 1000000000 bytes (deflate "
+                        "expands at most 1032:1)",
+                        (dir / "huge.mat").string(), stream_bytes));
+  // Bytes after the array inside the stream.
+  test::write_text(dir / "extra.mat", w.file(w.compressed(array + std::string(16, '\0'))));
+  EXPECT_EQ(error_of([&] { MatFile m(dir / "extra.mat"); }),
+            (dir / "extra.mat").string() + ": variable 'v' (element 0): compressed data hold 16 bytes after the array");
 }
 
 TEST(MatFileCheck, RealNyuPredictionsPass) {

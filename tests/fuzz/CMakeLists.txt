@@ -36,13 +36,16 @@ function(hf_fuzzer name)
     DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_${name}.cpp ${F_SOURCES}
     COMMENT "clang++ libFuzzer target fuzz_${name}" VERBATIM)
   add_custom_target(fuzz_${name}_build ALL DEPENDS ${out})
+  # An input is a finding when it takes over 10 s (the MAT inputs take ~1 ms; before the structure
+  # check some took a minute under ASan) or one allocation asks for over 512 MB (matio allocating what
+  # a corrupt 1 KB file declared).
   # The writable corpus folder starts empty on every run: with a fixed seed and run count the
   # test then replays the same inputs each time (a failure in CI reproduces exactly).
   add_test(NAME fuzz_${name}_corpus
            COMMAND sh -c "rm -rf '${CMAKE_BINARY_DIR}/fuzz/corpus_${name}' && mkdir -p '${CMAKE_BINARY_DIR}/fuzz/corpus_${name}'")
   set_tests_properties(fuzz_${name}_corpus PROPERTIES FIXTURES_SETUP fuzz_${name}_corpus LABELS fuzz)
   add_test(NAME fuzz_${name}
-           COMMAND ${out} -seed=1 -runs=${HF_FUZZ_RUNS} -max_total_time=${HF_FUZZ_SECONDS} -rss_limit_mb=2048 -timeout=60
+           COMMAND ${out} -seed=1 -runs=${HF_FUZZ_RUNS} -max_total_time=${HF_FUZZ_SECONDS} -rss_limit_mb=2048 -malloc_limit_mb=512 -timeout=10
                    -artifact_prefix=${CMAKE_BINARY_DIR}/fuzz/ ${CMAKE_BINARY_DIR}/fuzz/corpus_${name}
                    ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name})
   set_tests_properties(fuzz_${name} PROPERTIES TIMEOUT 300 LABELS fuzz FIXTURES_REQUIRED fuzz_${name}_corpus)

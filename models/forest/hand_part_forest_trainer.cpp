@@ -40,11 +40,9 @@ HandPartForest train_hand_part_forest(const PixelTrainingSet& set, const RdfSett
   for (int t = 0; t < settings.trees; ++t) {
     RandomStream rng = RandomStream::derive(settings.seed, t, StreamPurpose::kBagging, 0);
     std::vector<std::uint32_t> samples;
-    // Tree t learns from its own draw of each bagged frame's pixels when the set holds one per tree.
-    const int draw = t % set.draws;
     for (std::size_t k = 0; k < bag; ++k) {
       const std::size_t i = rng.below(n_images);
-      for (std::uint32_t s = set.draw_begin(i, draw); s < set.draw_end(i, draw); ++s) samples.push_back(s);
+      for (std::uint32_t s = set.first_sample[i]; s < set.first_sample[i + 1]; ++s) samples.push_back(s);
     }
     auto tree = train_tree(ctx, std::move(samples), ts, static_cast<std::uint64_t>(t), progress);
     peak = std::max(peak, tree.peak_working_bytes);

@@ -54,7 +54,6 @@ struct FrameSamples {
   ProbeImage image;
   std::vector<std::uint32_t> pixel;  // y * width + x
   std::vector<std::uint8_t> label;
-  std::vector<std::size_t> draw_end;  // end of each draw in pixel/label
   std::uint64_t hash = kFnvOffset;
   int width = 0;
   PartCentres centres;
@@ -112,16 +111,13 @@ PixelTrainingSet build_pixel_training_set(const FrameSource& source, const Pixel
         }
       const std::vector<std::size_t> quota =
           sampling.class_stratified ? stratified_quotas(eligible, capacity) : std::vector<std::size_t>{capacity};
-      for (int k = 0; k < std::max(1, sampling.draws); ++k) {
-        // Algorithm R per list: the j-th eligible pixel (j > k slots) replaces a random slot with
-        // probability slots / j; draw k has its own stream, so draw 0 does not depend on the count.
-        RandomStream rng = RandomStream::derive(seed, static_cast<std::uint64_t>(k), StreamPurpose::kPixelSampling, i);
-        for (std::size_t c = 0; c < eligible.size(); ++c) {
-          const std::vector<std::uint32_t> chosen = reservoir_sample(eligible[c], quota[c], rng);
-          out.pixel.insert(out.pixel.end(), chosen.begin(), chosen.end());
-          for (std::uint32_t p : chosen) out.label.push_back(f.parts->labels[p]);
-        }
-        out.draw_end.push_back(out.pixel.size());
+      // Algorithm R per list: the j-th eligible pixel (j > slots) replaces a random slot with
+      // probability slots / j.
+      RandomStream rng = RandomStream::derive(seed, 0, StreamPurpose::kPixelSampling, i);
+      for (std::size_t c = 0; c < eligible.size(); ++c) {
+        const std::vector<std::uint32_t> chosen = reservoir_sample(eligible[c], quota[c], rng);
+        out.pixel.insert(out.pixel.end(), chosen.begin(), chosen.end());
+        for (std::uint32_t p : chosen) out.label.push_back(f.parts->labels[p]);
       }
       for (int p = 0; p < 17; ++p)
         if (count[p] > 0) out.centres.xyz_mm.col(p) = sum.col(p) / static_cast<double>(count[p]), out.centres.valid[p] = 1;
@@ -137,8 +133,6 @@ PixelTrainingSet build_pixel_training_set(const FrameSource& source, const Pixel
   PixelTrainingSet set;
   set.content_fingerprint = kFnvOffset;
   set.first_sample.push_back(0);
-  set.draws = std::max(1, sampling.draws);
-  set.first_sample_of_draw.push_back(0);
   for (std::size_t i = 0; i < n; ++i) {
     FrameSamples& f = frames[i];
     set.content_fingerprint = fnv1a(set.content_fingerprint, &f.hash, sizeof f.hash);
@@ -148,7 +142,6 @@ PixelTrainingSet build_pixel_training_set(const FrameSource& source, const Pixel
       set.y_px.push_back(static_cast<std::uint16_t>(f.pixel[k] / f.width));
       set.label.push_back(f.label[k]);
     }
-    for (std::size_t e : f.draw_end) set.first_sample_of_draw.push_back(set.first_sample[i] + static_cast<std::uint32_t>(e));
     set.first_sample.push_back(static_cast<std::uint32_t>(set.label.size()));
     set.images.push_back(std::move(f.image));
     set.part_centres.push_back(f.centres);

@@ -23,16 +23,12 @@ struct PixelSampling {
   int class_count = 17;                // labels 0 .. class_count-1 are trained; 18 includes background
   std::uint16_t background_depth_mm = 10000;
   bool class_stratified = false;       // per-class reservoirs with water-filled quotas
-  int draws = 1;                       // independent draws of each frame's pixels (one per tree when
-                                       // pixels.resample_per_tree: draw k from the stream (seed, k, frame))
   HandSegmentation segmentation;
 };
 
 struct PixelTrainingSet {
   std::vector<ProbeImage> images;
   std::vector<std::uint32_t> first_sample;  // samples of image i: [first_sample[i], first_sample[i+1])
-  int draws = 1;                            // the samples of image i are `draws` consecutive draws:
-  std::vector<std::uint32_t> first_sample_of_draw;  // draw k of image i: [.[i*draws+k], .[i*draws+k+1])
   std::vector<std::uint32_t> image_of;      // per sample
   std::vector<std::uint16_t> x_px, y_px;
   std::vector<std::uint8_t> label;
@@ -43,15 +39,12 @@ struct PixelTrainingSet {
   std::uint64_t content_fingerprint = 0;    // FNV-1a of the depth and labels read, for provenance
 
   std::size_t sample_count() const { return label.size(); }
-  std::uint32_t draw_begin(std::size_t image, int draw) const { return first_sample_of_draw[image * draws + draw]; }
-  std::uint32_t draw_end(std::size_t image, int draw) const { return first_sample_of_draw[image * draws + draw + 1]; }
   std::size_t memory_bytes() const;
   // Samples per class index.
   std::vector<std::uint64_t> class_counts(int class_count) const;
 };
 
-// Reads frames [0, source.size()) — each must carry part labels — and samples their pixels,
-// `sampling.draws` times independently (draw 0 is the same whatever the number of draws).
+// Reads frames [0, source.size()) — each must carry part labels — and samples their pixels.
 // Throws hf::Error naming the source and frame when a frame has no labels.
 PixelTrainingSet build_pixel_training_set(const FrameSource& source, const PixelSampling& sampling,
                                           std::uint64_t seed, Progress* progress = nullptr);

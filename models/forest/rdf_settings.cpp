@@ -20,7 +20,6 @@ PixelSampling RdfSettings::pixel_sampling() const {
   p.class_count = class_count();
   p.background_depth_mm = static_cast<std::uint16_t>(background_depth_mm);
   p.class_stratified = class_stratified;
-  p.draws = resample_per_tree ? trees : 1;
   p.segmentation.radius_mm = segment_radius_mm;
   return p;
 }
@@ -69,7 +68,6 @@ nlohmann::json RdfSettings::to_json() const {
             {"include_background", include_background},
             {"balance_classes", balance_classes},
             {"class_stratified", class_stratified},
-            {"resample_per_tree", resample_per_tree},
             {"segment_radius_mm", segment_radius_mm}}},
           {"inference",
            {{"posterior_filter_radius_mm", posterior_filter_radius_mm},
@@ -93,7 +91,6 @@ RdfSettings RdfSettings::from_json(const nlohmann::json& j, const std::string& w
     s.pixels_per_image = p.at("pixels_per_image"), s.include_background = p.at("include_background");
     s.balance_classes = p.at("balance_classes"), s.segment_radius_mm = p.at("segment_radius_mm");
     s.class_stratified = p.value("class_stratified", false);  // absent in files written before the setting
-    s.resample_per_tree = p.value("resample_per_tree", false);  // likewise
     if (j.contains("inference")) {  // absent in files written before the posterior filter: off
       const auto& in = j.at("inference");
       s.posterior_filter_radius_mm = in.at("posterior_filter_radius_mm");
@@ -130,7 +127,6 @@ RdfSettings load_rdf_settings(const std::filesystem::path& toml_path) {
       {"pixels.include_background", toml_into::boolean(s.include_background)},
       {"pixels.balance_classes", toml_into::boolean(s.balance_classes)},
       {"pixels.class_stratified", toml_into::boolean(s.class_stratified)},
-      {"pixels.resample_per_tree", toml_into::boolean(s.resample_per_tree)},
       {"pixels.segment_radius_mm", toml_into::real(s.segment_radius_mm)},
       {"inference.posterior_filter_radius_mm", toml_into::real(s.posterior_filter_radius_mm)},
       {"inference.posterior_filter_depth_gate_mm", toml_into::real(s.posterior_filter_depth_gate_mm)},

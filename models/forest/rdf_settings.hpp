@@ -27,8 +27,6 @@
 //   pixels.balance_classes     true       —      weight classes by inverse frequency in gain and leaves
 //   pixels.class_stratified   false       —      share each frame's pixel budget among its classes (see
 //                                                 pixel_training_set.hpp) instead of sampling uniformly
-//   pixels.resample_per_tree  false       —      each tree draws its own pixels of every frame (the
-//                                                 trees share the frames, not the pixels)
 //   pixels.segment_radius_mm      0       —      hand = valid pixels within this 3D radius of the joints' centre (0: all)
 //   inference.posterior_filter_radius_mm  0  —   depth-gated box filter of the posteriors before the
 //                                                 argmax (posterior_filter.hpp); 0: Eq. (5) on Eq. (4) as is
@@ -60,7 +58,6 @@ struct RdfSettings {
   bool include_background = false;
   bool balance_classes = true;
   bool class_stratified = false;
-  bool resample_per_tree = false;
   double segment_radius_mm = 0.0;
   double posterior_filter_radius_mm = 0.0;
   double posterior_filter_depth_gate_mm = 15.0;

@@ -109,43 +109,4 @@ TEST(RdfSettings, ClassStratifiedIsReadAndOptionalInOldFiles) {
   fs::remove(p);
 }
 
-// pixels.resample_per_tree: one independent draw per tree. Draw 0 is the set a single draw gives
-// (old models keep their pixels), every draw has the same per-class counts (the quotas depend on
-// the frame only) and the draws pick different pixels.
-TEST(PixelTrainingSet, PerTreeDrawsAreIndependentAndDrawZeroIsTheSingleDraw) {
-  const ToyPack toy;
-  const DatasetPack pack(toy.path);
-  for (const bool strat : {false, true}) {
-    RdfSettings s;
-    s.pixels_per_image = 300, s.class_stratified = strat, s.trees = 4;
-    const PixelTrainingSet one = build_pixel_training_set(pack, s.pixel_sampling(), 4);
-    s.resample_per_tree = true;
-    const PixelTrainingSet four = build_pixel_training_set(pack, s.pixel_sampling(), 4);
-    ASSERT_EQ(one.draws, 1);
-    ASSERT_EQ(four.draws, 4);
-    ASSERT_EQ(four.sample_count(), 4 * one.sample_count());
-    for (std::size_t i = 0; i < one.images.size(); ++i) {
-      ASSERT_EQ(four.draw_begin(i, 0), four.first_sample[i]);
-      ASSERT_EQ(four.draw_end(i, 3), four.first_sample[i + 1]);
-      std::vector<std::vector<std::uint32_t>> picked(4);
-      std::vector<std::vector<std::size_t>> per_class(4, std::vector<std::size_t>(17, 0));
-      for (int k = 0; k < 4; ++k)
-        for (std::uint32_t j = four.draw_begin(i, k); j < four.draw_end(i, k); ++j) {
-          picked[k].push_back(four.y_px[j] * 1000u + four.x_px[j]);
-          ++per_class[k][four.label[j]];
-        }
-      std::vector<std::uint32_t> single;
-      for (std::uint32_t j = one.first_sample[i]; j < one.first_sample[i + 1]; ++j)
-        single.push_back(one.y_px[j] * 1000u + one.x_px[j]);
-      EXPECT_EQ(picked[0], single) << "frame " << i << (strat ? " stratified" : " uniform");
-      for (int k = 1; k < 4; ++k) {
-        if (strat) {
-          EXPECT_EQ(per_class[k], per_class[0]) << "frame " << i << " draw " << k;
-        }
-        EXPECT_NE(picked[k], picked[0]) << "frame " << i << " draw " << k;
-      }
-    }
-  }
-}
-
 }  // namespace hf::forest

@@ -47,21 +47,16 @@ TEST(RdfSettings, UnaryFractionIsReadCheckedAndOptionalInOldFiles) {
             std::string::npos);
 }
 
-TEST(RdfSettings, PosteriorFilterAndPerTreeDrawsAreReadCheckedAndOffInOldFiles) {
+TEST(RdfSettings, PosteriorFilterIsReadCheckedAndOffInOldFiles) {
   const RdfSettings s = load_rdf_settings(write_toml(
-      "[forest]\ntrees = 4\n[pixels]\nresample_per_tree = true\n"
       "[inference]\nposterior_filter_radius_mm = 6\nposterior_filter_depth_gate_mm = 10\n"));
-  EXPECT_EQ(s.pixel_sampling().draws, 4);
   EXPECT_DOUBLE_EQ(s.posterior_filter().radius_mm, 6.0);
   EXPECT_DOUBLE_EQ(s.posterior_filter().depth_gate_mm, 10.0);
   EXPECT_EQ(RdfSettings::from_json(s.to_json(), "x").to_json(), s.to_json());
-  EXPECT_EQ(RdfSettings{}.pixel_sampling().draws, 1);
-  nlohmann::json old = s.to_json();  // a model written before both settings existed
+  nlohmann::json old = s.to_json();  // a model written before the setting existed
   old.erase("inference");
-  old["pixels"].erase("resample_per_tree");
   const RdfSettings o = RdfSettings::from_json(old, "old");
   EXPECT_FALSE(o.posterior_filter().enabled());
-  EXPECT_FALSE(o.resample_per_tree);
   EXPECT_NE(error_of("[inference]\nposterior_filter_radius_mm = -1\n")
                 .find("'inference.posterior_filter_radius_mm' must be in [0, 200] (0: off)"),
             std::string::npos);

@@ -16,8 +16,9 @@ void DepthProbeBlock::resize(std::size_t n) {
   crop.resize(n), cx.resize(n), cy.resize(n), width.resize(n), height.resize(n), scale.resize(n), depth_mm.resize(n);
 }
 
-void DepthProbeBlock::set(std::size_t i, const ProbeImage& image, int x, int y) {
-  const std::uint16_t d = image.at(x, y);
+void DepthProbeBlock::set(std::size_t i, const ProbeImage& image, int x, int y) { set(i, image, x, y, image.at(x, y)); }
+
+void DepthProbeBlock::set(std::size_t i, const ProbeImage& image, int x, int y, std::uint16_t d) {
   background_mm = image.background_mm();
   crop[i] = image.crop_data();
   cx[i] = x - image.crop_x0(), cy[i] = y - image.crop_y0();

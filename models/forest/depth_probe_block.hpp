@@ -27,6 +27,10 @@ struct DepthProbeBlock {
   void resize(std::size_t n);
   // Entry i (< size()) becomes foreground pixel (x, y) of `image`.
   void set(std::size_t i, const ProbeImage& image, int x, int y);
+  // The same with the pixel's depth I(x) = image.at(x, y) known (the trainer keeps it per sample:
+  // reading it from the image is a cache miss per sample per level, a quarter of the training time
+  // on 6,000 frames).
+  void set(std::size_t i, const ProbeImage& image, int x, int y, std::uint16_t depth_mm);
   // Appends foreground pixel (x, y) of `image`.
   void push(const ProbeImage& image, int x, int y) {
     resize(size() + 1);

@@ -11,8 +11,11 @@ HandPartTrainingContext::HandPartTrainingContext(const PixelTrainingSet& set, in
       weights_(std::move(class_weights)),
       entropy_(class_count, weights_) {
   offset_scale_.resize(set.sample_count());
-  for (std::size_t s = 0; s < set.sample_count(); ++s)
-    offset_scale_[s] = 1000.0f / static_cast<float>(set.images[set.image_of[s]].at(set.x_px[s], set.y_px[s]));
+  depth_mm_.resize(set.sample_count());
+  for (std::size_t s = 0; s < set.sample_count(); ++s) {
+    depth_mm_[s] = set.images[set.image_of[s]].at(set.x_px[s], set.y_px[s]);
+    offset_scale_[s] = 1000.0f / static_cast<float>(depth_mm_[s]);
+  }
 }
 
 std::vector<double> inverse_frequency_weights(const std::vector<std::uint64_t>& class_counts) {

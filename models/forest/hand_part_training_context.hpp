@@ -33,7 +33,7 @@ class HandPartTrainingContext {
     block.resize(count);
     for (std::size_t i = 0; i < count; ++i) {
       const std::uint32_t s = samples[i];
-      block.set(i, set_.images[set_.image_of[s]], set_.x_px[s], set_.y_px[s]);
+      block.set(i, set_.images[set_.image_of[s]], set_.x_px[s], set_.y_px[s], depth_mm_[s]);
     }
   }
   void responses(const Feature& f, const SampleBlock& block, float* out) const { depth_differences(f, block, out); }
@@ -53,7 +53,8 @@ class HandPartTrainingContext {
   double unary_fraction_;
   std::vector<double> weights_;  // empty: unweighted
   ClassEntropy entropy_;
-  std::vector<float> offset_scale_;  // 1000 / I(x) per sample, computed once
+  std::vector<float> offset_scale_;         // 1000 / I(x) per sample, computed once
+  std::vector<std::uint16_t> depth_mm_;     // I(x) per sample
 };
 
 // Inverse-frequency weights normalised to mean 1 over the classes present (absent classes: 0).

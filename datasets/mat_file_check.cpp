@@ -264,10 +264,13 @@ void check_mat_file_structure(const std::filesystem::path& path) {
   unsigned char header[128];
   const bool full_header = std::fread(header, 1, sizeof header, f) == sizeof header;
   // Level 4 files have no header text and let a few bytes declare any matrix size: the datasets
-  // all use Level 5 (version 0x0100 in either byte order), so anything else is refused.
-  const bool level5 = full_header && ((header[124] == 0x00 && header[125] == 0x01) || (header[124] == 0x01 && header[125] == 0x00));
-  if (!level5) throw Error(fmt::format("{}: not a MAT file of Level 5 (no 128-byte Level-5 header)", path.string()));
-  const bool little_endian = header[126] == 'I';  // the 16-bit 'MI' marker reads 'IM' when written little-endian
+  // all use Level 5, so anything else is refused. The version 0x0100 and the 16-bit 'MI' marker
+  // must both be in the file's byte order ("\x00\x01IM" little-endian, "\x01\x00MI" big-endian):
+  // with any other marker matio falls back to reading the file as Level 4.
+  const bool little_endian = full_header && header[124] == 0x00 && header[125] == 0x01 && header[126] == 'I' && header[127] == 'M';
+  const bool big_endian = full_header && header[124] == 0x01 && header[125] == 0x00 && header[126] == 'M' && header[127] == 'I';
+  if (!little_endian && !big_endian)
+    throw Error(fmt::format("{}: not a MAT file of Level 5 (no 128-byte Level-5 header)", path.string()));
   std::fseek(f, 0, SEEK_END);
   const long size = std::ftell(f);
   auto u32 = [&](const unsigned char* p) {

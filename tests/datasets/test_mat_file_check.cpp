@@ -105,6 +105,8 @@ TEST(MatFileCheck, FuzzerArtifactsAreOneLineErrorsNamingTheFile) {
   const std::vector<std::pair<std::string, std::string>> expected = {
       {"oom-2da0d0bc11df74fed62551386151b7f921cce60b", "not a MAT file of Level 5 (no 128-byte Level-5 header)"},
       {"oom-c289ce262886b21d763786c2467870b49d821343", "not a MAT file of Level 5 (no 128-byte Level-5 header)"},
+      // Level-5 version bytes with a broken 'MI' marker: matio read it as Level 4 and allocated 745 MB.
+      {"oom-3e4b90f6c78a1b137ae32688a0258a1ba01dde3e", "not a MAT file of Level 5 (no 128-byte Level-5 header)"},
       {"timeout-23a267967e77d3b9e68e8f9718ce21438368c8c1",
        "variable 'joint_names' (element 0), cell 2: the character data element declares 6488068 bytes, 8 are left in "
        "the array"},

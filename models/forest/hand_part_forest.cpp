@@ -22,86 +22,79 @@ void HandPartForest::posterior(const ProbeImage& image, int x, int y, float* out
   for (int c = 0; c < C; ++c) out[c] *= inv;
 }
 
-void HandPartForest::posteriors(const ProbeImage& image, const std::uint16_t* x_px, const std::uint16_t* y_px,
-                                std::size_t count, float* out) const {
-  const std::size_t C = static_cast<std::size_t>(class_count());
-  const std::size_t T = trees.size();
-  require_prepared(*this);
-  if (T == 0) {
-    std::fill(out, out + count * C, 0.0f);
+namespace {
+// leaf[i] = the leaf reference that pixel (x_px[i], y_px[i]) reaches in `tree`, by a pool of
+// scalar walks in flight at once, so that the cache misses of several walks overlap instead of
+// following one another; a walk that reaches its leaf records it and hands its slot to the next
+// pixel, so the pool stays full however uneven the leaf depths. The same contract as
+// lockstep_walk, on any CPU.
+void pooled_walk(const TreeTable<DepthDifferenceFeature>& tree, const ProbeImage& image, const std::uint16_t* x_px,
+                 const std::uint16_t* y_px, std::size_t count, NodeRef* leaf) {
+  const NodeRef root = tree.root;
+  if (root < 0) {
+    std::fill(leaf, leaf + count, root);
     return;
   }
-  if (lockstep_) {
-    lockstep_posteriors(image, x_px, y_px, count, out);
-    return;
-  }
-  const float inv = 1.0f / static_cast<float>(T);
-  // Eq. (4) accumulated in posterior()'s order: 0, + P_1, + P_2, ..., then * 1/T, each pixel's
-  // row touched once per tree while it is still in L1.
-  for (std::size_t t = 0; t < T; ++t) {
-    const std::int32_t first_leaf = leaf_offset[t];
-    const bool first = t == 0, last = t + 1 == T;
-    auto add_leaf = [&](std::size_t i, NodeRef leaf) {
-      float* o = out + i * C;
-      if (first) std::fill(o, o + C, 0.0f);
-      leaves.add_to(first_leaf + leaf_of_ref(leaf), o);
-      if (last)
-        for (std::size_t c = 0; c < C; ++c) o[c] *= inv;
-    };
-    const NodeRef root = trees[t].root;
-    if (root < 0) {
-      for (std::size_t i = 0; i < count; ++i) add_leaf(i, root);
-      continue;
-    }
-    const SplitNode<DepthDifferenceFeature>* nodes = trees[t].nodes.data();
-    struct Walk {
-      NodeRef node;
-      int x, y;
-      float scale;  // 1000 / I(x), once per pixel
-      std::size_t pixel;
-    };
-    constexpr std::size_t kSlots = 16;  // hf-train bench, 1,000 points: 16 walks 0.70x pixel by pixel, 8 walks 0.80x
-    Walk pool[kSlots];
-    std::size_t active = 0, next = 0;
-    auto start = [&](Walk& w) {
-      w.pixel = next++;
-      w.x = x_px[w.pixel], w.y = y_px[w.pixel];
-      w.scale = 1000.0f / static_cast<float>(image.at(w.x, w.y));
-      w.node = root;
-    };
-    while (active < kSlots && next < count) start(pool[active++]);
-    while (active > 0) {
-      for (std::size_t s = 0; s < active;) {
-        Walk& w = pool[s];
-        const SplitNode<DepthDifferenceFeature>& p = nodes[w.node];
-        w.node = p.next(depth_difference_at_scale_mm(p.feature, image, w.x, w.y, w.scale));
-        if (w.node >= 0) {
-          ++s;
-          continue;
-        }
-        add_leaf(w.pixel, w.node);
-        if (next < count) {
-          start(w);
-          ++s;
-        } else {
-          w = pool[--active];  // the last walk takes this slot and steps next
-        }
+  const SplitNode<DepthDifferenceFeature>* nodes = tree.nodes.data();
+  struct Walk {
+    NodeRef node;
+    int x, y;
+    float scale;  // 1000 / I(x), once per pixel, as HandPartForest::leaf_at
+    std::size_t pixel;
+  };
+  constexpr std::size_t kSlots = 16;  // hf-train bench, 1,000 points: 16 walks 0.70x pixel by pixel, 8 walks 0.80x
+  Walk pool[kSlots];
+  std::size_t active = 0, next = 0;
+  auto start = [&](Walk& w) {
+    w.pixel = next++;
+    w.x = x_px[w.pixel], w.y = y_px[w.pixel];
+    w.scale = 1000.0f / static_cast<float>(image.at(w.x, w.y));
+    w.node = root;
+  };
+  while (active < kSlots && next < count) start(pool[active++]);
+  while (active > 0) {
+    for (std::size_t s = 0; s < active;) {
+      Walk& w = pool[s];
+      const SplitNode<DepthDifferenceFeature>& p = nodes[w.node];
+      w.node = p.next(depth_difference_at_scale_mm(p.feature, image, w.x, w.y, w.scale));
+      if (w.node >= 0) {
+        ++s;
+        continue;
+      }
+      leaf[w.pixel] = w.node;
+      if (next < count) {
+        start(w);
+        ++s;
+      } else {
+        w = pool[--active];  // the last walk takes this slot and steps next
       }
     }
   }
 }
+}  // namespace
 
-void HandPartForest::lockstep_posteriors(const ProbeImage& image, const std::uint16_t* x_px, const std::uint16_t* y_px,
-                                         std::size_t count, float* out) const {
+void HandPartForest::posteriors(const ProbeImage& image, const std::uint16_t* x_px, const std::uint16_t* y_px,
+                                std::size_t count, float* out) const {
+  require_prepared(*this);
   const std::size_t C = static_cast<std::size_t>(class_count());
   const std::size_t T = trees.size();
+  if (T == 0) {
+    std::fill(out, out + count * C, 0.0f);
+    return;
+  }
   const float inv = 1.0f / static_cast<float>(T);
+  // Each tree walks a batch of pixels first and the leaf rows are added afterwards: the sparse
+  // rows' varying lengths then cost their mispredicted loop exits outside the walks (inside, each
+  // would flush the other walks in flight).
   constexpr std::size_t kBatch = 256;  // pixels whose rows stay in L1 while every tree adds to them
   NodeRef reached[kBatch];
   for (std::size_t b0 = 0; b0 < count; b0 += kBatch) {
     const std::size_t n = std::min(kBatch, count - b0);
     for (std::size_t t = 0; t < T; ++t) {
-      lockstep_walk(trees[t], image, x_px + b0, y_px + b0, n, reached);
+      if (lockstep_)
+        lockstep_walk(trees[t], image, x_px + b0, y_px + b0, n, reached);
+      else
+        pooled_walk(trees[t], image, x_px + b0, y_px + b0, n, reached);
       // Eq. (4) in posterior()'s order: 0, + P_1, + P_2, ..., then * 1/T.
       for (std::size_t i = 0; i < n; ++i) {
         float* o = out + (b0 + i) * C;

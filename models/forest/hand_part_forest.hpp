@@ -66,11 +66,10 @@ struct HandPartForest {
   // Eq. (4) of Shotton et al.: P(c | I, x) = 1/T sum_t P_t(c | I, x), written to out[class_count].
   void posterior(const ProbeImage& image, int x, int y, float* out) const;
   // The same posterior for `count` foreground pixels (x_px[i], y_px[i]) of one image, written to
-  // out[i * class_count ...]; same values as posterior() pixel by pixel. With AVX-512, each tree is
-  // walked by sixteen pixels in lockstep (lockstep_tree_walk.hpp), 256 pixels at a time; otherwise
-  // by a pool of scalar traversals in flight at once, so the cache misses of several walks overlap
-  // instead of following one another; a walk that reaches its leaf adds the leaf's row and hands
-  // its slot to the next pixel, so the pool stays full however uneven the leaf depths. No
+  // out[i * class_count ...]; same values as posterior() pixel by pixel. 256 pixels at a time, each
+  // tree is walked by sixteen pixels in lockstep with AVX-512 (lockstep_tree_walk.hpp), otherwise
+  // by a pool of sixteen scalar walks in flight at once, so the cache misses of several walks
+  // overlap instead of following one another; then the reached leaves' rows are added. No
   // allocation, no OpenMP: one call is one core's work.
   void posteriors(const ProbeImage& image, const std::uint16_t* x_px, const std::uint16_t* y_px, std::size_t count,
                   float* out) const;
@@ -84,8 +83,6 @@ struct HandPartForest {
   }
 
  private:
-  void lockstep_posteriors(const ProbeImage& image, const std::uint16_t* x_px, const std::uint16_t* y_px,
-                           std::size_t count, float* out) const;
   bool lockstep_ = false;  // lockstep_walk_available() and prepare_inference(true)
 };
 

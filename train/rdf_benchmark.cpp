@@ -288,6 +288,7 @@ std::string rdf_benchmark_table(const nlohmann::json& r) {
                    r["opencv_model_file_bytes"].get<std::size_t>());
   o += fmt::format("  {:<34} {:>14} {:>14}\n", "heap bytes after load", r["ours_load_heap_bytes"].get<std::int64_t>(),
                    r["opencv_load_heap_bytes"].get<std::int64_t>());
+  o += fmt::format("  {:<34} {:>14} {:>14}\n", "  of which the model's tables", r["ours_model_memory_bytes"].get<std::size_t>(), "-");
   o += fmt::format("\n  training-time ratio OpenCV / ours (one core): {:.1f}x in CPU time; wall {:.1f}x ({:.1f}x with the feature matrix)\n",
                    r["train_cpu_time_ratio_opencv_over_ours_one_core"].get<double>(),
                    r["train_time_ratio_opencv_over_ours_one_core"].get<double>(),

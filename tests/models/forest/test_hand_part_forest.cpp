@@ -335,6 +335,47 @@ TEST(HandPartForest, BatchedPosteriorsEqualPixelByPixelForEveryBatchSize) {
     }
 }
 
+TEST(HandPartForest, HandBuiltTreesGiveTheirRowsWithEitherWalk) {
+  // Tree 0 is a single leaf (root < 0); tree 1 splits on the unary test I(x + 2 px) - I(x) < 20 mm:
+  // on a 40 mm step the pixels left of it go right (the probe reads the step), the others left.
+  DepthImage d(24, 1);
+  for (int x = 0; x < 24; ++x) d.set(x, 0, x < 12 ? 500.0f : 540.0f);
+  const ProbeImage im(d, {}, 10000);
+  HandPartForest f;
+  const int C = f.class_count();
+  TreeTable<DepthDifferenceFeature> single, split;
+  single.leaf_count = 1;
+  split.root = split.add_split({1.0f, 0.0f, 0.0f, 0.0f}, 20.0f);  // 1 px·m = 2 px at 0.5 m
+  split.set_child(split.root, true, leaf_ref(0));
+  split.set_child(split.root, false, leaf_ref(1));
+  split.leaf_count = 2;
+  f.trees = {single, split};
+  f.leaf_offset = {0, 1};
+  f.leaf_posterior.assign(3 * C, 0.0f);
+  f.leaf_posterior[0 * C + 2] = 1.0f;                                    // tree 0: part 2
+  f.leaf_posterior[1 * C + 2] = 0.5f, f.leaf_posterior[1 * C + 5] = 0.5f;  // tree 1, left
+  f.leaf_posterior[2 * C + 7] = 1.0f;                                    // tree 1, right
+  f.prepare_inference();
+  EXPECT_EQ(f.leaves.entry_count(), 1u + 2u + 1u);
+  std::vector<std::uint16_t> xs, ys;
+  for (int x = 0; x < 22; ++x) xs.push_back(static_cast<std::uint16_t>(x)), ys.push_back(0);
+  HandPartForest pooled = f;
+  pooled.prepare_inference(false);
+  for (const HandPartForest* g : {&f, &pooled}) {
+    std::vector<float> batch(xs.size() * C);
+    g->posteriors(im, xs.data(), ys.data(), xs.size(), batch.data());
+    for (std::size_t i = 0; i < xs.size(); ++i) {
+      const bool at_step = xs[i] >= 10 && xs[i] < 12;  // the probe 2 px right lands on the step
+      const float* p = batch.data() + i * C;
+      EXPECT_EQ(g->leaf_at(1, im, xs[i], 0), at_step ? 2 : 1) << "x " << xs[i];
+      EXPECT_EQ(p[2], at_step ? 0.5f : 0.75f) << "x " << xs[i];
+      EXPECT_EQ(p[5], at_step ? 0.0f : 0.25f);
+      EXPECT_EQ(p[7], at_step ? 0.5f : 0.0f);
+      EXPECT_EQ(HandPartForest::argmax(p, C), 2);
+    }
+  }
+}
+
 TEST(LeafPosteriorTable, SparseRowsHoldTheDenseFloatsAndShareIdenticalRows) {
   // Four classes: a pure leaf twice, a mixed row twice, a row of the smallest positive float, a
   // row with a negative zero (a zero: left out, read back as +0).

@@ -36,11 +36,18 @@ FrameLabelling label_frame(const HandPartForest& forest, const Frame& frame, con
   out.forest_label.resize(out.pixel.size());
   for (std::size_t i = 0; i < out.pixel.size(); ++i)
     out.forest_label[i] = static_cast<std::uint8_t>(HandPartForest::argmax(out.posterior.data() + i * C, C));
-  if (settings.filter.enabled())
+  // The filtered posteriors decide the labels only; `posterior` stays Eq. (4), which the per-part
+  // mean shift weighs its points by (filtered, they smear parts onto the desk a resting hand lies on:
+  // CVAR P5 joints 16.2 -> 24.0 mm, while on synthetic frames they gained 0.1 mm).
+  std::vector<float> filtered;
+  if (settings.filter.enabled()) {
+    filtered = out.posterior;
     filter_posteriors(settings.filter, frame.depth.depth_mm(), frame.depth.width(), frame.depth.height(),
-                      frame.camera.fx_px, out.pixel, C, out.posterior);
+                      frame.camera.fx_px, out.pixel, C, filtered);
+  }
+  const std::vector<float>& decide = settings.filter.enabled() ? filtered : out.posterior;
   for (std::size_t i = 0; i < out.pixel.size(); ++i) {
-    out.label[i] = static_cast<std::uint8_t>(HandPartForest::argmax(out.posterior.data() + i * C, C));
+    out.label[i] = static_cast<std::uint8_t>(HandPartForest::argmax(decide.data() + i * C, C));
     out.image.labels[out.pixel[i]] = out.label[i];
   }
   return out;

@@ -1,8 +1,8 @@
 #pragma once
 // Inference of the per-pixel classifier on one frame: every pixel of the segmented hand, or a
 // random subset of `max_pixels` of them (the guided-optimisation paper classifies 1,000 points),
-// gets the averaged tree posterior (Eq. 4), optionally the depth-gated filter of those posteriors
-// over the hand (posterior_filter.hpp), and the argmax (Eq. 5).
+// gets the averaged tree posterior (Eq. 4) and the argmax (Eq. 5), taken when the filter is on
+// over the depth-gated filter of those posteriors across the hand (posterior_filter.hpp).
 #include "datasets/frame.hpp"
 #include "models/forest/hand_part_forest.hpp"
 #include "models/forest/hand_segmentation.hpp"
@@ -23,8 +23,8 @@ struct LabellingSettings {
 struct FrameLabelling {
   int width_px = 0, class_count = 0;
   std::vector<std::uint32_t> pixel;   // y * width + x of each classified pixel
-  std::vector<float> posterior;       // [pixel][class_count], after the filter when it is on
-  std::vector<std::uint8_t> label;    // argmax of `posterior` per classified pixel
+  std::vector<float> posterior;       // [pixel][class_count]: Eq. (4), never filtered (mean shift reads it)
+  std::vector<std::uint8_t> label;    // argmax per classified pixel, of the filtered posterior when the filter is on
   std::vector<std::uint8_t> forest_label;  // argmax of Eq. (4) itself (= label when the filter is off)
   // Full-size label image: the argmax at classified pixels, background (17) off the hand and
   // unlabelled (255) at hand pixels left out of the subset.

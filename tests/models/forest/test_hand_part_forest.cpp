@@ -220,6 +220,29 @@ TEST(HandPartForest, LearnsToyPartsFromDepthDifferences) {
   EXPECT_TRUE(std::is_sorted(l.pixel.begin(), l.pixel.end()));
 }
 
+// With the posterior filter on, the labels come from the filtered posteriors but `posterior` (what
+// the mean shift weighs by) and `forest_label` stay Eq. (4) and its argmax, as with the filter off.
+TEST(HandPartForest, ThePosteriorFilterDecidesTheLabelsButLeavesEq4ToTheMeanShift) {
+  const ToyPacks packs;
+  const DatasetPack train(packs.train), test(packs.test);
+  RdfSettings s = toy_settings();
+  s.max_depth = 6;  // a weak forest, so that the filter has labels to change
+  const HandPartForest forest = train_hand_part_forest(build_pixel_training_set(train, s.pixel_sampling(), 3), s);
+  LabellingSettings filtered;
+  filtered.filter = {8.0, 15.0};
+  std::size_t changed = 0;
+  for (std::size_t i = 0; i < test.size(); ++i) {
+    const Frame f = test.load(i);
+    const FrameLabelling plain = label_frame(forest, f, {}, i), l = label_frame(forest, f, filtered, i);
+    ASSERT_EQ(l.pixel, plain.pixel);
+    EXPECT_EQ(l.posterior, plain.posterior);
+    EXPECT_EQ(l.forest_label, plain.label);
+    EXPECT_EQ(plain.forest_label, plain.label);
+    for (std::size_t k = 0; k < l.pixel.size(); ++k) changed += l.label[k] != plain.label[k];
+  }
+  EXPECT_GT(changed, 0u);
+}
+
 TEST(HandPartForest, SameSeedSameForestOnAnyThreadCount) {
   const ToyPacks packs;
   const DatasetPack train(packs.train);

@@ -3,6 +3,7 @@
 #include "datasets/dataset_pack.hpp"
 #include "datasets/error.hpp"
 #include "models/forest/confusion_matrix.hpp"
+#include "models/forest/frame_labelling.hpp"
 #include "models/forest/hand_part_forest_file.hpp"
 #include "models/forest/hand_part_forest_trainer.hpp"
 
@@ -97,13 +98,7 @@ nlohmann::json run_rdf_benchmark(const RdfBenchmarkSettings& b) {
   t0 = Clock::now();
   ours = forest::train_hand_part_forest(train, s);
   r["ours_train_seconds_all_cores"] = seconds_since(t0);
-  forest::ConfusionMatrix ours_m(C);
-  std::vector<float> post(C);
-  for (std::size_t k = 0; k < test.sample_count(); ++k) {
-    ours.posterior(test.images[test.image_of[k]], test.x_px[k], test.y_px[k], post.data());
-    ours_m.add(test.label[k], forest::HandPartForest::argmax(post.data(), C));
-  }
-  r["ours_accuracy"] = accuracy_json(ours_m);
+  r["ours_accuracy"] = accuracy_json(forest::label_samples(ours, test));
   r["ours_depth_reached"] = ours.trees.front().depth();
   const auto ours_path = b.scratch_dir / "hf_bench_ours.h5";
   ours.provenance = Provenance{"hf-train bench", tool_version(), git_revision(), b.seed, r["settings"]};

@@ -53,4 +53,15 @@ FrameLabelling label_frame(const HandPartForest& forest, const Frame& frame, con
   return out;
 }
 
+ConfusionMatrix label_samples(const HandPartForest& forest, const PixelTrainingSet& set) {
+  const int C = forest.class_count();
+  ConfusionMatrix m(C);
+  std::vector<float> p(C);
+  for (std::size_t k = 0; k < set.sample_count(); ++k) {
+    forest.posterior(set.images[set.image_of[k]], set.x_px[k], set.y_px[k], p.data());
+    m.add(set.label[k], HandPartForest::argmax(p.data(), C));
+  }
+  return m;
+}
+
 }  // namespace hf::forest

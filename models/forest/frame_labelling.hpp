@@ -4,8 +4,10 @@
 // gets the averaged tree posterior (Eq. 4) and the argmax (Eq. 5), taken when the filter is on
 // over the depth-gated filter of those posteriors across the hand (posterior_filter.hpp).
 #include "datasets/frame.hpp"
+#include "models/forest/confusion_matrix.hpp"
 #include "models/forest/hand_part_forest.hpp"
 #include "models/forest/hand_segmentation.hpp"
+#include "models/forest/pixel_training_set.hpp"
 #include "models/forest/posterior_filter.hpp"
 
 #include <cstdint>
@@ -33,5 +35,9 @@ struct FrameLabelling {
 
 FrameLabelling label_frame(const HandPartForest& forest, const Frame& frame, const LabellingSettings& settings,
                            std::uint64_t frame_index);
+
+// Eq. (5) on Eq. (4) at every sample of a pixel set (no filter: the samples are scattered pixels),
+// tallied against the samples' own labels.
+ConfusionMatrix label_samples(const HandPartForest& forest, const PixelTrainingSet& set);
 
 }  // namespace hf::forest

@@ -145,13 +145,7 @@ TEST(HandPartForest, SubsampledSplitScoringLearnsTheToyPartsOnAnyThreadCount) {
   s.max_scoring_samples = 0;
   EXPECT_FALSE(train_hand_part_forest(set, s) == one);  // the subsets did change the splits
   // The forest still labels its training pixels.
-  std::vector<float> p(one.class_count());
-  ConfusionMatrix m(one.class_count());
-  for (std::size_t k = 0; k < set.sample_count(); ++k) {
-    one.posterior(set.images[set.image_of[k]], set.x_px[k], set.y_px[k], p.data());
-    m.add(set.label[k], HandPartForest::argmax(p.data(), one.class_count()));
-  }
-  EXPECT_GE(m.mean_class_accuracy(), 0.97);
+  EXPECT_GE(label_samples(one, set).mean_class_accuracy(), 0.97);
 }
 
 TEST(HandPartForest, LearnsToyPartsFromDepthDifferences) {
@@ -174,13 +168,7 @@ TEST(HandPartForest, LearnsToyPartsFromDepthDifferences) {
     EXPECT_NEAR(sum, 1.0, 1e-5);
   }
   // Training pixels (each tree saw a bootstrap bag of the frames, so not all of them).
-  std::vector<float> p(forest.class_count());
-  ConfusionMatrix train_m(forest.class_count());
-  for (std::size_t k = 0; k < set.sample_count(); ++k) {
-    forest.posterior(set.images[set.image_of[k]], set.x_px[k], set.y_px[k], p.data());
-    train_m.add(set.label[k], HandPartForest::argmax(p.data(), forest.class_count()));
-  }
-  EXPECT_GE(train_m.mean_class_accuracy(), 0.98);
+  EXPECT_GE(label_samples(forest, set).mean_class_accuracy(), 0.98);
   // leaf_at (offset scale once per pixel) reaches the leaves of find_leaf (Eq. 1 node by node).
   for (std::size_t k = 0; k < set.sample_count(); k += 7)
     for (std::size_t t = 0; t < forest.trees.size(); ++t) {

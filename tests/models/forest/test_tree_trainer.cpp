@@ -203,9 +203,6 @@ TEST(TreeTrainer, SameSeedSameTreeOnAnyThreadCount) {
   EXPECT_FALSE(train_tree(c, all_samples(c.x.size()), s, 4).table == tables[0]);
 }
 
-}  // namespace hf::forest
-
-namespace hf::forest {
 
 TEST(TreeTrainer, BlockResponsesGrowTheSameTree) {
   PointContext c =
@@ -264,9 +261,6 @@ TEST(TreeTrainer, SubsampledScoringPartitionsAllSamplesDeterministically) {
   EXPECT_TRUE(train_tree(c, all_samples(c.x.size()), s, 2).table == full.table);
 }
 
-}  // namespace hf::forest
-
-namespace hf::forest {
 
 TEST(ThresholdBins, VectorBinsEqualTheDefinitionIncludingTies) {
   // Integer-valued responses and thresholds (as depth differences in mm are), so that many

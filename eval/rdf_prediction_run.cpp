@@ -61,7 +61,7 @@ RdfPredictionSummary run_rdf_prediction(const RdfPredictionJob& job) {
           has_truth[i] = 1;
           for (std::size_t k = 0; k < l.pixel.size(); ++k) {
             per_frame[i].add(f.parts->labels[l.pixel[k]], l.label[k]);
-            per_frame_forest[i].add(f.parts->labels[l.pixel[k]], l.forest_label[k]);
+            if (labelling.filter.enabled()) per_frame_forest[i].add(f.parts->labels[l.pixel[k]], l.forest_label[k]);
           }
         }
         joints[i] = to_layout.apply(model.joints.apply(forest::part_modes(l, f, job.mean_shift)));

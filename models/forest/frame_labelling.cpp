@@ -28,28 +28,28 @@ FrameLabelling label_frame(const HandPartForest& forest, const Frame& frame, con
   }
   const int C = out.class_count;
   out.posterior.resize(out.pixel.size() * C);
-  out.label.resize(out.pixel.size());
   std::vector<std::uint16_t> x_px(out.pixel.size()), y_px(out.pixel.size());
   for (std::size_t i = 0; i < out.pixel.size(); ++i)
     x_px[i] = static_cast<std::uint16_t>(out.pixel[i] % out.width_px), y_px[i] = static_cast<std::uint16_t>(out.pixel[i] / out.width_px);
   forest.posteriors(image, x_px.data(), y_px.data(), out.pixel.size(), out.posterior.data());
-  out.forest_label.resize(out.pixel.size());
-  for (std::size_t i = 0; i < out.pixel.size(); ++i)
-    out.forest_label[i] = static_cast<std::uint8_t>(HandPartForest::argmax(out.posterior.data() + i * C, C));
+  auto argmax_rows = [&](const std::vector<float>& posterior, std::vector<std::uint8_t>& label) {
+    label.resize(out.pixel.size());
+    for (std::size_t i = 0; i < out.pixel.size(); ++i)
+      label[i] = static_cast<std::uint8_t>(HandPartForest::argmax(posterior.data() + i * C, C));
+  };
+  argmax_rows(out.posterior, out.forest_label);
   // The filtered posteriors decide the labels only; `posterior` stays Eq. (4), which the per-part
   // mean shift weighs its points by (filtered, they smear parts onto the desk a resting hand lies on:
   // CVAR P5 joints 16.2 -> 24.0 mm, while on synthetic frames they gained 0.1 mm).
-  std::vector<float> filtered;
   if (settings.filter.enabled()) {
-    filtered = out.posterior;
+    std::vector<float> filtered = out.posterior;
     filter_posteriors(settings.filter, frame.depth.depth_mm(), frame.depth.width(), frame.depth.height(),
                       frame.camera.fx_px, out.pixel, C, filtered);
+    argmax_rows(filtered, out.label);
+  } else {
+    out.label = out.forest_label;
   }
-  const std::vector<float>& decide = settings.filter.enabled() ? filtered : out.posterior;
-  for (std::size_t i = 0; i < out.pixel.size(); ++i) {
-    out.label[i] = static_cast<std::uint8_t>(HandPartForest::argmax(decide.data() + i * C, C));
-    out.image.labels[out.pixel[i]] = out.label[i];
-  }
+  for (std::size_t i = 0; i < out.pixel.size(); ++i) out.image.labels[out.pixel[i]] = out.label[i];
   return out;
 }
 

@@ -1,13 +1,7 @@
-# datasets/: the vocabulary every other folder speaks (cameras, depth images, joint layouts, frames),
-# plus provenance, progress and the HDF5 helpers that every output file uses.
+# datasets/: the vocabulary every other folder speaks (cameras, depth images, joint layouts, hand
+# parts, frames), the dataset pack, and the loaders that read each benchmark on its own layout.
 
-# The git revision is read at build time so that outputs of a rebuilt binary name the right commit.
-set(HF_VERSION_CPP ${CMAKE_CURRENT_BINARY_DIR}/generated/build_info.cpp)
-add_custom_target(hf_build_info
-  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUTPUT=${HF_VERSION_CPP}
-          -DVERSION=${PROJECT_VERSION} -P ${CMAKE_CURRENT_SOURCE_DIR}/build_info.cmake
-  BYPRODUCTS ${HF_VERSION_CPP}
-  COMMENT "Recording handforge version and git revision")
+add_subdirectory(core)
 
 add_library(hf_datasets
   camera.cpp
@@ -15,17 +9,13 @@ add_library(hf_datasets
   depth_cloud.cpp
   joint_layout.cpp
   benchmark_layouts.cpp
-  provenance.cpp
-  progress.cpp
-  hdf5_file.cpp
-  atomic_write.cpp
+  hand_parts.cpp
+  camera_hdf5.cpp
   dataset_pack.cpp
-  pack_list.cpp
-  ${HF_VERSION_CPP})
-add_dependencies(hf_datasets hf_build_info)
+  pack_list.cpp)
 handforge_target_options(hf_datasets)
 target_link_libraries(hf_datasets
-  PUBLIC Eigen3::Eigen hf_hdf5 nlohmann_json::nlohmann_json fmt::fmt OpenMP::OpenMP_CXX
+  PUBLIC hf_core Eigen3::Eigen hf_hdf5 nlohmann_json::nlohmann_json fmt::fmt OpenMP::OpenMP_CXX
   PRIVATE hf_pcl ZLIB::ZLIB)
 
 # The benchmark loaders (each dataset read on its own layout), their text and MAT label parsers, PNG

@@ -1,6 +1,6 @@
 #include "datasets/benchmark_layouts.hpp"
 
-#include "datasets/error.hpp"
+#include "datasets/core/error.hpp"
 
 #include <array>
 #include <fmt/format.h>

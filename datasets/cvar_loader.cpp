@@ -1,7 +1,7 @@
 #include "datasets/cvar_loader.hpp"
 
 #include "datasets/benchmark_layouts.hpp"
-#include "datasets/error.hpp"
+#include "datasets/core/error.hpp"
 #include "datasets/label_text.hpp"
 #include "datasets/uvd_joints.hpp"
 

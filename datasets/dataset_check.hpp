@@ -4,8 +4,8 @@
 // positive or not finite (a failure), joints projecting outside the image (reported: real labels do
 // leave the frame), and the median gap between the depth image and the label depth at the valid
 // joints (the sanity check that labels and images belong together). Frames are checked in parallel.
+#include "datasets/core/progress.hpp"
 #include "datasets/frame.hpp"
-#include "datasets/progress.hpp"
 
 #include <cstddef>
 #include <string>

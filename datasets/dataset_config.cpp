@@ -1,12 +1,12 @@
 #include "datasets/dataset_config.hpp"
 
-#include "datasets/error.hpp"
+#include "datasets/core/error.hpp"
 #include "datasets/label_text.hpp"
 
 #include <fmt/format.h>
 #include <functional>
 #include <map>
-#include "datasets/toml_settings.hpp"
+#include "datasets/core/toml_settings.hpp"
 
 #include <toml++/toml.h>
 

@@ -1,8 +1,9 @@
 #include "datasets/dataset_pack.hpp"
 
 #include "datasets/benchmark_layouts.hpp"
-#include "datasets/error.hpp"
-#include "datasets/hdf5_file.hpp"
+#include "datasets/camera_hdf5.hpp"
+#include "datasets/core/error.hpp"
+#include "datasets/core/hdf5_file.hpp"
 
 #include <cstring>
 #include <fmt/format.h>

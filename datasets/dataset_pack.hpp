@@ -7,7 +7,7 @@
 //                          camera_width_px, camera_height_px, camera_y_up, frame_count, and the
 //                          provenance (tool, version, git_revision, seed, config as JSON text)
 //   /depth_mm              uint16 [N, H, W]; 0 = invalid; chunk [1, H, W], shuffle + deflate
-//   /parts                 uint8  [N, H, W] (optional); values of models/hand/hand_parts.hpp
+//   /parts                 uint8  [N, H, W] (optional); values of datasets/hand_parts.hpp
 //   /joints_xyz_mm         float32 [N, J, 3] in the pack's joint layout, camera frame
 //   /joints_uvd            float32 [N, J, 3] (u px, v px, d mm) through the pack's camera
 //   /joints_valid          uint8  [N, J]
@@ -18,8 +18,8 @@
 //
 // Writing streams frame by frame (memory bounded by one chunk) into `<out>.tmp`, renamed on commit().
 // Reading is lazy: frames are read on demand; load() may be called from several threads.
+#include "datasets/core/provenance.hpp"
 #include "datasets/frame.hpp"
-#include "datasets/provenance.hpp"
 
 #include <filesystem>
 #include <memory>

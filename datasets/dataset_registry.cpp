@@ -1,8 +1,8 @@
 #include "datasets/dataset_registry.hpp"
 
 #include "datasets/benchmark_layouts.hpp"
+#include "datasets/core/error.hpp"
 #include "datasets/dataset_pack.hpp"
-#include "datasets/error.hpp"
 
 #include <fmt/format.h>
 

@@ -1,6 +1,6 @@
 #include "datasets/depth_png.hpp"
 
-#include "datasets/error.hpp"
+#include "datasets/core/error.hpp"
 #include "datasets/image_io.hpp"
 
 #include <algorithm>

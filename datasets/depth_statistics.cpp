@@ -1,6 +1,6 @@
 #include "datasets/depth_statistics.hpp"
 
-#include "datasets/error.hpp"
+#include "datasets/core/error.hpp"
 
 #include <algorithm>
 #include <limits>

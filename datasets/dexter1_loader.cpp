@@ -1,7 +1,7 @@
 #include "datasets/dexter1_loader.hpp"
 
 #include "datasets/benchmark_layouts.hpp"
-#include "datasets/error.hpp"
+#include "datasets/core/error.hpp"
 
 #include <algorithm>
 #include <fmt/format.h>

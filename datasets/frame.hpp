@@ -12,7 +12,7 @@
 
 namespace hf {
 
-// Per-pixel part labels, row-major, same size as the depth image (values: models/hand/hand_parts.hpp).
+// Per-pixel part labels, row-major, same size as the depth image (values: datasets/hand_parts.hpp).
 struct PartLabelImage {
   int width_px = 0, height_px = 0;
   std::vector<std::uint8_t> labels;

@@ -1,13 +1,14 @@
 // hf-data: convert any dataset to the HDF5 pack, inspect a pack, check a dataset, time pack reads.
-#include "datasets/atomic_write.hpp"
+#include "datasets/core/atomic_write.hpp"
+
+#include "datasets/core/error.hpp"
+#include "datasets/core/progress.hpp"
 #include "datasets/dataset_check.hpp"
 #include "datasets/dataset_config.hpp"
 #include "datasets/dataset_pack.hpp"
 #include "datasets/dataset_registry.hpp"
 #include "datasets/depth_statistics.hpp"
-#include "datasets/error.hpp"
 #include "datasets/pack_conversion.hpp"
-#include "datasets/progress.hpp"
 
 #include <CLI/CLI.hpp>
 #include <chrono>

@@ -1,6 +1,6 @@
 #include "datasets/icvl_labels.hpp"
 
-#include "datasets/error.hpp"
+#include "datasets/core/error.hpp"
 #include "datasets/label_text.hpp"
 
 #include <fmt/format.h>

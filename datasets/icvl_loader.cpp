@@ -1,7 +1,7 @@
 #include "datasets/icvl_loader.hpp"
 
 #include "datasets/benchmark_layouts.hpp"
-#include "datasets/error.hpp"
+#include "datasets/core/error.hpp"
 #include "datasets/uvd_joints.hpp"
 
 #include <fmt/format.h>

@@ -1,7 +1,7 @@
 #include "datasets/image_io.hpp"
 
-#include "datasets/atomic_write.hpp"
-#include "datasets/error.hpp"
+#include "datasets/core/atomic_write.hpp"
+#include "datasets/core/error.hpp"
 #include "datasets/label_text.hpp"
 
 #include <array>

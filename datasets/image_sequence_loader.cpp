@@ -1,7 +1,7 @@
 #include "datasets/image_sequence_loader.hpp"
 
 #include "datasets/benchmark_layouts.hpp"
-#include "datasets/error.hpp"
+#include "datasets/core/error.hpp"
 #include "datasets/image_io.hpp"
 #include "datasets/label_text.hpp"
 #include "datasets/uvd_joints.hpp"

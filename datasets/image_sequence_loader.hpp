@@ -27,7 +27,7 @@ namespace hf {
 
 struct LabelColour {
   std::uint8_t r = 0, g = 0, b = 0;
-  std::uint8_t part = 0;  // models/hand/hand_parts.hpp id
+  std::uint8_t part = 0;  // datasets/hand_parts.hpp id
 };
 
 struct ImageSequenceOptions {

@@ -1,6 +1,6 @@
 #include "datasets/label_text.hpp"
 
-#include "datasets/error.hpp"
+#include "datasets/core/error.hpp"
 
 #include <cerrno>
 #include <charconv>

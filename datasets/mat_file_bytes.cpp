@@ -1,6 +1,6 @@
 #include "datasets/mat_file_bytes.hpp"
 
-#include "datasets/error.hpp"
+#include "datasets/core/error.hpp"
 
 #include <algorithm>
 #include <fmt/format.h>

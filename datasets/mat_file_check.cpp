@@ -1,6 +1,6 @@
 #include "datasets/mat_file_check.hpp"
 
-#include "datasets/error.hpp"
+#include "datasets/core/error.hpp"
 #include "datasets/mat_file_bytes.hpp"
 
 #include <algorithm>

@@ -1,6 +1,6 @@
 #include "datasets/nyu_labels.hpp"
 
-#include "datasets/error.hpp"
+#include "datasets/core/error.hpp"
 
 #include <fmt/format.h>
 

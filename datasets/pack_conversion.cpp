@@ -1,7 +1,7 @@
 #include "datasets/pack_conversion.hpp"
 
+#include "datasets/core/error.hpp"
 #include "datasets/dataset_pack.hpp"
-#include "datasets/error.hpp"
 
 #include <chrono>
 #include <fmt/format.h>

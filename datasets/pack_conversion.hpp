@@ -3,9 +3,9 @@
 // parallel in batches (OpenMP over the frames of a batch) and appended in order, so memory stays
 // bounded by one batch and the output does not depend on the thread count; the pack is written to a
 // temporary name and renamed only when every frame is in (atomic).
+#include "datasets/core/progress.hpp"
+#include "datasets/core/provenance.hpp"
 #include "datasets/frame.hpp"
-#include "datasets/progress.hpp"
-#include "datasets/provenance.hpp"
 
 #include <cstddef>
 #include <filesystem>

@@ -1,6 +1,6 @@
 #include "datasets/pack_list.hpp"
 
-#include "datasets/error.hpp"
+#include "datasets/core/error.hpp"
 
 #include <algorithm>
 #include <fmt/format.h>

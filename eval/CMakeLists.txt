@@ -1,4 +1,6 @@
-# eval/: metrics, success curves, plots and reports over predictions and ground truth (hf-eval).
+# eval/: scoring. Metrics, success curves, plots and reports over predictions and ground truth
+# (hf-eval), the per-pixel confusion matrix, and the AR estimator's fingertip evaluation. The `bench`
+# subcommand (bench/) is compiled into hf-eval only. eval/predict/ holds the prediction stage.
 add_library(hf_eval
   frame_range.cpp
   community_format.cpp
@@ -6,6 +8,7 @@ add_library(hf_eval
   thresholds.cpp
   joint_errors.cpp
   error_statistics.cpp
+  distribution.cpp
   success_curve.cpp
   hungarian_assignment.cpp
   fingertip_accuracy.cpp
@@ -24,19 +27,23 @@ add_library(hf_eval
   gnuplot_plots.cpp
   html_report.cpp
   eval_outputs.cpp
-  eval_benchmark.cpp)
+  confusion_matrix.cpp)
 handforge_target_options(hf_eval)
 target_link_libraries(hf_eval
   PUBLIC hf_datasets hf_loaders Eigen3::Eigen fmt::fmt nlohmann_json::nlohmann_json
   PRIVATE hf_hdf5 PkgConfig::TOMLPP)
 
-handforge_executable(hf-eval hf_eval_main.cpp)
-target_link_libraries(hf-eval PRIVATE hf_eval CLI11::CLI11)
+# Scores that run a model family's own code: the forest on scattered pixels, the AR estimator's
+# fingertips per CVAR folder with the stage that lost each missed tip, and where annotated tips sit.
+add_library(hf_eval_models
+  pixel_scoring.cpp
+  fingertip_evaluation.cpp
+  tip_annotation_stats.cpp)
+handforge_target_options(hf_eval_models)
+target_link_libraries(hf_eval_models PUBLIC hf_eval hf_forest hf_fingertip)
 
-# hf-predict: runs any trained model over any dataset and writes the predictions hf-eval reads.
-add_library(hf_predict rdf_prediction_run.cpp fingertip_prediction_run.cpp)
-handforge_target_options(hf_predict)
-target_link_libraries(hf_predict PUBLIC hf_forest hf_fingertip hf_eval hf_loaders hf_datasets)
+handforge_executable(hf-eval hf_eval_main.cpp fingertip_commands.cpp bench/eval_bench.cpp)
+target_compile_definitions(hf-eval PRIVATE HANDFORGE_DEFAULT_CVAR_ROOT="${PROJECT_SOURCE_DIR}/../shared/data/cvar")
+target_link_libraries(hf-eval PRIVATE hf_eval_models hf_loaders CLI11::CLI11)
 
-handforge_executable(hf-predict hf_predict_main.cpp)
-target_link_libraries(hf-predict PRIVATE hf_predict CLI11::CLI11)
+add_subdirectory(predict)

@@ -1,6 +1,6 @@
 #include "eval/benchmark_preset.hpp"
 
-#include "datasets/error.hpp"
+#include "datasets/core/error.hpp"
 
 #include <algorithm>
 #include <fmt/format.h>

@@ -1,7 +1,7 @@
 #include "eval/community_format.hpp"
 
-#include "datasets/atomic_write.hpp"
-#include "datasets/error.hpp"
+#include "datasets/core/atomic_write.hpp"
+#include "datasets/core/error.hpp"
 
 #include <charconv>
 #include <fmt/format.h>

@@ -1,7 +1,7 @@
 #include "eval/eval_config.hpp"
 
-#include "datasets/error.hpp"
-#include "datasets/toml_settings.hpp"
+#include "datasets/core/error.hpp"
+#include "datasets/core/toml_settings.hpp"
 
 #include <fmt/format.h>
 #include <map>

@@ -2,7 +2,7 @@
 // Everything an hf-eval run writes into its output folder: summary.json (with provenance), the
 // CSV files (evaluation_csv.hpp), the figures (gnuplot_plots.hpp, when config.plots) and
 // report.html (html_report.hpp, when config.html).
-#include "datasets/provenance.hpp"
+#include "datasets/core/provenance.hpp"
 #include "eval/eval_run.hpp"
 
 #include <filesystem>

@@ -1,7 +1,7 @@
 #include "eval/eval_run.hpp"
 
 #include "datasets/benchmark_layouts.hpp"
-#include "datasets/error.hpp"
+#include "datasets/core/error.hpp"
 
 #include <fmt/format.h>
 #include <set>

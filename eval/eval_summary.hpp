@@ -1,7 +1,7 @@
 #pragma once
 // summary.json and the terminal table: the same figures, for every method. JSON keys explain
 // themselves (units in the names); curves are lists of [threshold_mm, fraction].
-#include "datasets/provenance.hpp"
+#include "datasets/core/provenance.hpp"
 #include "eval/eval_run.hpp"
 
 #include <nlohmann/json.hpp>

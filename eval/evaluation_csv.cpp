@@ -1,6 +1,6 @@
 #include "eval/evaluation_csv.hpp"
 
-#include "datasets/atomic_write.hpp"
+#include "datasets/core/atomic_write.hpp"
 
 #include <cmath>
 #include <fmt/format.h>

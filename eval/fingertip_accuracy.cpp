@@ -1,6 +1,6 @@
 #include "eval/fingertip_accuracy.hpp"
 
-#include "datasets/error.hpp"
+#include "datasets/core/error.hpp"
 #include "eval/hungarian_assignment.hpp"
 
 #include <fmt/format.h>

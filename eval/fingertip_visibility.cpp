@@ -1,6 +1,6 @@
 #include "eval/fingertip_visibility.hpp"
 
-#include "datasets/error.hpp"
+#include "datasets/core/error.hpp"
 
 #include <fmt/format.h>
 #include <fstream>

@@ -1,6 +1,6 @@
 #include "eval/frame_range.hpp"
 
-#include "datasets/error.hpp"
+#include "datasets/core/error.hpp"
 
 #include <charconv>
 #include <fmt/format.h>

@@ -1,7 +1,7 @@
 #include "eval/gnuplot_plots.hpp"
 
-#include "datasets/atomic_write.hpp"
-#include "datasets/error.hpp"
+#include "datasets/core/atomic_write.hpp"
+#include "datasets/core/error.hpp"
 #include "eval/evaluation_csv.hpp"
 
 #include <array>

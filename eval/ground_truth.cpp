@@ -1,7 +1,7 @@
 #include "eval/ground_truth.hpp"
 
 #include "datasets/benchmark_layouts.hpp"
-#include "datasets/error.hpp"
+#include "datasets/core/error.hpp"
 #include "eval/community_format.hpp"
 #include "eval/frame_source_registry.hpp"
 #include "eval/prediction_file.hpp"

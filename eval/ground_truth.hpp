@@ -5,8 +5,8 @@
 //   - a folder: the dataset's loader (frame_source_registry.hpp), labels only; for a preset without
 //     a loader, the preset's test label files under it.
 #include "datasets/camera.hpp"
+#include "datasets/core/progress.hpp"
 #include "datasets/frame.hpp"
-#include "datasets/progress.hpp"
 #include "eval/benchmark_preset.hpp"
 #include "eval/pose_set.hpp"
 

@@ -1,13 +1,16 @@
-// hf-eval: score predictions against ground truth (summary.json, CSV curves, PNG/SVG plots, HTML),
-// `hf-eval report DIR` to (re)write the HTML page, `hf-eval bench` to time the evaluation.
-#include "datasets/atomic_write.hpp"
-#include "datasets/error.hpp"
-#include "datasets/provenance.hpp"
-#include "eval/eval_benchmark.hpp"
+// hf-eval: score predictions against ground truth (summary.json, CSV curves, PNG/SVG plots, HTML);
+// `hf-eval report DIR` (re)writes the HTML page, `hf-eval bench` times the evaluation, and
+// `hf-eval fingertips` / `hf-eval tip-stats` evaluate the AR-glasses estimator per CVAR folder.
+#include "datasets/core/atomic_write.hpp"
+
+#include "datasets/core/error.hpp"
+#include "datasets/core/provenance.hpp"
+#include "eval/bench/eval_bench.hpp"
 #include "eval/eval_config.hpp"
 #include "eval/eval_outputs.hpp"
 #include "eval/eval_run.hpp"
 #include "eval/eval_summary.hpp"
+#include "eval/fingertip_commands.hpp"
 #include "eval/html_report.hpp"
 
 #include <CLI/CLI.hpp>
@@ -69,9 +72,11 @@ int main(int argc, char** argv) {
   bench->add_option("--repeats", bopt.repeats, "timed repeats (best and median are reported)");
   bench->add_option("--seed", bopt.seed, "seed of the synthetic poses");
   bench->add_option("--json", bench_json, "also write the timings as JSON to this file");
+  const hf::eval::FingertipCommands fingertip_commands(app);
   CLI11_PARSE(app, argc, argv);
 
   try {
+    if (fingertip_commands.run()) return 0;
     if (*report) {
       const auto path = hf::eval::write_html_report(report_dir);
       fmt::print("wrote {}\n", path.string());

@@ -1,6 +1,6 @@
 #include "eval/hungarian_assignment.hpp"
 
-#include "datasets/error.hpp"
+#include "datasets/core/error.hpp"
 
 #include <fmt/format.h>
 #include <limits>

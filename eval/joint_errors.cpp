@@ -1,6 +1,6 @@
 #include "eval/joint_errors.hpp"
 
-#include "datasets/error.hpp"
+#include "datasets/core/error.hpp"
 
 #include <algorithm>
 #include <fmt/format.h>

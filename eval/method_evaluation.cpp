@@ -1,7 +1,7 @@
 #include "eval/method_evaluation.hpp"
 
 #include "datasets/benchmark_layouts.hpp"
-#include "datasets/error.hpp"
+#include "datasets/core/error.hpp"
 
 #include <cmath>
 #include <fmt/format.h>

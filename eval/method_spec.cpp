@@ -1,7 +1,7 @@
 #include "eval/method_spec.hpp"
 
 #include "datasets/benchmark_layouts.hpp"
-#include "datasets/error.hpp"
+#include "datasets/core/error.hpp"
 #include "eval/community_format.hpp"
 #include "eval/ground_truth.hpp"
 #include "eval/prediction_file.hpp"

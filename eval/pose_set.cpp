@@ -1,6 +1,6 @@
 #include "eval/pose_set.hpp"
 
-#include "datasets/error.hpp"
+#include "datasets/core/error.hpp"
 
 #include <cmath>
 #include <filesystem>

@@ -1,8 +1,9 @@
 #include "eval/prediction_file.hpp"
 
 #include "datasets/benchmark_layouts.hpp"
-#include "datasets/error.hpp"
-#include "datasets/hdf5_file.hpp"
+#include "datasets/camera_hdf5.hpp"
+#include "datasets/core/error.hpp"
+#include "datasets/core/hdf5_file.hpp"
 
 #include <fmt/format.h>
 #include <fstream>

@@ -11,7 +11,7 @@
 //   /frame_id         uint8 [bytes]: the N frame ids joined by '\n' (ids of the ground truth's frames)
 //   /sequence         uint8 [bytes]: the N sequence names joined by '\n'
 #include "datasets/camera.hpp"
-#include "datasets/provenance.hpp"
+#include "datasets/core/provenance.hpp"
 #include "eval/pose_set.hpp"
 
 #include <filesystem>

@@ -1,6 +1,6 @@
 #include "eval/success_curve.hpp"
 
-#include "datasets/error.hpp"
+#include "datasets/core/error.hpp"
 
 #include <algorithm>
 #include <cmath>

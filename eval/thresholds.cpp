@@ -1,6 +1,6 @@
 #include "eval/thresholds.hpp"
 
-#include "datasets/error.hpp"
+#include "datasets/core/error.hpp"
 
 #include <cmath>
 #include <fmt/format.h>

@@ -1,7 +1,7 @@
 #include "labeling/depth_noise.hpp"
 
-#include "datasets/error.hpp"
-#include "models/hand/hand_parts.hpp"
+#include "datasets/core/error.hpp"
+#include "datasets/hand_parts.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -75,7 +75,7 @@ float quantise(float x_steps, float step) {
 
 // The noise of one frame. `ray_x[u]`, `ray_y[v]` give pixel (u, v)'s view ray (ray_x, ray_y, 1)
 // (Camera::ray_direction) for the grazing test.
-void apply_noise(const DepthNoiseSettings& s, const Camera& c, const float* ray_x, const float* ray_y, FrameRng& frame_rng,
+void apply_noise(const DepthNoiseSettings& s, const Camera& c, const float* ray_x, const float* ray_y, FrameRandomStream& frame_rng,
                  DepthImage& depth, PartLabelImage* parts) {
   if (s.model == "none") return;
   const int w = depth.width(), h = depth.height();
@@ -132,10 +132,10 @@ void apply_noise(const DepthNoiseSettings& s, const Camera& c, const float* ray_
   const bool grazing = s.grazing_drop_probability > 0;
   // The view ray's x and y change per pixel step (1/fx, +-1/fy), from the tables themselves.
   const float x_step = w > 1 ? ray_x[1] - ray_x[0] : 0.0f, y_step = h > 1 ? ray_y[1] - ray_y[0] : 0.0f;
-  const std::uint64_t dropout = FrameRng::threshold53(s.dropout_probability);
-  const std::uint64_t grazing_drop = FrameRng::threshold53(s.grazing_drop_probability);
-  const std::uint64_t edge_drop = FrameRng::threshold53(s.edge_drop_probability);
-  const std::uint64_t flying = FrameRng::threshold53(s.flying_pixel_probability);
+  const std::uint64_t dropout = FrameRandomStream::threshold53(s.dropout_probability);
+  const std::uint64_t grazing_drop = FrameRandomStream::threshold53(s.grazing_drop_probability);
+  const std::uint64_t edge_drop = FrameRandomStream::threshold53(s.edge_drop_probability);
+  const std::uint64_t flying = FrameRandomStream::threshold53(s.flying_pixel_probability);
   const bool any_dropout = s.dropout_probability > 0;
   const float edge_jump = static_cast<float>(s.edge_jump_mm), spread = static_cast<float>(s.flying_pixel_spread_mm);
   const float sigma_base = static_cast<float>(s.sigma_base_mm), sigma_quadratic = static_cast<float>(s.sigma_quadratic_mm);
@@ -144,7 +144,7 @@ void apply_noise(const DepthNoiseSettings& s, const Camera& c, const float* ray_
   std::uint8_t* labels = parts ? parts->labels.data() : nullptr;
   // A local copy of the generator: the label and mask writes go through byte pointers, which may
   // alias anything, so the caller's generator would be reloaded and stored around every draw.
-  FrameRng rng = frame_rng;
+  FrameRandomStream rng = frame_rng;
   auto relabel = [&](int u, int v, std::uint8_t l) {
     if (labels) labels[static_cast<std::size_t>(v) * w + u] = l;
   };
@@ -156,7 +156,7 @@ void apply_noise(const DepthNoiseSettings& s, const Camera& c, const float* ray_
     for (int u = span_begin[v], ub = span_end[v]; u < ub; ++u) {
       const float z = mid[u];
       if (!(z > 0)) continue;
-      if (any_dropout && rng.below(dropout)) {
+      if (any_dropout && rng.bernoulli53(dropout)) {
         depth.invalidate(u, v);
         relabel(u, v, kBackgroundLabel);
         continue;
@@ -185,7 +185,7 @@ void apply_noise(const DepthNoiseSettings& s, const Camera& c, const float* ray_
           const float p = du * b, q = a * dv, r = a * b;
           const float m = p * rx + q * ry + r;
           const float n2 = p * p + q * q + m * m, d2 = rx * rx + ry * ry + 1.0f;
-          if (r * r < cos2_grazing * n2 * d2 && rng.below(grazing_drop)) {
+          if (r * r < cos2_grazing * n2 * d2 && rng.bernoulli53(grazing_drop)) {
             depth.invalidate(u, v);
             relabel(u, v, kBackgroundLabel);
             continue;
@@ -201,12 +201,12 @@ void apply_noise(const DepthNoiseSettings& s, const Camera& c, const float* ray_
       }
       float zn = z;
       if (far_missing || far_jump > edge_jump) {
-        if (rng.below(edge_drop)) {
+        if (rng.bernoulli53(edge_drop)) {
           depth.invalidate(u, v);
           relabel(u, v, kBackgroundLabel);
           continue;
         }
-        if (rng.below(flying)) {
+        if (rng.bernoulli53(flying)) {
           const float reach = far_jump > edge_jump ? far_jump : spread;
           zn = z + static_cast<float>(rng.uniform(0.15, 0.85)) * reach;
           relabel(u, v, kUnlabelledLabel);
@@ -229,7 +229,7 @@ void apply_noise(const DepthNoiseSettings& s, const Camera& c, const float* ray_
 
 }  // namespace
 
-void apply_depth_noise(const DepthNoiseSettings& s, const Camera& c, FrameRng& rng, DepthImage& depth, PartLabelImage* parts) {
+void apply_depth_noise(const DepthNoiseSettings& s, const Camera& c, FrameRandomStream& rng, DepthImage& depth, PartLabelImage* parts) {
   DepthNoiseModel(s, c).apply(rng, depth, parts);
 }
 
@@ -243,7 +243,7 @@ DepthNoiseModel::DepthNoiseModel(DepthNoiseSettings settings, const Camera& came
   for (int v = 0; v < camera_.height_px; ++v) ray_y_[v] = static_cast<float>(camera_.ray_direction(0, v).y());
 }
 
-void DepthNoiseModel::apply(FrameRng& rng, DepthImage& depth, PartLabelImage* parts) const {
+void DepthNoiseModel::apply(FrameRandomStream& rng, DepthImage& depth, PartLabelImage* parts) const {
   if (settings_.model == "none") return;
   if (depth.width() != camera_.width_px || depth.height() != camera_.height_px)
     throw Error(fmt::format("noise: depth image {}x{} does not match camera '{}' ({}x{})", depth.width(), depth.height(),

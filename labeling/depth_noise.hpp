@@ -15,9 +15,9 @@
 // Dropped hand pixels are relabelled background (no measurement); flying pixels are relabelled
 // unlabelled, since they belong to no surface.
 #include "datasets/camera.hpp"
+#include "datasets/core/random_stream.hpp"
 #include "datasets/depth_image.hpp"
 #include "datasets/frame.hpp"
-#include "labeling/frame_rng.hpp"
 
 #include <nlohmann/json.hpp>
 #include <string>
@@ -58,7 +58,7 @@ class DepthNoiseModel {
   DepthNoiseModel(DepthNoiseSettings settings, const Camera& camera);
   const DepthNoiseSettings& settings() const { return settings_; }
   // As apply_depth_noise(settings(), camera, ...); throws hf::Error when `depth` is not the camera's size.
-  void apply(FrameRng& rng, DepthImage& depth, PartLabelImage* parts) const;
+  void apply(FrameRandomStream& rng, DepthImage& depth, PartLabelImage* parts) const;
 
  private:
   DepthNoiseSettings settings_;
@@ -68,7 +68,7 @@ class DepthNoiseModel {
 
 // Applies the noise in place. `parts` is relabelled as described above and may be null. Pixels are
 // visited in a fixed order, so the result depends only on the rng's stream.
-void apply_depth_noise(const DepthNoiseSettings& settings, const Camera& camera, FrameRng& rng, DepthImage& depth,
+void apply_depth_noise(const DepthNoiseSettings& settings, const Camera& camera, FrameRandomStream& rng, DepthImage& depth,
                        PartLabelImage* parts);
 
 }  // namespace hf

@@ -1,6 +1,6 @@
 #include "labeling/hand_gestures.hpp"
 
-#include "datasets/error.hpp"
+#include "datasets/core/error.hpp"
 
 #include <fmt/format.h>
 #include <numbers>

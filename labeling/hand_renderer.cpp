@@ -1,6 +1,6 @@
 #include "labeling/hand_renderer.hpp"
 
-#include "datasets/error.hpp"
+#include "datasets/core/error.hpp"
 
 #include <algorithm>
 #include <cmath>

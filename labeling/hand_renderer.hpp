@@ -1,6 +1,6 @@
 #pragma once
 // Renders the skinned hand for a Camera by ray casting: a depth image (z along the optical axis, mm),
-// a part-label image (models/hand/hand_parts.hpp values; background where no ray hits) and, on
+// a part-label image (datasets/hand_parts.hpp values; background where no ray hits) and, on
 // request, per-pixel unit normals and hit triangle ids.
 //
 // One HandRenderer owns one RayScene: set_pose() skins the mesh straight into the scene's vertex

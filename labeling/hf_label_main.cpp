@@ -1,12 +1,13 @@
 // hf-label: synthetic datasets, relabelling of annotated frames, overlays, ICVL export, benchmark.
-#include "datasets/atomic_write.hpp"
+#include "datasets/core/atomic_write.hpp"
+
 #include "datasets/benchmark_layouts.hpp"
+#include "datasets/core/error.hpp"
+#include "datasets/core/progress.hpp"
 #include "datasets/dataset_pack.hpp"
 #include "datasets/dataset_registry.hpp"
-#include "datasets/error.hpp"
-#include "datasets/progress.hpp"
+#include "labeling/bench/label_bench.hpp"
 #include "labeling/icvl_export.hpp"
-#include "labeling/label_bench.hpp"
 #include "labeling/overlay.hpp"
 #include "labeling/pose_params.hpp"
 #include "labeling/relabel.hpp"

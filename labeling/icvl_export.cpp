@@ -1,9 +1,9 @@
 #include "labeling/icvl_export.hpp"
 
-#include "datasets/atomic_write.hpp"
 #include "datasets/benchmark_layouts.hpp"
+#include "datasets/core/atomic_write.hpp"
+#include "datasets/core/error.hpp"
 #include "datasets/dataset_registry.hpp"
-#include "datasets/error.hpp"
 
 #include <fmt/format.h>
 #include <opencv2/imgcodecs.hpp>

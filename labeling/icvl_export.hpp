@@ -5,8 +5,8 @@
 //   <root>/Training/labels.txt                        "<sequence>/image_NNNN.png u1 v1 d1 ... u16 v16 d16"
 // Joints are mapped to ICVL's 16 (datasets/benchmark_layouts.hpp) and projected with the frame's
 // camera. The tree is written under `<root>.tmp` and renamed over `root` when complete.
+#include "datasets/core/progress.hpp"
 #include "datasets/frame.hpp"
-#include "datasets/progress.hpp"
 
 #include <filesystem>
 #include <string>

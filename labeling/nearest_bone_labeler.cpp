@@ -1,7 +1,7 @@
 #include "labeling/nearest_bone_labeler.hpp"
 
-#include "datasets/error.hpp"
-#include "models/hand/hand_parts.hpp"
+#include "datasets/core/error.hpp"
+#include "datasets/hand_parts.hpp"
 
 #include <fmt/format.h>
 

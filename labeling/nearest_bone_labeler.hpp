@@ -6,6 +6,7 @@
 #include "datasets/camera.hpp"
 #include "datasets/depth_image.hpp"
 #include "datasets/frame.hpp"
+#include "datasets/hand_parts.hpp"
 #include "labeling/bone_segments.hpp"
 
 #include <array>
@@ -20,7 +21,7 @@ PartLabelImage label_by_nearest_bone(const std::vector<BoneSegment>& segments, c
 
 struct LabelAgreement {
   std::size_t compared = 0, agreed = 0;
-  std::array<std::size_t, 17> compared_per_part{}, agreed_per_part{};  // by the first image's part
+  std::array<std::size_t, kLabelledPartCount> compared_per_part{}, agreed_per_part{};  // by the first image's part
   double fraction() const { return compared ? double(agreed) / compared : 0.0; }
   LabelAgreement& operator+=(const LabelAgreement& o);
 };

@@ -1,8 +1,8 @@
 #include "labeling/overlay.hpp"
 
-#include "datasets/atomic_write.hpp"
-#include "datasets/error.hpp"
-#include "models/hand/hand_parts.hpp"
+#include "datasets/core/atomic_write.hpp"
+#include "datasets/core/error.hpp"
+#include "datasets/hand_parts.hpp"
 
 #include <algorithm>
 #include <fmt/format.h>

@@ -1,6 +1,6 @@
 #pragma once
 // Overlay images for people to look at: depth as grey (near = bright), part colours blended over the
-// labelled pixels (models/hand/hand_parts.hpp colours; unlabelled pixels grey), and joints as dots
+// labelled pixels (datasets/hand_parts.hpp colours; unlabelled pixels grey), and joints as dots
 // joined along their layout's parent links.
 #include "datasets/frame.hpp"
 

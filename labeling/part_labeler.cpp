@@ -1,6 +1,6 @@
 #include "labeling/part_labeler.hpp"
 
-#include "datasets/error.hpp"
+#include "datasets/core/error.hpp"
 #include "labeling/bone_segments.hpp"
 
 #include <algorithm>

@@ -1,6 +1,6 @@
 #include "labeling/pose_params.hpp"
 
-#include "datasets/error.hpp"
+#include "datasets/core/error.hpp"
 
 #include <fmt/format.h>
 

@@ -1,6 +1,6 @@
 #include "labeling/pose_sampler.hpp"
 
-#include "datasets/error.hpp"
+#include "datasets/core/error.hpp"
 #include "labeling/hand_gestures.hpp"
 #include "labeling/hand_placement.hpp"
 
@@ -75,7 +75,7 @@ PoseSampler::PoseSampler(std::shared_ptr<const HandKinematics> kinematics, Joint
     throw Error(fmt::format("pose sampler: distance range {}..{} mm is empty", distance_mm_.first, distance_mm_.second));
 }
 
-void PoseSampler::sample_articulation(FrameRng& rng, HandPose& pose) const {
+void PoseSampler::sample_articulation(FrameRandomStream& rng, HandPose& pose) const {
   const PoseSamplerSettings& s = settings_;
   const double total = s.uniform_fraction + s.natural_fraction + s.gesture_fraction;
   const double pick = rng.uniform() * total;
@@ -105,7 +105,7 @@ void PoseSampler::sample_articulation(FrameRng& rng, HandPose& pose) const {
   for (double& a : pose.angles_rad) a += rng.normal(0, s.gesture_jitter_deg) * kRad;
 }
 
-HandPose PoseSampler::sample(FrameRng& rng) const {
+HandPose PoseSampler::sample(FrameRandomStream& rng) const {
   const PoseSamplerSettings& s = settings_;
   HandPose pose = kinematics_->rest_pose();
   sample_articulation(rng, pose);

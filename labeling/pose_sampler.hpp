@@ -15,7 +15,7 @@
 // Position: the palm centre at a depth uniform in the camera's distance range and at an image point
 // uniform in the central part of the image.
 #include "datasets/camera.hpp"
-#include "labeling/frame_rng.hpp"
+#include "datasets/core/random_stream.hpp"
 #include "models/hand/hand_kinematics.hpp"
 #include "models/hand/joint_limits.hpp"
 
@@ -57,11 +57,11 @@ class PoseSampler {
  public:
   PoseSampler(std::shared_ptr<const HandKinematics> kinematics, JointLimits limits, PoseSamplerSettings settings,
               Camera camera);
-  HandPose sample(FrameRng& rng) const;
+  HandPose sample(FrameRandomStream& rng) const;
   const PoseSamplerSettings& settings() const { return settings_; }
 
  private:
-  void sample_articulation(FrameRng& rng, HandPose& pose) const;
+  void sample_articulation(FrameRandomStream& rng, HandPose& pose) const;
   std::shared_ptr<const HandKinematics> kinematics_;
   JointLimits limits_;
   PoseSamplerSettings settings_;

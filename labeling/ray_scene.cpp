@@ -1,6 +1,6 @@
 #include "labeling/ray_scene.hpp"
 
-#include "datasets/error.hpp"
+#include "datasets/core/error.hpp"
 
 #include <cstddef>
 #include <embree3/rtcore.h>

@@ -1,8 +1,8 @@
 #include "labeling/relabel.hpp"
 
 #include "datasets/benchmark_layouts.hpp"
+#include "datasets/core/error.hpp"
 #include "datasets/dataset_registry.hpp"
-#include "datasets/error.hpp"
 #include "labeling/bone_segments.hpp"
 
 #include <algorithm>

@@ -3,9 +3,9 @@
 // every valid pixel by ray casting (part_labeler.hpp), compare with the nearest-bone baseline, and
 // optionally write the labelled frames as a dataset pack (the source's joints and layout, the
 // fitted pose, the part labels).
+#include "datasets/core/progress.hpp"
 #include "datasets/dataset_pack.hpp"
 #include "datasets/frame.hpp"
-#include "datasets/progress.hpp"
 #include "labeling/nearest_bone_labeler.hpp"
 #include "labeling/part_labeler.hpp"
 #include "models/hand/hand_ik.hpp"

@@ -1,6 +1,6 @@
 #include "labeling/scene_geometry.hpp"
 
-#include "datasets/error.hpp"
+#include "datasets/core/error.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -55,7 +55,7 @@ void SceneSettings::validate() const {
     throw Error("scene: distractor depths must satisfy 0 < min <= max");
 }
 
-void add_scene_geometry(const SceneSettings& s, const Camera& c, const HandRenderer& r, FrameRng& rng, RenderedFrame& f) {
+void add_scene_geometry(const SceneSettings& s, const Camera& c, const HandRenderer& r, FrameRandomStream& rng, RenderedFrame& f) {
   const int w = c.width_px, h = c.height_px;
   if (s.plane != "none" && rng.bernoulli(s.plane_probability)) {
     // Plane n . x = offset with n pointing from the plane towards the camera side of the hand.

@@ -7,7 +7,7 @@
 //   wall  - a plane facing the camera (tilted by wall_tilt_deg about the image x axis), touching the
 //           hand's farthest vertex.
 #include "datasets/camera.hpp"
-#include "labeling/frame_rng.hpp"
+#include "datasets/core/random_stream.hpp"
 #include "labeling/hand_renderer.hpp"
 
 #include <nlohmann/json.hpp>
@@ -31,7 +31,7 @@ struct SceneSettings {
 
 // Traces the scene for `camera` and merges it into `frame` (depth, parts, normals when present).
 // Uses the renderer's posed vertices to place the plane.
-void add_scene_geometry(const SceneSettings& settings, const Camera& camera, const HandRenderer& renderer, FrameRng& rng,
+void add_scene_geometry(const SceneSettings& settings, const Camera& camera, const HandRenderer& renderer, FrameRandomStream& rng,
                         RenderedFrame& frame);
 
 }  // namespace hf

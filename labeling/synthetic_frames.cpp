@@ -1,9 +1,9 @@
 #include "labeling/synthetic_frames.hpp"
 
 #include "datasets/benchmark_layouts.hpp"
+#include "datasets/core/error.hpp"
+#include "datasets/core/random_stream.hpp"
 #include "datasets/dataset_pack.hpp"
-#include "datasets/error.hpp"
-#include "labeling/frame_rng.hpp"
 #include "labeling/pose_params.hpp"
 
 #include <fmt/format.h>
@@ -59,14 +59,14 @@ RenderSettings SyntheticFrameGenerator::render_settings() const {
 }
 
 SyntheticFrame SyntheticFrameGenerator::generate(std::size_t index, HandRenderer& renderer) const {
-  FrameRng pose_rng(settings_.seed, stream_of(index, kPoseStream));
+  FrameRandomStream pose_rng(settings_.seed, stream_of(index, kPoseStream));
   SyntheticFrame out;
   out.pose = sampler_->sample(pose_rng);
   renderer.set_pose(out.pose);
   RenderedFrame r = renderer.render(camera_, render_settings());
-  FrameRng scene_rng(settings_.seed, stream_of(index, kSceneStream));
+  FrameRandomStream scene_rng(settings_.seed, stream_of(index, kSceneStream));
   add_scene_geometry(settings_.scene, camera_, renderer, scene_rng, r);
-  FrameRng noise_rng(settings_.seed, stream_of(index, kNoiseStream));
+  FrameRandomStream noise_rng(settings_.seed, stream_of(index, kNoiseStream));
   noise_model_.apply(noise_rng, r.depth, &r.parts);
   Frame& f = out.frame;
   f.id = fmt::format("synth/{:07d}", index);

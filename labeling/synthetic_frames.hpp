@@ -1,10 +1,10 @@
 #pragma once
 // Synthetic depth frames: sample a pose, skin the hand and refit its BVH, render depth and part
 // labels, add the optional scene, apply the sensor noise. Frame i draws all its randomness from
-// FrameRng(seed, i), so a set is the same whatever the number of threads and whichever frames are
+// FrameRandomStream(seed, i), so a set is the same whatever the number of threads and whichever frames are
 // generated first.
+#include "datasets/core/progress.hpp"
 #include "datasets/frame.hpp"
-#include "datasets/progress.hpp"
 #include "labeling/depth_noise.hpp"
 #include "labeling/hand_renderer.hpp"
 #include "labeling/pose_sampler.hpp"

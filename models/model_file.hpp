@@ -6,13 +6,13 @@
 //   kind            model family, e.g. "hand-part-rdf"; a reader refuses any other kind
 //   format_version  integer, bumped whenever the layout of that kind changes; readers list the
 //                   versions they understand and refuse others with a one-line error
-//   tool, version, git_revision, seed, config   the provenance (datasets/provenance.hpp)
+//   tool, version, git_revision, seed, config   the provenance (datasets/core/provenance.hpp)
 //   training_data   JSON text: what the model was trained on (path, frame count, the pack's own
 //                   provenance, a content fingerprint)
 //
 // Model-specific groups and datasets sit beside these attributes; each family documents its own
 // layout next to its reader and writer.
-#include "datasets/provenance.hpp"
+#include "datasets/core/provenance.hpp"
 
 #include <H5Cpp.h>
 #include <filesystem>

@@ -1,12 +1,13 @@
 // hf-train: grow a model. Subcommands: rdf (the per-pixel hand-part forest, from dataset packs),
 // svm (the AR-glasses blob classifier, from CVAR folders and synthetic scenes), bench (our forest
 // against OpenCV's RTrees on the same pixels).
-#include "datasets/atomic_write.hpp"
-#include "datasets/error.hpp"
-#include "models/fingertip/svm_training.hpp"
-#include "models/forest/rdf_settings.hpp"
-#include "train/rdf_benchmark.hpp"
+#include "datasets/core/atomic_write.hpp"
+
+#include "datasets/core/error.hpp"
+#include "models/forest/hand_parts/rdf_settings.hpp"
+#include "train/bench/rdf_bench.hpp"
 #include "train/rdf_training_run.hpp"
+#include "train/svm_training.hpp"
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>

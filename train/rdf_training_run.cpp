@@ -1,8 +1,8 @@
 #include "train/rdf_training_run.hpp"
 
-#include "models/forest/hand_part_forest_file.hpp"
-#include "models/hand/hand_parts.hpp"
+#include "datasets/hand_parts.hpp"
 #include "datasets/pack_list.hpp"
+#include "models/forest/hand_parts/hand_part_forest_file.hpp"
 
 #include <chrono>
 #include <fmt/format.h>

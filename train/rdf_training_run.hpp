@@ -1,8 +1,8 @@
 #pragma once
 // `hf-train rdf` as a library call: read the packs, sample pixels, grow the forest, write the
 // model file with its provenance and training-data identity, and report the figures.
-#include "datasets/progress.hpp"
-#include "models/forest/hand_part_forest_trainer.hpp"
+#include "datasets/core/progress.hpp"
+#include "models/forest/hand_parts/hand_part_forest_trainer.hpp"
 
 #include <filesystem>
 #include <nlohmann/json.hpp>

@@ -1,5 +1,6 @@
 # models/fingertip/: the AR-glasses hand model estimator (planes, hand blobs, SVR false-positive
-# rejection, wrist points, fingertips, tracking), its synthetic scenes and its CVAR evaluation.
+# rejection, wrist points, fingertips, tracking) and its blob-classifier model file. Its training
+# lives in train/, its synthetic scenes in labeling/fingertip_scenes/, its evaluation in eval/.
 add_library(hf_fingertip
   fingertip_settings.cpp
   pixel_cloud.cpp
@@ -14,23 +15,10 @@ add_library(hf_fingertip
   wrist_points.cpp
   fingertip_candidates.cpp
   tip_position.cpp
-  tip_annotation_stats.cpp
-  distribution.cpp
   fingertip_tracker.cpp
   hand_model.cpp
-  hand_model_estimator.cpp
-  synthetic_scene.cpp
-  synthetic_hand.cpp
-  fingertip_evaluation.cpp
-  blob_training_set.cpp
-  speed_benchmark.cpp
-  svm_training.cpp)
+  hand_model_estimator.cpp)
 handforge_target_options(hf_fingertip)
 target_link_libraries(hf_fingertip
-  PUBLIC hf_datasets hf_eval hf_model_file Eigen3::Eigen opencv_core opencv_imgproc opencv_ml nlohmann_json::nlohmann_json
+  PUBLIC hf_datasets hf_model_file Eigen3::Eigen opencv_core opencv_imgproc opencv_ml nlohmann_json::nlohmann_json
   PRIVATE hf_pcl PkgConfig::TOMLPP fmt::fmt)
-
-handforge_executable(hf-fingertips hf_fingertips_main.cpp)
-target_compile_definitions(hf-fingertips PRIVATE HANDFORGE_DEFAULT_CVAR_ROOT="${PROJECT_SOURCE_DIR}/../shared/data/cvar")
-target_link_libraries(hf-fingertips PRIVATE hf_fingertip hf_loaders hf_eval CLI11::CLI11 fmt::fmt)
-

@@ -1,7 +1,7 @@
 #include "models/fingertip/blob_classifier.hpp"
 
-#include "datasets/error.hpp"
-#include "datasets/hdf5_file.hpp"
+#include "datasets/core/error.hpp"
+#include "datasets/core/hdf5_file.hpp"
 #include "models/model_file.hpp"
 
 #include <algorithm>

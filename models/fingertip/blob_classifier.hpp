@@ -7,7 +7,7 @@
 // "fingertip-blob-svr", format_version 1 (provenance, training_data = blob counts); root
 // attributes ray_count, ray_step_deg, hand_samples, non_hand_samples; dataset "opencv_svm" holds
 // the OpenCV model text (uint8) as written by cv::FileStorage.
-#include "datasets/provenance.hpp"
+#include "datasets/core/provenance.hpp"
 
 #include <filesystem>
 #include <memory>

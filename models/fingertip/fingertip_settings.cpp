@@ -1,8 +1,8 @@
 #include "models/fingertip/fingertip_settings.hpp"
 
-#include "datasets/error.hpp"
+#include "datasets/core/error.hpp"
 
-#include "datasets/toml_settings.hpp"
+#include "datasets/core/toml_settings.hpp"
 
 #include <fmt/format.h>
 #include <limits>

@@ -1,6 +1,6 @@
 #include "models/fingertip/hand_model_estimator.hpp"
 
-#include "datasets/error.hpp"
+#include "datasets/core/error.hpp"
 #include "models/fingertip/blob_feature.hpp"
 #include "models/fingertip/contour_points.hpp"
 #include "models/fingertip/fingertip_candidates.hpp"

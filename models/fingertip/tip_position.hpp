@@ -8,7 +8,7 @@
 //   - `finger_radius_mm` along the viewing ray, from the visible skin to the axis.
 // The surface depth at the inset pixel is median_surface_depth_mm over the blob pixels within
 // `tip_depth_disc_px`, so that a single rim or hole pixel cannot drag it. Both defaults are the
-// medians measured on P1/P3 by `hf-fingertips tip-stats` (annotated pixel to the finger's end
+// medians measured on P1/P3 by `hf-eval tip-stats` (annotated pixel to the finger's end
 // 12.8 mm, p25-p75 8.5-17.0; annotated z minus the surface depth 4.2 mm, p25-p75 -2.6-11.3).
 #include "datasets/camera.hpp"
 #include "models/fingertip/contour_points.hpp"

@@ -1,7 +1,6 @@
 # models/hand/: the rigged hand (assimp loader, pose, limits, kinematics, skinning, parts, forearm)
 # and its capsule body model.
 add_library(hf_hand
-  hand_parts.cpp
   hand_rig_loader.cpp
   forearm_mesh.cpp
   hand_pose.cpp

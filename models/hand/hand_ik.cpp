@@ -1,7 +1,7 @@
 #include "models/hand/hand_ik.hpp"
 
 #include "datasets/benchmark_layouts.hpp"
-#include "datasets/error.hpp"
+#include "datasets/core/error.hpp"
 
 #include <Eigen/Dense>
 #include <Eigen/Geometry>

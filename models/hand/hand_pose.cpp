@@ -1,6 +1,6 @@
 #include "models/hand/hand_pose.hpp"
 
-#include "datasets/error.hpp"
+#include "datasets/core/error.hpp"
 
 #include <fmt/format.h>
 

@@ -5,7 +5,7 @@
 // Joints follow the WebXR hand joint names ("wrist", "thumb-metacarpal", "index-finger-phalanx-
 // proximal", ... "pinky-finger-tip"): 25 joints, wrist first. Files may store them flat (the bundled
 // asset does); the kinematic tree is always built from the names and verified.
-#include "models/hand/hand_parts.hpp"
+#include "datasets/hand_parts.hpp"
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>

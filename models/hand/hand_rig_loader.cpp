@@ -1,7 +1,7 @@
 // assimp -> HandRig. The only file that includes assimp.
 #include "models/hand/hand_rig.hpp"
 
-#include "datasets/error.hpp"
+#include "datasets/core/error.hpp"
 #include "models/hand/forearm_mesh.hpp"
 
 #include <algorithm>

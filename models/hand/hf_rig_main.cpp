@@ -1,7 +1,8 @@
 // hf-rig: inspect the rigged hand and check its rest pose.
-#include "datasets/atomic_write.hpp"
-#include "datasets/error.hpp"
-#include "datasets/provenance.hpp"
+#include "datasets/core/atomic_write.hpp"
+
+#include "datasets/core/error.hpp"
+#include "datasets/core/provenance.hpp"
 #include "models/hand/capsule_body.hpp"
 #include "models/hand/hand_kinematics.hpp"
 #include "models/hand/joint_limits.hpp"

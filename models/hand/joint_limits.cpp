@@ -1,6 +1,6 @@
 #include "models/hand/joint_limits.hpp"
 
-#include "datasets/error.hpp"
+#include "datasets/core/error.hpp"
 
 #include <algorithm>
 #include <fmt/format.h>

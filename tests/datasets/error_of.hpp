@@ -1,7 +1,7 @@
 #pragma once
 // The message of the hf::Error that `f` throws, or "" when it throws none: the dataset tests check
 // that every bad input gives a one-line error naming the file.
-#include "datasets/error.hpp"
+#include "datasets/core/error.hpp"
 
 #include <string>
 

@@ -1,5 +1,6 @@
 #include "datasets/camera.hpp"
-#include "datasets/error.hpp"
+
+#include "datasets/core/error.hpp"
 
 #include <gtest/gtest.h>
 

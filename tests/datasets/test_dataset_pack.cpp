@@ -1,6 +1,7 @@
 #include "datasets/benchmark_layouts.hpp"
+
+#include "datasets/core/error.hpp"
 #include "datasets/dataset_pack.hpp"
-#include "datasets/error.hpp"
 
 #include <filesystem>
 #include <fstream>

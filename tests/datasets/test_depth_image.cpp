@@ -1,4 +1,5 @@
 #include "datasets/depth_cloud.hpp"
+
 #include "datasets/depth_image.hpp"
 
 #include <gtest/gtest.h>

@@ -1,5 +1,6 @@
-#include "datasets/error.hpp"
-#include "datasets/hdf5_file.hpp"
+#include "datasets/core/error.hpp"
+
+#include "datasets/core/hdf5_file.hpp"
 
 #include <filesystem>
 #include <fstream>

@@ -1,17 +1,20 @@
 #include "datasets/benchmark_layouts.hpp"
-#include "datasets/error.hpp"
+
+#include "datasets/core/error.hpp"
+#include "datasets/core/random_stream.hpp"
 
 #include <gtest/gtest.h>
-#include <random>
 
 namespace hf {
 
 namespace {
 JointPositions random_joints(int n, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> u(-100, 100);
+  FrameRandomStream rng(seed, 0);
   JointPositions p(n);
-  for (int i = 0; i < n; ++i) p.set(i, Eigen::Vector3d(u(rng), u(rng), 500 + u(rng)));
+  for (int i = 0; i < n; ++i) {
+    const double x = rng.uniform(-100, 100), y = rng.uniform(-100, 100), z = 500 + rng.uniform(-100, 100);
+    p.set(i, Eigen::Vector3d(x, y, z));
+  }
   return p;
 }
 }  // namespace

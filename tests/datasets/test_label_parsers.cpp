@@ -1,7 +1,8 @@
 // Text label parsers: real files where they exist, exact-format fixtures and the error paths.
 #include "datasets/cvar_labels.hpp"
+
+#include "datasets/core/error.hpp"
 #include "datasets/dexter1_labels.hpp"
-#include "datasets/error.hpp"
 #include "datasets/icvl_labels.hpp"
 #include "datasets/label_text.hpp"
 #include "tests/datasets/loader_fixtures.hpp"

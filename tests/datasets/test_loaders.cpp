@@ -1,8 +1,9 @@
 // The five loaders on their own layouts: the real files in ../shared/data where they exist, and
 // fixtures written here in each exact format (images, joint_data.mat and the label files).
 #include "datasets/benchmark_layouts.hpp"
+
+#include "datasets/core/error.hpp"
 #include "datasets/dataset_registry.hpp"
-#include "datasets/error.hpp"
 #include "datasets/image_io.hpp"
 #include "datasets/mat_file.hpp"
 #include "tests/datasets/loader_fixtures.hpp"

@@ -1,6 +1,7 @@
 // MAT files through matio and PNG depth decoding: the real NYU files, fixtures and error paths.
 #include "datasets/depth_png.hpp"
-#include "datasets/error.hpp"
+
+#include "datasets/core/error.hpp"
 #include "datasets/image_io.hpp"
 #include "datasets/mat_file.hpp"
 #include "datasets/nyu_labels.hpp"

@@ -1,7 +1,8 @@
 // The MAT structure check: the fuzzer's timeout and out-of-memory inputs, hand-built Level-5 files
 // (stored and big-endian variables, impossible sizes, deep nesting) and corrupt zlib streams, each
 // through the public readers.
-#include "datasets/error.hpp"
+#include "datasets/core/error.hpp"
+
 #include "datasets/mat_file.hpp"
 #include "datasets/mat_file_check.hpp"
 #include "datasets/nyu_labels.hpp"

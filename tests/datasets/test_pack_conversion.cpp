@@ -1,11 +1,12 @@
 // Loader -> HDF5 pack: the frames survive the round trip, identical input gives identical bytes, and a
 // failing conversion leaves nothing behind; check_dataset and depth_statistics on the same fixture.
 #include "datasets/dataset_check.hpp"
+
+#include "datasets/core/error.hpp"
 #include "datasets/dataset_config.hpp"
 #include "datasets/dataset_pack.hpp"
 #include "datasets/dataset_registry.hpp"
 #include "datasets/depth_statistics.hpp"
-#include "datasets/error.hpp"
 #include "datasets/pack_conversion.hpp"
 #include "tests/datasets/loader_fixtures.hpp"
 

@@ -1,6 +1,7 @@
 // The community text format: names, headers, CR CR LF line ends, NaN, and one-line errors that
 // name the file and the line.
-#include "datasets/error.hpp"
+#include "datasets/core/error.hpp"
+
 #include "eval/community_format.hpp"
 #include "eval/frame_range.hpp"
 #include "eval/method_spec.hpp"

@@ -1,7 +1,8 @@
 // hf-eval's run in-process: files in, summary/CSV/plots/HTML out, frame-count checks, config
 // files, same input -> same bytes, and the published ICVL figures through the whole pipeline.
 #include "datasets/benchmark_layouts.hpp"
-#include "datasets/error.hpp"
+
+#include "datasets/core/error.hpp"
 #include "eval/community_format.hpp"
 #include "eval/eval_config.hpp"
 #include "eval/eval_outputs.hpp"

@@ -1,5 +1,6 @@
 // Fingertip detection accuracy (visible tips within 15 mm, one-to-one) and the visibility files.
-#include "datasets/error.hpp"
+#include "datasets/core/error.hpp"
+
 #include "eval/fingertip_accuracy.hpp"
 #include "eval/fingertip_visibility.hpp"
 #include "eval/hungarian_assignment.hpp"

@@ -2,7 +2,8 @@
 // predictions as failures, per-sequence figures, fingertip detection, and a 21-joint prediction
 // compared on ICVL's 16 joints through the canonical layout.
 #include "datasets/benchmark_layouts.hpp"
-#include "datasets/error.hpp"
+
+#include "datasets/core/error.hpp"
 #include "eval/eval_run.hpp"
 #include "eval/ground_truth.hpp"
 #include "eval/method_evaluation.hpp"

@@ -1,6 +1,7 @@
 // Hand-computed cases for every metric: joint errors, per-frame reductions, statistics, success
 // curves and their areas, cumulative averages.
-#include "datasets/error.hpp"
+#include "datasets/core/error.hpp"
+
 #include "eval/error_statistics.hpp"
 #include "eval/joint_errors.hpp"
 #include "eval/method_evaluation.hpp"

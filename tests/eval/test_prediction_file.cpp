@@ -1,7 +1,8 @@
 // handforge HDF5 predictions: round trip, same bytes for the same input, one-line errors.
 #include "datasets/benchmark_layouts.hpp"
-#include "datasets/error.hpp"
-#include "datasets/hdf5_file.hpp"
+
+#include "datasets/core/error.hpp"
+#include "datasets/core/hdf5_file.hpp"
 #include "eval/prediction_file.hpp"
 
 #include <filesystem>

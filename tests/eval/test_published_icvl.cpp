@@ -1,6 +1,7 @@
 // The published ICVL numbers, reproduced from the real label and result files to three decimals.
 #include "datasets/camera.hpp"
-#include "datasets/error.hpp"
+
+#include "datasets/core/error.hpp"
 #include "eval/community_format.hpp"
 #include "eval/method_evaluation.hpp"
 #include "eval/pose_set.hpp"

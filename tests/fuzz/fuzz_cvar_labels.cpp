@@ -1,6 +1,7 @@
 // libFuzzer target: every CVAR annotation parser must turn any bytes into records or one hf::Error.
 #include "datasets/cvar_labels.hpp"
-#include "datasets/error.hpp"
+
+#include "datasets/core/error.hpp"
 
 #include <cstddef>
 #include <cstdint>

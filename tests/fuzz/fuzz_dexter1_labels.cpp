@@ -1,7 +1,8 @@
 // libFuzzer target: the Dexter1 Pos3D / Pos2D parser must turn any bytes into markers or one hf::Error,
 // and never let the missing-marker sentinel through as a coordinate.
 #include "datasets/dexter1_labels.hpp"
-#include "datasets/error.hpp"
+
+#include "datasets/core/error.hpp"
 
 #include <cmath>
 #include <cstddef>

@@ -1,5 +1,6 @@
 // libFuzzer target: the ICVL label parser must turn any bytes into labels or one hf::Error.
-#include "datasets/error.hpp"
+#include "datasets/core/error.hpp"
+
 #include "datasets/icvl_labels.hpp"
 
 #include <cstddef>

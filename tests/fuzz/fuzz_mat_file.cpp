@@ -2,7 +2,8 @@
 // bytes into arrays or one hf::Error. matio reads from a path, so each input goes through a file: an
 // in-memory one (memfd, read through /proc/self/fd) because truncating a disk file for every input
 // cost ~2 ms of ext4 block freeing, more than the reading itself.
-#include "datasets/error.hpp"
+#include "datasets/core/error.hpp"
+
 #include "datasets/mat_file.hpp"
 #include "datasets/nyu_labels.hpp"
 

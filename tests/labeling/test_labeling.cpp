@@ -1,5 +1,6 @@
 #include "datasets/benchmark_layouts.hpp"
-#include "datasets/error.hpp"
+
+#include "datasets/core/error.hpp"
 #include "labeling/bone_segments.hpp"
 #include "labeling/hand_gestures.hpp"
 #include "labeling/hand_placement.hpp"
@@ -93,7 +94,7 @@ TEST(HandIk, RecoversASampledPoseFromItsJoints) {
   const HandIk ik(k, JointLimits::anatomical());
   double worst_mean = 0;
   for (int i = 0; i < 10; ++i) {
-    FrameRng rng(7, i);
+    FrameRandomStream rng(7, i);
     const HandPose truth = sampler.sample(rng);
     const HandIkResult fit = ik.fit(k->canonical_joints(truth));
     EXPECT_EQ(fit.valid_joints, 21);

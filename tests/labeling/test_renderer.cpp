@@ -1,12 +1,13 @@
 #include "datasets/benchmark_layouts.hpp"
+
+#include "datasets/core/random_stream.hpp"
 #include "labeling/hand_gestures.hpp"
 #include "labeling/hand_placement.hpp"
 #include "labeling/hand_renderer.hpp"
-#include "labeling/frame_rng.hpp"
 #include "labeling/pose_sampler.hpp"
 #include "labeling/scene_geometry.hpp"
-#include "models/hand/joint_limits.hpp"
 #include "labeling_fixture.hpp"
+#include "models/hand/joint_limits.hpp"
 
 #include <gtest/gtest.h>
 #include <limits>
@@ -127,7 +128,7 @@ TEST(HandRenderer, PixelCoverageCullingRendersExactlyWhatEveryPixelGives) {
     const PoseSampler sampler(test::right_hand(), JointLimits::anatomical(), ps, cam);
     std::size_t culled_rays = 0, block_rays = 0, hand_pixels = 0;
     for (std::uint64_t i = 0; i < 12; ++i) {
-      FrameRng rng(77, i);
+      FrameRandomStream rng(77, i);
       r.set_pose(sampler.sample(rng));
       RenderSettings all;
       all.triangle_ids = true;
@@ -220,7 +221,7 @@ TEST(HandRenderer, RecycledNormalsEqualFreshOnes) {
   SceneSettings scene;
   scene.plane = "table";
   scene.distractor_count = 2;
-  FrameRng rng(3, 1);
+  FrameRandomStream rng(3, 1);
   add_scene_geometry(scene, cam, r, rng, first);
   const PixelBox hand = first.region;
   EXPECT_GT(first.normals_box.area(), hand.area());  // the plane grew it

@@ -1,5 +1,6 @@
 #include "datasets/benchmark_layouts.hpp"
-#include "datasets/error.hpp"
+
+#include "datasets/core/error.hpp"
 #include "datasets/dataset_pack.hpp"
 #include "datasets/dataset_registry.hpp"
 #include "labeling/depth_noise.hpp"
@@ -101,7 +102,7 @@ TEST(DepthNoise, NoiseIsBoundedDepthDependentAndQuantised) {
   DepthNoiseSettings s = DepthNoiseSettings::preset("tof");
   s.dropout_probability = 0;
   DepthImage noisy = flat;
-  FrameRng rng(1, 0);
+  FrameRandomStream rng(1, 0);
   apply_depth_noise(s, cam, rng, noisy, nullptr);
   double sum = 0, sum2 = 0;
   int n = 0, dropped = 0, edge = 0;
@@ -160,7 +161,7 @@ TEST(DepthNoise, GrazingDropoutFollowsTheAngleBetweenSurfaceAndViewRay) {
           std::acos(std::abs(n.dot(d.normalized()))) * 180.0 / std::numbers::pi;
     }
   DepthImage noisy = plane;
-  FrameRng rng(3, 2);
+  FrameRandomStream rng(3, 2);
   apply_depth_noise(s, cam, rng, noisy, nullptr);
   int beyond = 0, within = 0, dropped_beyond = 0, dropped_within = 0;
   for (int v = 1; v + 1 < cam.height_px; ++v)
@@ -179,7 +180,7 @@ TEST(DepthNoise, GrazingDropoutFollowsTheAngleBetweenSurfaceAndViewRay) {
   EXPECT_EQ(dropped_within, 0);
   // The prepared model gives the free function's bytes and draws.
   DepthImage by_model = plane;
-  FrameRng rng_model(3, 2);
+  FrameRandomStream rng_model(3, 2);
   const DepthNoiseModel prepared(s, cam);
   prepared.apply(rng_model, by_model, nullptr);
   EXPECT_TRUE(std::equal(noisy.depth_mm().begin(), noisy.depth_mm().end(), by_model.depth_mm().begin()));
@@ -189,13 +190,13 @@ TEST(DepthNoise, GrazingDropoutFollowsTheAngleBetweenSurfaceAndViewRay) {
   EXPECT_THROW(prepared.apply(rng_model, wrong, nullptr), Error);
 }
 
-TEST(FrameRng, IntegerBernoulliMatchesTheDoubleComparison) {
+TEST(FrameRandomStream, IntegerBernoulliMatchesTheDoubleComparison) {
   for (const double p : {0.0, 1e-9, 0.002, 0.25, 0.5, 0.7, 0.999999, 1.0}) {
-    FrameRng a(11, 4), b(11, 4);
-    const std::uint64_t t = FrameRng::threshold53(p);
+    FrameRandomStream a(11, 4), b(11, 4);
+    const std::uint64_t t = FrameRandomStream::threshold53(p);
     int hits = 0;
     for (int i = 0; i < 20000; ++i) {
-      const bool x = a.bernoulli(p), y = b.below(t);
+      const bool x = a.bernoulli(p), y = b.bernoulli53(t);
       ASSERT_EQ(x, y) << p;
       hits += x;
     }

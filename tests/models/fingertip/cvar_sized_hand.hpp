@@ -1,7 +1,7 @@
 #pragma once
 // The synthetic open hand the fingertip tests share: CVAR's hands are large at their working
 // distance, so the synthetic hand is scaled to match.
-#include "models/fingertip/synthetic_hand.hpp"
+#include "labeling/fingertip_scenes/synthetic_hand.hpp"
 
 namespace hf::fingertip::test {
 

@@ -1,14 +1,14 @@
 // The blob SVR, its model file, the settings file and the tracker.
-#include "datasets/error.hpp"
-#include "models/fingertip/blob_training_set.hpp"
+#include "datasets/core/error.hpp"
+
+#include "labeling/fingertip_scenes/synthetic_hand.hpp"
 #include "models/fingertip/fingertip_tracker.hpp"
 #include "models/fingertip/hand_model_estimator.hpp"
-#include "models/fingertip/synthetic_hand.hpp"
+#include "train/blob_training_set.hpp"
 
 #include <filesystem>
 #include <fstream>
 #include <gtest/gtest.h>
-#include <random>
 
 namespace hf::fingertip {
 namespace {
@@ -68,7 +68,7 @@ TEST(BlobClassifier, ModelFileRoundTripGivesTheSameConfidences) {
   const BlobClassifier back = BlobClassifier::load(path);
   EXPECT_EQ(back.provenance().seed, 3u);
   EXPECT_EQ(back.hand_samples(), clf.hand_samples());
-  std::mt19937_64 rng(5);
+  FrameRandomStream rng(5, 0);
   const HandModelEstimator est{EstimatorSettings{}};
   for (const auto& b : est.blob_features(make_synthetic_hand(cvar_camera(), random_hand_pose(rng)).scene.render(), cvar_camera()))
     EXPECT_DOUBLE_EQ(back.confidence(b.feature), clf.confidence(b.feature));
@@ -144,7 +144,7 @@ TEST(Settings, UnknownKeysAndBadValuesAreErrorsNamingFileAndKey) {
 TEST(Settings, PclIntegralNormalsAlsoFindTheWall) {
   EstimatorSettings s;
   s.planes.normal_method = "pcl_integral";
-  std::mt19937_64 rng(4);
+  FrameRandomStream rng(4, 0);
   const DepthImage d = make_benchmark_scene(cvar_camera(), "hand+clutter+plane", rng);
   const HandModel m = HandModelEstimator(s).estimate(d, cvar_camera());
   EXPECT_GE(m.report.planes_removed, 1);

@@ -2,12 +2,13 @@
 // surface-depth read, the annotation statistics (depth behind the surface, inset from the finger's
 // end, silhouette vs depth edge), the evaluation's model ceiling, and the percentiles.
 #include "datasets/benchmark_layouts.hpp"
-#include "datasets/error.hpp"
-#include "models/fingertip/distribution.hpp"
-#include "models/fingertip/fingertip_evaluation.hpp"
-#include "models/fingertip/synthetic_hand.hpp"
+
 #include "cvar_sized_hand.hpp"
-#include "models/fingertip/tip_annotation_stats.hpp"
+#include "datasets/core/error.hpp"
+#include "eval/distribution.hpp"
+#include "eval/fingertip_evaluation.hpp"
+#include "eval/tip_annotation_stats.hpp"
+#include "labeling/fingertip_scenes/synthetic_hand.hpp"
 #include "models/fingertip/tip_surface_depth.hpp"
 
 #include <gtest/gtest.h>

@@ -1,10 +1,11 @@
 // Stage tests of the AR-glasses hand model estimator on analytic scenes with known answers.
 #include "models/fingertip/hand_blobs.hpp"
+
+#include "cvar_sized_hand.hpp"
+#include "labeling/fingertip_scenes/synthetic_hand.hpp"
 #include "models/fingertip/hand_model_estimator.hpp"
 #include "models/fingertip/palm_center.hpp"
 #include "models/fingertip/plane_removal.hpp"
-#include "models/fingertip/synthetic_hand.hpp"
-#include "cvar_sized_hand.hpp"
 
 #include <gtest/gtest.h>
 

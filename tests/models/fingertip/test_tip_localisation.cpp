@@ -1,6 +1,7 @@
 // Tip localisation (3D position from a disc inside the finger) and the k-curvature candidates on
 // analytic blobs with known answers.
 #include "models/fingertip/contour_points.hpp"
+
 #include "models/fingertip/fingertip_candidates.hpp"
 #include "models/fingertip/palm_center.hpp"
 #include "models/fingertip/tip_position.hpp"

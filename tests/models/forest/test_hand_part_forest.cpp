@@ -1,10 +1,11 @@
 #include "datasets/benchmark_layouts.hpp"
+
+#include "datasets/core/error.hpp"
 #include "datasets/dataset_pack.hpp"
-#include "datasets/error.hpp"
-#include "models/forest/confusion_matrix.hpp"
-#include "models/forest/depth_probe_block.hpp"
-#include "models/forest/frame_labelling.hpp"
-#include "models/forest/hand_part_forest_trainer.hpp"
+#include "eval/pixel_scoring.hpp"
+#include "models/forest/hand_parts/depth_probe_block.hpp"
+#include "models/forest/hand_parts/frame_labelling.hpp"
+#include "models/forest/hand_parts/hand_part_forest_trainer.hpp"
 #include "toy_hand_pack.hpp"
 
 #include <bit>
@@ -145,7 +146,7 @@ TEST(HandPartForest, SubsampledSplitScoringLearnsTheToyPartsOnAnyThreadCount) {
   s.max_scoring_samples = 0;
   EXPECT_FALSE(train_hand_part_forest(set, s) == one);  // the subsets did change the splits
   // The forest still labels its training pixels.
-  EXPECT_GE(label_samples(one, set).mean_class_accuracy(), 0.97);
+  EXPECT_GE(eval::score_pixel_samples(one, set).mean_class_accuracy(), 0.97);
 }
 
 TEST(HandPartForest, LearnsToyPartsFromDepthDifferences) {
@@ -168,7 +169,7 @@ TEST(HandPartForest, LearnsToyPartsFromDepthDifferences) {
     EXPECT_NEAR(sum, 1.0, 1e-5);
   }
   // Training pixels (each tree saw a bootstrap bag of the frames, so not all of them).
-  EXPECT_GE(label_samples(forest, set).mean_class_accuracy(), 0.98);
+  EXPECT_GE(eval::score_pixel_samples(forest, set).mean_class_accuracy(), 0.98);
   // leaf_at (offset scale once per pixel) reaches the leaves of find_leaf (Eq. 1 node by node).
   for (std::size_t k = 0; k < set.sample_count(); k += 7)
     for (std::size_t t = 0; t < forest.trees.size(); ++t) {
@@ -191,7 +192,7 @@ TEST(HandPartForest, LearnsToyPartsFromDepthDifferences) {
     }
   }
   // Held-out frames of another seed: every hand pixel labelled, nearly all right.
-  ConfusionMatrix m(forest.class_count());
+  eval::ConfusionMatrix m(forest.class_count());
   for (std::size_t i = 0; i < test.size(); ++i) {
     const Frame f = test.load(i);
     const FrameLabelling l = label_frame(forest, f, {}, i);

@@ -1,8 +1,9 @@
 #include "datasets/dataset_pack.hpp"
-#include "datasets/error.hpp"
-#include "datasets/hdf5_file.hpp"
-#include "models/forest/hand_part_forest_file.hpp"
-#include "models/forest/hand_part_forest_trainer.hpp"
+
+#include "datasets/core/error.hpp"
+#include "datasets/core/hdf5_file.hpp"
+#include "models/forest/hand_parts/hand_part_forest_file.hpp"
+#include "models/forest/hand_parts/hand_part_forest_trainer.hpp"
 #include "toy_hand_pack.hpp"
 
 #include <fstream>

@@ -1,7 +1,8 @@
 #include "datasets/benchmark_layouts.hpp"
-#include "models/forest/part_joint_regressor.hpp"
-#include "models/forest/part_mean_shift.hpp"
-#include "models/forest/random_stream.hpp"
+
+#include "datasets/core/random_stream.hpp"
+#include "models/forest/hand_parts/part_joint_regressor.hpp"
+#include "models/forest/hand_parts/part_mean_shift.hpp"
 
 #include <gtest/gtest.h>
 

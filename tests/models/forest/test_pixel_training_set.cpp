@@ -1,6 +1,7 @@
 #include "datasets/dataset_pack.hpp"
-#include "models/forest/pixel_training_set.hpp"
-#include "models/forest/rdf_settings.hpp"
+
+#include "models/forest/hand_parts/pixel_training_set.hpp"
+#include "models/forest/hand_parts/rdf_settings.hpp"
 #include "toy_hand_pack.hpp"
 
 #include <algorithm>

@@ -1,5 +1,5 @@
-// The depth-gated posterior filter (models/forest/posterior_filter.hpp) on hand-made images.
-#include "models/forest/posterior_filter.hpp"
+// The depth-gated posterior filter (models/forest/hand_parts/posterior_filter.hpp) on hand-made images.
+#include "models/forest/hand_parts/posterior_filter.hpp"
 
 #include <gtest/gtest.h>
 

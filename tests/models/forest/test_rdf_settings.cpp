@@ -1,5 +1,6 @@
-#include "datasets/error.hpp"
-#include "models/forest/rdf_settings.hpp"
+#include "datasets/core/error.hpp"
+
+#include "models/forest/hand_parts/rdf_settings.hpp"
 
 #include <fstream>
 #include <gtest/gtest.h>

@@ -1,8 +1,9 @@
 // The engine on toy problems that do not involve images: 2-D points with random linear features.
-#include "models/forest/class_histogram.hpp"
-#include "models/forest/information_gain.hpp"
-#include "models/forest/threshold_bins.hpp"
-#include "models/forest/tree_trainer.hpp"
+#include "models/forest/engine/class_histogram.hpp"
+
+#include "models/forest/engine/information_gain.hpp"
+#include "models/forest/engine/threshold_bins.hpp"
+#include "models/forest/engine/tree_trainer.hpp"
 
 #include <algorithm>
 #include <cmath>

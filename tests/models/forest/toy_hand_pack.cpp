@@ -1,8 +1,8 @@
 #include "toy_hand_pack.hpp"
 
 #include "datasets/benchmark_layouts.hpp"
+#include "datasets/core/random_stream.hpp"
 #include "datasets/dataset_pack.hpp"
-#include "models/forest/random_stream.hpp"
 
 namespace hf::forest::testing {
 

@@ -1,4 +1,5 @@
 #include "datasets/benchmark_layouts.hpp"
+
 #include "models/hand/hand_kinematics.hpp"
 #include "models/hand/joint_limits.hpp"
 

@@ -1,4 +1,5 @@
-#include "datasets/error.hpp"
+#include "datasets/core/error.hpp"
+
 #include "models/hand/capsule_body.hpp"
 #include "models/hand/hand_kinematics.hpp"
 

@@ -1,0 +1,20 @@
+# datasets/core/: the ground floor every other folder stands on: errors, progress, provenance, atomic
+# writes, the HDF5 helper, the TOML settings walker, build info and the one seeded random stream.
+
+# The git revision is read at build time so that outputs of a rebuilt binary name the right commit.
+set(HF_VERSION_CPP ${CMAKE_CURRENT_BINARY_DIR}/generated/build_info.cpp)
+add_custom_target(hf_build_info
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUTPUT=${HF_VERSION_CPP}
+          -DVERSION=${PROJECT_VERSION} -P ${CMAKE_CURRENT_SOURCE_DIR}/build_info.cmake
+  BYPRODUCTS ${HF_VERSION_CPP}
+  COMMENT "Recording handforge version and git revision")
+
+add_library(hf_core
+  provenance.cpp
+  progress.cpp
+  hdf5_file.cpp
+  atomic_write.cpp
+  ${HF_VERSION_CPP})
+add_dependencies(hf_core hf_build_info)
+handforge_target_options(hf_core)
+target_link_libraries(hf_core PUBLIC hf_hdf5 nlohmann_json::nlohmann_json fmt::fmt)

@@ -1,0 +1,197 @@
+#include "datasets/core/hdf5_file.hpp"
+
+#include "datasets/core/error.hpp"
+
+#include <fmt/format.h>
+#include <system_error>
+
+namespace hf::h5 {
+
+namespace {
+struct QuietHdf5 {
+  QuietHdf5() { H5::Exception::dontPrint(); }
+};
+const QuietHdf5 quiet_hdf5;
+
+template <typename T> H5::PredType type_of();
+template <> H5::PredType type_of<std::uint8_t>() { return H5::PredType::NATIVE_UINT8; }
+template <> H5::PredType type_of<std::uint16_t>() { return H5::PredType::NATIVE_UINT16; }
+template <> H5::PredType type_of<std::int32_t>() { return H5::PredType::NATIVE_INT32; }
+template <> H5::PredType type_of<std::uint32_t>() { return H5::PredType::NATIVE_UINT32; }
+template <> H5::PredType type_of<std::int64_t>() { return H5::PredType::NATIVE_INT64; }
+template <> H5::PredType type_of<float>() { return H5::PredType::NATIVE_FLOAT; }
+template <> H5::PredType type_of<double>() { return H5::PredType::NATIVE_DOUBLE; }
+}  // namespace
+
+AtomicFile::AtomicFile(std::filesystem::path path) : path_(std::move(path)), tmp_(path_) {
+  tmp_ += ".tmp";
+  try {
+    // Groups created by the library carry no timestamps either (see write_dataset).
+    H5::FileCreatPropList fcpl;
+    H5Pset_obj_track_times(fcpl.getId(), false);
+    file_ = H5::H5File(tmp_.string(), H5F_ACC_TRUNC, fcpl);
+  } catch (const H5::Exception& e) {
+    throw Error(fmt::format("{}: cannot create HDF5 file ({})", tmp_.string(), e.getDetailMsg()));
+  }
+}
+
+AtomicFile::~AtomicFile() {
+  if (committed_) return;
+  try {
+    file_.close();
+  } catch (...) {
+  }
+  std::error_code ec;
+  std::filesystem::remove(tmp_, ec);
+}
+
+void AtomicFile::commit() {
+  try {
+    file_.flush(H5F_SCOPE_GLOBAL);
+    file_.close();
+  } catch (const H5::Exception& e) {
+    throw Error(fmt::format("{}: cannot finish HDF5 file ({})", tmp_.string(), e.getDetailMsg()));
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp_, path_, ec);
+  if (ec) throw Error(fmt::format("{}: cannot rename from {} ({})", path_.string(), tmp_.string(), ec.message()));
+  committed_ = true;
+}
+
+H5::H5File open_read(const std::filesystem::path& path) {
+  if (!std::filesystem::exists(path)) throw Error(fmt::format("{}: no such file", path.string()));
+  try {
+    if (!H5::H5File::isHdf5(path.string())) throw Error(fmt::format("{}: not an HDF5 file", path.string()));
+    return H5::H5File(path.string(), H5F_ACC_RDONLY);
+  } catch (const H5::Exception& e) {
+    throw Error(fmt::format("{}: cannot open HDF5 file ({})", path.string(), e.getDetailMsg()));
+  }
+}
+
+void write_attribute(H5::H5Object& obj, const std::string& name, const std::string& value) {
+  H5::StrType type(H5::PredType::C_S1, value.empty() ? 1 : value.size());
+  type.setCset(H5T_CSET_UTF8);
+  H5::Attribute a = obj.createAttribute(name, type, H5::DataSpace(H5S_SCALAR));
+  a.write(type, value.empty() ? std::string(1, '\0') : value);
+}
+
+void write_attribute(H5::H5Object& obj, const std::string& name, double value) {
+  obj.createAttribute(name, H5::PredType::NATIVE_DOUBLE, H5::DataSpace(H5S_SCALAR))
+      .write(H5::PredType::NATIVE_DOUBLE, &value);
+}
+
+void write_attribute(H5::H5Object& obj, const std::string& name, std::int64_t value) {
+  obj.createAttribute(name, H5::PredType::NATIVE_INT64, H5::DataSpace(H5S_SCALAR))
+      .write(H5::PredType::NATIVE_INT64, &value);
+}
+
+bool has_attribute(const H5::H5Object& obj, const std::string& name) { return obj.attrExists(name); }
+
+namespace {
+H5::Attribute open_attribute(const H5::H5Object& obj, const std::string& name, const std::string& where) {
+  if (!obj.attrExists(name)) throw Error(fmt::format("{}: missing attribute '{}'", where, name));
+  return obj.openAttribute(name);
+}
+}  // namespace
+
+std::string read_string_attribute(const H5::H5Object& obj, const std::string& name, const std::string& where) {
+  H5::Attribute a = open_attribute(obj, name, where);
+  if (a.getTypeClass() != H5T_STRING) throw Error(fmt::format("{}: attribute '{}' is not a string", where, name));
+  std::string value;
+  a.read(a.getStrType(), value);
+  while (!value.empty() && value.back() == '\0') value.pop_back();
+  return value;
+}
+
+double read_double_attribute(const H5::H5Object& obj, const std::string& name, const std::string& where) {
+  H5::Attribute a = open_attribute(obj, name, where);
+  if (a.getTypeClass() != H5T_FLOAT && a.getTypeClass() != H5T_INTEGER)
+    throw Error(fmt::format("{}: attribute '{}' is not a number", where, name));
+  double v = 0;
+  a.read(H5::PredType::NATIVE_DOUBLE, &v);
+  return v;
+}
+
+std::int64_t read_int_attribute(const H5::H5Object& obj, const std::string& name, const std::string& where) {
+  H5::Attribute a = open_attribute(obj, name, where);
+  if (a.getTypeClass() != H5T_INTEGER) throw Error(fmt::format("{}: attribute '{}' is not an integer", where, name));
+  std::int64_t v = 0;
+  a.read(H5::PredType::NATIVE_INT64, &v);
+  return v;
+}
+
+void write_provenance(H5::H5Object& obj, const Provenance& p) {
+  write_attribute(obj, "tool", p.tool);
+  write_attribute(obj, "version", p.version);
+  write_attribute(obj, "git_revision", p.git_revision);
+  write_attribute(obj, "seed", static_cast<std::int64_t>(p.seed));
+  write_attribute(obj, "config", p.config.dump());
+}
+
+Provenance read_provenance(const H5::H5Object& obj, const std::string& where) {
+  Provenance p;
+  p.tool = read_string_attribute(obj, "tool", where);
+  p.version = read_string_attribute(obj, "version", where);
+  p.git_revision = read_string_attribute(obj, "git_revision", where);
+  p.seed = static_cast<std::uint64_t>(read_int_attribute(obj, "seed", where));
+  const std::string config = read_string_attribute(obj, "config", where);
+  try {
+    p.config = nlohmann::json::parse(config);
+  } catch (const nlohmann::json::exception& e) {
+    throw Error(fmt::format("{}: attribute 'config' is not JSON ({})", where, e.what()));
+  }
+  return p;
+}
+
+template <typename T>
+void write_dataset(H5::Group& group, const std::string& name, const std::vector<hsize_t>& dims, const T* data,
+                   const std::vector<hsize_t>& chunk, int deflate_level) {
+  H5::DataSpace space(static_cast<int>(dims.size()), dims.data());
+  H5::DSetCreatPropList props;
+  H5Pset_obj_track_times(props.getId(), false);  // no timestamps: the same inputs give the same bytes
+  if (!chunk.empty()) {
+    props.setChunk(static_cast<int>(chunk.size()), chunk.data());
+    if (deflate_level > 0) {
+      props.setShuffle();
+      props.setDeflate(deflate_level);
+    }
+  }
+  H5::DataSet ds = group.createDataSet(name, type_of<T>(), space, props);
+  ds.write(data, type_of<T>());
+}
+
+template <typename T>
+std::vector<T> read_dataset(const H5::Group& group, const std::string& name, std::vector<hsize_t>* dims,
+                            const std::string& where) {
+  if (!group.nameExists(name)) throw Error(fmt::format("{}: missing dataset '{}'", where, name));
+  try {
+    H5::DataSet ds = group.openDataSet(name);
+    H5::DataSpace space = ds.getSpace();
+    std::vector<hsize_t> d(space.getSimpleExtentNdims());
+    space.getSimpleExtentDims(d.data());
+    std::size_t n = 1;
+    for (hsize_t x : d) n *= x;
+    std::vector<T> out(n);
+    if (n > 0) ds.read(out.data(), type_of<T>());
+    if (dims) *dims = d;
+    return out;
+  } catch (const H5::Exception& e) {
+    throw Error(fmt::format("{}: cannot read dataset '{}' ({})", where, name, e.getDetailMsg()));
+  }
+}
+
+#define HF_H5_INSTANTIATE(T)                                                                                      \
+  template void write_dataset<T>(H5::Group&, const std::string&, const std::vector<hsize_t>&, const T*,           \
+                                 const std::vector<hsize_t>&, int);                                               \
+  template std::vector<T> read_dataset<T>(const H5::Group&, const std::string&, std::vector<hsize_t>*,           \
+                                          const std::string&);
+HF_H5_INSTANTIATE(std::uint8_t)
+HF_H5_INSTANTIATE(std::uint16_t)
+HF_H5_INSTANTIATE(std::int32_t)
+HF_H5_INSTANTIATE(std::uint32_t)
+HF_H5_INSTANTIATE(std::int64_t)
+HF_H5_INSTANTIATE(float)
+HF_H5_INSTANTIATE(double)
+#undef HF_H5_INSTANTIATE
+
+}  // namespace hf::h5

@@ -1,0 +1,57 @@
+#pragma once
+// Small helpers over the HDF5 C++ API shared by dataset packs and model files: atomic creation
+// (write to a temporary name, rename on commit), string and scalar attributes, and chunked,
+// compressed datasets. Errors become hf::Error naming the file and the object.
+#include "datasets/core/provenance.hpp"
+
+#include <H5Cpp.h>
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace hf::h5 {
+
+// Creates `<path>.tmp`; commit() closes it and renames it over `path`. Destroyed without
+// commit(), the temporary file is removed, so no half-written output is ever left behind.
+class AtomicFile {
+ public:
+  explicit AtomicFile(std::filesystem::path path);
+  ~AtomicFile();
+  AtomicFile(const AtomicFile&) = delete;
+  AtomicFile& operator=(const AtomicFile&) = delete;
+  H5::H5File& file() { return file_; }
+  const std::filesystem::path& path() const { return path_; }
+  void commit();
+
+ private:
+  std::filesystem::path path_, tmp_;
+  H5::H5File file_;
+  bool committed_ = false;
+};
+
+// Opens an existing file read-only; a missing or non-HDF5 file gives a one-line hf::Error.
+H5::H5File open_read(const std::filesystem::path& path);
+
+void write_attribute(H5::H5Object& obj, const std::string& name, const std::string& value);
+void write_attribute(H5::H5Object& obj, const std::string& name, double value);
+void write_attribute(H5::H5Object& obj, const std::string& name, std::int64_t value);
+bool has_attribute(const H5::H5Object& obj, const std::string& name);
+std::string read_string_attribute(const H5::H5Object& obj, const std::string& name, const std::string& where);
+double read_double_attribute(const H5::H5Object& obj, const std::string& name, const std::string& where);
+std::int64_t read_int_attribute(const H5::H5Object& obj, const std::string& name, const std::string& where);
+
+// Provenance as attributes tool, version, git_revision, seed and config (JSON text).
+void write_provenance(H5::H5Object& obj, const Provenance& p);
+Provenance read_provenance(const H5::H5Object& obj, const std::string& where);
+
+// 1-D or N-D dataset of a fixed type, deflate-compressed with the given chunk shape (empty chunk =
+// contiguous).
+template <typename T>
+void write_dataset(H5::Group& group, const std::string& name, const std::vector<hsize_t>& dims,
+                   const T* data, const std::vector<hsize_t>& chunk = {}, int deflate_level = 4);
+template <typename T>
+std::vector<T> read_dataset(const H5::Group& group, const std::string& name, std::vector<hsize_t>* dims,
+                            const std::string& where);
+
+}  // namespace hf::h5

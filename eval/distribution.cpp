@@ -1,0 +1,28 @@
+#include "eval/distribution.hpp"
+
+#include <algorithm>
+
+namespace hf::fingertip {
+
+Distribution Distribution::of(std::vector<double> v) {
+  Distribution d;
+  d.count = v.size();
+  if (v.empty()) return d;
+  std::sort(v.begin(), v.end());
+  auto at = [&](double p) { return v[std::min(v.size() - 1, static_cast<std::size_t>(p * (v.size() - 1) + 0.5))]; };
+  d.p10 = at(0.10);
+  d.p25 = at(0.25);
+  d.p50 = at(0.50);
+  d.p75 = at(0.75);
+  d.p90 = at(0.90);
+  double sum = 0;
+  for (double x : v) sum += x;
+  d.mean = sum / static_cast<double>(v.size());
+  return d;
+}
+
+nlohmann::json Distribution::to_json() const {
+  return {{"count", count}, {"p10", p10}, {"p25", p25}, {"median", p50}, {"p75", p75}, {"p90", p90}, {"mean", mean}};
+}
+
+}  // namespace hf::fingertip

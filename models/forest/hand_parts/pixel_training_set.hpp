@@ -1,0 +1,53 @@
+#pragma once
+// The training pixels of a per-pixel forest: the segmented probe image of every frame and, per
+// frame, up to `pixels_per_image` labelled hand pixels chosen by reservoir sampling (Vitter's
+// Algorithm R) from a stream seeded by (seed, frame index) — so the choice does not depend on
+// the thread that loads the frame. With `class_stratified` the frame's budget is shared out among
+// the classes present (water-filling: a class with fewer pixels than its equal share gives the rest
+// to the others) and each class has its own reservoir: uniform sampling spends ~40 % of the samples
+// on the forearm and ~1.5 % on each finger segment, so the small distal parts run out of samples
+// (min_samples_to_split) long before their nodes are pure (train/docs/accuracy.md).
+#include "datasets/core/progress.hpp"
+#include "datasets/frame.hpp"
+#include "datasets/hand_parts.hpp"
+#include "models/forest/hand_parts/hand_segmentation.hpp"
+#include "models/forest/hand_parts/part_joint_regressor.hpp"
+#include "models/forest/hand_parts/probe_image.hpp"
+
+#include <cstdint>
+#include <vector>
+
+namespace hf::forest {
+
+struct PixelSampling {
+  int pixels_per_image = 500;          // the paper's reference point: 10,000 (Shotton et al. 2,000)
+  int class_count = kLabelledPartCount;  // labels 0 .. class_count-1 are trained; 18 includes background
+  std::uint16_t background_depth_mm = 10000;
+  bool class_stratified = false;       // per-class reservoirs with water-filled quotas
+  HandSegmentation segmentation;
+};
+
+struct PixelTrainingSet {
+  std::vector<ProbeImage> images;
+  std::vector<std::uint32_t> first_sample;  // samples of image i: [first_sample[i], first_sample[i+1])
+  std::vector<std::uint32_t> image_of;      // per sample
+  std::vector<std::uint16_t> x_px, y_px;
+  std::vector<std::uint8_t> label;
+  // Per image: the centroid of each part's labelled 3D points and the canonical joints, for
+  // fitting the part-to-joint regressor.
+  std::vector<PartCentres> part_centres;
+  std::vector<JointPositions> canonical_joints;
+  std::uint64_t content_fingerprint = 0;    // FNV-1a of the depth and labels read, for provenance
+
+  std::size_t sample_count() const { return label.size(); }
+  std::size_t memory_bytes() const;
+  // Samples per class index.
+  std::vector<std::uint64_t> class_counts(int class_count) const;
+};
+
+// Reads frames [0, source.size()) — each must carry part labels — and samples their pixels.
+// Throws hf::Error naming the source and frame when a frame has no labels.
+PixelTrainingSet build_pixel_training_set(const FrameSource& source, const PixelSampling& sampling,
+                                          std::uint64_t seed, Progress* progress = nullptr);
+
+}  // namespace hf::forest

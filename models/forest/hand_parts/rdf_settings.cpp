@@ -1,0 +1,145 @@
+#include "models/forest/hand_parts/rdf_settings.hpp"
+
+#include "datasets/core/error.hpp"
+#include "datasets/hand_parts.hpp"
+
+#include <fmt/format.h>
+#include <functional>
+#include <map>
+#include "datasets/core/toml_settings.hpp"
+
+#include <toml++/toml.h>
+
+namespace hf::forest {
+
+int RdfSettings::class_count() const { return include_background ? kLabelledPartCount + 1 : kLabelledPartCount; }
+
+PixelSampling RdfSettings::pixel_sampling() const {
+  PixelSampling p;
+  p.pixels_per_image = pixels_per_image;
+  p.class_count = class_count();
+  p.background_depth_mm = static_cast<std::uint16_t>(background_depth_mm);
+  p.class_stratified = class_stratified;
+  p.segmentation.radius_mm = segment_radius_mm;
+  return p;
+}
+
+void RdfSettings::validate(const std::string& where) const {
+  auto check = [&](bool ok, const char* key, const std::string& rule) {
+    if (!ok) throw Error(fmt::format("{}: setting '{}' must be {}", where, key, rule));
+  };
+  check(trees >= 1 && trees <= 1000, "forest.trees", "in [1, 1000]");
+  check(max_depth >= 0 && max_depth <= 40, "forest.max_depth", "in [0, 40]");
+  check(candidate_features >= 1, "forest.candidate_features", ">= 1");
+  check(candidate_thresholds >= 1 && candidate_thresholds <= 1000, "forest.candidate_thresholds", "in [1, 1000]");
+  check(min_samples_to_split >= 2, "forest.min_samples_to_split", ">= 2");
+  check(min_samples_per_child >= 1, "forest.min_samples_per_child", ">= 1");
+  check(min_gain_bits >= 0, "forest.min_gain_bits", ">= 0");
+  check(bag_fraction > 0 && bag_fraction <= 10, "forest.bag_fraction", "in (0, 10]");
+  check(max_scoring_samples >= 0, "forest.max_scoring_samples", ">= 0 (0: all samples)");
+  check(offset_radius_px_m > 0 && offset_radius_px_m <= 1000, "feature.offset_radius_px_m", "in (0, 1000]");
+  check(unary_fraction >= 0 && unary_fraction <= 1, "feature.unary_fraction", "in [0, 1]");
+  check(background_depth_mm >= 1000 && background_depth_mm <= 65535, "feature.background_depth_mm", "in [1000, 65535]");
+  check(pixels_per_image >= 1, "pixels.pixels_per_image", ">= 1");
+  check(segment_radius_mm >= 0, "pixels.segment_radius_mm", ">= 0");
+  check(posterior_filter_radius_mm >= 0 && posterior_filter_radius_mm <= 200, "inference.posterior_filter_radius_mm",
+        "in [0, 200] (0: off)");
+  check(posterior_filter_depth_gate_mm > 0, "inference.posterior_filter_depth_gate_mm", "> 0");
+}
+
+nlohmann::json RdfSettings::to_json() const {
+  return {{"seed", seed},
+          {"forest",
+           {{"trees", trees},
+            {"max_depth", max_depth},
+            {"candidate_features", candidate_features},
+            {"candidate_thresholds", candidate_thresholds},
+            {"min_samples_to_split", min_samples_to_split},
+            {"min_samples_per_child", min_samples_per_child},
+            {"min_gain_bits", min_gain_bits},
+            {"bag_fraction", bag_fraction},
+            {"max_scoring_samples", max_scoring_samples}}},
+          {"feature",
+           {{"offset_radius_px_m", offset_radius_px_m},
+            {"unary_fraction", unary_fraction},
+            {"background_depth_mm", background_depth_mm}}},
+          {"pixels",
+           {{"pixels_per_image", pixels_per_image},
+            {"include_background", include_background},
+            {"balance_classes", balance_classes},
+            {"class_stratified", class_stratified},
+            {"segment_radius_mm", segment_radius_mm}}},
+          {"inference",
+           {{"posterior_filter_radius_mm", posterior_filter_radius_mm},
+            {"posterior_filter_depth_gate_mm", posterior_filter_depth_gate_mm}}}};
+}
+
+RdfSettings RdfSettings::from_json(const nlohmann::json& j, const std::string& where) {
+  RdfSettings s;
+  try {
+    s.seed = j.at("seed").get<std::uint64_t>();
+    const auto& f = j.at("forest");
+    s.trees = f.at("trees"), s.max_depth = f.at("max_depth"), s.candidate_features = f.at("candidate_features");
+    s.candidate_thresholds = f.at("candidate_thresholds"), s.min_samples_to_split = f.at("min_samples_to_split");
+    s.min_samples_per_child = f.at("min_samples_per_child"), s.min_gain_bits = f.at("min_gain_bits");
+    s.bag_fraction = f.at("bag_fraction");
+    s.max_scoring_samples = f.value("max_scoring_samples", 0);  // absent in files written before the setting
+    const auto& fe = j.at("feature");
+    s.offset_radius_px_m = fe.at("offset_radius_px_m"), s.background_depth_mm = fe.at("background_depth_mm");
+    s.unary_fraction = fe.value("unary_fraction", 0.0);  // absent in files written before the setting
+    const auto& p = j.at("pixels");
+    s.pixels_per_image = p.at("pixels_per_image"), s.include_background = p.at("include_background");
+    s.balance_classes = p.at("balance_classes"), s.segment_radius_mm = p.at("segment_radius_mm");
+    s.class_stratified = p.value("class_stratified", false);  // absent in files written before the setting
+    if (j.contains("inference")) {  // absent in files written before the posterior filter: off
+      const auto& in = j.at("inference");
+      s.posterior_filter_radius_mm = in.at("posterior_filter_radius_mm");
+      s.posterior_filter_depth_gate_mm = in.at("posterior_filter_depth_gate_mm");
+    }
+  } catch (const nlohmann::json::exception& e) {
+    throw Error(fmt::format("{}: settings are incomplete or mistyped ({})", where, e.what()));
+  }
+  s.validate(where);
+  return s;
+}
+
+namespace {
+using Setter = TomlSetter;
+}  // namespace
+
+RdfSettings load_rdf_settings(const std::filesystem::path& toml_path) {
+  RdfSettings s;
+  const std::map<std::string, Setter> setters = {
+      {"seed", toml_into::integer(s.seed)},
+      {"forest.trees", toml_into::integer(s.trees)},
+      {"forest.max_depth", toml_into::integer(s.max_depth)},
+      {"forest.candidate_features", toml_into::integer(s.candidate_features)},
+      {"forest.candidate_thresholds", toml_into::integer(s.candidate_thresholds)},
+      {"forest.min_samples_to_split", toml_into::integer(s.min_samples_to_split)},
+      {"forest.min_samples_per_child", toml_into::integer(s.min_samples_per_child)},
+      {"forest.min_gain_bits", toml_into::real(s.min_gain_bits)},
+      {"forest.bag_fraction", toml_into::real(s.bag_fraction)},
+      {"forest.max_scoring_samples", toml_into::integer(s.max_scoring_samples)},
+      {"feature.offset_radius_px_m", toml_into::real(s.offset_radius_px_m)},
+      {"feature.background_depth_mm", toml_into::integer(s.background_depth_mm)},
+      {"feature.unary_fraction", toml_into::real(s.unary_fraction)},
+      {"pixels.pixels_per_image", toml_into::integer(s.pixels_per_image)},
+      {"pixels.include_background", toml_into::boolean(s.include_background)},
+      {"pixels.balance_classes", toml_into::boolean(s.balance_classes)},
+      {"pixels.class_stratified", toml_into::boolean(s.class_stratified)},
+      {"pixels.segment_radius_mm", toml_into::real(s.segment_radius_mm)},
+      {"inference.posterior_filter_radius_mm", toml_into::real(s.posterior_filter_radius_mm)},
+      {"inference.posterior_filter_depth_gate_mm", toml_into::real(s.posterior_filter_depth_gate_mm)},
+  };
+  toml::table root;
+  try {
+    root = toml::parse_file(toml_path.string());
+  } catch (const toml::parse_error& e) {
+    throw Error(fmt::format("{}:{}: {}", toml_path.string(), e.source().begin.line, e.description()));
+  }
+  apply_toml_settings(root, toml_path.string(), setters);
+  s.validate(toml_path.string());
+  return s;
+}
+
+}  // namespace hf::forest

@@ -1,0 +1,305 @@
+#include "train/bench/rdf_bench.hpp"
+
+#include "datasets/core/error.hpp"
+#include "datasets/dataset_pack.hpp"
+#include "eval/pixel_scoring.hpp"
+#include "models/forest/hand_parts/frame_labelling.hpp"
+#include "models/forest/hand_parts/hand_part_forest_file.hpp"
+#include "models/forest/hand_parts/hand_part_forest_trainer.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdlib>
+#include <ctime>
+#include <fmt/format.h>
+#include <malloc.h>
+#include <omp.h>
+#include <opencv2/core/utility.hpp>
+#include <opencv2/ml.hpp>
+
+namespace hf::train {
+
+namespace {
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+// CPU seconds of all the process's threads: on the shared machine the training runs' own work.
+double process_cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+double load_average_1min() {
+  double load[1] = {0};
+  return getloadavg(load, 1) == 1 ? load[0] : -1.0;
+}
+std::size_t heap_bytes() { return mallinfo2().uordblks + mallinfo2().hblkhd; }
+
+forest::RdfSettings our_settings(const RdfBenchmarkSettings& b) {
+  forest::RdfSettings s;
+  s.trees = b.trees;
+  s.max_depth = b.max_depth;
+  s.candidate_features = b.features;
+  s.pixels_per_image = b.pixels_per_image;
+  s.min_samples_to_split = b.min_samples_to_split;
+  s.min_samples_per_child = 1;
+  s.max_scoring_samples = b.max_scoring_samples;
+  s.offset_radius_px_m = b.offset_radius_px_m;
+  s.unary_fraction = b.unary_fraction;
+  s.balance_classes = false;  // RTrees has no class weighting here either
+  s.seed = b.seed;
+  return s;
+}
+
+cv::Mat feature_matrix(const forest::PixelTrainingSet& set, const std::vector<forest::DepthDifferenceFeature>& features) {
+  cv::Mat m(static_cast<int>(set.sample_count()), static_cast<int>(features.size()), CV_32F);
+#pragma omp parallel for
+  for (int s = 0; s < m.rows; ++s) {
+    const auto& im = set.images[set.image_of[s]];
+    const float d = im.at(set.x_px[s], set.y_px[s]);
+    float* row = m.ptr<float>(s);
+    for (int k = 0; k < m.cols; ++k) row[k] = forest::depth_difference_mm(features[k], im, set.x_px[s], set.y_px[s], d);
+  }
+  return m;
+}
+
+nlohmann::json accuracy_json(const eval::ConfusionMatrix& m) {
+  return {{"mean_class_accuracy", m.mean_class_accuracy()}, {"pixel_accuracy", m.pixel_accuracy()}};
+}
+}  // namespace
+
+nlohmann::json run_rdf_benchmark(const RdfBenchmarkSettings& b) {
+  const forest::RdfSettings s = our_settings(b);
+  s.validate("bench settings");
+  const DatasetPack train_pack(b.train_pack), test_pack(b.test_pack);
+  const forest::PixelTrainingSet train = forest::build_pixel_training_set(train_pack, s.pixel_sampling(), b.seed);
+  const forest::PixelTrainingSet test = forest::build_pixel_training_set(test_pack, s.pixel_sampling(), b.seed + 1);
+  if (train.sample_count() == 0 || test.sample_count() == 0) throw Error("bench: no labelled pixels in the packs");
+  const int C = s.class_count();
+  nlohmann::json r;
+  r["settings"] = {{"train_pack", b.train_pack.string()}, {"test_pack", b.test_pack.string()}, {"trees", b.trees},
+                   {"max_depth", b.max_depth}, {"features", b.features}, {"pixels_per_image", b.pixels_per_image},
+                   {"min_samples_to_split", b.min_samples_to_split}, {"offset_radius_px_m", b.offset_radius_px_m},
+                   {"unary_fraction", b.unary_fraction}, {"ours_max_scoring_samples", b.max_scoring_samples},
+                   {"ours_candidate_thresholds", s.candidate_thresholds},
+                   {"seed", b.seed}, {"threads_available", omp_get_max_threads()}};
+  r["load_average_1min_at_start"] = load_average_1min();
+  r["train_pixels"] = train.sample_count();
+  r["test_pixels"] = test.sample_count();
+
+  // --- ours, on one core and on all cores.
+  const int threads = omp_get_max_threads();
+  omp_set_num_threads(1);
+  auto t0 = Clock::now();
+  double c0 = process_cpu_seconds();
+  forest::HandPartForest ours = forest::train_hand_part_forest(train, s);
+  r["ours_train_seconds_one_core"] = seconds_since(t0);
+  r["ours_train_cpu_seconds_one_core"] = process_cpu_seconds() - c0;
+  omp_set_num_threads(threads);
+  t0 = Clock::now();
+  ours = forest::train_hand_part_forest(train, s);
+  r["ours_train_seconds_all_cores"] = seconds_since(t0);
+  r["ours_accuracy"] = accuracy_json(eval::score_pixel_samples(ours, test));
+  r["ours_depth_reached"] = ours.trees.front().depth();
+  const auto ours_path = b.scratch_dir / "hf_bench_ours.h5";
+  ours.provenance = Provenance{"hf-train bench", tool_version(), git_revision(), b.seed, r["settings"]};
+  forest::save_hand_part_forest(ours_path, ours);
+  r["ours_model_file_bytes"] = std::filesystem::file_size(ours_path);
+  {
+    const std::size_t before = heap_bytes();
+    const forest::HandPartForest loaded = forest::load_hand_part_forest(ours_path);
+    r["ours_load_heap_bytes"] = static_cast<std::int64_t>(heap_bytes()) - static_cast<std::int64_t>(before);
+    r["ours_model_memory_bytes"] = loaded.memory_bytes();
+  }
+  std::filesystem::remove(ours_path);
+
+  // --- OpenCV RTrees on a precomputed matrix of the same number of random features.
+  std::vector<forest::DepthDifferenceFeature> features(b.features);
+  RandomStream rng = RandomStream::derive(b.seed, 0, StreamPurpose::kNodeCandidates, 1u << 30);
+  for (auto& f : features) f = forest::draw_depth_difference_feature(rng, b.offset_radius_px_m, b.unary_fraction);
+  t0 = Clock::now();
+  const cv::Mat x_train = feature_matrix(train, features);
+  r["opencv_feature_matrix_seconds"] = seconds_since(t0);
+  cv::Mat y_train(static_cast<int>(train.sample_count()), 1, CV_32S);
+  for (int i = 0; i < y_train.rows; ++i) y_train.at<int>(i) = train.label[i];
+  cv::Ptr<cv::ml::RTrees> rt = cv::ml::RTrees::create();
+  rt->setMaxDepth(b.max_depth);
+  rt->setMinSampleCount(b.min_samples_to_split);
+  rt->setActiveVarCount(b.features);
+  rt->setUseSurrogates(false);
+  rt->setCVFolds(0);
+  rt->setCalculateVarImportance(false);
+  rt->setTermCriteria(cv::TermCriteria(cv::TermCriteria::MAX_ITER, b.trees, 0));
+  const int cv_threads = cv::getNumThreads();
+  cv::setNumThreads(1);  // one core, as ours
+  t0 = Clock::now();
+  c0 = process_cpu_seconds();
+  rt->train(cv::ml::TrainData::create(x_train, cv::ml::ROW_SAMPLE, y_train));
+  r["opencv_train_seconds"] = seconds_since(t0);
+  r["opencv_train_cpu_seconds"] = process_cpu_seconds() - c0;
+  cv::setNumThreads(cv_threads);
+  const cv::Mat x_test = feature_matrix(test, features);
+  eval::ConfusionMatrix cv_m(C);
+  for (int i = 0; i < x_test.rows; ++i) cv_m.add(test.label[i], static_cast<int>(std::lround(rt->predict(x_test.row(i)))));
+  r["opencv_accuracy"] = accuracy_json(cv_m);
+  const auto cv_path = b.scratch_dir / "hf_bench_opencv.yml";
+  rt->save(cv_path.string());
+  r["opencv_model_file_bytes"] = std::filesystem::file_size(cv_path) + features.size() * sizeof(forest::DepthDifferenceFeature);
+  rt.release();
+  {
+    const std::size_t before = heap_bytes();
+    cv::Ptr<cv::ml::RTrees> loaded = cv::Algorithm::load<cv::ml::RTrees>(cv_path.string());
+    r["opencv_load_heap_bytes"] = static_cast<std::int64_t>(heap_bytes()) - static_cast<std::int64_t>(before);
+  }
+  std::filesystem::remove(cv_path);
+  r["train_time_ratio_opencv_over_ours_one_core"] =
+      r["opencv_train_seconds"].get<double>() / r["ours_train_seconds_one_core"].get<double>();
+  r["train_cpu_time_ratio_opencv_over_ours_one_core"] =
+      r["opencv_train_cpu_seconds"].get<double>() / r["ours_train_cpu_seconds_one_core"].get<double>();
+  r["train_time_ratio_opencv_with_matrix_over_ours_one_core"] =
+      (r["opencv_train_seconds"].get<double>() + r["opencv_feature_matrix_seconds"].get<double>()) /
+      r["ours_train_seconds_one_core"].get<double>();
+
+  // --- inference throughput of ours on one core: every test pixel, batched per image as a
+  // labeller meets them (posteriors), with the fastest walk and with the scalar pool of walks.
+  omp_set_num_threads(1);
+  std::int64_t checksum = 0;  // keeps the labelling from being optimised away
+  std::vector<float> batch_post;
+  auto label_runs = [&](const forest::HandPartForest& f, std::size_t points) {
+    for (std::size_t k = 0; k < points;) {
+      std::size_t e = k + 1;
+      while (e < points && test.image_of[e] == test.image_of[k]) ++e;
+      batch_post.resize((e - k) * C);
+      f.posteriors(test.images[test.image_of[k]], test.x_px.data() + k, test.y_px.data() + k, e - k, batch_post.data());
+      for (std::size_t i = k; i < e; ++i) checksum += forest::HandPartForest::argmax(batch_post.data() + (i - k) * C, C);
+      k = e;
+    }
+  };
+  auto throughput = [&](const forest::HandPartForest& f) {
+    t0 = Clock::now();
+    const double c = process_cpu_seconds();
+    std::uint64_t evals = 0;
+    while (seconds_since(t0) < 1.0) {
+      label_runs(f, test.sample_count());
+      evals += test.sample_count() * f.trees.size();
+    }
+    return static_cast<double>(evals) / (process_cpu_seconds() - c);
+  };
+  forest::HandPartForest ours_pool = ours;
+  ours_pool.prepare_inference(false);
+  r["ours_inference_walk"] = ours.uses_lockstep_walk() ? "16 pixels in lockstep (AVX-512)" : "scalar pool of 16 walks";
+  r["ours_pixel_tree_evaluations_per_cpu_second_one_core"] = throughput(ours);
+  r["ours_pixel_tree_evaluations_per_cpu_second_one_core_scalar_pool"] = throughput(ours_pool);
+
+  // --- latency: 1,000 points through 3 trees of depth 20.
+  forest::RdfSettings deep = s;
+  deep.trees = b.latency_trees;
+  deep.max_depth = b.latency_depth;
+  deep.min_samples_to_split = 2;
+  deep.candidate_features = std::min(b.features, 50);
+  omp_set_num_threads(threads);
+  const forest::HandPartForest big = forest::train_hand_part_forest(train, deep);
+  omp_set_num_threads(1);
+  int reached = 0;
+  for (const auto& t : big.trees) reached = std::max(reached, t.depth());
+  const std::size_t points = std::min<std::size_t>(b.latency_points, test.sample_count());
+  // Wall-clock per repetition (CPU time has too coarse a clock for 1 ms); median and best of many.
+  auto time_runs = [&](const forest::HandPartForest& f) {
+    std::vector<double> runs;
+    for (int rep = 0; rep < b.latency_repeats; ++rep) {
+      t0 = Clock::now();
+      label_runs(f, points);
+      runs.push_back(seconds_since(t0));
+    }
+    std::sort(runs.begin(), runs.end());
+    return runs;
+  };
+  forest::HandPartForest big_pool = big;
+  big_pool.prepare_inference(false);
+  // Interleaved, so that both see the same machine state.
+  std::vector<double> runs, runs_pool;
+  for (int round = 0; round < 4; ++round) {
+    for (double x : time_runs(big)) runs.push_back(x);
+    for (double x : time_runs(big_pool)) runs_pool.push_back(x);
+  }
+  std::sort(runs.begin(), runs.end());
+  std::sort(runs_pool.begin(), runs_pool.end());
+  // The same points one pixel at a time (posterior()), the reference the batched call is
+  // measured against in the same run.
+  std::vector<double> runs_one;
+  std::vector<float> one_post(C);
+  for (int rep = 0; rep < b.latency_repeats; ++rep) {
+    t0 = Clock::now();
+    for (std::size_t k = 0; k < points; ++k) {
+      big.posterior(test.images[test.image_of[k]], test.x_px[k], test.y_px[k], one_post.data());
+      checksum += forest::HandPartForest::argmax(one_post.data(), C);
+    }
+    runs_one.push_back(seconds_since(t0));
+  }
+  omp_set_num_threads(threads);
+  std::sort(runs_one.begin(), runs_one.end());
+  std::sort(runs.begin(), runs.end());
+  r["latency_forest"] = {{"trees", b.latency_trees}, {"max_depth_setting", b.latency_depth}, {"depth_reached", reached},
+                         {"split_nodes", big.trees.front().split_count()}};
+  r["latency_points"] = points;
+  r["latency_median_ms_one_core"] = runs[runs.size() / 2] * 1e3;
+  r["latency_best_ms_one_core"] = runs.front() * 1e3;
+  r["latency_pixel_by_pixel_median_ms_one_core"] = runs_one[runs_one.size() / 2] * 1e3;
+  r["latency_scalar_pool_median_ms_one_core"] = runs_pool[runs_pool.size() / 2] * 1e3;
+  r["latency_scalar_pool_best_ms_one_core"] = runs_pool.front() * 1e3;
+  r["load_average_1min_at_end"] = load_average_1min();
+  r["checksum_ignore"] = checksum;
+  return r;
+}
+
+std::string rdf_benchmark_table(const nlohmann::json& r) {
+  std::string o = fmt::format("bench: {} training pixels, {} test pixels, {} tree(s) of depth {}, {} features\n\n",
+                              r["train_pixels"].get<std::size_t>(), r["test_pixels"].get<std::size_t>(),
+                              r["settings"]["trees"].get<int>(), r["settings"]["max_depth"].get<int>(),
+                              r["settings"]["features"].get<int>());
+  const auto& st = r["settings"];
+  o += fmt::format("  handforge: {} random features drawn per node x {} thresholds from node responses, splits scored on\n"
+                   "             at most {} random samples of a node (0: all), all samples partitioned; one thread\n",
+                   st["features"].get<int>(), st["ours_candidate_thresholds"].get<int>(), st["ours_max_scoring_samples"].get<int>());
+  o += fmt::format("  RTrees:    a precomputed matrix of {} random features of the same family, all active per node\n"
+                   "             (exact best threshold per feature on all node samples), no surrogates; one thread\n",
+                   st["features"].get<int>());
+  o += fmt::format("  both:      the same pixels, depth {}, {} tree(s), nodes below {} samples become leaves\n",
+                   st["max_depth"].get<int>(), st["trees"].get<int>(), st["min_samples_to_split"].get<int>());
+  o += fmt::format("  load average (1 min) at the start: {:.2f} on {} core(s)\n\n", r["load_average_1min_at_start"].get<double>(),
+                   st["threads_available"].get<int>());
+  o += fmt::format("  {:<34} {:>14} {:>14}\n", "", "handforge", "cv::ml::RTrees");
+  o += fmt::format("  {:<34} {:>14.2f} {:>14.2f}\n", "train seconds (one core)", r["ours_train_seconds_one_core"].get<double>(),
+                   r["opencv_train_seconds"].get<double>());
+  o += fmt::format("  {:<34} {:>14.2f} {:>14.2f}\n", "train CPU seconds (one core)", r["ours_train_cpu_seconds_one_core"].get<double>(),
+                   r["opencv_train_cpu_seconds"].get<double>());
+  o += fmt::format("  {:<34} {:>14.2f} {:>14.2f}\n", "  + feature matrix seconds", 0.0, r["opencv_feature_matrix_seconds"].get<double>());
+  o += fmt::format("  {:<34} {:>14.2f} {:>14}\n", "train seconds (all cores)", r["ours_train_seconds_all_cores"].get<double>(), "-");
+  o += fmt::format("  {:<34} {:>13.1f}% {:>13.1f}%\n", "mean per-class accuracy",
+                   100 * r["ours_accuracy"]["mean_class_accuracy"].get<double>(),
+                   100 * r["opencv_accuracy"]["mean_class_accuracy"].get<double>());
+  o += fmt::format("  {:<34} {:>13.1f}% {:>13.1f}%\n", "pixel accuracy", 100 * r["ours_accuracy"]["pixel_accuracy"].get<double>(),
+                   100 * r["opencv_accuracy"]["pixel_accuracy"].get<double>());
+  o += fmt::format("  {:<34} {:>14} {:>14}\n", "model file bytes", r["ours_model_file_bytes"].get<std::size_t>(),
+                   r["opencv_model_file_bytes"].get<std::size_t>());
+  o += fmt::format("  {:<34} {:>14} {:>14}\n", "heap bytes after load", r["ours_load_heap_bytes"].get<std::int64_t>(),
+                   r["opencv_load_heap_bytes"].get<std::int64_t>());
+  o += fmt::format("  {:<34} {:>14} {:>14}\n", "  of which the model's tables", r["ours_model_memory_bytes"].get<std::size_t>(), "-");
+  o += fmt::format("\n  training-time ratio OpenCV / ours (one core): {:.1f}x in CPU time; wall {:.1f}x ({:.1f}x with the feature matrix)\n",
+                   r["train_cpu_time_ratio_opencv_over_ours_one_core"].get<double>(),
+                   r["train_time_ratio_opencv_over_ours_one_core"].get<double>(),
+                   r["train_time_ratio_opencv_with_matrix_over_ours_one_core"].get<double>());
+  o += fmt::format("  inference ({}): {:.3g} pixel-tree evaluations per CPU second on one core (scalar pool: {:.3g})\n",
+                   r["ours_inference_walk"].get<std::string>(),
+                   r["ours_pixel_tree_evaluations_per_cpu_second_one_core"].get<double>(),
+                   r["ours_pixel_tree_evaluations_per_cpu_second_one_core_scalar_pool"].get<double>());
+  o += fmt::format("  1,000 points through {} trees (depth reached {}): median {:.3f} ms, best {:.3f} ms on one core\n",
+                   r["latency_forest"]["trees"].get<int>(), r["latency_forest"]["depth_reached"].get<int>(),
+                   r["latency_median_ms_one_core"].get<double>(), r["latency_best_ms_one_core"].get<double>());
+  o += fmt::format("  the same points with the scalar pool of walks: median {:.3f} ms, best {:.3f} ms; one pixel at a time: median {:.3f} ms\n",
+                   r["latency_scalar_pool_median_ms_one_core"].get<double>(), r["latency_scalar_pool_best_ms_one_core"].get<double>(),
+                   r["latency_pixel_by_pixel_median_ms_one_core"].get<double>());
+  o += fmt::format("  load average (1 min) at the end: {:.2f}\n", r["load_average_1min_at_end"].get<double>());
+  return o;
+}
+
+}  // namespace hf::train

@@ -13,8 +13,8 @@ HandRenderer::HandRenderer(std::shared_ptr<const HandKinematics> kinematics)
     : kinematics_(std::move(kinematics)),
       scene_(kinematics_->rig().mesh.vertex_count(), kinematics_->rig().mesh.triangles) {
   // The first commit builds the BVH on the rest (open, flat) hand; every later pose refits it.
-  // Measured (hf-label bench, synthetic poses): building on a grasp instead costs 4 % in rays/s,
-  // on a fist 28 %: the open hand's tree keeps fingers apart, which refitting preserves.
+  // Building on a grasp or a fist instead costs rays/s (hf-label bench, synthetic poses): the open
+  // hand's tree keeps fingers apart, which refitting preserves.
   set_pose(kinematics_->rest_pose());
 }
 
@@ -102,11 +102,10 @@ void HandRenderer::mark_occupied_blocks(const Camera& c, const PixelBox& box, st
   // A pixel's ray can only hit a triangle whose projection holds the pixel centre (integer
   // coordinates), up to float rounding in the projection and in Embree's test (~1e-4 px; the margin
   // is kCoverageMarginPx). Per triangle: the pixel centres inside its margin-grown bounding box and
-  // the 4x4 blocks they fall in; rays are cast only in marked blocks. Measured on synthetic ICVL
-  // frames (hf-label bench probe, callgrind): growing the box by a whole pixel instead, as before,
-  // cast 839 packets a frame (157 of them without a hit), this 760 (75); testing each block against
-  // the triangle's edges as well left 688 (3), but cost three times the instructions it saved in
-  // Embree, where a packet that misses everything is cheap.
+  // the 4x4 blocks they fall in; rays are cast only in marked blocks. Growing the box by a whole
+  // pixel casts more packets that hit nothing; testing each block against the triangle's edges as
+  // well casts fewer but costs more instructions than it saves in Embree, where a packet that misses
+  // everything is cheap (README.md, Performance: the callgrind comparison).
   occ.assign(static_cast<std::size_t>(rows) * cols, 0);
   const Eigen::Matrix3Xi& tri = rig().mesh.triangles;
   const float* uv = uv_.data();
@@ -147,7 +146,7 @@ int fill_block_packet(const Camera& c, const PixelBox& box, int u0, int v0, floa
 namespace {
 // render()'s ray list holds pixels as (v << 16) | u rather than v * width + u: recovering u and v
 // from the latter took an integer division per lane when filling a packet and another per hit when
-// writing it (2 of ~20 % of a render's instructions outside Embree); -1 is an inactive lane.
+// writing it; -1 is an inactive lane.
 constexpr int kPackShift = 16;
 std::int32_t pack_pixel(int u, int v) { return (v << kPackShift) | u; }
 int packed_u(std::int32_t e) { return e & ((1 << kPackShift) - 1); }

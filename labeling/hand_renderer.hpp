@@ -37,9 +37,9 @@ struct RenderSettings {
   bool restrict_to_hand_box = true;  // false casts every pixel (the baseline the benchmark compares with)
   int box_margin_px = 1;
   // false: one packet per 4x4 block any triangle's bounding box touches; true: additionally test
-  // each pixel centre against the projected triangles and cast only covered pixels (27 % fewer
-  // rays on synthetic frames, but the test costs more than the rays it saves on this 2,842-triangle
-  // mesh: hf-label bench, packet16_hand_* figures), so the default is the block culling.
+  // each pixel centre against the projected triangles and cast only covered pixels (fewer rays,
+  // but on this mesh the test costs more than the rays it saves: hf-label bench, packet16_hand_*
+  // figures), so the default is the block culling.
   bool pixel_coverage = false;
   // With pixel_coverage: true packs the covered pixels 16 to a packet (fewer, wider packets, slower
   // in Embree than compact ones); false keeps one 4x4 packet per block, uncovered lanes inactive.
@@ -78,7 +78,7 @@ class HandRenderer {
 
   RenderedFrame render(const Camera& camera, const RenderSettings& settings = {}) const;
   // Takes `frame`'s normals back for the next render() with normals: it then clears only the old
-  // frame's normals_box instead of allocating and zeroing 3 floats per pixel (0.03-0.06 ms a frame).
+  // frame's normals_box instead of allocating and zeroing 3 floats per pixel.
   // The next frame's normals are the same as without recycling.
   void recycle_normals(RenderedFrame& frame) const;
   // Which 4x4 pixel blocks of `box` (row-major) any triangle's projection touches.

@@ -2,10 +2,8 @@
 // The depth of the visible surface at a fingertip's pixel: the median of the usable depths within
 // `radius_px` of (u, v). One function for the estimator (blob pixels of the cloud) and for the
 // evaluation's ceiling (valid pixels of the frame), so that the ceiling reads depth exactly as the
-// estimator does. The median, not the nearest or a front-cluster mean: on P1/P3, reading the
-// annotated pixel with the median of 2 px puts 76.9 % of the visible tips within 15 mm, the 25th
-// percentile 73.2 %, the minimum 65.4 %, the median of the depths within 10 mm of the minimum
-// 74.4 % (see models/fingertip/README.md).
+// estimator does. The median, not the nearest or a front-cluster mean: on P1/P3 it put the most
+// annotated tips within 15 mm of the rules compared (the figures are in models/fingertip/README.md).
 #include <algorithm>
 #include <array>
 #include <cstddef>

@@ -4,9 +4,9 @@
 // Algorithm R) from a stream seeded by (seed, frame index) — so the choice does not depend on
 // the thread that loads the frame. With `class_stratified` the frame's budget is shared out among
 // the classes present (water-filling: a class with fewer pixels than its equal share gives the rest
-// to the others) and each class has its own reservoir: uniform sampling spends ~40 % of the samples
-// on the forearm and ~1.5 % on each finger segment, so the small distal parts run out of samples
-// (min_samples_to_split) long before their nodes are pure (train/docs/accuracy.md).
+// to the others) and each class has its own reservoir: uniform sampling spends most samples on the
+// forearm and few on each finger segment, so the small distal parts run out of samples
+// (min_samples_to_split) long before their nodes are pure (figures in train/docs/accuracy.md).
 #include "datasets/core/progress.hpp"
 #include "datasets/frame.hpp"
 #include "datasets/hand_parts.hpp"

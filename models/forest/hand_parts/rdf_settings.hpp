@@ -19,8 +19,8 @@
 //
 // The paper's 60 px·m is a 114 mm radius on the 640x480 Kinect it used (f = 525 px) but 250 mm on
 // ICVL's 320x240 camera (f = 241 px), wider than the hand; 27.5 px·m is the same metric radius on
-// ICVL. On 300 demo frames (train/configs/synth_demo.toml) radius 27.5 and unary features took
-// held-out pixel accuracy from 71 % to 77 % at depth 16 (see hf-train in README.md).
+// ICVL. Radius 27.5 with unary features gave the better held-out accuracy on the demo frames
+// (train/configs/synth_demo.toml; the figures are in train/docs/accuracy.md and README.md).
 //   feature.background_depth_mm 10000     —      depth read by off-image / invalid / background probes
 //   pixels.pixels_per_image     500    10000     reservoir-sampled training pixels per frame
 //   pixels.include_background  false      —      also learn label 17 (background) as a class

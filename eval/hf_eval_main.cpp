@@ -35,7 +35,8 @@ std::vector<std::string> split_commas(const std::string& s) {
 int main(int argc, char** argv) {
   CLI::App app{"hf-eval: per-joint 3D error, success curves (max / mean / per-joint), per-frame and per-sequence "
                "figures and fingertip accuracy for one or more methods; writes summary.json, CSV, PNG/SVG plots and "
-               "an HTML report"};
+               "an HTML report. Subcommands: report, bench, and the AR-glasses estimator's CVAR evaluation "
+               "(fingertips, tip-stats)"};
   app.require_subcommand(0, 1);
   std::string config_path, dataset, split, out, frames, joints, json_path;
   std::vector<std::string> gt, preds, pred_sets, visibility;

@@ -14,7 +14,8 @@
 #include <optional>
 
 int main(int argc, char** argv) {
-  CLI::App app{"hf-train: grow a model from dataset packs (hf-label synth, hf-data convert)"};
+  CLI::App app{"hf-train: grow a model, one subcommand per model family (rdf from dataset packs of hf-label synth or "
+               "hf-data convert; svm from CVAR folders and synthetic scenes); bench compares our forest with RTrees"};
   app.require_subcommand(1);
 
   CLI::App* rdf = app.add_subcommand("rdf", "the per-pixel hand-part random decision forest (Keskin et al. 2012)");

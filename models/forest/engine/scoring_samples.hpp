@@ -1,0 +1,75 @@
+#pragma once
+// Step 1 of the trainer's level, second half (tree_trainer.hpp): the samples each splitting node
+// scores its candidates on. All of them, or at a node with more than `max_scoring_samples` that
+// many, drawn without replacement from the node's own stream (Knuth's selection sampling,
+// Algorithm S, which keeps them in sample order, i.e. grouped by image). Shotton et al. (CVPR 2011,
+// Sec. 3) and Criminisi et al. (2012, Sec. 2.3) score splits on such a subset and then partition
+// all samples by the winner; the gain is taken on the subset's own statistics.
+#include "datasets/core/random_stream.hpp"
+#include "models/forest/engine/open_node.hpp"
+#include "models/forest/engine/training_context.hpp"
+#include "models/forest/engine/tree_trainer_settings.hpp"
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace hf::forest::detail {
+
+// Per splitting node: where its scoring samples are, how many, and their statistics. Points into
+// the trainer's sample index array or into `subsample`, so it is not copied.
+template <typename Stats>
+struct ScoringSamples {
+  std::vector<const std::uint32_t*> first;
+  std::vector<std::uint32_t> count;
+  std::vector<std::uint32_t> subsample;  // the drawn subsets, node after node
+  std::vector<Stats> statistics;
+
+  ScoringSamples() = default;
+  ScoringSamples(ScoringSamples&&) = default;
+  ScoringSamples(const ScoringSamples&) = delete;
+  ScoringSamples& operator=(const ScoringSamples&) = delete;
+};
+
+template <TrainingContext C>
+ScoringSamples<typename C::Statistics> draw_scoring_samples(const C& ctx,
+                                                            const std::vector<OpenNode<typename C::Statistics>>& frontier,
+                                                            const std::vector<int>& splitting,
+                                                            const std::vector<std::uint32_t>& samples,
+                                                            const TreeTrainerSettings& settings, std::uint64_t tree_index) {
+  const std::uint32_t M = settings.max_scoring_samples;
+  ScoringSamples<typename C::Statistics> out;
+  out.first.resize(splitting.size());
+  out.count.resize(splitting.size());
+  std::vector<std::size_t> subsample_at(splitting.size(), 0);
+  std::size_t subsample_total = 0;
+  for (std::size_t si = 0; si < splitting.size(); ++si) {
+    const std::uint32_t count = frontier[splitting[si]].size();
+    out.count[si] = (M > 0 && count > M) ? M : count;
+    subsample_at[si] = subsample_total;
+    if (out.count[si] < count) subsample_total += out.count[si];
+  }
+  out.subsample.resize(subsample_total);
+  out.statistics.resize(splitting.size());
+#pragma omp parallel for schedule(dynamic) if (subsample_total >= kParallelWork)
+  for (int si = 0; si < static_cast<int>(splitting.size()); ++si) {
+    const auto& n = frontier[splitting[si]];
+    const std::uint32_t count = n.size(), m = out.count[si];
+    if (m == count) {
+      out.first[si] = samples.data() + n.begin;
+      out.statistics[si] = n.stats;
+      continue;
+    }
+    RandomStream rng = RandomStream::derive(settings.seed, tree_index, StreamPurpose::kNodeSubsample, n.id);
+    std::uint32_t* dst = out.subsample.data() + subsample_at[si];
+    std::uint32_t taken = 0;
+    for (std::uint32_t i = 0; i < count && taken < m; ++i)
+      if (rng.below(count - i) < m - taken) dst[taken++] = samples[n.begin + i];
+    out.first[si] = dst;
+    out.statistics[si] = ctx.empty_statistics();
+    for (std::uint32_t i = 0; i < m; ++i) ctx.accumulate(out.statistics[si], dst[i]);
+  }
+  return out;
+}
+
+}  // namespace hf::forest::detail

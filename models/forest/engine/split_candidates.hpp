@@ -1,0 +1,61 @@
+#pragma once
+// Step 1 of the trainer's level (tree_trainer.hpp): which open nodes try to split, and the
+// candidate split tests each of them draws from its own random stream (seed, tree, node id):
+// `candidate_features` features, and per feature up to `candidate_thresholds` thresholds taken
+// from the responses of randomly chosen node samples (Shotton et al. 2011; Criminisi et al. 2012).
+#include "datasets/core/random_stream.hpp"
+#include "models/forest/engine/open_node.hpp"
+#include "models/forest/engine/termination_rule.hpp"
+#include "models/forest/engine/training_context.hpp"
+#include "models/forest/engine/tree_trainer_settings.hpp"
+
+#include <algorithm>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace hf::forest::detail {
+
+template <typename Feature>
+struct Candidate {
+  Feature feature;
+  std::vector<float> thresholds;  // ascending, unique
+};
+
+// Indices into `frontier` of the nodes that the TerminationRule lets try a split and that are not
+// pure (a node of impurity 0 cannot gain); the others become leaves.
+template <TrainingContext C>
+std::vector<int> splitting_nodes(const C& ctx, const std::vector<OpenNode<typename C::Statistics>>& frontier, int depth,
+                                 const TerminationRule& stop) {
+  std::vector<int> splitting;
+  for (int i = 0; i < static_cast<int>(frontier.size()); ++i)
+    if (!stop.stop_before_split(depth, frontier[i].size()) && ctx.impurity(frontier[i].stats) > 0) splitting.push_back(i);
+  return splitting;
+}
+
+// Per splitting node, its candidates (parallel over nodes; each node reads only its own stream).
+template <TrainingContext C>
+std::vector<std::vector<Candidate<typename C::Feature>>> draw_candidates(
+    const C& ctx, const std::vector<OpenNode<typename C::Statistics>>& frontier, const std::vector<int>& splitting,
+    const std::vector<std::uint32_t>& samples, const TreeTrainerSettings& settings, std::uint64_t tree_index) {
+  const int K = settings.features_per_node(), T = settings.thresholds_per_feature();
+  std::vector<std::vector<Candidate<typename C::Feature>>> candidates(splitting.size());
+#pragma omp parallel for schedule(dynamic) if (splitting.size() * static_cast<std::size_t>(K * T) >= kParallelWork)
+  for (int si = 0; si < static_cast<int>(splitting.size()); ++si) {
+    const auto& n = frontier[splitting[si]];
+    RandomStream rng = RandomStream::derive(settings.seed, tree_index, StreamPurpose::kNodeCandidates, n.id);
+    const std::uint32_t count = n.size();
+    auto& cands = candidates[si];
+    cands.resize(K);
+    for (auto& c : cands) {
+      c.feature = ctx.draw_feature(rng);
+      c.thresholds.resize(T);
+      for (float& t : c.thresholds) t = ctx.response(c.feature, samples[n.begin + rng.below(count)]);
+      std::sort(c.thresholds.begin(), c.thresholds.end());
+      c.thresholds.erase(std::unique(c.thresholds.begin(), c.thresholds.end()), c.thresholds.end());
+    }
+  }
+  return candidates;
+}
+
+}  // namespace hf::forest::detail

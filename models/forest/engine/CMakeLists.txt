@@ -1,6 +1,7 @@
 # models/forest/engine/: the problem-independent forest engine: the training-context, statistics and
-# termination concepts, the level-wise trainer, threshold bins, the node table, leaf tables and the
-# information gain of class histograms. It knows nothing of depth images or hands.
+# termination concepts, the level-wise trainer, threshold bins, the node table, leaf tables, class
+# histograms with their information gain, and regression statistics with their covariance-trace gain
+# and mean/spread leaves. It knows nothing of depth images or hands.
 add_library(hf_forest_engine
   information_gain.cpp
   threshold_bins.cpp

@@ -25,7 +25,7 @@ struct BestSplit {
 };
 
 // Per pair of the batch, the left statistics grow bin by bin (prefix merges); the right ones are
-// the parent minus left when the statistics can subtract exactly (integer counts), else suffix
+// the parent minus left when the statistics subtract exactly (ExactlySubtractable), else suffix
 // merges. The best gain wins: ties go to the lowest threshold within a candidate and to the lowest
 // candidate within a node, so `best` (per splitting node) does not depend on the job split.
 template <TrainingContext C>
@@ -37,7 +37,7 @@ void sweep_thresholds(const C& ctx, const CandidateBatch& batch,
                       std::vector<BestSplit>& best) {
   using Stats = typename C::Statistics;
   const int K = settings.features_per_node(), T = settings.thresholds_per_feature();
-  constexpr bool kSubtract = requires(Stats a, const Stats& o) { a.subtract(o); };
+  constexpr bool kSubtract = ExactlySubtractable<Stats>;
   const std::size_t pairs = (batch.node_end - batch.node_begin) * static_cast<std::size_t>(K);
   std::vector<BestSplit> pair_best(pairs);
 #pragma omp parallel if (pairs * static_cast<std::size_t>(T) >= kParallelWork / 16)

@@ -7,11 +7,14 @@
 //               random per node, stored per split node in the model file.
 //   response    the scalar a feature gives on a training sample; samples go left when
 //               response < threshold.
-//   Statistics  the aggregator of a set of samples (a class histogram, offset sums, ...). It must
-//               support add(sample) and merge(other), and merging must not depend on the order in
-//               which whole chunks are merged beyond the fixed order the engine uses.
+//   Statistics  the aggregator of a set of samples: a class histogram (class_histogram.hpp) or the
+//               sums of D-dimensional targets (regression_statistics.hpp). The context adds a
+//               sample to it (accumulate); the engine default-constructs, copies, clears and merges
+//               them, always in an order fixed by the samples and bins (never by the threads), so
+//               floating-point statistics give the same tree on any thread count too.
 //   gain        the split objective: the score of splitting `parent` into `left` and `right`
-//               (information gain for classification, trace-of-covariance gain for regression).
+//               (information gain for classification, information_gain.hpp; the reduction of the
+//               trace of the covariance for regression, covariance_trace_gain.hpp).
 //   impurity    the objective's measure of a single set (entropy, covariance trace); recorded per
 //               depth as a training metric.
 //
@@ -27,11 +30,17 @@
 namespace hf::forest {
 
 template <typename S>
-concept Statistics = std::copyable<S> && requires(S s, const S& o) {
+concept Statistics = std::semiregular<S> && requires(S s, const S& o) {
   { s.merge(o) };
   { s.clear() };
   { o.sample_count() } -> std::convertible_to<std::uint64_t>;
 };
+
+// Optional: statistics that remove a contained subset exactly (integer counts) offer subtract(); the
+// trainer's threshold sweep then takes right = parent - left instead of suffix merges. Statistics
+// whose subtraction rounds (floating-point sums) must not offer it.
+template <typename S>
+concept ExactlySubtractable = Statistics<S> && requires(S s, const S& o) { s.subtract(o); };
 
 template <typename C>
 concept TrainingContext = requires(const C& c, RandomStream& rng, const typename C::Feature& f,

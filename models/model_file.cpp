@@ -17,11 +17,24 @@ void write_model_header(H5::H5Object& root, const ModelFileHeader& header) {
   h5::write_attribute(root, "training_data", header.training_data.dump());
 }
 
+namespace {
+void check_magic(const H5::H5Object& root, const std::string& where) {
+  if (!h5::has_attribute(root, "magic") || h5::read_string_attribute(root, "magic", where) != kModelMagic)
+    throw Error(fmt::format("{}: not a handforge model file (attribute 'magic' is not '{}')", where, kModelMagic));
+}
+}  // namespace
+
+std::string read_model_kind(const std::filesystem::path& path) {
+  const H5::H5File file = h5::open_read(path);
+  const H5::Group root = file.openGroup("/");
+  check_magic(root, path.string());
+  return h5::read_string_attribute(root, "kind", path.string());
+}
+
 ModelFileHeader read_model_header(const H5::H5Object& root, const std::filesystem::path& path,
                                   const std::string& expected_kind, const std::vector<int>& supported_versions) {
   const std::string where = path.string();
-  if (!h5::has_attribute(root, "magic") || h5::read_string_attribute(root, "magic", where) != kModelMagic)
-    throw Error(fmt::format("{}: not a handforge model file (attribute 'magic' is not '{}')", where, kModelMagic));
+  check_magic(root, where);
   ModelFileHeader h;
   h.kind = h5::read_string_attribute(root, "kind", where);
   if (h.kind != expected_kind)

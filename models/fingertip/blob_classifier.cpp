@@ -11,7 +11,6 @@
 namespace hf::fingertip {
 
 namespace {
-constexpr const char* kKind = "fingertip-blob-svr";
 constexpr int kFormatVersion = 1;
 }  // namespace
 
@@ -66,7 +65,7 @@ void BlobClassifier::save(const std::filesystem::path& path) const {
   const std::string text = fs.releaseAndGetString();
   h5::AtomicFile out(path);
   H5::Group root = out.file().openGroup("/");
-  write_model_header(root, ModelFileHeader{kKind, kFormatVersion, provenance_,
+  write_model_header(root, ModelFileHeader{kBlobClassifierKind, kFormatVersion, provenance_,
                                            {{"hand_blobs", hand_samples_}, {"non_hand_blobs", non_hand_samples_},
                                             {"sources", provenance_.config.value("training_sources", nlohmann::json::array())}}});
   h5::write_attribute(root, "ray_count", static_cast<std::int64_t>(ray_count_));
@@ -82,7 +81,7 @@ BlobClassifier BlobClassifier::load(const std::filesystem::path& path) {
   H5::H5File f = h5::open_read(path);
   H5::Group root = f.openGroup("/");
   const std::string where = path.string();
-  const ModelFileHeader header = read_model_header(root, path, kKind, {kFormatVersion});
+  const ModelFileHeader header = read_model_header(root, path, kBlobClassifierKind, {kFormatVersion});
   BlobClassifier c;
   c.ray_count_ = static_cast<int>(h5::read_int_attribute(root, "ray_count", where));
   c.ray_step_deg_ = h5::read_double_attribute(root, "ray_step_deg", where);

@@ -16,6 +16,8 @@
 
 namespace hf::fingertip {
 
+inline constexpr const char* kBlobClassifierKind = "fingertip-blob-svr";
+
 struct SvrParameters {
   double c = 4.0;          // soft-margin cost
   double gamma = 0.5;      // RBF width (features in decimetres)

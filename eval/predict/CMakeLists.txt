@@ -1,9 +1,18 @@
 # eval/predict/: the prediction stage between training and evaluation: one Predictor per model
 # family, chosen by the model file's kind, run over any dataset by hf-predict into the HDF5
 # predictions hf-eval scores. `hf-predict bench` (bench/) is compiled into the executable only.
-add_library(hf_predict rdf_prediction_run.cpp fingertip_prediction_run.cpp)
+# An OBJECT library: each family's *_predictor.cpp registers itself from a static initialiser that
+# nothing refers to, which a static archive would let the linker drop (predictor_registry.hpp).
+add_library(hf_predict OBJECT
+  rdf_prediction_run.cpp
+  fingertip_prediction_run.cpp
+  predictor_registry.cpp
+  prediction_input.cpp
+  prediction_summary.cpp
+  prediction_run.cpp)
 handforge_target_options(hf_predict)
-target_link_libraries(hf_predict PUBLIC hf_forest hf_fingertip hf_eval hf_loaders hf_datasets)
+target_link_libraries(hf_predict PUBLIC hf_forest hf_fingertip hf_model_file hf_eval hf_loaders hf_datasets
+  PRIVATE CLI11::CLI11)
 
 handforge_executable(hf-predict hf_predict_main.cpp bench/fingertip_speed_bench.cpp)
 target_link_libraries(hf-predict PRIVATE hf_predict hf_fingertip_scenes CLI11::CLI11)

@@ -4,12 +4,12 @@
 # An OBJECT library: each family's *_predictor.cpp registers itself from a static initialiser that
 # nothing refers to, which a static archive would let the linker drop (predictor_registry.hpp).
 add_library(hf_predict OBJECT
-  rdf_prediction_run.cpp
-  fingertip_prediction_run.cpp
   predictor_registry.cpp
   prediction_input.cpp
   prediction_summary.cpp
-  prediction_run.cpp)
+  prediction_run.cpp
+  hand_part_forest_predictor.cpp
+  fingertip_predictor.cpp)
 handforge_target_options(hf_predict)
 target_link_libraries(hf_predict PUBLIC hf_forest hf_fingertip hf_model_file hf_eval hf_loaders hf_datasets
   PRIVATE CLI11::CLI11)

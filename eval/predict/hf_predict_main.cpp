@@ -1,54 +1,82 @@
-// hf-predict: run a trained model over a dataset and write the predictions hf-eval reads.
-//   --method rdf (default): the per-pixel hand-part forest over dataset packs: per-pixel labels,
-//     per-part mean-shift joints, HDF5 predictions and community-format text.
-//   --method fingertips: the AR-glasses hand model estimator over any dataset (CVAR by default).
+// hf-predict: run a model over a dataset and write the predictions hf-eval reads.
+//   --model FILE: the model file's kind picks the predictor (predictor_registry.hpp): a hand-part
+//     forest (hf-train rdf) labels pixels and proposes joints by per-part mean shift; a blob
+//     classifier (hf-train svm) runs the AR-glasses estimator with it.
+//   --method NAME: a family that runs without a model file (fingertips: the AR-glasses estimator).
+//   --data PACK... or --root DIR [--dataset NAME]: the frames (prediction_input.hpp).
 //   bench: single-thread frames per second of the AR-glasses estimator in the paper's three
 //     configurations (Table 2).
 #include "datasets/core/atomic_write.hpp"
 
 #include "datasets/core/error.hpp"
 #include "eval/predict/bench/fingertip_speed_bench.hpp"
-#include "eval/predict/fingertip_prediction_run.hpp"
-#include "eval/predict/rdf_prediction_run.hpp"
+#include "eval/predict/prediction_run.hpp"
+#include "eval/predict/predictor_registry.hpp"
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <optional>
 
+namespace {
+
+// One family's factory and the option group its flags went into.
+struct FamilyFlags {
+  const hf::eval::PredictorFamily* family;
+  std::unique_ptr<hf::eval::PredictorFactory> factory;
+  CLI::App* group;
+};
+
+// The chosen family's factory. Flags of another family would be silently ignored: refuses them.
+const hf::eval::PredictorFactory& factory_of(const std::vector<FamilyFlags>& all, const hf::eval::PredictorFamily& chosen) {
+  const hf::eval::PredictorFactory* factory = nullptr;
+  for (const FamilyFlags& f : all) {
+    if (f.family == &chosen) {
+      factory = f.factory.get();
+      continue;
+    }
+    for (const CLI::Option* o : f.group->get_options())
+      if (o->count() > 0)
+        throw hf::Error(fmt::format("{} is a flag of the {}; this run is the {}", o->get_name(), f.family->title, chosen.title));
+  }
+  return *factory;
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
-  CLI::App app{"hf-predict: run a trained model (--method rdf: hand-part forest over packs; --method fingertips: the "
-               "AR-glasses fingertip estimator over a dataset) and write HDF5 predictions for hf-eval"};
-  std::string method = "rdf";
-  hf::eval::RdfPredictionJob job;
-  hf::eval::FingertipPredictionJob tips;
-  std::string json_path, out, text_out;
+  // Order: every family adds its flags, the command line is parsed, the model file's kind (or
+  // --method) picks the family, its predictor is made, the frames are opened, the driver runs.
+  CLI::App app{"hf-predict: run a model over a dataset (--model FILE: the file's kind picks the predictor; --method "
+               "fingertips: the AR-glasses estimator without a model file) and write HDF5 predictions for hf-eval"};
+  std::filesystem::path model, json_path;
+  std::string method;
+  std::vector<std::filesystem::path> packs;
+  std::string dataset = "cvar";
+  std::filesystem::path root;
   std::vector<std::string> folders;
-  std::optional<double> radius, filter_radius, filter_gate;
-  app.add_option("--method", method, "rdf (default) or fingertips")->check(CLI::IsMember({"rdf", "fingertips"}));
+  hf::eval::PredictionOutputs outputs;
   app.require_subcommand(0, 1);
-  app.add_option("--out", out, "HDF5 predictions for hf-eval (joints in the data's joint layout)");
-  app.add_option("--text", text_out, "also write the joints as community-format text (J x u v d per line)");
+  app.add_option("--model", model, "model file from hf-train; its kind picks the predictor")->check(CLI::ExistingFile);
+  app.add_option("--method", method, "run a family without a model file: fingertips (the AR-glasses estimator)")
+      ->check(CLI::IsMember(hf::eval::untrained_methods()));
+  app.add_option("--data", packs, "dataset pack(s) to predict, read in order (repeatable)")->check(CLI::ExistingFile);
+  CLI::Option* dataset_option = app.add_option("--dataset", dataset, "with --root: the dataset's loader (default cvar)")
+                                    ->check(CLI::IsMember(hf::dataset_names()));
+  app.add_option("--root", root, "dataset root read by its loader (or the pack file with --dataset pack)")->check(CLI::ExistingPath);
+  app.add_option("--folders", folders, "with --root: sequences/folders to read (e.g. P1 P3; default all)");
+  app.add_option("--out", outputs.predictions, "HDF5 predictions for hf-eval (joints in the data's joint layout)");
+  app.add_option("--text", outputs.text, "also write the joints as community-format text (J x u v d per line)");
+  app.add_option("--labels", outputs.labels,
+                 "families that label pixels: also write the labels as a dataset pack (depth, predicted parts, joints)");
   app.add_option("--json", json_path, "also write the figures as JSON to this file");
-  // rdf
-  app.add_option("--model", job.model, "rdf: model file from hf-train rdf");
-  app.add_option("--data", job.data, "rdf: dataset pack(s) to label (repeatable)");
-  app.add_option("--labels", job.labels_out, "rdf: also write the per-pixel labels as a dataset pack (depth, predicted parts, joints)");
-  app.add_option("--max-pixels", job.labelling.max_pixels, "rdf: classify a random subset of this many hand pixels per frame (0 = all)");
-  app.add_option("--seed", job.labelling.seed, "rdf: seed of the pixel subset");
-  app.add_option("--segment-radius-mm", radius, "rdf: hand = valid pixels within this radius of the joints' centre (default: the model's)");
-  app.add_option("--filter-radius-mm", filter_radius,
-                 "rdf: radius of the depth-gated posterior filter before the argmax, 0 = off (default: the model's)");
-  app.add_option("--filter-depth-gate-mm", filter_gate, "rdf: the filter's depth gate (default: the model's)");
-  app.add_option("--bandwidth-mm", job.mean_shift.bandwidth_mm, "rdf: mean-shift kernel bandwidth (default 20)");
-  app.add_option("--min-probability", job.mean_shift.min_probability, "rdf: points below this part probability are left out (default 0.2)");
-  // fingertips
-  app.add_option("--dataset", tips.dataset, "fingertips: dataset name (cvar, icvl, nyu, dexter1, mshd, pack; default cvar)");
-  app.add_option("--root", tips.root, "fingertips: dataset root (or the pack file)");
-  app.add_option("--folders", folders, "fingertips: sequences/folders to read (e.g. P1 P3; default all)");
-  app.add_option("--settings", tips.settings_toml, "fingertips: estimator settings TOML (default: the built-in defaults)");
-  app.add_option("--svm-model", tips.classifier_model, "fingertips: blob classifier from hf-train svm (default: none)");
-  app.add_option("--keypoints", tips.keypoints_out, "fingertips: also write every frame's 8-keypoint hand model as JSON");
-  app.add_flag("!--no-tracking", tips.tracked, "fingertips: do not hold occluded tips at their last position");
+
+  std::vector<FamilyFlags> families;
+  for (const hf::eval::PredictorFamily& family : hf::eval::predictor_families()) {
+    families.push_back({&family, family.make_factory(), app.add_option_group(family.title)});
+    families.back().factory->add_flags(*families.back().group);
+  }
+
   CLI::App* bench = app.add_subcommand("bench", "single-thread frames per second of the AR-glasses estimator in the paper's three configurations");
   std::string bench_settings, bench_model, bench_json;
   std::size_t bench_frames = 100;
@@ -74,30 +102,23 @@ int main(int argc, char** argv) {
       if (!bench_json.empty()) hf::write_file_atomically(bench_json, j.dump(2) + "\n");
       return 0;
     }
-    if (out.empty()) throw hf::Error("--out is required");
-    if (method == "fingertips") {
-      if (tips.root.empty()) throw hf::Error("--method fingertips needs --root");
-      tips.options.sequences = folders;
-      tips.out = out;
-      tips.text_out = text_out;
-      const hf::eval::FingertipPredictionSummary s = hf::eval::run_fingertip_prediction(tips);
-      fmt::print("{}", s.table());
-      fmt::print("wrote {}\n", out);
-      if (!json_path.empty()) hf::write_file_atomically(json_path, s.to_json().dump(2) + "\n");
-      return 0;
-    }
-    if (job.model.empty() || job.data.empty()) throw hf::Error("--method rdf needs --model and --data");
-    job.out = out;
-    job.text_out = text_out;
-    if (radius) job.segment_like_training = false, job.labelling.segmentation.radius_mm = *radius;
-    if (filter_radius && (*filter_radius < 0 || *filter_radius > 200)) throw hf::Error("--filter-radius-mm must be in [0, 200]");
-    if (filter_gate && *filter_gate <= 0) throw hf::Error("--filter-depth-gate-mm must be > 0");
-    job.filter_radius_mm = filter_radius, job.filter_depth_gate_mm = filter_gate;
-    if (job.mean_shift.bandwidth_mm <= 0) throw hf::Error("--bandwidth-mm must be > 0");
-    if (job.labelling.max_pixels < 0) throw hf::Error("--max-pixels must be >= 0");
-    const hf::eval::RdfPredictionSummary s = hf::eval::run_rdf_prediction(job);
+    if (outputs.predictions.empty()) throw hf::Error("--out is required");
+    if (model.empty() == method.empty())
+      throw hf::Error(fmt::format("give either --model FILE (a trained model) or --method NAME (runs untrained; known: {})",
+                                  fmt::join(hf::eval::untrained_methods(), ", ")));
+    if (packs.empty() == root.empty()) throw hf::Error("give the frames as --data PACK... or as --root DIR [--dataset NAME]");
+    if (!packs.empty() && (dataset_option->count() > 0 || !folders.empty()))
+      throw hf::Error("--dataset and --folders go with --root, not with --data");
+    const hf::eval::PredictorFamily& family =
+        model.empty() ? hf::eval::predictor_family_for_method(method) : hf::eval::predictor_family_for_model(model);
+    const std::unique_ptr<hf::eval::Predictor> predictor = factory_of(families, family).create(model);
+    hf::DatasetOptions options;
+    options.sequences = folders;
+    const hf::eval::PredictionInput input =
+        packs.empty() ? hf::eval::open_dataset_input(dataset, root, options) : hf::eval::open_pack_input(packs);
+    const hf::eval::PredictionSummary s = hf::eval::run_prediction(*predictor, input, outputs);
     fmt::print("{}", s.table());
-    fmt::print("wrote {}\n", out);
+    fmt::print("wrote {}\n", outputs.predictions.string());
     if (!json_path.empty()) hf::write_file_atomically(json_path, s.to_json().dump(2) + "\n");
     return 0;
   } catch (const std::exception& e) {

@@ -1,0 +1,105 @@
+// The per-pixel hand-part forest as a Predictor (model kind "hand-part-rdf", from hf-train rdf):
+// label every hand pixel of a frame (or a random subset), through the model's depth-gated posterior
+// filter when it has one, and turn the labels into joints by per-part mean shift and the model's
+// part-to-joint regressor. Stateless: frames run in parallel.
+#include "eval/predict/predictor_registry.hpp"
+
+#include "datasets/benchmark_layouts.hpp"
+#include "datasets/core/error.hpp"
+#include "models/forest/hand_parts/frame_labelling.hpp"
+#include "models/forest/hand_parts/hand_part_forest_file.hpp"
+#include "models/forest/hand_parts/part_mean_shift.hpp"
+
+#include <CLI/CLI.hpp>
+#include <optional>
+
+namespace hf::eval {
+
+namespace {
+
+class HandPartForestPredictor final : public Predictor {
+ public:
+  HandPartForestPredictor(std::filesystem::path model_path, forest::HandPartForest model, forest::LabellingSettings labelling,
+                          forest::MeanShiftSettings mean_shift)
+      : model_path_(std::move(model_path)), model_(std::move(model)), labelling_(labelling), mean_shift_(mean_shift) {}
+
+  std::string method() const override { return forest::kHandPartForestKind; }
+  nlohmann::json config() const override {
+    return {{"model", model_path_.string()},
+            {"segment_radius_mm", labelling_.segmentation.radius_mm},
+            {"max_pixels", labelling_.max_pixels},
+            {"posterior_filter", {{"radius_mm", labelling_.filter.radius_mm}, {"depth_gate_mm", labelling_.filter.depth_gate_mm}}},
+            {"mean_shift",
+             {{"bandwidth_mm", mean_shift_.bandwidth_mm},
+              {"min_probability", mean_shift_.min_probability},
+              {"seeds", mean_shift_.seeds},
+              {"max_iterations", mean_shift_.max_iterations}}},
+            {"model_provenance", model_.provenance.to_json()}};
+  }
+  std::uint64_t seed() const override { return labelling_.seed; }
+  const JointLayout& joint_layout(const JointLayout&) const override { return canonical_layout(); }
+  bool fingertips_unordered() const override { return false; }
+  int part_class_count() const override { return model_.class_count(); }
+  bool stateful() const override { return false; }
+
+  FramePrediction predict(const Frame& frame, std::size_t frame_index) override {
+    forest::FrameLabelling l = forest::label_frame(model_, frame, labelling_, frame_index);
+    FramePrediction p;
+    p.joints = model_.joints.apply(forest::part_modes(l, frame, mean_shift_));
+    p.parts = FramePartLabels{std::move(l.image), std::move(l.pixel), std::nullopt};
+    if (labelling_.filter.enabled()) p.parts->before_filter = std::move(l.forest_label);
+    return p;
+  }
+
+ private:
+  std::filesystem::path model_path_;
+  forest::HandPartForest model_;
+  forest::LabellingSettings labelling_;
+  forest::MeanShiftSettings mean_shift_;
+};
+
+class HandPartForestFactory final : public PredictorFactory {
+ public:
+  void add_flags(CLI::App& flags) override {
+    flags.add_option("--max-pixels", labelling_.max_pixels, "classify a random subset of this many hand pixels per frame (0 = all)")
+        ->check(CLI::Range(0, 100'000'000));
+    flags.add_option("--seed", labelling_.seed, "seed of the pixel subset");
+    flags.add_option("--segment-radius-mm", segment_radius_mm_,
+                     "hand = valid pixels within this radius of the joints' centre, 0 = every valid pixel (default: the model's)")
+        ->check(CLI::Range(0.0, 2000.0));
+    flags.add_option("--filter-radius-mm", filter_radius_mm_,
+                     "radius of the depth-gated posterior filter before the argmax, 0 = off (default: the model's)")
+        ->check(CLI::Range(0.0, 200.0));
+    flags.add_option("--filter-depth-gate-mm", filter_depth_gate_mm_, "the filter's depth gate, > 0 (default: the model's)")
+        ->check(CLI::PositiveNumber & CLI::Range(0.0, 2000.0));
+    flags.add_option("--bandwidth-mm", mean_shift_.bandwidth_mm, "mean-shift kernel bandwidth, > 0 (default 20)")
+        ->check(CLI::PositiveNumber & CLI::Range(0.0, 1000.0));
+    flags.add_option("--min-probability", mean_shift_.min_probability,
+                     "points below this part probability are left out of the mean shift (default 0.2)")
+        ->check(CLI::Range(0.0, 1.0));
+  }
+
+  std::unique_ptr<Predictor> create(const std::filesystem::path& model) const override {
+    if (model.empty()) throw Error("the hand-part forest needs its model file (--model, from hf-train rdf)");
+    forest::HandPartForest forest = forest::load_hand_part_forest(model);
+    forest::LabellingSettings labelling = labelling_;
+    labelling.segmentation.radius_mm = segment_radius_mm_.value_or(forest.settings.segment_radius_mm);
+    labelling.filter = forest.settings.posterior_filter();
+    if (filter_radius_mm_) labelling.filter.radius_mm = *filter_radius_mm_;
+    if (filter_depth_gate_mm_) labelling.filter.depth_gate_mm = *filter_depth_gate_mm_;
+    return std::make_unique<HandPartForestPredictor>(model, std::move(forest), labelling, mean_shift_);
+  }
+
+ private:
+  forest::LabellingSettings labelling_;
+  std::optional<double> segment_radius_mm_, filter_radius_mm_, filter_depth_gate_mm_;
+  forest::MeanShiftSettings mean_shift_;
+};
+
+[[maybe_unused]] const bool kRegistered = register_predictor_family(
+    {forest::kHandPartForestKind, "", "hand-part forest (model kind hand-part-rdf)",
+     [] { return std::make_unique<HandPartForestFactory>(); }});
+
+}  // namespace
+
+}  // namespace hf::eval

@@ -7,6 +7,7 @@ add_library(hf_eval
   pose_set.cpp
   thresholds.cpp
   joint_errors.cpp
+  percentile.cpp
   error_statistics.cpp
   distribution.cpp
   success_curve.cpp

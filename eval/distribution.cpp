@@ -1,5 +1,7 @@
 #include "eval/distribution.hpp"
 
+#include "eval/percentile.hpp"
+
 #include <algorithm>
 
 namespace hf::fingertip {
@@ -9,12 +11,11 @@ Distribution Distribution::of(std::vector<double> v) {
   d.count = v.size();
   if (v.empty()) return d;
   std::sort(v.begin(), v.end());
-  auto at = [&](double p) { return v[std::min(v.size() - 1, static_cast<std::size_t>(p * (v.size() - 1) + 0.5))]; };
-  d.p10 = at(0.10);
-  d.p25 = at(0.25);
-  d.p50 = at(0.50);
-  d.p75 = at(0.75);
-  d.p90 = at(0.90);
+  d.p10 = eval::percentile_of_sorted(v, 0.10);
+  d.p25 = eval::percentile_of_sorted(v, 0.25);
+  d.p50 = eval::percentile_of_sorted(v, 0.50);
+  d.p75 = eval::percentile_of_sorted(v, 0.75);
+  d.p90 = eval::percentile_of_sorted(v, 0.90);
   double sum = 0;
   for (double x : v) sum += x;
   d.mean = sum / static_cast<double>(v.size());

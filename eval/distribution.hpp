@@ -1,6 +1,6 @@
 #pragma once
-// Percentiles of a measured quantity (nearest rank), for the error analysis and the measured
-// defaults of the keypoint model.
+// Percentiles of a measured quantity (eval/percentile.hpp: linear interpolation between the
+// closest ranks), for the error analysis and the measured defaults of the keypoint model.
 #include <cstddef>
 #include <nlohmann/json.hpp>
 #include <vector>

@@ -1,5 +1,7 @@
 #include "eval/error_statistics.hpp"
 
+#include "eval/percentile.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <vector>
@@ -27,16 +29,9 @@ ErrorStatistics error_statistics(std::span<const double> errors_mm) {
   double sq = 0;
   for (double e : finite) sq += (e - s.mean_mm) * (e - s.mean_mm);
   s.std_mm = std::sqrt(sq / static_cast<double>(s.count));
-  const std::size_t mid = finite.size() / 2;
-  std::nth_element(finite.begin(), finite.begin() + mid, finite.end());
-  const double upper = finite[mid];
-  if (finite.size() % 2 == 1) {
-    s.median_mm = upper;
-  } else {
-    const double lower = *std::max_element(finite.begin(), finite.begin() + mid);
-    s.median_mm = 0.5 * (lower + upper);
-  }
-  s.max_mm = *std::max_element(finite.begin(), finite.end());
+  std::sort(finite.begin(), finite.end());
+  s.median_mm = percentile_of_sorted(finite, 0.5);
+  s.max_mm = finite.back();
   return s;
 }
 

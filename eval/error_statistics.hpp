@@ -11,7 +11,7 @@ struct ErrorStatistics {
   std::size_t count = 0;   // finite errors the figures are computed from
   std::size_t failed = 0;  // +inf entries (missing predictions)
   double mean_mm = 0.0;
-  double median_mm = 0.0;  // of the finite errors; mean of the two middle values for even counts
+  double median_mm = 0.0;  // of the finite errors (percentile.hpp: the mean of the middle pair for even counts)
   double std_mm = 0.0;     // population standard deviation (divide by count)
   double max_mm = 0.0;
 };

@@ -5,6 +5,7 @@
 #include "eval/error_statistics.hpp"
 #include "eval/joint_errors.hpp"
 #include "eval/method_evaluation.hpp"
+#include "eval/percentile.hpp"
 #include "eval/success_curve.hpp"
 #include "eval/thresholds.hpp"
 
@@ -69,6 +70,32 @@ TEST(ErrorStatistics, MeanMedianStdWithFailuresCountedApart) {
   EXPECT_DOUBLE_EQ(s.std_mm, std::sqrt(1.25));  // population: ((1.5^2 + 0.5^2) * 2) / 4
   EXPECT_DOUBLE_EQ(s.max_mm, 4.0);
   EXPECT_DOUBLE_EQ(error_statistics(std::vector<double>{7, 1, 3}).median_mm, 3.0);
+}
+
+TEST(Percentile, InterpolatesLinearlyBetweenClosestRanksAsNumpy) {
+  // numpy.percentile([1, 2, 3, 4], [0, 10, 25, 50, 75, 90, 100]) = 1, 1.3, 1.75, 2.5, 3.25, 3.7, 4.
+  const std::vector<double> v = {1, 2, 3, 4};
+  EXPECT_EQ(percentile_of_sorted(v, 0.0), 1.0);
+  EXPECT_DOUBLE_EQ(percentile_of_sorted(v, 0.10), 1.3);
+  EXPECT_DOUBLE_EQ(percentile_of_sorted(v, 0.25), 1.75);
+  EXPECT_EQ(percentile_of_sorted(v, 0.50), 2.5);
+  EXPECT_DOUBLE_EQ(percentile_of_sorted(v, 0.75), 3.25);
+  EXPECT_DOUBLE_EQ(percentile_of_sorted(v, 0.90), 3.7);
+  EXPECT_EQ(percentile_of_sorted(v, 1.0), 4.0);
+  EXPECT_EQ(percentile_of_sorted(std::vector<double>{5}, 0.9), 5.0);
+}
+
+TEST(Percentile, EvenMedianIsExactlyTheMeanOfTheMiddlePair) {
+  // Values whose sum rounds: the interpolated median must give the bits of 0.5 * (a + b).
+  const double a = 0.1, b = 0.7;
+  EXPECT_EQ(percentile_of_sorted(std::vector<double>{0.0, a, b, 1.0}, 0.5), 0.5 * (a + b));
+  EXPECT_EQ(error_statistics(std::vector<double>{b, 1.0, 0.0, a}).median_mm, 0.5 * (a + b));
+}
+
+TEST(Percentile, EmptyValuesAndOutOfRangeQuantilesAreErrors) {
+  EXPECT_THROW(percentile_of_sorted(std::vector<double>{}, 0.5), Error);
+  EXPECT_THROW(percentile_of_sorted(std::vector<double>{1, 2}, -0.1), Error);
+  EXPECT_THROW(percentile_of_sorted(std::vector<double>{1, 2}, 1.5), Error);
 }
 
 TEST(Thresholds, IncludeBothEndsWithoutDrift) {

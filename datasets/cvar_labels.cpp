@@ -107,21 +107,22 @@ std::vector<std::string> parse_cvar_subset(std::string_view text, std::string_vi
   return out;
 }
 
-std::vector<std::pair<std::string, std::array<std::uint8_t, 5>>> parse_cvar_fingertip_visibility(std::string_view text,
-                                                                                                  std::string_view file,
-                                                                                                  std::string_view folder) {
-  std::vector<std::pair<std::string, std::array<std::uint8_t, 5>>> out;
+std::vector<CvarFingertipVisibility> parse_cvar_fingertip_visibility(std::string_view text, std::string_view file,
+                                                                    std::string_view folder) {
+  std::vector<CvarFingertipVisibility> out;
   for (const TextLine& line : tokenize_lines(text)) {
     if (line.tokens.size() != 6)
       throw Error(fmt::format("{}:{}: expected a frame name and 5 visibility flags, found {} values", file, line.line_number,
                               line.tokens.size() - 1));
-    std::array<std::uint8_t, 5> flags{};
+    CvarFingertipVisibility v;
     for (int k = 0; k < 5; ++k) {
       const long long f = parse_integer(line.tokens[k + 1], file, line.line_number, fmt::format("fingertip {} flag", k));
       if (f != 0 && f != 1) throw Error(fmt::format("{}:{}: fingertip {} flag is {}, not 0 or 1", file, line.line_number, k, f));
-      flags[k] = static_cast<std::uint8_t>(f);
+      v.visible[k] = static_cast<std::uint8_t>(f);
     }
-    out.emplace_back(frame_name(line.tokens[0], file, line.line_number, folder), flags);
+    v.image_name = frame_name(line.tokens[0], file, line.line_number, folder);
+    v.line_number = line.line_number;
+    out.push_back(std::move(v));
   }
   return out;
 }

@@ -33,6 +33,12 @@ struct CvarZOrder {
   int joint_a = 0, joint_b = 0, closer = 0, farther = 0;
 };
 
+struct CvarFingertipVisibility {
+  std::string image_name;  // "000000_depth.png"
+  std::size_t line_number = 0;
+  std::array<std::uint8_t, 5> visible{};  // 1 = visible, pinky -> thumb as in the file
+};
+
 // `folder` is the sequence folder name (e.g. "P1"), checked against the "./CVAR/Pk/" prefix.
 std::vector<CvarJointLabel> parse_cvar_joints(std::string_view text, std::string_view file_name, std::string_view folder);
 // Visible joint indices per frame name (frames with an empty list are absent).
@@ -41,8 +47,8 @@ std::vector<std::pair<std::string, std::vector<int>>> parse_cvar_visibility(std:
 std::vector<std::pair<std::string, std::vector<CvarZOrder>>> parse_cvar_zorder(std::string_view text, std::string_view file_name,
                                                                                std::string_view folder);
 std::vector<std::string> parse_cvar_subset(std::string_view text, std::string_view file_name, std::string_view folder);
-// Fingertip visibility flags per frame name, pinky -> thumb.
-std::vector<std::pair<std::string, std::array<std::uint8_t, 5>>> parse_cvar_fingertip_visibility(
-    std::string_view text, std::string_view file_name, std::string_view folder);
+// Fingertip visibility flags per frame, in the file's order (a frame listed twice is returned twice).
+std::vector<CvarFingertipVisibility> parse_cvar_fingertip_visibility(std::string_view text, std::string_view file_name,
+                                                                    std::string_view folder);
 
 }  // namespace hf

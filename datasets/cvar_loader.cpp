@@ -54,7 +54,8 @@ CvarDataset::CvarDataset(const fs::path& root, CvarOptions options) : root_(root
       for (auto& [n, z] : parse_cvar_zorder(text, file, folder)) extra[n].z_order = std::move(z);
     });
     read_if("visible_fingertips.txt", [&](const std::string& text, const std::string& file) {
-      for (auto& [n, flags] : parse_cvar_fingertip_visibility(text, file, folder)) extra[n].fingertip_visible = flags;
+      for (const CvarFingertipVisibility& v : parse_cvar_fingertip_visibility(text, file, folder))
+        extra[v.image_name].fingertip_visible = v.visible;
     });
     folder_counts_.push_back(labels.size());
     for (CvarJointLabel& l : labels) {

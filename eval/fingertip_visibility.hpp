@@ -1,8 +1,8 @@
 #pragma once
-// Fingertip visibility annotations in the format of CVAR's visible_fingertips.txt (added by the
-// OpenARK_test authors): one line per frame, the image file name then five flags (1 = visible) in
-// the order of the folder's fingertips.txt, pinky -> thumb. They are returned thumb first, the
-// order of BenchmarkJoints::fingertips.
+// The evaluator's table of fingertip visibility, from CVAR's visible_fingertips.txt files (added by
+// the OpenARK_test authors; read by datasets/cvar_labels.hpp, the parser the CVAR loader uses): one
+// line per frame, the image file name then five flags (1 = visible) in the order of the folder's
+// fingertips.txt, pinky -> thumb. They are kept thumb first, the order of BenchmarkJoints::fingertips.
 #include <array>
 #include <cstdint>
 #include <filesystem>
@@ -22,8 +22,9 @@ struct FingertipVisibility {
   const FingertipFlags* find(const std::string& frame_id) const;
 };
 
-// Reads one or more files into one table; throws hf::Error naming the file and line for a line
-// that is not a name and five 0/1 flags, and for a frame listed twice.
+// Adds one file's frames to the table (several files make one table); throws hf::Error naming the file and line for a
+// line that is not a name and five 0/1 flags, a name outside the file's folder, and a frame listed
+// twice.
 void read_fingertip_visibility(const std::filesystem::path& path, FingertipVisibility& into);
 
 }  // namespace hf::eval

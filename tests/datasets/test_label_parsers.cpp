@@ -125,6 +125,16 @@ TEST(CvarLabels, RealJointFilesMatchTheirHeaders) {
   EXPECT_EQ(z[0].second[0].joint_b, 13);
 }
 
+TEST(CvarLabels, FingertipVisibilityInFileOrderWithNamesAndLines) {
+  const auto v = parse_cvar_fingertip_visibility("000000_depth.png 1 0 1 1 0\n\n./CVAR/P2/000001_depth.png 0 0 0 0 1\n",
+                                                 "v.txt", "P2");
+  ASSERT_EQ(v.size(), 2u);
+  EXPECT_EQ(v[0].image_name, "000000_depth.png");
+  EXPECT_EQ(v[0].visible, (std::array<std::uint8_t, 5>{1, 0, 1, 1, 0}));  // pinky -> thumb, as written
+  EXPECT_EQ(v[1].image_name, "000001_depth.png");
+  EXPECT_EQ(v[1].line_number, 3u);
+}
+
 TEST(CvarLabels, HeaderCountPrefixAndValueErrors) {
   std::string row = "./CVAR/P2/000000_depth.png";
   for (int k = 0; k < 63; ++k) row += " 1.0";

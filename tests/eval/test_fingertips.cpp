@@ -4,6 +4,7 @@
 #include "eval/fingertip_accuracy.hpp"
 #include "eval/fingertip_visibility.hpp"
 #include "eval/hungarian_assignment.hpp"
+#include "tests/datasets/error_of.hpp"
 
 #include <filesystem>
 #include <fstream>
@@ -86,6 +87,18 @@ TEST(FingertipVisibility, ReadsFlagsThumbFirstAndRejectsBadLines) {
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("bad.txt:1:"), std::string::npos) << e.what();
   }
+}
+
+TEST(FingertipVisibility, FrameListedTwiceAndNameOfAnotherFolderAreErrors) {
+  const fs::path dir = fs::temp_directory_path() / "hf_eval_vis" / "P8";
+  fs::create_directories(dir);
+  std::ofstream(dir / "twice.txt") << "000000_depth.png 1 1 1 1 1\n./CVAR/P8/000000_depth.png 0 0 0 0 0\n";
+  FingertipVisibility v;
+  EXPECT_EQ(test::error_of([&] { read_fingertip_visibility(dir / "twice.txt", v); }),
+            (dir / "twice.txt").string() + ":2: frame P8/000000 is listed twice");
+  std::ofstream(dir / "foreign.txt") << "./CVAR/P1/000001_depth.png 1 1 1 1 1\n";
+  EXPECT_EQ(test::error_of([&] { read_fingertip_visibility(dir / "foreign.txt", v); }),
+            (dir / "foreign.txt").string() + ":1: frame './CVAR/P1/000001_depth.png' belongs to folder 'P1', not 'P8'");
 }
 
 TEST(FingertipVisibility, RealCvarFolder) {

@@ -12,15 +12,18 @@ add_library(hf_datasets
   hand_parts.cpp
   camera_hdf5.cpp
   dataset_pack.cpp
-  pack_list.cpp)
+  pack_list.cpp
+  pose_set.cpp
+  hdf5_signature.cpp)
 handforge_target_options(hf_datasets)
 target_link_libraries(hf_datasets
   PUBLIC hf_core Eigen3::Eigen hf_hdf5 nlohmann_json::nlohmann_json fmt::fmt OpenMP::OpenMP_CXX
   PRIVATE hf_pcl ZLIB::ZLIB)
 
-# The benchmark loaders (each dataset read on its own layout), their text and MAT label parsers, PNG
-# decoding and the open_dataset() registry. Separate from hf_datasets so that OpenCV's codecs and
-# matio are linked only by what reads datasets.
+# The benchmark loaders (each dataset read on its own layout), their text and MAT label parsers, the
+# community-format label and prediction text, PNG decoding, the open_dataset() registry and the
+# ground truth read through it. Separate from hf_datasets so that OpenCV's codecs and matio are
+# linked only by what reads datasets.
 add_library(hf_loaders
   label_text.cpp
   icvl_labels.cpp
@@ -30,6 +33,7 @@ add_library(hf_loaders
   mat_file_bytes.cpp
   mat_file_check.cpp
   nyu_labels.cpp
+  community_format.cpp
   image_io.cpp
   depth_png.cpp
   uvd_joints.cpp
@@ -39,6 +43,7 @@ add_library(hf_loaders
   dexter1_loader.cpp
   image_sequence_loader.cpp
   dataset_registry.cpp
+  ground_truth.cpp
   dataset_config.cpp
   pack_conversion.cpp
   dataset_check.cpp

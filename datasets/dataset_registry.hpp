@@ -3,7 +3,9 @@
 // dataset's own on-disk layout (icvl, nyu, dexter1, cvar, mshd / image-sequence) or over a
 // handforge HDF5 pack ("pack", root = the .h5 file; synthetic sets and converted benchmarks alike),
 // with the effective configuration (for provenance) and the loader's notes (truncations, skipped
-// lines) that a command should show.
+// lines) that a command should show. One table holds every name with what a command needs to know
+// about the dataset before opening it (dataset_entry).
+#include "datasets/camera.hpp"
 #include "datasets/cvar_loader.hpp"
 #include "datasets/dexter1_loader.hpp"
 #include "datasets/frame.hpp"
@@ -42,7 +44,17 @@ struct OpenedDataset {
   std::vector<std::string> notes;  // what the loader had to adjust, one line each
 };
 
+struct DatasetEntry {
+  std::string name;
+  std::optional<Camera> camera;  // the loader's default camera; none for a pack (its camera is in the file)
+  // Joint set of the dataset's community-format label and prediction files (NYU's hold the 14
+  // evaluation joints, ICVL's all 16, CVAR's 21 in MSRA order, Dexter1's 6); "" when it has none.
+  std::string label_joint_set;
+};
+
 std::vector<std::string> dataset_names();  // icvl, nyu, dexter1, cvar, mshd, image-sequence, pack
+// Throws hf::Error for an unknown name, naming the known ones.
+const DatasetEntry& dataset_entry(std::string_view name);
 // Throws hf::Error for an unknown name or a dataset that cannot be opened.
 OpenedDataset open_dataset(std::string_view name, const std::filesystem::path& root, const DatasetOptions& options = {});
 

@@ -3,8 +3,6 @@
 # subcommand (bench/) is compiled into hf-eval only. eval/predict/ holds the prediction stage.
 add_library(hf_eval
   frame_range.cpp
-  community_format.cpp
-  pose_set.cpp
   thresholds.cpp
   joint_errors.cpp
   percentile.cpp
@@ -16,9 +14,6 @@ add_library(hf_eval
   fingertip_visibility.cpp
   method_evaluation.cpp
   prediction_file.cpp
-  benchmark_preset.cpp
-  frame_source_registry.cpp
-  ground_truth.cpp
   method_spec.cpp
   eval_config.cpp
   eval_run.cpp

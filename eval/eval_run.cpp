@@ -2,6 +2,7 @@
 
 #include "datasets/benchmark_layouts.hpp"
 #include "datasets/core/error.hpp"
+#include "datasets/dataset_registry.hpp"
 
 #include <fmt/format.h>
 #include <set>
@@ -40,7 +41,8 @@ MethodEvaluation evaluate_predictions(const MethodSpec& spec, const PoseSet& pre
   options.joints = expand_joint_subset(config.joints, gt.poses.joint_set);
   options.fingertip_radius_mm = config.fingertip_radius_mm;
   options.visibility = visibility;
-  return evaluate_method(spec.name, spec.file.string(), select_frames(gt.poses, range), range, pred, options);
+  return evaluate_method(spec.name, spec.file.string(), select_frames(gt.poses, range.begin, range.end), range, pred,
+                         options);
 }
 
 EvalRun run_evaluation(const EvalConfig& config) {
@@ -54,9 +56,9 @@ EvalRun run_evaluation(const EvalConfig& config) {
   run.gt = load_ground_truth({config.dataset, config.gt, config.split});
   FingertipVisibility visibility;
   for (const auto& p : config.visibility) read_fingertip_visibility(p, visibility);
-  const BenchmarkPreset& preset = benchmark_preset(config.dataset);
+  const std::string& label_joint_set = dataset_entry(config.dataset).label_joint_set;
   for (const MethodSpec& spec : config.methods) {
-    const PoseSet pred = load_method_predictions(spec, run.gt.camera, preset.joint_set, run.gt.poses.joint_set);
+    const PoseSet pred = load_method_predictions(spec, run.gt.camera, label_joint_set, run.gt.poses.joint_set);
     run.methods.push_back(
         evaluate_predictions(spec, pred, run.gt, config, config.visibility.empty() ? nullptr : &visibility));
   }

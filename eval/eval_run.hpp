@@ -2,9 +2,9 @@
 // One hf-eval run in-process: read the ground truth and every method's predictions, check that
 // their frames correspond, and evaluate each method (nothing is written here; see
 // eval_outputs.hpp).
+#include "datasets/ground_truth.hpp"
 #include "eval/eval_config.hpp"
 #include "eval/fingertip_visibility.hpp"
-#include "eval/ground_truth.hpp"
 #include "eval/method_evaluation.hpp"
 
 #include <vector>

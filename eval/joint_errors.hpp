@@ -5,7 +5,7 @@
 // Each entry is one of: a finite error (ground truth valid, prediction present), +infinity (ground
 // truth valid but the prediction is missing or NaN: a failure at every threshold, never dropped),
 // or NaN (ground truth invalid: the joint is not evaluated in that frame).
-#include "eval/pose_set.hpp"
+#include "datasets/pose_set.hpp"
 
 #include <cmath>
 #include <limits>

@@ -10,12 +10,12 @@
 //   - a joint whose ground truth is invalid is not evaluated; a joint whose prediction is missing
 //     or NaN is a failure: it fails every threshold of every curve (its frame fails the frame
 //     curves) and is counted in `failed` of the statistics, which are computed over the rest.
+#include "datasets/pose_set.hpp"
 #include "eval/error_statistics.hpp"
 #include "eval/fingertip_accuracy.hpp"
 #include "eval/fingertip_visibility.hpp"
 #include "eval/frame_range.hpp"
 #include "eval/joint_errors.hpp"
-#include "eval/pose_set.hpp"
 #include "eval/success_curve.hpp"
 #include "eval/thresholds.hpp"
 

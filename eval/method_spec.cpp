@@ -1,9 +1,10 @@
 #include "eval/method_spec.hpp"
 
 #include "datasets/benchmark_layouts.hpp"
+#include "datasets/community_format.hpp"
 #include "datasets/core/error.hpp"
-#include "eval/community_format.hpp"
-#include "eval/ground_truth.hpp"
+#include "datasets/ground_truth.hpp"
+#include "datasets/hdf5_signature.hpp"
 #include "eval/prediction_file.hpp"
 
 #include <fmt/format.h>

@@ -3,8 +3,8 @@
 // ground truth, the ground-truth frames it covers. On the command line: NAME=FILE or
 // NAME=FILE@BEGIN:END (e.g. DeepPrior=CVWW15_ICVL_Prior.txt@0:702).
 #include "datasets/camera.hpp"
+#include "datasets/pose_set.hpp"
 #include "eval/frame_range.hpp"
-#include "eval/pose_set.hpp"
 
 #include <filesystem>
 #include <optional>

@@ -6,7 +6,6 @@
 #include "datasets/core/hdf5_file.hpp"
 
 #include <fmt/format.h>
-#include <fstream>
 
 namespace hf::eval {
 
@@ -42,13 +41,6 @@ void check_layout(const PoseSet& p, const std::string& where) {
                             p.joint_count));
 }
 }  // namespace
-
-bool is_hdf5_file(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  char sig[8] = {};
-  in.read(sig, 8);
-  return in.gcount() == 8 && std::string(sig, 8) == std::string("\x89HDF\r\n\x1a\n", 8);
-}
 
 void write_predictions(const std::filesystem::path& path, const PredictionFile& pf) {
   const PoseSet& p = pf.poses;

@@ -12,7 +12,7 @@
 //   /sequence         uint8 [bytes]: the N sequence names joined by '\n'
 #include "datasets/camera.hpp"
 #include "datasets/core/provenance.hpp"
-#include "eval/pose_set.hpp"
+#include "datasets/pose_set.hpp"
 
 #include <filesystem>
 #include <string>
@@ -34,7 +34,5 @@ struct PredictionFile {
 void write_predictions(const std::filesystem::path& path, const PredictionFile& predictions);
 // Throws hf::Error naming the file and the attribute or dataset at fault.
 PredictionFile read_predictions(const std::filesystem::path& path);
-// True when the file starts with the HDF5 signature (community text files do not).
-bool is_hdf5_file(const std::filesystem::path& path);
 
 }  // namespace hf::eval

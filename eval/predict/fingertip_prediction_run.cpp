@@ -1,10 +1,10 @@
 #include "eval/predict/fingertip_prediction_run.hpp"
 
 #include "datasets/benchmark_layouts.hpp"
+#include "datasets/community_format.hpp"
 #include "datasets/core/atomic_write.hpp"
 #include "datasets/core/error.hpp"
 #include "datasets/core/progress.hpp"
-#include "eval/community_format.hpp"
 #include "eval/prediction_file.hpp"
 #include "models/fingertip/hand_model_estimator.hpp"
 

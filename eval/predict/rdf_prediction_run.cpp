@@ -1,11 +1,11 @@
 #include "eval/predict/rdf_prediction_run.hpp"
 
 #include "datasets/benchmark_layouts.hpp"
+#include "datasets/community_format.hpp"
 #include "datasets/core/progress.hpp"
 #include "datasets/dataset_pack.hpp"
 #include "datasets/hand_parts.hpp"
 #include "datasets/pack_list.hpp"
-#include "eval/community_format.hpp"
 #include "eval/prediction_file.hpp"
 #include "models/forest/hand_parts/hand_part_forest_file.hpp"
 
@@ -114,7 +114,7 @@ RdfPredictionSummary run_rdf_prediction(const RdfPredictionJob& job) {
   eval::write_predictions(job.out, pred);
 
   if (!job.text_out.empty()) {
-    eval::UvdTable t;
+    UvdTable t;
     t.joint_count = J;
     t.frame_names = ids;
     t.uvd.assign(n * 3 * J, std::numeric_limits<double>::quiet_NaN());
@@ -124,7 +124,7 @@ RdfPredictionSummary run_rdf_prediction(const RdfPredictionJob& job) {
           const Eigen::Vector3d uvd = pred.camera.xyz_to_uvd(Eigen::Vector3d(joints[i].xyz_mm.col(j)));
           for (int a = 0; a < 3; ++a) t.uvd[(i * J + j) * 3 + a] = uvd(a);
         }
-    eval::write_uvd_file(job.text_out, t);
+    write_uvd_file(job.text_out, t);
   }
   if (!job.labels_out.empty()) {
     DatasetPackWriter w(job.labels_out, PackHeader{data.camera(), layout, {}, true, prov});

@@ -4,6 +4,7 @@
 
 #include "datasets/core/error.hpp"
 #include "datasets/dataset_registry.hpp"
+#include "datasets/ground_truth.hpp"
 #include "datasets/image_io.hpp"
 #include "datasets/mat_file.hpp"
 #include "tests/datasets/loader_fixtures.hpp"
@@ -406,6 +407,27 @@ TEST(DatasetRegistry, UnknownNamesAndOptions) {
   EXPECT_EQ(error_of([&] { open_dataset("icvl", "/tmp", o); }), "ICVL split 'val' is unknown (known: train, test)");
   EXPECT_EQ(error_of([] { open_dataset("cvar", "/nonexistent"); }), "/nonexistent: CVAR root is not a directory");
   EXPECT_EQ(error_of([] { open_dataset("pack", "/nonexistent.h5"); }).rfind("/nonexistent.h5", 0), 0u);
+  EXPECT_EQ(error_of([] { dataset_entry("msra"); }), "unknown dataset 'msra' (known: icvl, nyu, dexter1, cvar, mshd, image-sequence, pack)");
+}
+
+TEST(DatasetRegistry, OneRowPerNameWithTheLoadersCameraAndTheLabelJointSet) {
+  for (const std::string& name : dataset_names()) EXPECT_EQ(dataset_entry(name).name, name);
+  EXPECT_EQ(dataset_entry("icvl").camera->fx_px, icvl_camera().fx_px);
+  EXPECT_EQ(dataset_entry("cvar").camera->name, CvarOptions{}.camera.name);
+  EXPECT_EQ(dataset_entry("icvl").label_joint_set, "icvl");
+  EXPECT_EQ(dataset_entry("nyu").label_joint_set, "nyu14");  // the 14 evaluation joints
+  EXPECT_EQ(dataset_entry("cvar").label_joint_set, "cvar");
+  EXPECT_EQ(dataset_entry("dexter1").label_joint_set, "dexter1");
+  EXPECT_EQ(dataset_entry("mshd").label_joint_set, "");
+  EXPECT_FALSE(dataset_entry("pack").camera);  // a pack's camera is in the file
+}
+
+TEST(GroundTruth, NeedsADatasetWithLabelFilesAndAPath) {
+  EXPECT_EQ(error_of([] { load_ground_truth({"pack", {"/tmp"}, ""}); }),
+            "dataset 'pack' has no community-format label joint set (ground truth is read for icvl, nyu, dexter1, cvar)");
+  EXPECT_EQ(error_of([] { load_ground_truth({"icvl", {}, ""}); }), "--gt: no ground truth given for dataset 'icvl'");
+  EXPECT_EQ(error_of([] { load_ground_truth({"icvl", {"/nonexistent/gt.txt"}, ""}); }),
+            "/nonexistent/gt.txt: no such file or folder (--gt)");
 }
 
 }  // namespace hf

@@ -1,5 +1,5 @@
 handforge_test(hf_eval_tests
-  SOURCES test_metrics.cpp test_community_format.cpp test_fingertips.cpp test_prediction_file.cpp
+  SOURCES test_metrics.cpp test_method_spec.cpp test_fingertips.cpp test_prediction_file.cpp
           test_method_evaluation.cpp test_eval_run.cpp test_published_icvl.cpp test_confusion_matrix.cpp test_cvar_fingertips.cpp
   LIBS hf_eval hf_eval_models hf_loaders hf_hdf5)
 

@@ -2,8 +2,8 @@
 // files, same input -> same bytes, and the published ICVL figures through the whole pipeline.
 #include "datasets/benchmark_layouts.hpp"
 
+#include "datasets/community_format.hpp"
 #include "datasets/core/error.hpp"
-#include "eval/community_format.hpp"
 #include "eval/eval_config.hpp"
 #include "eval/eval_outputs.hpp"
 #include "eval/eval_run.hpp"

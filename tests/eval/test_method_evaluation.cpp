@@ -4,8 +4,8 @@
 #include "datasets/benchmark_layouts.hpp"
 
 #include "datasets/core/error.hpp"
+#include "datasets/ground_truth.hpp"
 #include "eval/eval_run.hpp"
-#include "eval/ground_truth.hpp"
 #include "eval/method_evaluation.hpp"
 
 #include <cmath>

@@ -3,6 +3,7 @@
 
 #include "datasets/core/error.hpp"
 #include "datasets/core/hdf5_file.hpp"
+#include "datasets/hdf5_signature.hpp"
 #include "eval/prediction_file.hpp"
 
 #include <filesystem>

@@ -1,10 +1,10 @@
 // The published ICVL numbers, reproduced from the real label and result files to three decimals.
 #include "datasets/camera.hpp"
 
+#include "datasets/community_format.hpp"
 #include "datasets/core/error.hpp"
-#include "eval/community_format.hpp"
+#include "datasets/pose_set.hpp"
 #include "eval/method_evaluation.hpp"
-#include "eval/pose_set.hpp"
 
 #include <cmath>
 #include <filesystem>
@@ -30,7 +30,7 @@ class PublishedIcvl : public ::testing::Test {
   }
   MethodEvaluation evaluate(const std::string& file, FrameRange frames) const {
     const PoseSet pred = icvl_file(kIcvl / "results" / file, false);
-    return evaluate_method(file, file, select_frames(gt_, frames), frames, pred, {});
+    return evaluate_method(file, file, select_frames(gt_, frames.begin, frames.end), frames, pred, {});
   }
   PoseSet gt_;
 };

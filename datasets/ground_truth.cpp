@@ -1,14 +1,15 @@
-#include "eval/ground_truth.hpp"
+#include "datasets/ground_truth.hpp"
 
 #include "datasets/benchmark_layouts.hpp"
+#include "datasets/community_format.hpp"
 #include "datasets/core/error.hpp"
-#include "eval/community_format.hpp"
-#include "eval/frame_source_registry.hpp"
-#include "eval/prediction_file.hpp"
+#include "datasets/core/progress.hpp"
+#include "datasets/dataset_registry.hpp"
+#include "datasets/hdf5_signature.hpp"
 
 #include <fmt/format.h>
 
-namespace hf::eval {
+namespace hf {
 
 namespace fs = std::filesystem;
 
@@ -45,44 +46,52 @@ PoseSet pose_set_from_frames(const FrameSource& source, const std::string& joint
 }
 
 namespace {
-PoseSet read_label_file(const BenchmarkPreset& preset, const fs::path& file) {
-  const int joints = benchmark_joints(preset.joint_set).layout.size();
-  return pose_set_from_uvd(read_uvd_file(file, joints), preset.camera, preset.joint_set, file.stem().string(), true);
+
+// The dataset's row, which must name the joint set its label files hold.
+const DatasetEntry& labelled_dataset(const std::string& name) {
+  const DatasetEntry& entry = dataset_entry(name);
+  if (entry.label_joint_set.empty()) {
+    std::vector<std::string> labelled;
+    for (const std::string& n : dataset_names())
+      if (!dataset_entry(n).label_joint_set.empty()) labelled.push_back(n);
+    throw Error(fmt::format("dataset '{}' has no community-format label joint set (ground truth is read for {})", name,
+                            fmt::join(labelled, ", ")));
+  }
+  return entry;
 }
+
+PoseSet read_label_file(const DatasetEntry& dataset, const fs::path& file) {
+  const int joints = benchmark_joints(dataset.label_joint_set).layout.size();
+  return pose_set_from_uvd(read_uvd_file(file, joints), *dataset.camera, dataset.label_joint_set,
+                           file.stem().string(), true);
+}
+
 }  // namespace
 
 GroundTruth load_ground_truth(const GroundTruthSpec& spec) {
-  const BenchmarkPreset& preset = benchmark_preset(spec.dataset);
+  const DatasetEntry& dataset = labelled_dataset(spec.dataset);
   if (spec.paths.empty()) throw Error(fmt::format("--gt: no ground truth given for dataset '{}'", spec.dataset));
   GroundTruth gt;
-  gt.camera = preset.camera;
+  gt.camera = *dataset.camera;
   std::vector<PoseSet> parts;
   for (const fs::path& path : spec.paths) {
     if (!fs::exists(path)) throw Error(fmt::format("{}: no such file or folder (--gt)", path.string()));
     if (fs::is_directory(path)) {
-      OpenedGroundTruth opened = open_frame_source(spec.dataset, path, spec.split);
-      if (opened.source) {
-        gt.camera = opened.source->camera();
-        parts.push_back(pose_set_from_frames(*opened.source, preset.joint_set));
-        gt.sources.push_back(fmt::format("{} loader: {}", spec.dataset, opened.config.dump()));
-        gt.notes.insert(gt.notes.end(), opened.notes.begin(), opened.notes.end());
-        continue;
-      }
-      const std::vector<fs::path> files = label_files_under(preset, path);
-      if (files.empty())
-        throw Error(fmt::format("{}: no {} loader is built in and no test label files were found under it", path.string(),
-                                spec.dataset));
-      for (const fs::path& f : files) {
-        parts.push_back(read_label_file(preset, f));
-        gt.sources.push_back(f.string());
-      }
-    } else if (is_hdf5_file(path)) {
-      OpenedGroundTruth opened = open_frame_source("pack", path, "");
+      DatasetOptions options;
+      options.split = spec.split;
+      options.labels_only = true;  // evaluation needs the labels, not the depth images
+      const OpenedDataset opened = open_dataset(spec.dataset, path, options);
       gt.camera = opened.source->camera();
-      parts.push_back(pose_set_from_frames(*opened.source, preset.joint_set));
+      parts.push_back(pose_set_from_frames(*opened.source, dataset.label_joint_set));
+      gt.sources.push_back(fmt::format("{} loader: {}", spec.dataset, opened.config.dump()));
+      gt.notes.insert(gt.notes.end(), opened.notes.begin(), opened.notes.end());
+    } else if (is_hdf5_file(path)) {
+      const OpenedDataset opened = open_dataset("pack", path);
+      gt.camera = opened.source->camera();
+      parts.push_back(pose_set_from_frames(*opened.source, dataset.label_joint_set));
       gt.sources.push_back(fmt::format("dataset pack: {}", path.string()));
     } else {
-      parts.push_back(read_label_file(preset, path));
+      parts.push_back(read_label_file(dataset, path));
       gt.sources.push_back(path.string());
     }
   }
@@ -90,4 +99,4 @@ GroundTruth load_ground_truth(const GroundTruthSpec& spec) {
   return gt;
 }
 
-}  // namespace hf::eval
+}  // namespace hf

@@ -1,18 +1,16 @@
 #pragma once
 // N frames of J joints in xyz millimetres (camera frame) with a validity flag per joint: the one
-// shape that ground truth and every method's predictions take inside the evaluator, whatever file
-// or loader they came from.
-#include "datasets/camera.hpp"
+// shape that ground truth is read into (ground_truth.hpp) and that every method's predictions take
+// when they are scored, whatever file or loader they came from.
 #include "datasets/joint_layout.hpp"
-#include "eval/community_format.hpp"
-#include "eval/frame_range.hpp"
 
 #include <Eigen/Core>
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
 
-namespace hf::eval {
+namespace hf {
 
 struct PoseSet {
   std::string joint_set;                // benchmark joint-set name (datasets/benchmark_layouts.hpp)
@@ -33,19 +31,11 @@ struct PoseSet {
   void resize(std::size_t frames, int joints);
 };
 
-// Sequence of a frame from its image name: the parent folder ("test_seq_1/image_0000.png" ->
-// "test_seq_1", "./CVAR/P1/000000_depth.png" -> "P1"), else `fallback`.
-std::string sequence_of_frame_name(const std::string& frame_name, const std::string& fallback);
-
-// uvd -> xyz through `camera`. A joint is invalid when any value is not finite; for ground truth
-// (`depth_must_be_positive`) also when d <= 0, since no pixel reading lies at or behind the camera.
-PoseSet pose_set_from_uvd(const UvdTable& table, const Camera& camera, const std::string& joint_set,
-                          const std::string& fallback_sequence, bool depth_must_be_positive);
-
 PoseSet concatenate(const std::vector<PoseSet>& parts);
-PoseSet select_frames(const PoseSet& poses, const FrameRange& range);
+// Frames [begin, end). Throws hf::Error when the range is empty or does not fit.
+PoseSet select_frames(const PoseSet& poses, std::size_t begin, std::size_t end);
 // Maps every frame through `mapping` (e.g. canonical 21 -> icvl 16); a target joint is valid when
 // every source joint it uses is.
 PoseSet map_joints(const PoseSet& poses, const JointMapping& mapping);
 
-}  // namespace hf::eval
+}  // namespace hf

@@ -5,12 +5,15 @@
 // ("test_seq_1/image_0000.png", "./CVAR/P1/000000_depth.png"). A first line holding a single
 // integer is a frame-count header (CVAR's joint.txt) and must match the number of frame lines.
 // Values "nan" mark a missing prediction. Blank lines are ignored.
+#include "datasets/camera.hpp"
+#include "datasets/pose_set.hpp"
+
 #include <cstddef>
 #include <filesystem>
 #include <string>
 #include <vector>
 
-namespace hf::eval {
+namespace hf {
 
 struct UvdTable {
   int joint_count = 0;
@@ -29,4 +32,13 @@ UvdTable read_uvd_file(const std::filesystem::path& path, int joint_count);
 // numbers, "\n" line ends), atomically.
 void write_uvd_file(const std::filesystem::path& path, const UvdTable& table);
 
-}  // namespace hf::eval
+// Sequence of a frame from its image name: the parent folder ("test_seq_1/image_0000.png" ->
+// "test_seq_1", "./CVAR/P1/000000_depth.png" -> "P1"), else `fallback`.
+std::string sequence_of_frame_name(const std::string& frame_name, const std::string& fallback);
+
+// uvd -> xyz through `camera`. A joint is invalid when any value is not finite; for ground truth
+// (`depth_must_be_positive`) also when d <= 0, since no pixel reading lies at or behind the camera.
+PoseSet pose_set_from_uvd(const UvdTable& table, const Camera& camera, const std::string& joint_set,
+                          const std::string& fallback_sequence, bool depth_must_be_positive);
+
+}  // namespace hf

@@ -1,12 +1,10 @@
-#include "eval/pose_set.hpp"
+#include "datasets/pose_set.hpp"
 
 #include "datasets/core/error.hpp"
 
-#include <cmath>
-#include <filesystem>
 #include <fmt/format.h>
 
-namespace hf::eval {
+namespace hf {
 
 void PoseSet::resize(std::size_t frames, int joints) {
   joint_count = joints;
@@ -14,31 +12,6 @@ void PoseSet::resize(std::size_t frames, int joints) {
   valid.assign(frames * joints, 0);
   frame_ids.assign(frames, "");
   sequences.assign(frames, "");
-}
-
-std::string sequence_of_frame_name(const std::string& frame_name, const std::string& fallback) {
-  const std::string parent = std::filesystem::path(frame_name).parent_path().filename().string();
-  return parent.empty() || parent == "." ? fallback : parent;
-}
-
-PoseSet pose_set_from_uvd(const UvdTable& table, const Camera& camera, const std::string& joint_set,
-                          const std::string& fallback_sequence, bool depth_must_be_positive) {
-  PoseSet out;
-  out.joint_set = joint_set;
-  out.resize(table.size(), table.joint_count);
-  for (std::size_t f = 0; f < table.size(); ++f) {
-    const double* uvd = table.frame(f);
-    for (int j = 0; j < table.joint_count; ++j) {
-      const Eigen::Vector3d p(uvd[3 * j], uvd[3 * j + 1], uvd[3 * j + 2]);
-      const bool ok = p.allFinite() && (!depth_must_be_positive || p.z() > 0);
-      if (!ok) continue;
-      Eigen::Map<Eigen::Vector3d>(out.xyz_mm.data() + (f * table.joint_count + j) * 3) = camera.uvd_to_xyz(p);
-      out.valid[f * table.joint_count + j] = 1;
-    }
-    out.frame_ids[f] = table.frame_names[f];
-    out.sequences[f] = sequence_of_frame_name(table.frame_names[f], fallback_sequence);
-  }
-  return out;
 }
 
 PoseSet concatenate(const std::vector<PoseSet>& parts) {
@@ -59,18 +32,18 @@ PoseSet concatenate(const std::vector<PoseSet>& parts) {
   return out;
 }
 
-PoseSet select_frames(const PoseSet& poses, const FrameRange& range) {
-  if (range.end > poses.size() || range.begin >= range.end)
-    throw Error(fmt::format("frame range {} does not fit {} frames", range.to_string(), poses.size()));
+PoseSet select_frames(const PoseSet& poses, std::size_t begin, std::size_t end) {
+  if (end > poses.size() || begin >= end)
+    throw Error(fmt::format("frame range {}:{} does not fit {} frames", begin, end, poses.size()));
   const std::size_t j = poses.joint_count;
   PoseSet out;
   out.joint_set = poses.joint_set;
   out.fingertips_unordered = poses.fingertips_unordered;
   out.joint_count = poses.joint_count;
-  out.xyz_mm.assign(poses.xyz_mm.begin() + range.begin * j * 3, poses.xyz_mm.begin() + range.end * j * 3);
-  out.valid.assign(poses.valid.begin() + range.begin * j, poses.valid.begin() + range.end * j);
-  out.frame_ids.assign(poses.frame_ids.begin() + range.begin, poses.frame_ids.begin() + range.end);
-  out.sequences.assign(poses.sequences.begin() + range.begin, poses.sequences.begin() + range.end);
+  out.xyz_mm.assign(poses.xyz_mm.begin() + begin * j * 3, poses.xyz_mm.begin() + end * j * 3);
+  out.valid.assign(poses.valid.begin() + begin * j, poses.valid.begin() + end * j);
+  out.frame_ids.assign(poses.frame_ids.begin() + begin, poses.frame_ids.begin() + end);
+  out.sequences.assign(poses.sequences.begin() + begin, poses.sequences.begin() + end);
   return out;
 }
 
@@ -102,4 +75,4 @@ PoseSet map_joints(const PoseSet& poses, const JointMapping& mapping) {
   return out;
 }
 
-}  // namespace hf::eval
+}  // namespace hf

@@ -1,23 +1,21 @@
-// The community text format: names, headers, CR CR LF line ends, NaN, and one-line errors that
-// name the file and the line.
-#include "datasets/core/error.hpp"
+// The community text format: names, headers, CR CR LF line ends, NaN, one-line errors that name
+// the file and the line, and the lift of its uvd rows to a PoseSet.
+#include "datasets/community_format.hpp"
 
-#include "eval/community_format.hpp"
-#include "eval/frame_range.hpp"
-#include "eval/method_spec.hpp"
+#include "datasets/core/error.hpp"
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <gtest/gtest.h>
 
-namespace hf::eval {
+namespace hf {
 namespace {
 
 namespace fs = std::filesystem;
 
 fs::path write_text(const std::string& name, const std::string& text) {
-  const fs::path p = fs::temp_directory_path() / (std::string("hf_eval_") + name);
+  const fs::path p = fs::temp_directory_path() / (std::string("hf_datasets_") + name);
   std::ofstream(p, std::ios::binary) << text;
   return p;
 }
@@ -69,7 +67,7 @@ TEST(CommunityFormat, NonNumericValueNamesFileLineAndToken) {
 TEST(CommunityFormat, HeaderCountMismatchAndEmptyFileAreErrors) {
   EXPECT_NE(error_of(write_text("hdr.txt", "3\n1 2 3\n"), 1).find("header says 3 frames"), std::string::npos);
   EXPECT_NE(error_of(write_text("empty.txt", "\n\n"), 1).find("no frames"), std::string::npos);
-  EXPECT_NE(error_of(fs::temp_directory_path() / "hf_eval_missing.txt", 1).find("cannot open"), std::string::npos);
+  EXPECT_NE(error_of(fs::temp_directory_path() / "hf_datasets_missing.txt", 1).find("cannot open"), std::string::npos);
 }
 
 TEST(CommunityFormat, WriteReadRoundTrip) {
@@ -78,34 +76,36 @@ TEST(CommunityFormat, WriteReadRoundTrip) {
   t.frame_names = {"a/b.png", "a/c.png"};
   t.uvd = {160.25, 120, 350.125, 1e-3, 2, 3, 4, 5, 6, 7, 8, 0.1};
   t.source_lines = {1, 2};
-  const fs::path p = fs::temp_directory_path() / "hf_eval_roundtrip.txt";
+  const fs::path p = fs::temp_directory_path() / "hf_datasets_roundtrip.txt";
   write_uvd_file(p, t);
   const UvdTable r = read_uvd_file(p, 2);
   EXPECT_EQ(r.frame_names, t.frame_names);
   EXPECT_EQ(r.uvd, t.uvd);  // shortest round-trip formatting: bit-exact
 }
 
-TEST(FrameRange, ParseResolveAndErrors) {
-  const FrameRangeSpec s = parse_frame_range("0:702", "--frames");
-  EXPECT_EQ(resolve(s, 1596, "x"), (FrameRange{0, 702}));
-  EXPECT_EQ(resolve(parse_frame_range("702:", "--frames"), 1596, "x"), (FrameRange{702, 1596}));
-  EXPECT_THROW(parse_frame_range("702", "--frames"), Error);
-  EXPECT_THROW(parse_frame_range("5:5", "--frames"), Error);
-  EXPECT_THROW(resolve(parse_frame_range("0:2000", "--frames"), 1596, "x"), Error);
-}
-
-TEST(MethodSpec, NameFileAndOptionalRange) {
-  const MethodSpec a = parse_method_spec("DeepPrior=results/CVWW15_ICVL_Prior.txt@0:702");
-  EXPECT_EQ(a.name, "DeepPrior");
-  EXPECT_EQ(a.file, "results/CVWW15_ICVL_Prior.txt");
-  ASSERT_TRUE(a.frames);
-  EXPECT_EQ(*a.frames->end, 702u);
-  const MethodSpec b = parse_method_spec("mine=/tmp/x@home/pred.h5");  // '@' without a range stays in the path
-  EXPECT_EQ(b.file, "/tmp/x@home/pred.h5");
-  EXPECT_FALSE(b.frames);
-  EXPECT_THROW(parse_method_spec("noequals.txt"), Error);
-  EXPECT_THROW(parse_method_spec("=file.txt"), Error);
+TEST(CommunityFormat, LiftsThroughTheCameraWithSequencesFromNames) {
+  UvdTable t;
+  t.joint_count = 2;
+  t.frame_names = {"test_seq_1/image_0000.png", "image_0001.png"};
+  t.uvd = {160, 120, 400, std::nan(""), 1, 2,  // frame 0: the centre pixel, then no prediction
+           160, 120, 0, 160, 120, -5};         // frame 1: depths at and behind the camera
+  t.source_lines = {1, 2};
+  Camera c = icvl_camera();
+  c.cx_px = 160;
+  c.cy_px = 120;
+  const PoseSet gt = pose_set_from_uvd(t, c, "two", "fallback", true);
+  EXPECT_EQ(gt.joint_set, "two");
+  EXPECT_EQ(gt.sequences, (std::vector<std::string>{"test_seq_1", "fallback"}));
+  EXPECT_EQ(gt.frame_ids[1], "image_0001.png");
+  ASSERT_TRUE(gt.is_valid(0, 0));
+  EXPECT_EQ(gt.joint(0, 0), Eigen::Vector3d(0, 0, 400));
+  EXPECT_FALSE(gt.is_valid(0, 1));
+  EXPECT_FALSE(gt.is_valid(1, 0));  // ground truth: no reading lies at or behind the camera
+  EXPECT_FALSE(gt.is_valid(1, 1));
+  const PoseSet pred = pose_set_from_uvd(t, c, "two", "fallback", false);
+  EXPECT_TRUE(pred.is_valid(1, 0));  // a prediction may be anywhere finite
+  EXPECT_FALSE(pred.is_valid(0, 1));
 }
 
 }  // namespace
-}  // namespace hf::eval
+}  // namespace hf

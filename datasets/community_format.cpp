@@ -1,4 +1,4 @@
-#include "eval/community_format.hpp"
+#include "datasets/community_format.hpp"
 
 #include "datasets/core/atomic_write.hpp"
 #include "datasets/core/error.hpp"
@@ -10,7 +10,7 @@
 #include <optional>
 #include <string_view>
 
-namespace hf::eval {
+namespace hf {
 
 namespace {
 bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\f' || c == '\v'; }
@@ -105,4 +105,29 @@ void write_uvd_file(const std::filesystem::path& path, const UvdTable& table) {
   write_file_atomically(path, out);
 }
 
-}  // namespace hf::eval
+std::string sequence_of_frame_name(const std::string& frame_name, const std::string& fallback) {
+  const std::string parent = std::filesystem::path(frame_name).parent_path().filename().string();
+  return parent.empty() || parent == "." ? fallback : parent;
+}
+
+PoseSet pose_set_from_uvd(const UvdTable& table, const Camera& camera, const std::string& joint_set,
+                          const std::string& fallback_sequence, bool depth_must_be_positive) {
+  PoseSet out;
+  out.joint_set = joint_set;
+  out.resize(table.size(), table.joint_count);
+  for (std::size_t f = 0; f < table.size(); ++f) {
+    const double* uvd = table.frame(f);
+    for (int j = 0; j < table.joint_count; ++j) {
+      const Eigen::Vector3d p(uvd[3 * j], uvd[3 * j + 1], uvd[3 * j + 2]);
+      const bool ok = p.allFinite() && (!depth_must_be_positive || p.z() > 0);
+      if (!ok) continue;
+      Eigen::Map<Eigen::Vector3d>(out.xyz_mm.data() + (f * table.joint_count + j) * 3) = camera.uvd_to_xyz(p);
+      out.valid[f * table.joint_count + j] = 1;
+    }
+    out.frame_ids[f] = table.frame_names[f];
+    out.sequences[f] = sequence_of_frame_name(table.frame_names[f], fallback_sequence);
+  }
+  return out;
+}
+
+}  // namespace hf

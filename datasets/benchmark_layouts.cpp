@@ -230,4 +230,9 @@ JointMapping map_between(std::string_view from, std::string_view to) {
   return benchmark_joints(from).to_canonical.then(benchmark_joints(to).from_canonical);
 }
 
+JointPositions canonical_joints(const Frame& frame) {
+  if (!frame.layout) throw Error(fmt::format("frame '{}' has no joint layout", frame.id));
+  return benchmark_joints(frame.layout->name()).to_canonical.apply(frame.joints);
+}
+
 }  // namespace hf

@@ -17,6 +17,7 @@
 //     (thumb: TH_KNU3_A tip, TH_KNU3_B IP, TH_KNU2_B MCP, TH_KNU1_B CMC); F1 is the pinky, F4 the index.
 // ICVL's "root/mid/tip" are MCP/PIP/tip (thumb: MCP/IP/tip); ICVL has no DIPs, no thumb CMC and
 // no wrist of its own. Dexter1 holds five tips and the palm centre.
+#include "datasets/frame.hpp"
 #include "datasets/joint_layout.hpp"
 
 #include <string>
@@ -60,5 +61,9 @@ const std::vector<int>& nyu_evaluation_joints();
 
 // Mapping between two benchmark joint sets through the canonical skeleton.
 JointMapping map_between(std::string_view from, std::string_view to);
+
+// Canonical 21-joint positions of a frame, through its layout's mapping. Throws hf::Error for a
+// frame without a layout.
+JointPositions canonical_joints(const Frame& frame);
 
 }  // namespace hf

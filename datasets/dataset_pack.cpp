@@ -349,8 +349,8 @@ struct DatasetPack::Impl {
   H5::H5File file;
   mutable FrameChunks depth, parts;
   // Joints, validity and poses are small: read whole at open, so a frame read touches only its images.
-  std::vector<float> xyz, canon_xyz, pose;
-  std::vector<std::uint8_t> valid, canon_valid;
+  std::vector<float> xyz, pose;
+  std::vector<std::uint8_t> valid;
   std::vector<std::string> ids, sequences;
 
   // Row i of an image dataset as native elements.
@@ -426,8 +426,6 @@ DatasetPack::DatasetPack(const std::filesystem::path& path) : impl_(std::make_un
     };
     read_all("joints_xyz_mm", m.xyz, 3 * nj);
     read_all("joints_valid", m.valid, nj);
-    read_all("canonical_xyz_mm", m.canon_xyz, 3 * canonical::kCount);
-    read_all("canonical_valid", m.canon_valid, canonical::kCount);
     if (root.nameExists("pose")) {
       H5::DataSet pose = root.openDataSet("pose");
       m.header.pose_param_names =
@@ -498,18 +496,6 @@ std::vector<double> DatasetPack::pose(std::size_t index) const {
   if (p == 0) return {};
   if (index >= m.count) throw Error(fmt::format("{}: frame {} out of range ({} frames)", m.path.string(), index, m.count));
   return {m.pose.begin() + index * p, m.pose.begin() + (index + 1) * p};
-}
-
-JointPositions DatasetPack::canonical_joints(std::size_t index) const {
-  const Impl& m = *impl_;
-  if (index >= m.count) throw Error(fmt::format("{}: frame {} out of range ({} frames)", m.path.string(), index, m.count));
-  JointPositions out(canonical::kCount);
-  const float* xyz = m.canon_xyz.data() + index * 3 * canonical::kCount;
-  for (int i = 0; i < canonical::kCount; ++i) {
-    out.xyz_mm.col(i) = Eigen::Vector3d(xyz[3 * i], xyz[3 * i + 1], xyz[3 * i + 2]);
-    out.valid[i] = m.canon_valid[index * canonical::kCount + i];
-  }
-  return out;
 }
 
 }  // namespace hf

@@ -11,8 +11,9 @@
 //   /joints_xyz_mm         float32 [N, J, 3] in the pack's joint layout, camera frame
 //   /joints_uvd            float32 [N, J, 3] (u px, v px, d mm) through the pack's camera
 //   /joints_valid          uint8  [N, J]
-//   /canonical_xyz_mm      float32 [N, 21, 3] the same joints mapped to the canonical layout
-//   /canonical_valid       uint8  [N, 21]
+//   /canonical_xyz_mm      float32 [N, 21, 3] the same joints mapped to the canonical layout, for
+//   /canonical_valid       uint8  [N, 21]      readers without the mappings (handforge maps a
+//                                             loaded frame: canonical_joints, benchmark_layouts.hpp)
 //   /pose                  float32 [N, P] (optional); attribute `names` = JSON list of P names
 //   /frame_id, /sequence   uint8 [bytes]: the N strings joined by '\n'
 //
@@ -80,8 +81,6 @@ class DatasetPack : public FrameSource {
   bool has_parts() const;
   // Pose parameters of frame `index` (empty when the pack has none).
   std::vector<double> pose(std::size_t index) const;
-  // Canonical-layout joints of frame `index` (stored, no mapping at read time).
-  JointPositions canonical_joints(std::size_t index) const;
   const std::filesystem::path& path() const;
 
  private:

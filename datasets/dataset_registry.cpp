@@ -1,6 +1,5 @@
 #include "datasets/dataset_registry.hpp"
 
-#include "datasets/benchmark_layouts.hpp"
 #include "datasets/core/error.hpp"
 #include "datasets/dataset_pack.hpp"
 
@@ -144,11 +143,6 @@ OpenedDataset open_dataset(std::string_view name, const std::filesystem::path& r
   out.config = {{"dataset", name}, {"root", root.string()}};
   row.open(name, root, o, out);
   return out;
-}
-
-JointPositions canonical_joints(const Frame& frame) {
-  if (!frame.layout) throw Error(fmt::format("frame '{}' has no joint layout", frame.id));
-  return benchmark_joints(frame.layout->name()).to_canonical.apply(frame.joints);
 }
 
 }  // namespace hf

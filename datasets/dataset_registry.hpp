@@ -58,7 +58,4 @@ const DatasetEntry& dataset_entry(std::string_view name);
 // Throws hf::Error for an unknown name or a dataset that cannot be opened.
 OpenedDataset open_dataset(std::string_view name, const std::filesystem::path& root, const DatasetOptions& options = {});
 
-// Canonical 21-joint positions of a frame, through its layout's mapping.
-JointPositions canonical_joints(const Frame& frame);
-
 }  // namespace hf

@@ -70,7 +70,7 @@ TEST(DatasetPack, RoundTrip) {
   EXPECT_NEAR((f.joints.xyz_mm.col(5) - expected.joints.xyz_mm.col(5)).norm(), 0.0, 1e-4);
   EXPECT_EQ(f.parts->at(160, 120), 5);
   EXPECT_EQ(pack.pose(3), (std::vector<double>{1.5, -1.0}));
-  const JointPositions c = pack.canonical_joints(1);
+  const JointPositions c = canonical_joints(pack.load(1));
   EXPECT_TRUE(c.valid[canonical::kIndexTip]);
   EXPECT_FALSE(c.valid[canonical::kIndexDip]);
   fs::remove(path);

@@ -4,7 +4,7 @@
 #include "datasets/core/error.hpp"
 #include "datasets/core/progress.hpp"
 #include "datasets/dataset_pack.hpp"
-#include "eval/community_format.hpp"
+#include "datasets/community_format.hpp"
 #include "eval/prediction_file.hpp"
 
 #include <chrono>

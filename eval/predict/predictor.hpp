@@ -50,7 +50,7 @@ class Predictor {
   // The layout of FramePrediction::joints over a dataset of `data_layout`; the driver maps them
   // into the data's layout through the canonical skeleton when the two differ.
   virtual const JointLayout& joint_layout(const JointLayout& data_layout) const = 0;
-  // The fingertip slots hold detections without finger identity (eval/pose_set.hpp).
+  // The fingertip slots hold detections without finger identity (datasets/pose_set.hpp).
   virtual bool fingertips_unordered() const = 0;
   // The number of part classes of FramePrediction::parts; 0 when the family labels no pixels.
   virtual int part_class_count() const = 0;

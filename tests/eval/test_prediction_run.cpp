@@ -6,7 +6,7 @@
 #include "datasets/core/error.hpp"
 #include "datasets/dataset_pack.hpp"
 #include "datasets/hand_parts.hpp"
-#include "eval/community_format.hpp"
+#include "datasets/community_format.hpp"
 #include "eval/predict/predictor_registry.hpp"
 #include "eval/prediction_file.hpp"
 #include "predict_fixtures.hpp"

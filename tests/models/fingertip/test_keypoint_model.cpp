@@ -138,7 +138,7 @@ TEST(FingertipEvaluation, CeilingUsesTheKeypointModelsFingerRadius) {
   EXPECT_EQ(missed, a.visible_tips - a.correct_tips);
 }
 
-TEST(Distribution, NearestRankPercentiles) {
+TEST(Distribution, PercentilesInterpolateBetweenClosestRanks) {
   std::vector<double> v;
   for (int i = 100; i >= 0; --i) v.push_back(i);  // 0..100, unsorted
   const Distribution d = Distribution::of(v);

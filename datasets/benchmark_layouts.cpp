@@ -8,7 +8,7 @@
 #include <memory>
 #include <mutex>
 
-namespace hf {
+namespace hf::datasets {
 
 namespace {
 using Terms = JointMapping::Terms;
@@ -220,7 +220,7 @@ const BenchmarkJoints& benchmark_joints(std::string_view name) {
   else if (name == "cvar" || name == "msra") b = make_cvar();
   else if (name == "mshd") b = make_mshd();
   else
-    throw Error(fmt::format("unknown joint set '{}' (known: canonical, icvl, nyu, nyu14, dexter1, cvar, mshd)", name));
+    throw core::Error(fmt::format("unknown joint set '{}' (known: canonical, icvl, nyu, nyu14, dexter1, cvar, mshd)", name));
   std::lock_guard lock(mutex);
   auto [it, inserted] = cache.emplace(std::string(name), std::make_unique<BenchmarkJoints>(std::move(b)));
   return *it->second;
@@ -231,8 +231,8 @@ JointMapping map_between(std::string_view from, std::string_view to) {
 }
 
 JointPositions canonical_joints(const Frame& frame) {
-  if (!frame.layout) throw Error(fmt::format("frame '{}' has no joint layout", frame.id));
+  if (!frame.layout) throw core::Error(fmt::format("frame '{}' has no joint layout", frame.id));
   return benchmark_joints(frame.layout->name()).to_canonical.apply(frame.joints);
 }
 
-}  // namespace hf
+}  // namespace hf::datasets

@@ -24,7 +24,7 @@
 #include <string_view>
 #include <vector>
 
-namespace hf {
+namespace hf::datasets {
 
 namespace canonical {
 enum Joint : int {
@@ -52,7 +52,7 @@ struct BenchmarkJoints {
 };
 
 // name: canonical, icvl, nyu (36), nyu14 (the standard evaluation subset), dexter1, cvar (MSRA order),
-// mshd. Throws hf::Error for an unknown name.
+// mshd. Throws hf::core::Error for an unknown name.
 const BenchmarkJoints& benchmark_joints(std::string_view name);
 std::vector<std::string> benchmark_joint_set_names();
 
@@ -62,8 +62,8 @@ const std::vector<int>& nyu_evaluation_joints();
 // Mapping between two benchmark joint sets through the canonical skeleton.
 JointMapping map_between(std::string_view from, std::string_view to);
 
-// Canonical 21-joint positions of a frame, through its layout's mapping. Throws hf::Error for a
+// Canonical 21-joint positions of a frame, through its layout's mapping. Throws hf::core::Error for a
 // frame without a layout.
 JointPositions canonical_joints(const Frame& frame);
 
-}  // namespace hf
+}  // namespace hf::datasets

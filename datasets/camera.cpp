@@ -4,7 +4,7 @@
 
 #include <fmt/format.h>
 
-namespace hf {
+namespace hf::datasets {
 
 Eigen::Vector3d Camera::uvd_to_xyz(const Eigen::Vector3d& uvd) const {
   const double d = uvd.z();
@@ -45,7 +45,7 @@ Camera camera_preset(std::string_view name) {
   if (name == "cvar") return cvar_camera();
   if (name == "dexter1") return dexter1_camera();
   if (name == "kinect2" || name == "mshd") return kinect2_camera();
-  throw Error(fmt::format("unknown camera preset '{}' (known: icvl, nyu, cvar, dexter1, kinect2)", name));
+  throw core::Error(fmt::format("unknown camera preset '{}' (known: icvl, nyu, cvar, dexter1, kinect2)", name));
 }
 
-}  // namespace hf
+}  // namespace hf::datasets

@@ -8,7 +8,7 @@
 #include <string_view>
 #include <vector>
 
-namespace hf {
+namespace hf::datasets {
 
 struct Camera {
   double fx_px = 0, fy_px = 0;  // focal lengths in pixels
@@ -40,7 +40,7 @@ Camera dexter1_camera();
 Camera kinect2_camera();
 
 std::vector<std::string> camera_preset_names();
-// Throws hf::Error naming the unknown preset and listing the known ones.
+// Throws hf::core::Error naming the unknown preset and listing the known ones.
 Camera camera_preset(std::string_view name);
 
-}  // namespace hf
+}  // namespace hf::datasets

@@ -6,9 +6,9 @@
 
 #include <string>
 
-namespace hf::h5 {
+namespace hf::datasets::h5 {
 
 void write_camera(H5::H5Object& obj, const Camera& camera);
 Camera read_camera(const H5::H5Object& obj, const std::string& where);
 
-}  // namespace hf::h5
+}  // namespace hf::datasets::h5

@@ -10,7 +10,7 @@
 #include <optional>
 #include <string_view>
 
-namespace hf {
+namespace hf::datasets {
 
 namespace {
 bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\f' || c == '\v'; }
@@ -36,7 +36,7 @@ bool parse_number(std::string_view tok, double& value) {
 
 UvdTable read_uvd_file(const std::filesystem::path& path, int joint_count) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(fmt::format("{}: cannot open", path.string()));
+  if (!in) throw core::Error(fmt::format("{}: cannot open", path.string()));
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   UvdTable table;
   table.joint_count = joint_count;
@@ -72,11 +72,11 @@ UvdTable read_uvd_file(const std::filesystem::path& path, int joint_count) {
       first = 1;
     }
     if (tokens.size() - first != values)
-      throw Error(fmt::format("{}:{}: expected {} values ({} joints x u, v, d){}, found {}", path.string(), line_no,
+      throw core::Error(fmt::format("{}:{}: expected {} values ({} joints x u, v, d){}, found {}", path.string(), line_no,
                               values, joint_count, first ? " after the image name" : "", tokens.size() - first));
     for (std::size_t t = first; t < tokens.size(); ++t) {
       if (!parse_number(tokens[t], v))
-        throw Error(fmt::format("{}:{}: value {} '{}' is not a number", path.string(), line_no, t - first + 1,
+        throw core::Error(fmt::format("{}:{}: value {} '{}' is not a number", path.string(), line_no, t - first + 1,
                                 tokens[t]));
       table.uvd.push_back(v);
     }
@@ -84,9 +84,9 @@ UvdTable read_uvd_file(const std::filesystem::path& path, int joint_count) {
     table.source_lines.push_back(line_no);
   }
   if (header_count && *header_count != table.size())
-    throw Error(fmt::format("{}:1: header says {} frames but the file holds {}", path.string(), *header_count,
+    throw core::Error(fmt::format("{}:1: header says {} frames but the file holds {}", path.string(), *header_count,
                             table.size()));
-  if (table.size() == 0) throw Error(fmt::format("{}: no frames", path.string()));
+  if (table.size() == 0) throw core::Error(fmt::format("{}: no frames", path.string()));
   return table;
 }
 
@@ -102,7 +102,7 @@ void write_uvd_file(const std::filesystem::path& path, const UvdTable& table) {
     }
     out += '\n';
   }
-  write_file_atomically(path, out);
+  core::write_file_atomically(path, out);
 }
 
 std::string sequence_of_frame_name(const std::string& frame_name, const std::string& fallback) {
@@ -130,4 +130,4 @@ PoseSet pose_set_from_uvd(const UvdTable& table, const Camera& camera, const std
   return out;
 }
 
-}  // namespace hf
+}  // namespace hf::datasets

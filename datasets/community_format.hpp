@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-namespace hf {
+namespace hf::datasets {
 
 struct UvdTable {
   int joint_count = 0;
@@ -24,7 +24,7 @@ struct UvdTable {
   const double* frame(std::size_t f) const { return uvd.data() + f * 3 * joint_count; }
 };
 
-// Reads a community-format file with `joint_count` joints per line. Throws hf::Error naming the
+// Reads a community-format file with `joint_count` joints per line. Throws hf::core::Error naming the
 // file and the line for a wrong value count, a token that is not a number, or a header mismatch.
 UvdTable read_uvd_file(const std::filesystem::path& path, int joint_count);
 
@@ -41,4 +41,4 @@ std::string sequence_of_frame_name(const std::string& frame_name, const std::str
 PoseSet pose_set_from_uvd(const UvdTable& table, const Camera& camera, const std::string& joint_set,
                           const std::string& fallback_sequence, bool depth_must_be_positive);
 
-}  // namespace hf
+}  // namespace hf::datasets

@@ -19,7 +19,7 @@
 #include <string_view>
 #include <vector>
 
-namespace hf {
+namespace hf::datasets {
 
 inline constexpr int kCvarJointCount = 21;
 
@@ -51,4 +51,4 @@ std::vector<std::string> parse_cvar_subset(std::string_view text, std::string_vi
 std::vector<CvarFingertipVisibility> parse_cvar_fingertip_visibility(std::string_view text, std::string_view file_name,
                                                                     std::string_view folder);
 
-}  // namespace hf
+}  // namespace hf::datasets

@@ -9,18 +9,18 @@
 #include <fmt/format.h>
 #include <map>
 
-namespace hf {
+namespace hf::datasets {
 
 namespace fs = std::filesystem;
 
 CvarDataset::CvarDataset(const fs::path& root, CvarOptions options) : root_(root), options_(std::move(options)) {
-  if (!fs::is_directory(root_)) throw Error(fmt::format("{}: CVAR root is not a directory", root_.string()));
+  if (!fs::is_directory(root_)) throw core::Error(fmt::format("{}: CVAR root is not a directory", root_.string()));
   if (options_.split != "all" && options_.split != "train" && options_.split != "test")
-    throw Error(fmt::format("CVAR split '{}' is unknown (known: all, train, test)", options_.split));
+    throw core::Error(fmt::format("CVAR split '{}' is unknown (known: all, train, test)", options_.split));
   if (options_.fold_count < 2 || options_.fold < 0 || options_.fold >= options_.fold_count)
-    throw Error(fmt::format("CVAR fold {} of {} is out of range", options_.fold, options_.fold_count));
+    throw core::Error(fmt::format("CVAR fold {} of {} is out of range", options_.fold, options_.fold_count));
   if (!options_.subset.empty() && options_.subset != "reference")
-    throw Error(fmt::format("CVAR subset '{}' is unknown (known: reference)", options_.subset));
+    throw core::Error(fmt::format("CVAR subset '{}' is unknown (known: reference)", options_.subset));
   encoding_.invalid_raw = {32001};
   encoding_.width_px = options_.camera.width_px;
   encoding_.height_px = options_.camera.height_px;
@@ -29,7 +29,7 @@ CvarDataset::CvarDataset(const fs::path& root, CvarOptions options) : root_(root
   if (options_.folders.empty()) {
     for (int k = 1; k <= 7; ++k)
       if (fs::is_regular_file(root_ / fmt::format("P{}", k) / "joint.txt")) folders_.push_back(fmt::format("P{}", k));
-    if (folders_.empty()) throw Error(fmt::format("{}: no CVAR folder P1..P7 with a joint.txt", root_.string()));
+    if (folders_.empty()) throw core::Error(fmt::format("{}: no CVAR folder P1..P7 with a joint.txt", root_.string()));
   } else {
     folders_ = options_.folders;
   }
@@ -75,7 +75,7 @@ CvarDataset::CvarDataset(const fs::path& root, CvarOptions options) : root_(root
     frames_.push_back(std::move(all[i]));
   }
   if (!options_.labels_only && !frames_.empty() && !fs::is_regular_file(image_path(0)))
-    throw Error(fmt::format("{}: depth image of the first label is missing (use labels-only to read labels alone)",
+    throw core::Error(fmt::format("{}: depth image of the first label is missing (use labels-only to read labels alone)",
                             image_path(0).string()));
 }
 
@@ -96,7 +96,7 @@ fs::path CvarDataset::image_path(std::size_t index) const {
 }
 
 Frame CvarDataset::load(std::size_t index) const {
-  if (index >= frames_.size()) throw Error(fmt::format("CVAR frame {} out of range ({} frames)", index, frames_.size()));
+  if (index >= frames_.size()) throw core::Error(fmt::format("CVAR frame {} out of range ({} frames)", index, frames_.size()));
   const Entry& e = frames_[index];
   Frame f;
   const std::string& n = e.label.image_name;
@@ -109,4 +109,4 @@ Frame CvarDataset::load(std::size_t index) const {
   return f;
 }
 
-}  // namespace hf
+}  // namespace hf::datasets

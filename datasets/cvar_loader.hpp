@@ -21,7 +21,7 @@
 #include <string>
 #include <vector>
 
-namespace hf {
+namespace hf::datasets {
 
 struct CvarOptions {
   std::vector<std::string> folders;  // empty: every P1..P7 that exists
@@ -72,4 +72,4 @@ class CvarDataset : public FrameSource {
   std::vector<Entry> frames_;
 };
 
-}  // namespace hf
+}  // namespace hf::datasets

@@ -5,7 +5,7 @@
 #include <fmt/format.h>
 #include <map>
 
-namespace hf {
+namespace hf::datasets {
 
 namespace {
 struct FrameResult {
@@ -52,7 +52,7 @@ FrameResult check_frame(const FrameSource& source, std::size_t index) {
 }
 }  // namespace
 
-DatasetCheckReport check_dataset(const FrameSource& source, Progress* progress) {
+DatasetCheckReport check_dataset(const FrameSource& source, core::Progress* progress) {
   const std::size_t n = source.size();
   std::vector<FrameResult> results(n);
 #pragma omp parallel for schedule(dynamic, 16)
@@ -100,4 +100,4 @@ DatasetCheckReport check_dataset(const FrameSource& source, Progress* progress) 
   return report;
 }
 
-}  // namespace hf
+}  // namespace hf::datasets

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-namespace hf {
+namespace hf::datasets {
 
 struct SequenceCheck {
   std::string sequence;
@@ -30,6 +30,6 @@ struct DatasetCheckReport {
   bool ok() const { return failure_count == 0; }
 };
 
-DatasetCheckReport check_dataset(const FrameSource& source, Progress* progress = nullptr);
+DatasetCheckReport check_dataset(const FrameSource& source, core::Progress* progress = nullptr);
 
-}  // namespace hf
+}  // namespace hf::datasets

@@ -9,13 +9,13 @@
 //   [image_sequence] name, depth_pattern, labels_pattern, labels_required, depth_scale_mm,
 //             invalid_raw = [..], max_valid_mm, joints_file, joint_layout, joints_uvd,
 //             label_colours = [[r, g, b, part], ..], unmapped_colour_part
-// An unknown key or a value of the wrong type is an hf::Error naming the file and the key.
+// An unknown key or a value of the wrong type is an hf::core::Error naming the file and the key.
 #include "datasets/dataset_registry.hpp"
 
 #include <filesystem>
 #include <string>
 
-namespace hf {
+namespace hf::datasets {
 
 struct DatasetConfig {
   std::string dataset;
@@ -26,4 +26,4 @@ struct DatasetConfig {
 DatasetConfig read_dataset_config(const std::filesystem::path& path);
 DatasetConfig parse_dataset_config(std::string_view toml_text, const std::string& file_name);
 
-}  // namespace hf
+}  // namespace hf::datasets

@@ -10,7 +10,7 @@
 #include <mutex>
 #include <zlib.h>
 
-namespace hf {
+namespace hf::datasets {
 
 namespace {
 // The serial HDF5 library is not thread-safe: every call into it from a pack goes through this.
@@ -126,10 +126,10 @@ class FrameChunks {
       plain.resize(n);
       uLongf len = n;
       if (uncompress(plain.data(), &len, stored.data(), stored.size()) != Z_OK || len != n)
-        throw Error(fmt::format("{}: a frame's compressed chunk is corrupt", where));
+        throw core::Error(fmt::format("{}: a frame's compressed chunk is corrupt", where));
       src = plain.data();
     } else if (stored.size() != n) {
-      throw Error(fmt::format("{}: a frame's chunk holds {} bytes, expected {}", where, stored.size(), n));
+      throw core::Error(fmt::format("{}: a frame's chunk holds {} bytes, expected {}", where, stored.size(), n));
     }
     auto* dst = static_cast<std::uint8_t*>(out);
     if (shuffled && element_size_ > 1) {
@@ -160,19 +160,19 @@ std::vector<std::uint8_t> filter_chunk(const void* data, std::size_t elements, s
   uLongf len = compressBound(shuffled.size());
   std::vector<std::uint8_t> out(len);
   if (compress2(out.data(), &len, shuffled.data(), shuffled.size(), kDeflateLevel) != Z_OK)
-    throw Error("pack: zlib could not compress a frame");
+    throw core::Error("pack: zlib could not compress a frame");
   out.resize(len);
   return out;
 }
 
 void write_joined(H5::Group& g, const std::string& name, const std::string& joined) {
   const std::vector<hsize_t> dims = {joined.size()};
-  h5::write_dataset(g, name, dims, reinterpret_cast<const std::uint8_t*>(joined.data()),
+  core::h5::write_dataset(g, name, dims, reinterpret_cast<const std::uint8_t*>(joined.data()),
                     joined.empty() ? std::vector<hsize_t>{} : std::vector<hsize_t>{std::min<hsize_t>(joined.size(), 1 << 16)});
 }
 
 std::vector<std::string> read_joined(const H5::Group& g, const std::string& name, std::size_t n, const std::string& where) {
-  const std::vector<std::uint8_t> bytes = h5::read_dataset<std::uint8_t>(g, name, nullptr, where);
+  const std::vector<std::uint8_t> bytes = core::h5::read_dataset<std::uint8_t>(g, name, nullptr, where);
   std::vector<std::string> out;
   std::string cur;
   for (std::uint8_t b : bytes) {
@@ -184,7 +184,7 @@ std::vector<std::string> read_joined(const H5::Group& g, const std::string& name
     }
   }
   if (n > 0) out.push_back(cur);
-  if (out.size() != n) throw Error(fmt::format("{}: '{}' holds {} names for {} frames", where, name, out.size(), n));
+  if (out.size() != n) throw core::Error(fmt::format("{}: '{}' holds {} names for {} frames", where, name, out.size(), n));
   return out;
 }
 }  // namespace
@@ -200,7 +200,7 @@ struct EncodedFrame {
 struct DatasetPackWriter::Impl {
   PackHeader header;
   const BenchmarkJoints* joints = nullptr;
-  h5::AtomicFile file;
+  core::h5::AtomicFile file;
   RowAppender depth, parts, xyz, uvd, valid, canon_xyz, canon_valid, pose;
   std::string ids, sequences;
   std::size_t count = 0;
@@ -214,7 +214,7 @@ DatasetPackWriter::DatasetPackWriter(const std::filesystem::path& path, PackHead
   Impl& m = *impl_;
   m.joints = &benchmark_joints(m.header.joint_layout);
   const Camera& c = m.header.camera;
-  if (c.width_px <= 0 || c.height_px <= 0) throw Error(fmt::format("{}: camera has no image size", path.string()));
+  if (c.width_px <= 0 || c.height_px <= 0) throw core::Error(fmt::format("{}: camera has no image size", path.string()));
   H5::Group root = m.file.file().openGroup("/");
   const hsize_t h = c.height_px, w = c.width_px, j = m.joints->layout.size();
   m.depth = RowAppender(root, "depth_mm", H5::PredType::NATIVE_UINT16, {h, w}, true);
@@ -226,7 +226,7 @@ DatasetPackWriter::DatasetPackWriter(const std::filesystem::path& path, PackHead
   m.canon_valid = RowAppender(root, "canonical_valid", H5::PredType::NATIVE_UINT8, {canonical::kCount}, false);
   if (!m.header.pose_param_names.empty()) {
     m.pose = RowAppender(root, "pose", H5::PredType::NATIVE_FLOAT, {m.header.pose_param_names.size()}, false);
-    h5::write_attribute(m.pose.dataset(), "names", nlohmann::json(m.header.pose_param_names).dump());
+    core::h5::write_attribute(m.pose.dataset(), "names", nlohmann::json(m.header.pose_param_names).dump());
   }
 }
 
@@ -242,16 +242,16 @@ EncodedFrame encode_frame(const PackHeader& header, const BenchmarkJoints& joint
                           const Frame& f, std::span<const double> pose_params) {
   const Camera& c = header.camera;
   if (f.depth.width() != c.width_px || f.depth.height() != c.height_px)
-    throw Error(fmt::format("{}: frame '{}' is {}x{}, the pack's camera {}x{}", where, f.id, f.depth.width(),
+    throw core::Error(fmt::format("{}: frame '{}' is {}x{}, the pack's camera {}x{}", where, f.id, f.depth.width(),
                             f.depth.height(), c.width_px, c.height_px));
   const int nj = joints.layout.size();
   if (f.joints.size() != nj)
-    throw Error(fmt::format("{}: frame '{}' has {} joints, layout {} has {}", where, f.id, f.joints.size(),
+    throw core::Error(fmt::format("{}: frame '{}' has {} joints, layout {} has {}", where, f.id, f.joints.size(),
                             header.joint_layout, nj));
   if (header.with_parts && (!f.parts || f.parts->labels.size() != f.depth.size()))
-    throw Error(fmt::format("{}: frame '{}' has no part labels of the image's size", where, f.id));
+    throw core::Error(fmt::format("{}: frame '{}' has no part labels of the image's size", where, f.id));
   if (pose_params.size() != header.pose_param_names.size())
-    throw Error(fmt::format("{}: frame '{}' has {} pose parameters, expected {}", where, f.id, pose_params.size(),
+    throw core::Error(fmt::format("{}: frame '{}' has {} pose parameters, expected {}", where, f.id, pose_params.size(),
                             header.pose_param_names.size()));
   EncodedFrame e;
   const std::vector<std::uint16_t> raw = f.depth.to_raw_mm(0);
@@ -305,7 +305,7 @@ void DatasetPackWriter::append_batch(std::span<const Frame* const> frames,
                                      std::span<const std::vector<double>> pose_params) {
   Impl& m = *impl_;
   if (!pose_params.empty() && pose_params.size() != frames.size())
-    throw Error(fmt::format("{}: {} pose vectors for {} frames", m.file.path().string(), pose_params.size(), frames.size()));
+    throw core::Error(fmt::format("{}: {} pose vectors for {} frames", m.file.path().string(), pose_params.size(), frames.size()));
   std::vector<EncodedFrame> encoded(frames.size());
   std::exception_ptr error;
   const std::string where = m.file.path().string();
@@ -330,12 +330,12 @@ void DatasetPackWriter::commit() {
   write_joined(root, "frame_id", m.ids);
   write_joined(root, "sequence", m.sequences);
   const Camera& c = m.header.camera;
-  h5::write_attribute(root, "format", std::string(kPackFormat));
-  h5::write_attribute(root, "format_version", std::int64_t{kPackFormatVersion});
-  h5::write_attribute(root, "joint_layout", m.header.joint_layout);
+  core::h5::write_attribute(root, "format", std::string(kPackFormat));
+  core::h5::write_attribute(root, "format_version", std::int64_t{kPackFormatVersion});
+  core::h5::write_attribute(root, "joint_layout", m.header.joint_layout);
   h5::write_camera(root, c);
-  h5::write_attribute(root, "frame_count", static_cast<std::int64_t>(m.count));
-  h5::write_provenance(root, m.header.provenance);
+  core::h5::write_attribute(root, "frame_count", static_cast<std::int64_t>(m.count));
+  core::h5::write_provenance(root, m.header.provenance);
   root.close();
   m.file.commit();
 }
@@ -396,23 +396,23 @@ DatasetPack::DatasetPack(const std::filesystem::path& path) : impl_(std::make_un
   m.path = path;
   const std::string where = path.string();
   std::lock_guard lock(hdf5_mutex());
-  m.file = h5::open_read(path);
+  m.file = core::h5::open_read(path);
   try {
     H5::Group root = m.file.openGroup("/");
-    if (!h5::has_attribute(root, "format") || h5::read_string_attribute(root, "format", where) != kPackFormat)
-      throw Error(fmt::format("{}: not a handforge dataset pack (attribute 'format' is not '{}')", where, kPackFormat));
-    const std::int64_t version = h5::read_int_attribute(root, "format_version", where);
+    if (!core::h5::has_attribute(root, "format") || core::h5::read_string_attribute(root, "format", where) != kPackFormat)
+      throw core::Error(fmt::format("{}: not a handforge dataset pack (attribute 'format' is not '{}')", where, kPackFormat));
+    const std::int64_t version = core::h5::read_int_attribute(root, "format_version", where);
     if (version != kPackFormatVersion)
-      throw Error(fmt::format("{}: pack format version {} is not supported (this build reads version {})", where,
+      throw core::Error(fmt::format("{}: pack format version {} is not supported (this build reads version {})", where,
                               version, kPackFormatVersion));
     m.header.camera = h5::read_camera(root, where);
     const Camera& c = m.header.camera;
-    m.header.joint_layout = h5::read_string_attribute(root, "joint_layout", where);
-    m.header.provenance = h5::read_provenance(root, where);
+    m.header.joint_layout = core::h5::read_string_attribute(root, "joint_layout", where);
+    m.header.provenance = core::h5::read_provenance(root, where);
     m.joints = &benchmark_joints(m.header.joint_layout);
-    m.count = static_cast<std::size_t>(h5::read_int_attribute(root, "frame_count", where));
+    m.count = static_cast<std::size_t>(core::h5::read_int_attribute(root, "frame_count", where));
     for (const char* name : {"depth_mm", "joints_xyz_mm", "joints_valid", "canonical_xyz_mm", "canonical_valid"})
-      if (!root.nameExists(name)) throw Error(fmt::format("{}: missing dataset '{}'", where, name));
+      if (!root.nameExists(name)) throw core::Error(fmt::format("{}: missing dataset '{}'", where, name));
     const hsize_t h = c.height_px, w = c.width_px;
     m.depth = FrameChunks(root.openDataSet("depth_mm"), sizeof(std::uint16_t), h, w);
     m.header.with_parts = root.nameExists("parts");
@@ -420,31 +420,31 @@ DatasetPack::DatasetPack(const std::filesystem::path& path) : impl_(std::make_un
     const std::size_t nj = static_cast<std::size_t>(m.joints->layout.size());
     const auto read_all = [&](const char* name, auto& out, std::size_t per_frame) {
       std::vector<hsize_t> dims;
-      out = h5::read_dataset<typename std::decay_t<decltype(out)>::value_type>(root, name, &dims, where);
+      out = core::h5::read_dataset<typename std::decay_t<decltype(out)>::value_type>(root, name, &dims, where);
       if (dims.empty() || dims[0] != m.count || out.size() != m.count * per_frame)
-        throw Error(fmt::format("{}: '{}' does not hold {} values for each of {} frames", where, name, per_frame, m.count));
+        throw core::Error(fmt::format("{}: '{}' does not hold {} values for each of {} frames", where, name, per_frame, m.count));
     };
     read_all("joints_xyz_mm", m.xyz, 3 * nj);
     read_all("joints_valid", m.valid, nj);
     if (root.nameExists("pose")) {
       H5::DataSet pose = root.openDataSet("pose");
       m.header.pose_param_names =
-          nlohmann::json::parse(h5::read_string_attribute(pose, "names", where + ":/pose")).get<std::vector<std::string>>();
+          nlohmann::json::parse(core::h5::read_string_attribute(pose, "names", where + ":/pose")).get<std::vector<std::string>>();
       read_all("pose", m.pose, m.header.pose_param_names.size());
     }
     H5::DataSpace space = m.depth.dataset().getSpace();
     std::array<hsize_t, 3> dims{};
-    if (space.getSimpleExtentNdims() != 3) throw Error(fmt::format("{}: 'depth_mm' is not [N, H, W]", where));
+    if (space.getSimpleExtentNdims() != 3) throw core::Error(fmt::format("{}: 'depth_mm' is not [N, H, W]", where));
     space.getSimpleExtentDims(dims.data());
     if (dims[0] != m.count || dims[1] != static_cast<hsize_t>(c.height_px) || dims[2] != static_cast<hsize_t>(c.width_px))
-      throw Error(fmt::format("{}: 'depth_mm' is {}x{}x{}, the header says {} frames of {}x{}", where, dims[0], dims[1],
+      throw core::Error(fmt::format("{}: 'depth_mm' is {}x{}x{}, the header says {} frames of {}x{}", where, dims[0], dims[1],
                               dims[2], m.count, c.width_px, c.height_px));
     m.ids = read_joined(root, "frame_id", m.count, where);
     m.sequences = read_joined(root, "sequence", m.count, where);
   } catch (const H5::Exception& e) {
-    throw Error(fmt::format("{}: malformed dataset pack ({})", where, e.getDetailMsg()));
+    throw core::Error(fmt::format("{}: malformed dataset pack ({})", where, e.getDetailMsg()));
   } catch (const nlohmann::json::exception& e) {
-    throw Error(fmt::format("{}: malformed pose names ({})", where, e.what()));
+    throw core::Error(fmt::format("{}: malformed pose names ({})", where, e.what()));
   }
 }
 
@@ -463,14 +463,14 @@ const std::filesystem::path& DatasetPack::path() const { return impl_->path; }
 
 Frame DatasetPack::load(std::size_t index) const {
   Impl& m = *impl_;
-  if (index >= m.count) throw Error(fmt::format("{}: frame {} out of range ({} frames)", m.path.string(), index, m.count));
+  if (index >= m.count) throw core::Error(fmt::format("{}: frame {} out of range ({} frames)", m.path.string(), index, m.count));
   std::vector<std::uint16_t> raw;
   std::vector<std::uint8_t> parts;
   try {
     raw = m.read_image<std::uint16_t>(m.depth, index, H5::PredType::NATIVE_UINT16);
     if (m.header.with_parts) parts = m.read_image<std::uint8_t>(m.parts, index, H5::PredType::NATIVE_UINT8);
   } catch (const H5::Exception& e) {
-    throw Error(fmt::format("{}: cannot read frame {} ({})", m.path.string(), index, e.getDetailMsg()));
+    throw core::Error(fmt::format("{}: cannot read frame {} ({})", m.path.string(), index, e.getDetailMsg()));
   }
   const Camera& c = m.header.camera;
   Frame f;
@@ -494,8 +494,8 @@ std::vector<double> DatasetPack::pose(std::size_t index) const {
   const Impl& m = *impl_;
   const std::size_t p = m.header.pose_param_names.size();
   if (p == 0) return {};
-  if (index >= m.count) throw Error(fmt::format("{}: frame {} out of range ({} frames)", m.path.string(), index, m.count));
+  if (index >= m.count) throw core::Error(fmt::format("{}: frame {} out of range ({} frames)", m.path.string(), index, m.count));
   return {m.pose.begin() + index * p, m.pose.begin() + (index + 1) * p};
 }
 
-}  // namespace hf
+}  // namespace hf::datasets

@@ -28,7 +28,7 @@
 #include <string>
 #include <vector>
 
-namespace hf {
+namespace hf::datasets {
 
 inline constexpr const char* kPackFormat = "handforge-pack";
 inline constexpr int kPackFormatVersion = 1;
@@ -38,7 +38,7 @@ struct PackHeader {
   std::string joint_layout;                   // name understood by benchmark_joints()
   std::vector<std::string> pose_param_names;  // empty: no /pose dataset
   bool with_parts = false;
-  Provenance provenance;
+  core::Provenance provenance;
 };
 
 struct EncodedFrame;
@@ -68,7 +68,7 @@ class DatasetPackWriter {
 
 class DatasetPack : public FrameSource {
  public:
-  explicit DatasetPack(const std::filesystem::path& path);  // throws hf::Error on a bad file
+  explicit DatasetPack(const std::filesystem::path& path);  // throws hf::core::Error on a bad file
   ~DatasetPack() override;
 
   std::size_t size() const override;
@@ -88,4 +88,4 @@ class DatasetPack : public FrameSource {
   std::unique_ptr<Impl> impl_;
 };
 
-}  // namespace hf
+}  // namespace hf::datasets

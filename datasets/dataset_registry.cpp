@@ -5,7 +5,7 @@
 
 #include <fmt/format.h>
 
-namespace hf {
+namespace hf::datasets {
 
 namespace {
 
@@ -66,7 +66,7 @@ void open_cvar(std::string_view, const fs::path& root, const DatasetOptions& o, 
 
 void open_dexter1(std::string_view, const fs::path& root, const DatasetOptions& o, OpenedDataset& out) {
   Dexter1Options x = o.dexter1;
-  if (!o.split.empty()) throw Error(fmt::format("Dexter1 has no splits (asked for '{}'); select sequences instead", o.split));
+  if (!o.split.empty()) throw core::Error(fmt::format("Dexter1 has no splits (asked for '{}'); select sequences instead", o.split));
   override_if(x.sequences, o.sequences, !o.sequences.empty());
   x.labels_only = x.labels_only || o.labels_only;
   if (o.camera) x.camera = *o.camera;
@@ -80,8 +80,8 @@ void open_dexter1(std::string_view, const fs::path& root, const DatasetOptions& 
 void open_image_sequence(std::string_view name, const fs::path& root, const DatasetOptions& o, OpenedDataset& out) {
   ImageSequenceOptions x = o.image_sequence;
   if (!o.split.empty())
-    throw Error(fmt::format("{} has no named splits (asked for '{}'); select sequences instead", name, o.split));
-  if (o.labels_only) throw Error(fmt::format("{}: labels-only reading is not supported (the frames are the images)", name));
+    throw core::Error(fmt::format("{} has no named splits (asked for '{}'); select sequences instead", name, o.split));
+  if (o.labels_only) throw core::Error(fmt::format("{}: labels-only reading is not supported (the frames are the images)", name));
   override_if(x.sequences, o.sequences, !o.sequences.empty());
   if (o.camera) x.camera = *o.camera;
   auto d = std::make_unique<ImageSequenceDataset>(root, x);
@@ -98,7 +98,7 @@ void open_image_sequence(std::string_view name, const fs::path& root, const Data
 
 void open_pack(std::string_view, const fs::path& root, const DatasetOptions& o, OpenedDataset& out) {
   if (!o.split.empty() || !o.subset.empty() || !o.sequences.empty() || o.camera)
-    throw Error(fmt::format("{}: a pack is read whole (no split, subset, sequences or camera override)", root.string()));
+    throw core::Error(fmt::format("{}: a pack is read whole (no split, subset, sequences or camera override)", root.string()));
   out.source = std::make_unique<DatasetPack>(root);
 }
 
@@ -124,7 +124,7 @@ const std::vector<DatasetRow>& dataset_rows() {
 const DatasetRow& dataset_row(std::string_view name) {
   for (const DatasetRow& row : dataset_rows())
     if (row.entry.name == name) return row;
-  throw Error(fmt::format("unknown dataset '{}' (known: {})", name, fmt::join(dataset_names(), ", ")));
+  throw core::Error(fmt::format("unknown dataset '{}' (known: {})", name, fmt::join(dataset_names(), ", ")));
 }
 
 }  // namespace
@@ -145,4 +145,4 @@ OpenedDataset open_dataset(std::string_view name, const std::filesystem::path& r
   return out;
 }
 
-}  // namespace hf
+}  // namespace hf::datasets

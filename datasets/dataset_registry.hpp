@@ -21,7 +21,7 @@
 #include <string_view>
 #include <vector>
 
-namespace hf {
+namespace hf::datasets {
 
 struct DatasetOptions {
   // Common to all datasets; "" / empty keeps each loader's default.
@@ -53,9 +53,9 @@ struct DatasetEntry {
 };
 
 std::vector<std::string> dataset_names();  // icvl, nyu, dexter1, cvar, mshd, image-sequence, pack
-// Throws hf::Error for an unknown name, naming the known ones.
+// Throws hf::core::Error for an unknown name, naming the known ones.
 const DatasetEntry& dataset_entry(std::string_view name);
-// Throws hf::Error for an unknown name or a dataset that cannot be opened.
+// Throws hf::core::Error for an unknown name or a dataset that cannot be opened.
 OpenedDataset open_dataset(std::string_view name, const std::filesystem::path& root, const DatasetOptions& options = {});
 
-}  // namespace hf
+}  // namespace hf::datasets

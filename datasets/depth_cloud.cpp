@@ -4,7 +4,7 @@
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 
-namespace hf {
+namespace hf::datasets {
 
 namespace {
 pcl::PointXYZ back_project(const Camera& camera, int u, int v, float d) {
@@ -32,4 +32,4 @@ std::shared_ptr<PointCloudXYZ> to_point_cloud(const DepthImage& depth, const Cam
   return cloud;
 }
 
-}  // namespace hf
+}  // namespace hf::datasets

@@ -11,7 +11,7 @@ struct PointXYZ;
 template <typename PointT> class PointCloud;
 }  // namespace pcl
 
-namespace hf {
+namespace hf::datasets {
 
 using PointCloudXYZ = pcl::PointCloud<pcl::PointXYZ>;
 
@@ -20,4 +20,4 @@ std::shared_ptr<PointCloudXYZ> to_organized_cloud(const DepthImage& depth, const
 // Unorganised cloud of the valid pixels only.
 std::shared_ptr<PointCloudXYZ> to_point_cloud(const DepthImage& depth, const Camera& camera);
 
-}  // namespace hf
+}  // namespace hf::datasets

@@ -7,7 +7,7 @@
 #include <fmt/format.h>
 #include <limits>
 
-namespace hf {
+namespace hf::datasets {
 
 DepthView DepthView::crop(int u0, int v0, int w, int h) const {
   const int ua = std::clamp(u0, 0, width_), va = std::clamp(v0, 0, height_);
@@ -20,13 +20,13 @@ DepthImage::DepthImage(int width, int height)
     : width_(width), height_(height),
       depth_mm_(static_cast<std::size_t>(width) * height, 0.0f),
       valid_(static_cast<std::size_t>(width) * height, 0) {
-  if (width < 0 || height < 0) throw Error(fmt::format("depth image size {}x{} is negative", width, height));
+  if (width < 0 || height < 0) throw core::Error(fmt::format("depth image size {}x{} is negative", width, height));
 }
 
 DepthImage DepthImage::from_raw(std::span<const std::uint16_t> raw, int width, int height, double scale_mm,
                                 std::span<const std::uint16_t> invalid_raw, bool zero_is_invalid) {
   if (raw.size() != static_cast<std::size_t>(width) * height)
-    throw Error(fmt::format("depth buffer holds {} values, expected {}x{}", raw.size(), width, height));
+    throw core::Error(fmt::format("depth buffer holds {} values, expected {}x{}", raw.size(), width, height));
   DepthImage img(width, height);
   for (std::size_t i = 0; i < raw.size(); ++i) {
     const std::uint16_t r = raw[i];
@@ -64,4 +64,4 @@ std::pair<float, float> DepthImage::depth_range_mm() const {
   return any ? std::pair{lo, hi} : std::pair{0.0f, 0.0f};
 }
 
-}  // namespace hf
+}  // namespace hf::datasets

@@ -8,7 +8,7 @@
 #include <span>
 #include <vector>
 
-namespace hf {
+namespace hf::datasets {
 
 // Non-owning, cheap-to-copy view of a rectangular region of a depth image.
 class DepthView {
@@ -81,4 +81,4 @@ class DepthImage {
   std::vector<std::uint8_t> valid_;  // 1 = valid reading
 };
 
-}  // namespace hf
+}  // namespace hf::datasets

@@ -6,7 +6,7 @@
 #include <algorithm>
 #include <fmt/format.h>
 
-namespace hf {
+namespace hf::datasets {
 
 DepthImage read_depth_png(const std::filesystem::path& path, const DepthEncoding& e) {
   RawImage16 raw = e.packing == DepthPacking::kNyuRgb ? read_png_nyu_depth(path) : read_png_gray16(path);
@@ -19,7 +19,7 @@ DepthImage read_depth_png(const std::filesystem::path& path, const DepthEncoding
     raw.width_px = e.width_px;
   }
   if ((e.width_px > 0 && raw.width_px != e.width_px) || (e.height_px > 0 && raw.height_px != e.height_px))
-    throw Error(fmt::format("{}: depth image is {}x{}, expected {}x{}", path.string(), raw.width_px, raw.height_px,
+    throw core::Error(fmt::format("{}: depth image is {}x{}, expected {}x{}", path.string(), raw.width_px, raw.height_px,
                             e.width_px, e.height_px));
   DepthImage depth = DepthImage::from_raw(raw.pixels, raw.width_px, raw.height_px, e.scale_mm, e.invalid_raw, true);
   if (e.max_valid_mm < std::numeric_limits<double>::infinity())
@@ -29,4 +29,4 @@ DepthImage read_depth_png(const std::filesystem::path& path, const DepthEncoding
   return depth;
 }
 
-}  // namespace hf
+}  // namespace hf::datasets

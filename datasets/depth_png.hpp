@@ -8,7 +8,7 @@
 #include <limits>
 #include <vector>
 
-namespace hf {
+namespace hf::datasets {
 
 enum class DepthPacking {
   kGray16,     // single-channel 16-bit PNG (ICVL, CVAR, Dexter1, MSHD)
@@ -27,4 +27,4 @@ struct DepthEncoding {
 
 DepthImage read_depth_png(const std::filesystem::path& path, const DepthEncoding& encoding);
 
-}  // namespace hf
+}  // namespace hf::datasets

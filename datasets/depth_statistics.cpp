@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-namespace hf {
+namespace hf::datasets {
 
 DepthStatistics depth_statistics(const FrameSource& source, std::size_t stride) {
   stride = std::max<std::size_t>(1, stride);
@@ -43,7 +43,7 @@ DepthStatistics depth_statistics(const FrameSource& source, std::size_t stride) 
   s.frames_sampled = n;
   double sum = 0, lo = std::numeric_limits<double>::max(), hi = 0;
   for (const Partial& p : parts) {
-    if (!p.error.empty()) throw Error(p.error);
+    if (!p.error.empty()) throw core::Error(p.error);
     s.pixels += p.pixels;
     s.valid_pixels += p.valid;
     sum += p.sum;
@@ -58,4 +58,4 @@ DepthStatistics depth_statistics(const FrameSource& source, std::size_t stride) 
   return s;
 }
 
-}  // namespace hf
+}  // namespace hf::datasets

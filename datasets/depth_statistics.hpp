@@ -5,7 +5,7 @@
 
 #include <cstddef>
 
-namespace hf {
+namespace hf::datasets {
 
 struct DepthStatistics {
   std::size_t frames_sampled = 0;
@@ -16,4 +16,4 @@ struct DepthStatistics {
 
 DepthStatistics depth_statistics(const FrameSource& source, std::size_t stride = 1);
 
-}  // namespace hf
+}  // namespace hf::datasets

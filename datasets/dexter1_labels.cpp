@@ -7,7 +7,7 @@
 #include <cmath>
 #include <fmt/format.h>
 
-namespace hf {
+namespace hf::datasets {
 
 std::size_t Dexter1Markers::missing_count() const {
   std::size_t n = 0;
@@ -17,7 +17,7 @@ std::size_t Dexter1Markers::missing_count() const {
 
 Dexter1Markers parse_dexter1_markers(std::string_view text, std::string_view file, int values_per_marker) {
   if (values_per_marker != 2 && values_per_marker != 3)
-    throw Error(fmt::format("{}: markers have 2 or 3 values, not {}", file, values_per_marker));
+    throw core::Error(fmt::format("{}: markers have 2 or 3 values, not {}", file, values_per_marker));
   const std::vector<TextLine> lines = tokenize_lines(text, /*comma_separates=*/true, /*keep_blank=*/true);
   const bool has_blank = std::any_of(lines.begin(), lines.end(), [](const TextLine& l) { return l.tokens.empty(); });
 
@@ -27,7 +27,7 @@ Dexter1Markers parse_dexter1_markers(std::string_view text, std::string_view fil
   auto close_block = [&]() {
     if (current.empty()) return;
     if (current.size() != kDexter1MarkerCount)
-      throw Error(fmt::format("{}:{}: frame {} has {} marker lines, expected {}", file, current.front()->line_number,
+      throw core::Error(fmt::format("{}:{}: frame {} has {} marker lines, expected {}", file, current.front()->line_number,
                               blocks.size(), current.size(), kDexter1MarkerCount));
     blocks.push_back(std::move(current));
     current.clear();
@@ -52,7 +52,7 @@ Dexter1Markers parse_dexter1_markers(std::string_view text, std::string_view fil
     for (int m = 0; m < kDexter1MarkerCount; ++m) {
       const TextLine& line = *block[m];
       if (static_cast<int>(line.tokens.size()) != values_per_marker)
-        throw Error(fmt::format("{}:{}: expected {} values, found {}", file, line.line_number, values_per_marker,
+        throw core::Error(fmt::format("{}:{}: expected {} values, found {}", file, line.line_number, values_per_marker,
                                 line.tokens.size()));
       bool missing = false;
       for (int k = 0; k < values_per_marker; ++k) {
@@ -74,4 +74,4 @@ Dexter1Markers read_dexter1_markers(const std::filesystem::path& path, int value
   return parse_dexter1_markers(read_text_file(path), path.string(), values_per_marker);
 }
 
-}  // namespace hf
+}  // namespace hf::datasets

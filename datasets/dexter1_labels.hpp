@@ -11,7 +11,7 @@
 #include <string_view>
 #include <vector>
 
-namespace hf {
+namespace hf::datasets {
 
 inline constexpr int kDexter1MarkerCount = 6;
 // Any coordinate at or beyond this magnitude is the missing-marker sentinel (3.2001e7).
@@ -27,8 +27,8 @@ struct Dexter1Markers {
 
 // Frames are blocks of six non-blank lines separated by blank lines; a file without any blank line is
 // read as consecutive groups of six. A block of another size or a line with the wrong number of
-// values is an hf::Error naming the file and line.
+// values is an hf::core::Error naming the file and line.
 Dexter1Markers parse_dexter1_markers(std::string_view text, std::string_view file_name, int values_per_marker);
 Dexter1Markers read_dexter1_markers(const std::filesystem::path& path, int values_per_marker);
 
-}  // namespace hf
+}  // namespace hf::datasets

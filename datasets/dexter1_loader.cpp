@@ -6,7 +6,7 @@
 #include <algorithm>
 #include <fmt/format.h>
 
-namespace hf {
+namespace hf::datasets {
 
 namespace fs = std::filesystem;
 
@@ -50,7 +50,7 @@ std::vector<fs::path> sorted_pngs(const fs::path& dir) {
 }  // namespace
 
 Dexter1Dataset::Dexter1Dataset(const fs::path& root, Dexter1Options options) : options_(std::move(options)) {
-  if (!fs::is_directory(root)) throw Error(fmt::format("{}: Dexter1 root is not a directory", root.string()));
+  if (!fs::is_directory(root)) throw core::Error(fmt::format("{}: Dexter1 root is not a directory", root.string()));
   encoding_.invalid_raw = {32001};
   encoding_.max_valid_mm = options_.background_mm;
   encoding_.width_px = options_.camera.width_px;
@@ -61,14 +61,14 @@ Dexter1Dataset::Dexter1Dataset(const fs::path& root, Dexter1Options options) : o
     SequenceFiles s = locate(root, seq);
     if (s.pos3d.empty()) {
       if (!options_.sequences.empty())
-        throw Error(fmt::format("{}: Dexter1 sequence '{}' has no Pos3D labels ({}/{}/annotations/Pos3D.txt or {}/Pos3D/{}.txt)",
+        throw core::Error(fmt::format("{}: Dexter1 sequence '{}' has no Pos3D labels ({}/{}/annotations/Pos3D.txt or {}/Pos3D/{}.txt)",
                                 root.string(), seq, root.string(), seq, root.string(), seq));
       continue;
     }
     sequences_.push_back(seq);
     files.push_back(std::move(s));
   }
-  if (sequences_.empty()) throw Error(fmt::format("{}: no Dexter1 sequence with Pos3D labels", root.string()));
+  if (sequences_.empty()) throw core::Error(fmt::format("{}: no Dexter1 sequence with Pos3D labels", root.string()));
   labels_only_ = options_.labels_only ||
                  std::all_of(files.begin(), files.end(), [](const SequenceFiles& s) { return s.depth_dir.empty(); });
 
@@ -78,7 +78,7 @@ Dexter1Dataset::Dexter1Dataset(const fs::path& root, Dexter1Options options) : o
     std::vector<fs::path> images;
     if (!labels_only_) {
       if (files[s].depth_dir.empty())
-        throw Error(fmt::format("{}: sequence '{}' has labels but no tof/depth folder", root.string(), sequences_[s]));
+        throw core::Error(fmt::format("{}: sequence '{}' has labels but no tof/depth folder", root.string(), sequences_[s]));
       images = sorted_pngs(files[s].depth_dir);
       if (images.size() != n) {
         notes_.push_back(fmt::format("{}: {} labelled frames but {} depth images; truncated to {}", sequences_[s], n,
@@ -144,7 +144,7 @@ std::size_t Dexter1Dataset::missing_marker_count() const {
 }
 
 Frame Dexter1Dataset::load(std::size_t index) const {
-  if (index >= frames_.size()) throw Error(fmt::format("Dexter1 frame {} out of range ({} frames)", index, frames_.size()));
+  if (index >= frames_.size()) throw core::Error(fmt::format("Dexter1 frame {} out of range ({} frames)", index, frames_.size()));
   const Entry& e = frames_[index];
   Frame f;
   f.sequence = sequences_[e.sequence];
@@ -158,4 +158,4 @@ Frame Dexter1Dataset::load(std::size_t index) const {
   return f;
 }
 
-}  // namespace hf
+}  // namespace hf::datasets

@@ -18,7 +18,7 @@
 #include <string>
 #include <vector>
 
-namespace hf {
+namespace hf::datasets {
 
 const std::vector<std::string>& dexter1_sequence_names();  // adbadd ... tigergrasp
 
@@ -74,4 +74,4 @@ class Dexter1Dataset : public FrameSource {
   std::vector<std::string> notes_;
 };
 
-}  // namespace hf
+}  // namespace hf::datasets

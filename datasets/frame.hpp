@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-namespace hf {
+namespace hf::datasets {
 
 // Per-pixel part labels, row-major, same size as the depth image (values: datasets/hand_parts.hpp).
 struct PartLabelImage {
@@ -41,4 +41,4 @@ class FrameSource {
   virtual std::string name() const = 0;
 };
 
-}  // namespace hf
+}  // namespace hf::datasets

@@ -9,7 +9,7 @@
 
 #include <fmt/format.h>
 
-namespace hf {
+namespace hf::datasets {
 
 namespace fs = std::filesystem;
 
@@ -27,11 +27,11 @@ PoseSet pose_set_from_frames(const FrameSource& source, const std::string& joint
   PoseSet out;
   out.joint_set = source.layout().name();
   out.resize(source.size(), source.layout().size());
-  Progress progress(fmt::format("reading ground truth of {}", source.name()), source.size());
+  core::Progress progress(fmt::format("reading ground truth of {}", source.name()), source.size());
   for (std::size_t f = 0; f < source.size(); ++f) {
     const Frame frame = source.load(f);
     if (frame.joints.size() != out.joint_count)
-      throw Error(fmt::format("{}: frame {} has {} joints, its layout {}", source.name(), f, frame.joints.size(),
+      throw core::Error(fmt::format("{}: frame {} has {} joints, its layout {}", source.name(), f, frame.joints.size(),
                               out.joint_count));
     for (int j = 0; j < out.joint_count; ++j) {
       Eigen::Map<Eigen::Vector3d>(out.xyz_mm.data() + (f * out.joint_count + j) * 3) = frame.joints.xyz_mm.col(j);
@@ -54,7 +54,7 @@ const DatasetEntry& labelled_dataset(const std::string& name) {
     std::vector<std::string> labelled;
     for (const std::string& n : dataset_names())
       if (!dataset_entry(n).label_joint_set.empty()) labelled.push_back(n);
-    throw Error(fmt::format("dataset '{}' has no community-format label joint set (ground truth is read for {})", name,
+    throw core::Error(fmt::format("dataset '{}' has no community-format label joint set (ground truth is read for {})", name,
                             fmt::join(labelled, ", ")));
   }
   return entry;
@@ -70,12 +70,12 @@ PoseSet read_label_file(const DatasetEntry& dataset, const fs::path& file) {
 
 GroundTruth load_ground_truth(const GroundTruthSpec& spec) {
   const DatasetEntry& dataset = labelled_dataset(spec.dataset);
-  if (spec.paths.empty()) throw Error(fmt::format("--gt: no ground truth given for dataset '{}'", spec.dataset));
+  if (spec.paths.empty()) throw core::Error(fmt::format("--gt: no ground truth given for dataset '{}'", spec.dataset));
   GroundTruth gt;
   gt.camera = *dataset.camera;
   std::vector<PoseSet> parts;
   for (const fs::path& path : spec.paths) {
-    if (!fs::exists(path)) throw Error(fmt::format("{}: no such file or folder (--gt)", path.string()));
+    if (!fs::exists(path)) throw core::Error(fmt::format("{}: no such file or folder (--gt)", path.string()));
     if (fs::is_directory(path)) {
       DatasetOptions options;
       options.split = spec.split;
@@ -99,4 +99,4 @@ GroundTruth load_ground_truth(const GroundTruthSpec& spec) {
   return gt;
 }
 
-}  // namespace hf
+}  // namespace hf::datasets

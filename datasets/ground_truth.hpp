@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-namespace hf {
+namespace hf::datasets {
 
 struct GroundTruthSpec {
   std::string dataset;                       // a dataset with a label joint set (dataset_registry.hpp)
@@ -28,7 +28,7 @@ struct GroundTruth {
   std::vector<std::string> notes;    // the loaders' notes, one line each
 };
 
-// Throws hf::Error for an unknown dataset, one without a label joint set, a missing path and
+// Throws hf::core::Error for an unknown dataset, one without a label joint set, a missing path and
 // whatever the loader or the label file reader reports.
 GroundTruth load_ground_truth(const GroundTruthSpec& spec);
 
@@ -40,4 +40,4 @@ PoseSet pose_set_from_frames(const FrameSource& source, const std::string& joint
 // else through the canonical skeleton (datasets/benchmark_layouts.hpp).
 PoseSet to_joint_set(const PoseSet& poses, const std::string& to);
 
-}  // namespace hf
+}  // namespace hf::datasets

@@ -1,6 +1,6 @@
 #include "datasets/hand_parts.hpp"
 
-namespace hf {
+namespace hf::datasets {
 
 std::string_view part_name(std::uint8_t label) {
   static constexpr std::array<std::string_view, 18> names = {
@@ -25,4 +25,4 @@ std::array<std::uint8_t, 3> part_colour(std::uint8_t label) {
   return {90, 90, 90};
 }
 
-}  // namespace hf
+}  // namespace hf::datasets

@@ -12,7 +12,7 @@
 #include <cstdint>
 #include <string_view>
 
-namespace hf {
+namespace hf::datasets {
 
 enum class HandPart : std::uint8_t {
   kPalm = 0,
@@ -39,4 +39,4 @@ std::string_view part_name(std::uint8_t label);  // "palm", "thumb_1", ..., "for
 // A distinct colour per label (RGB), for overlays.
 std::array<std::uint8_t, 3> part_colour(std::uint8_t label);
 
-}  // namespace hf
+}  // namespace hf::datasets

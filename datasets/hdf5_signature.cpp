@@ -3,7 +3,7 @@
 #include <fstream>
 #include <string>
 
-namespace hf {
+namespace hf::datasets {
 
 bool is_hdf5_file(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
@@ -12,4 +12,4 @@ bool is_hdf5_file(const std::filesystem::path& path) {
   return in.gcount() == 8 && std::string(sig, 8) == std::string("\x89HDF\r\n\x1a\n", 8);
 }
 
-}  // namespace hf
+}  // namespace hf::datasets

@@ -50,9 +50,9 @@ struct DatasetFlags {
     labels_only_opt = app.add_flag("--labels-only", labels_only, "read the labels without requiring the depth images");
   }
 
-  hf::DatasetConfig resolve() const {
-    hf::DatasetConfig c = config.empty() ? hf::DatasetConfig{} : hf::read_dataset_config(config);
-    hf::DatasetOptions& o = c.options;
+  hf::datasets::DatasetConfig resolve() const {
+    hf::datasets::DatasetConfig c = config.empty() ? hf::datasets::DatasetConfig{} : hf::datasets::read_dataset_config(config);
+    hf::datasets::DatasetOptions& o = c.options;
     if (!dataset.empty()) c.dataset = dataset;
     if (!root.empty()) c.root = root;
     if (!split.empty()) o.split = split;
@@ -62,40 +62,40 @@ struct DatasetFlags {
     if (fold_opt->count()) o.cvar.fold = fold;
     if (!joint_set.empty()) o.nyu.joint_set = joint_set;
     if (!joint_source.empty()) o.nyu.joint_source = joint_source;
-    if (!camera.empty()) o.camera = hf::camera_preset(camera);
+    if (!camera.empty()) o.camera = hf::datasets::camera_preset(camera);
     if (labels_only_opt->count()) o.labels_only = labels_only;
-    if (c.dataset.empty()) throw hf::Error("no dataset given (--dataset or 'dataset' in --config)");
-    if (c.root.empty()) throw hf::Error("no dataset root given (--root or 'root' in --config)");
+    if (c.dataset.empty()) throw hf::core::Error("no dataset given (--dataset or 'dataset' in --config)");
+    if (c.root.empty()) throw hf::core::Error("no dataset root given (--root or 'root' in --config)");
     return c;
   }
 };
 
-hf::OpenedDataset open(const hf::DatasetConfig& c) {
-  hf::OpenedDataset d = hf::open_dataset(c.dataset, c.root, c.options);
+hf::datasets::OpenedDataset open(const hf::datasets::DatasetConfig& c) {
+  hf::datasets::OpenedDataset d = hf::datasets::open_dataset(c.dataset, c.root, c.options);
   for (const std::string& note : d.notes) std::fprintf(stderr, "hf-data: note: %s\n", note.c_str());
   return d;
 }
 
 void write_json(const std::string& path, const nlohmann::json& j) {
-  if (!path.empty()) hf::write_file_atomically(path, j.dump(2) + "\n");
+  if (!path.empty()) hf::core::write_file_atomically(path, j.dump(2) + "\n");
 }
 
-nlohmann::json camera_json(const hf::Camera& c) {
+nlohmann::json camera_json(const hf::datasets::Camera& c) {
   return {{"name", c.name}, {"fx_px", c.fx_px}, {"fy_px", c.fy_px}, {"cx_px", c.cx_px}, {"cy_px", c.cy_px},
           {"width_px", c.width_px}, {"height_px", c.height_px}, {"y_up", c.y_up}};
 }
 
-int run_convert(const DatasetFlags& flags, const std::string& out, const hf::PackConversionOptions& options,
+int run_convert(const DatasetFlags& flags, const std::string& out, const hf::datasets::PackConversionOptions& options,
                 const std::string& json_path) {
-  const hf::DatasetConfig c = flags.resolve();
-  const hf::OpenedDataset d = open(c);
+  const hf::datasets::DatasetConfig c = flags.resolve();
+  const hf::datasets::OpenedDataset d = open(c);
   nlohmann::json config = d.config;
   config["limit"] = options.limit;
   config["cycle_to"] = options.cycle_to;
-  const hf::Provenance provenance{"hf-data convert", hf::tool_version(), hf::git_revision(), 0, config};
+  const hf::core::Provenance provenance{"hf-data convert", hf::core::tool_version(), hf::core::git_revision(), 0, config};
   const std::size_t total = options.cycle_to ? options.cycle_to : (options.limit ? std::min(options.limit, d.source->size()) : d.source->size());
-  hf::Progress progress("hf-data convert", total);
-  const hf::PackConversionReport r = hf::convert_to_pack(*d.source, out, provenance, options, &progress);
+  hf::core::Progress progress("hf-data convert", total);
+  const hf::datasets::PackConversionReport r = hf::datasets::convert_to_pack(*d.source, out, provenance, options, &progress);
   progress.finish();
   const double fps = r.seconds > 0 ? r.frames_written / r.seconds : 0.0;
   fmt::print("converted {} ({}) -> {}\n", c.dataset, d.source->name(), out);
@@ -110,10 +110,10 @@ int run_convert(const DatasetFlags& flags, const std::string& out, const hf::Pac
 }
 
 int run_info(const std::string& path, std::size_t stride, const std::string& json_path) {
-  const hf::DatasetPack pack(path);
-  const hf::PackHeader& h = pack.header();
-  const hf::DepthStatistics s = hf::depth_statistics(pack, stride);
-  const hf::Camera& cam = h.camera;
+  const hf::datasets::DatasetPack pack(path);
+  const hf::datasets::PackHeader& h = pack.header();
+  const hf::datasets::DepthStatistics s = hf::datasets::depth_statistics(pack, stride);
+  const hf::datasets::Camera& cam = h.camera;
   fmt::print("pack {}\n", path);
   fmt::print("  {:<24} {}\n", "frames", pack.size());
   fmt::print("  {:<24} {} ({} joints)\n", "joint layout", h.joint_layout, pack.layout().size());
@@ -143,17 +143,17 @@ int run_info(const std::string& path, std::size_t stride, const std::string& jso
 }
 
 int run_check(const DatasetFlags& flags, const std::string& json_path) {
-  const hf::DatasetConfig c = flags.resolve();
-  const hf::OpenedDataset d = open(c);
-  hf::Progress progress("hf-data check", d.source->size());
-  const hf::DatasetCheckReport r = hf::check_dataset(*d.source, &progress);
+  const hf::datasets::DatasetConfig c = flags.resolve();
+  const hf::datasets::OpenedDataset d = open(c);
+  hf::core::Progress progress("hf-data check", d.source->size());
+  const hf::datasets::DatasetCheckReport r = hf::datasets::check_dataset(*d.source, &progress);
   progress.finish();
   fmt::print("check {} ({}): {} frames, {} with depth, {} failures\n", c.dataset, d.source->name(), r.frames,
              r.frames_with_depth, r.failure_count);
   fmt::print("  {:<16} {:>8} {:>9} {:>10} {:>10} {:>10} {:>9} {:>13}\n", "sequence", "frames", "failures", "joints ok",
              "invalid", "bad depth", "outside", "depth gap mm");
   nlohmann::json seqs = nlohmann::json::array();
-  for (const hf::SequenceCheck& s : r.sequences) {
+  for (const hf::datasets::SequenceCheck& s : r.sequences) {
     fmt::print("  {:<16} {:>8} {:>9} {:>10} {:>10} {:>10} {:>9} {:>13}\n", s.sequence, s.frames, s.decode_failures,
                s.joints_valid, s.joints_invalid, s.joints_bad_depth, s.joints_outside_image,
                s.depth_samples ? fmt::format("{:.1f}", s.median_depth_gap_mm) : std::string("-"));
@@ -166,12 +166,12 @@ int run_check(const DatasetFlags& flags, const std::string& json_path) {
   write_json(json_path, {{"dataset", c.dataset}, {"source", d.source->name()}, {"frames", r.frames},
                          {"frames_with_depth", r.frames_with_depth}, {"failure_count", r.failure_count},
                          {"failures", r.failures}, {"sequences", seqs}, {"notes", d.notes}, {"config", d.config}});
-  if (!r.ok()) throw hf::Error(fmt::format("{} of {} frames failed the check", r.failure_count, r.frames));
+  if (!r.ok()) throw hf::core::Error(fmt::format("{} of {} frames failed the check", r.failure_count, r.frames));
   return 0;
 }
 
 int run_bench(const std::string& path, int passes, const std::string& json_path) {
-  const hf::DatasetPack pack(path);
+  const hf::datasets::DatasetPack pack(path);
   const std::size_t n = pack.size();
   std::size_t bytes_per_frame = static_cast<std::size_t>(pack.camera().width_px) * pack.camera().height_px * 2;
   auto time_pass = [&](bool parallel) {
@@ -196,7 +196,7 @@ int run_bench(const std::string& path, int passes, const std::string& json_path)
     sum_seq = c1;
     sum_par = c2;
   }
-  if (sum_seq != sum_par) throw hf::Error(fmt::format("{}: sequential and parallel reads disagree", path));
+  if (sum_seq != sum_par) throw hf::core::Error(fmt::format("{}: sequential and parallel reads disagree", path));
   const int threads = omp_get_max_threads();
   const double fps_seq = n / best_seq, fps_par = n / best_par;
   fmt::print("bench {}: {} frames of {}x{}, best of {} passes\n", path, n, pack.camera().width_px, pack.camera().height_px, passes);
@@ -221,7 +221,7 @@ int main(int argc, char** argv) {
 
   DatasetFlags convert_flags;
   std::string out;
-  hf::PackConversionOptions conv;
+  hf::datasets::PackConversionOptions conv;
   CLI::App* convert = app.add_subcommand("convert", "any dataset -> the HDF5 pack (atomic: written to <out>.tmp, renamed)");
   convert_flags.add_to(*convert);
   convert->add_option("--out", out, "output pack (.h5)")->required();

@@ -5,7 +5,7 @@
 
 #include <fmt/format.h>
 
-namespace hf {
+namespace hf::datasets {
 
 IcvlLabelFile parse_icvl_labels(std::string_view text, std::string_view file_name, bool skip_malformed) {
   IcvlLabelFile out;
@@ -16,7 +16,7 @@ IcvlLabelFile parse_icvl_labels(std::string_view text, std::string_view file_nam
         out.skipped_lines.push_back(line.line_number);
         continue;
       }
-      throw Error(fmt::format("{}:{}: expected an image path and {} values, found {} values", file_name,
+      throw core::Error(fmt::format("{}:{}: expected an image path and {} values, found {} values", file_name,
                               line.line_number, expected - 1, line.tokens.size() - 1));
     }
     IcvlLabel label;
@@ -40,4 +40,4 @@ bool icvl_is_rotated_copy(std::string_view image_path) {
   return first <= 6;
 }
 
-}  // namespace hf
+}  // namespace hf::datasets

@@ -10,7 +10,7 @@
 #include <string_view>
 #include <vector>
 
-namespace hf {
+namespace hf::datasets {
 
 inline constexpr int kIcvlJointCount = 16;
 
@@ -25,7 +25,7 @@ struct IcvlLabelFile {
   std::vector<std::size_t> skipped_lines;  // malformed lines left out (only when skipping was asked for)
 };
 
-// A line with the wrong number of values is an hf::Error naming the file and line, unless
+// A line with the wrong number of values is an hf::core::Error naming the file and line, unless
 // `skip_malformed` (the full training file has a few such lines): then it is recorded and left out.
 IcvlLabelFile parse_icvl_labels(std::string_view text, std::string_view file_name, bool skip_malformed = false);
 IcvlLabelFile read_icvl_labels(const std::filesystem::path& path, bool skip_malformed = false);
@@ -34,4 +34,4 @@ IcvlLabelFile read_icvl_labels(const std::filesystem::path& path, bool skip_malf
 // path component) has at most 6 characters; the 12 originals are capture timestamps.
 bool icvl_is_rotated_copy(std::string_view image_path);
 
-}  // namespace hf
+}  // namespace hf::datasets

@@ -6,7 +6,7 @@
 
 #include <fmt/format.h>
 
-namespace hf {
+namespace hf::datasets {
 
 namespace fs = std::filesystem;
 
@@ -19,25 +19,25 @@ fs::path first_existing(const std::vector<fs::path>& candidates) {
 }  // namespace
 
 IcvlDataset::IcvlDataset(const fs::path& root, IcvlOptions options) : root_(root), options_(std::move(options)) {
-  if (!fs::is_directory(root_)) throw Error(fmt::format("{}: ICVL root is not a directory", root_.string()));
+  if (!fs::is_directory(root_)) throw core::Error(fmt::format("{}: ICVL root is not a directory", root_.string()));
   encoding_.invalid_raw = {32001};
   encoding_.width_px = options_.camera.width_px;
   encoding_.height_px = options_.camera.height_px;
   std::vector<fs::path> files;
   if (options_.split == "train") {
     if (!options_.subset.empty() && options_.subset != "original" && options_.subset != "rotated")
-      throw Error(fmt::format("ICVL train subset '{}' is unknown (known: original, rotated)", options_.subset));
+      throw core::Error(fmt::format("ICVL train subset '{}' is unknown (known: original, rotated)", options_.subset));
     files.push_back(root_ / "Training" / "labels.txt");
     image_root_ = root_ / "Training" / "Depth";
   } else if (options_.split == "test") {
     if (!options_.subset.empty() && options_.subset != "test_seq_1" && options_.subset != "test_seq_2")
-      throw Error(fmt::format("ICVL test subset '{}' is unknown (known: test_seq_1, test_seq_2)", options_.subset));
+      throw core::Error(fmt::format("ICVL test subset '{}' is unknown (known: test_seq_1, test_seq_2)", options_.subset));
     for (const char* seq : {"test_seq_1", "test_seq_2"})
       if (options_.subset.empty() || options_.subset == seq)
         files.push_back(first_existing({root_ / "Testing" / fmt::format("{}.txt", seq), root_ / fmt::format("{}.txt", seq)}));
     image_root_ = root_ / "Testing" / "Depth";
   } else {
-    throw Error(fmt::format("ICVL split '{}' is unknown (known: train, test)", options_.split));
+    throw core::Error(fmt::format("ICVL split '{}' is unknown (known: train, test)", options_.split));
   }
   for (const fs::path& file : files) {
     IcvlLabelFile parsed = read_icvl_labels(file, options_.skip_malformed_lines);
@@ -52,14 +52,14 @@ IcvlDataset::IcvlDataset(const fs::path& root, IcvlOptions options) : root_(root
     }
   }
   if (!options_.labels_only && !labels_.empty() && !fs::is_regular_file(image_path(0)))
-    throw Error(fmt::format("{}: depth image of the first label ({}) is missing (use labels-only to read labels alone)",
+    throw core::Error(fmt::format("{}: depth image of the first label ({}) is missing (use labels-only to read labels alone)",
                             image_path(0).string(), labels_.front().image_path));
 }
 
 const JointLayout& IcvlDataset::layout() const { return benchmark_joints("icvl").layout; }
 
 Frame IcvlDataset::load(std::size_t index) const {
-  if (index >= labels_.size()) throw Error(fmt::format("ICVL frame {} out of range ({} frames)", index, labels_.size()));
+  if (index >= labels_.size()) throw core::Error(fmt::format("ICVL frame {} out of range ({} frames)", index, labels_.size()));
   const IcvlLabel& l = labels_[index];
   Frame f;
   const std::string stem = l.image_path.substr(0, l.image_path.rfind('.'));
@@ -72,4 +72,4 @@ Frame IcvlDataset::load(std::size_t index) const {
   return f;
 }
 
-}  // namespace hf
+}  // namespace hf::datasets

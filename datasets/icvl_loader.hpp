@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-namespace hf {
+namespace hf::datasets {
 
 struct IcvlOptions {
   std::string split = "test";  // "train" or "test"
@@ -49,4 +49,4 @@ class IcvlDataset : public FrameSource {
   std::vector<std::string> notes_;
 };
 
-}  // namespace hf
+}  // namespace hf::datasets

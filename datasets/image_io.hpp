@@ -1,13 +1,13 @@
 #pragma once
 // PNG reading and writing for the loaders (OpenCV's codecs; only image_io.cpp includes OpenCV).
 // The PNG header is checked before decoding so that a wrong kind of image gives a precise message:
-// every failure is a one-line hf::Error naming the file ("missing", "not a PNG", "truncated or
+// every failure is a one-line hf::core::Error naming the file ("missing", "not a PNG", "truncated or
 // corrupt", "8-bit RGB, expected 16-bit grayscale").
 #include <cstdint>
 #include <filesystem>
 #include <vector>
 
-namespace hf {
+namespace hf::datasets {
 
 struct RawImage16 {
   int width_px = 0, height_px = 0;
@@ -30,4 +30,4 @@ RawImage16 read_png_nyu_depth(const std::filesystem::path& path);
 void write_png_gray16(const std::filesystem::path& path, const RawImage16& image);
 void write_png_rgb8(const std::filesystem::path& path, const RgbImage8& image);
 
-}  // namespace hf
+}  // namespace hf::datasets

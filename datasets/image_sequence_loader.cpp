@@ -10,7 +10,7 @@
 #include <fmt/format.h>
 #include <map>
 
-namespace hf {
+namespace hf::datasets {
 
 namespace fs = std::filesystem;
 
@@ -56,8 +56,8 @@ std::vector<std::string> discover_sequences(const fs::path& root, const std::str
       continue;
     }
     if (c.find(kSeq) != c.rfind(kSeq) || c.find(kIndex) != std::string::npos)
-      throw Error(fmt::format("depth pattern '{}': component '{}' cannot name the sequences (list them instead)", pattern, c));
-    if (!fs::is_directory(dir)) throw Error(fmt::format("{}: no such directory (depth pattern '{}')", dir.string(), pattern));
+      throw core::Error(fmt::format("depth pattern '{}': component '{}' cannot name the sequences (list them instead)", pattern, c));
+    if (!fs::is_directory(dir)) throw core::Error(fmt::format("{}: no such directory (depth pattern '{}')", dir.string(), pattern));
     std::vector<std::string> seqs;
     const bool last = k + 1 == parts.size();
     for (const auto& e : fs::directory_iterator(dir)) {
@@ -66,7 +66,7 @@ std::vector<std::string> discover_sequences(const fs::path& root, const std::str
       if (!s.empty()) seqs.push_back(s);
     }
     std::sort(seqs.begin(), seqs.end());
-    if (seqs.empty()) throw Error(fmt::format("{}: nothing matches '{}' of depth pattern '{}'", dir.string(), c, pattern));
+    if (seqs.empty()) throw core::Error(fmt::format("{}: nothing matches '{}' of depth pattern '{}'", dir.string(), c, pattern));
     return seqs;
   }
   return {""};  // no {seq}: one unnamed sequence
@@ -82,11 +82,11 @@ std::uint8_t part_of(const std::vector<LabelColour>& table, std::uint8_t unmappe
 
 ImageSequenceDataset::ImageSequenceDataset(const fs::path& root, ImageSequenceOptions options)
     : root_(root), options_(std::move(options)) {
-  if (!fs::is_directory(root_)) throw Error(fmt::format("{}: {} root is not a directory", root_.string(), options_.name));
+  if (!fs::is_directory(root_)) throw core::Error(fmt::format("{}: {} root is not a directory", root_.string(), options_.name));
   const std::vector<std::string> parts = split_path(options_.depth_pattern);
   if (parts.empty() || parts.back().find(kIndex) == std::string::npos ||
       parts.back().find(kIndex) != parts.back().rfind(kIndex))
-    throw Error(fmt::format("depth pattern '{}': its file name must hold {{index}} once", options_.depth_pattern));
+    throw core::Error(fmt::format("depth pattern '{}': its file name must hold {{index}} once", options_.depth_pattern));
   benchmark_joints(options_.joint_layout);  // fails early on an unknown joint set
   encoding_.scale_mm = options_.depth_scale_mm;
   encoding_.invalid_raw = options_.invalid_raw;
@@ -100,7 +100,7 @@ ImageSequenceDataset::ImageSequenceDataset(const fs::path& root, ImageSequenceOp
     const std::string pattern = replace_all(options_.depth_pattern, kSeq, sequences_[s]);
     const fs::path file_pattern = fs::path(pattern).filename();
     const fs::path dir = root_ / fs::path(pattern).parent_path();
-    if (!fs::is_directory(dir)) throw Error(fmt::format("{}: no such directory (sequence '{}')", dir.string(), sequences_[s]));
+    if (!fs::is_directory(dir)) throw core::Error(fmt::format("{}: no such directory (sequence '{}')", dir.string(), sequences_[s]));
     std::vector<std::pair<long long, std::string>> found;
     for (const auto& e : fs::directory_iterator(dir)) {
       if (!e.is_regular_file()) continue;
@@ -110,7 +110,7 @@ ImageSequenceDataset::ImageSequenceDataset(const fs::path& root, ImageSequenceOp
       found.emplace_back(std::stoll(idx), idx);
     }
     std::sort(found.begin(), found.end());
-    if (found.empty()) throw Error(fmt::format("{}: no depth image matches '{}'", dir.string(), file_pattern.string()));
+    if (found.empty()) throw core::Error(fmt::format("{}: no depth image matches '{}'", dir.string(), file_pattern.string()));
 
     std::vector<std::vector<double>> joints;
     if (!options_.joints_file.empty()) {
@@ -120,7 +120,7 @@ ImageSequenceDataset::ImageSequenceDataset(const fs::path& root, ImageSequenceOp
         const std::size_t expected = 3 * static_cast<std::size_t>(joint_count);
         const std::size_t skip = line.tokens.size() == expected + 1 ? 1 : 0;
         if (line.tokens.size() != expected + skip)
-          throw Error(fmt::format("{}:{}: expected {} joint values (optionally after a name), found {} values", jf.string(),
+          throw core::Error(fmt::format("{}:{}: expected {} joint values (optionally after a name), found {} values", jf.string(),
                                   line.line_number, expected, line.tokens.size()));
         std::vector<double> v;
         for (std::size_t k = skip; k < line.tokens.size(); ++k)
@@ -128,7 +128,7 @@ ImageSequenceDataset::ImageSequenceDataset(const fs::path& root, ImageSequenceOp
         joints.push_back(std::move(v));
       }
       if (joints.size() != found.size())
-        throw Error(fmt::format("{}: {} joint lines for {} depth images of sequence '{}'", jf.string(), joints.size(),
+        throw core::Error(fmt::format("{}: {} joint lines for {} depth images of sequence '{}'", jf.string(), joints.size(),
                                 found.size(), sequences_[s]));
     }
     for (std::size_t i = 0; i < found.size(); ++i) {
@@ -148,7 +148,7 @@ const JointLayout& ImageSequenceDataset::layout() const { return benchmark_joint
 
 Frame ImageSequenceDataset::load(std::size_t index) const {
   if (index >= frames_.size())
-    throw Error(fmt::format("{} frame {} out of range ({} frames)", options_.name, index, frames_.size()));
+    throw core::Error(fmt::format("{} frame {} out of range ({} frames)", options_.name, index, frames_.size()));
   const Entry& e = frames_[index];
   Frame f;
   f.sequence = sequences_[e.sequence];
@@ -166,7 +166,7 @@ Frame ImageSequenceDataset::load(std::size_t index) const {
   if (!e.labels.empty() && (options_.labels_required || fs::is_regular_file(e.labels))) {
     const RgbImage8 rgb = read_png_rgb8(e.labels);
     if (rgb.width_px != f.depth.width() || rgb.height_px != f.depth.height())
-      throw Error(fmt::format("{}: label image is {}x{}, its depth image {}x{}", e.labels.string(), rgb.width_px,
+      throw core::Error(fmt::format("{}: label image is {}x{}, its depth image {}x{}", e.labels.string(), rgb.width_px,
                               rgb.height_px, f.depth.width(), f.depth.height()));
     PartLabelImage parts{rgb.width_px, rgb.height_px, std::vector<std::uint8_t>(static_cast<std::size_t>(rgb.width_px) * rgb.height_px)};
     for (std::size_t i = 0; i < parts.labels.size(); ++i)
@@ -176,4 +176,4 @@ Frame ImageSequenceDataset::load(std::size_t index) const {
   return f;
 }
 
-}  // namespace hf
+}  // namespace hf::datasets

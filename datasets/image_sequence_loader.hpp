@@ -23,7 +23,7 @@
 #include <string>
 #include <vector>
 
-namespace hf {
+namespace hf::datasets {
 
 struct LabelColour {
   std::uint8_t r = 0, g = 0, b = 0;
@@ -76,4 +76,4 @@ class ImageSequenceDataset : public FrameSource {
   std::vector<Entry> frames_;
 };
 
-}  // namespace hf
+}  // namespace hf::datasets

@@ -7,18 +7,18 @@
 #include <fmt/format.h>
 #include <map>
 
-namespace hf {
+namespace hf::datasets {
 
 JointLayout::JointLayout(std::string name, std::vector<std::string> joint_names, std::vector<int> parents)
     : name_(std::move(name)), names_(std::move(joint_names)), parents_(std::move(parents)) {
   if (names_.size() != parents_.size())
-    throw Error(fmt::format("joint layout '{}': {} names but {} parents", name_, names_.size(), parents_.size()));
+    throw core::Error(fmt::format("joint layout '{}': {} names but {} parents", name_, names_.size(), parents_.size()));
   for (int i = 0; i < size(); ++i) {
     if (parents_[i] < -1 || parents_[i] >= size() || parents_[i] == i)
-      throw Error(fmt::format("joint layout '{}': joint '{}' has parent {}", name_, names_[i], parents_[i]));
+      throw core::Error(fmt::format("joint layout '{}': joint '{}' has parent {}", name_, names_[i], parents_[i]));
     int steps = 0;  // every chain must reach a root: no cycles
     for (int p = parents_[i]; p >= 0; p = parents_[p])
-      if (++steps > size()) throw Error(fmt::format("joint layout '{}': joint '{}' is on a parent cycle", name_, names_[i]));
+      if (++steps > size()) throw core::Error(fmt::format("joint layout '{}': joint '{}' is on a parent cycle", name_, names_[i]));
   }
 }
 
@@ -29,7 +29,7 @@ int JointLayout::find(std::string_view joint_name) const {
 
 int JointLayout::index(std::string_view joint_name) const {
   const int i = find(joint_name);
-  if (i < 0) throw Error(fmt::format("joint layout '{}' has no joint '{}'", name_, joint_name));
+  if (i < 0) throw core::Error(fmt::format("joint layout '{}' has no joint '{}'", name_, joint_name));
   return i;
 }
 
@@ -43,12 +43,12 @@ JointMapping::JointMapping(std::string from, std::string to, int source_size, st
     double sum = 0.0;
     for (const auto& [s, w] : rows_[t]) {
       if (s < 0 || s >= source_size_)
-        throw Error(fmt::format("joint mapping {} -> {}: target {} uses source joint {} of {}", from_, to_, t, s,
+        throw core::Error(fmt::format("joint mapping {} -> {}: target {} uses source joint {} of {}", from_, to_, t, s,
                                 source_size_));
       sum += w;
     }
     if (!rows_[t].empty() && std::abs(sum - 1.0) > 1e-9)
-      throw Error(fmt::format("joint mapping {} -> {}: weights of target {} sum to {}, not 1", from_, to_, t, sum));
+      throw core::Error(fmt::format("joint mapping {} -> {}: weights of target {} sum to {}, not 1", from_, to_, t, sum));
   }
 }
 
@@ -59,7 +59,7 @@ bool JointMapping::is_copy(int target) const {
 
 JointPositions JointMapping::apply(const JointPositions& source) const {
   if (source.size() != source_size_)
-    throw Error(fmt::format("joint mapping {} -> {} expects {} joints, got {}", from_, to_, source_size_, source.size()));
+    throw core::Error(fmt::format("joint mapping {} -> {} expects {} joints, got {}", from_, to_, source_size_, source.size()));
   JointPositions out(target_size());
   for (int t = 0; t < target_size(); ++t) {
     const Terms& r = rows_[t];
@@ -78,7 +78,7 @@ JointPositions JointMapping::apply(const JointPositions& source) const {
 
 JointMapping JointMapping::then(const JointMapping& next) const {
   if (next.source_size_ != target_size())
-    throw Error(fmt::format("cannot chain joint mapping {} -> {} with {} -> {}", from_, to_, next.from_, next.to_));
+    throw core::Error(fmt::format("cannot chain joint mapping {} -> {} with {} -> {}", from_, to_, next.from_, next.to_));
   std::vector<Terms> rows(next.target_size());
   for (int c = 0; c < next.target_size(); ++c) {
     std::map<int, double> acc;
@@ -94,4 +94,4 @@ JointMapping JointMapping::then(const JointMapping& next) const {
   return {from_, next.to_, source_size_, std::move(rows)};
 }
 
-}  // namespace hf
+}  // namespace hf::datasets

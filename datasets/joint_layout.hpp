@@ -8,7 +8,7 @@
 #include <utility>
 #include <vector>
 
-namespace hf {
+namespace hf::datasets {
 
 class JointLayout {
  public:
@@ -24,7 +24,7 @@ class JointLayout {
   const std::vector<int>& parents() const { return parents_; }
   // Index of a joint by name, -1 when absent.
   int find(std::string_view joint_name) const;
-  // Index of a joint by name; throws hf::Error naming the layout when absent.
+  // Index of a joint by name; throws hf::core::Error naming the layout when absent.
   int index(std::string_view joint_name) const;
   bool operator==(const JointLayout& o) const { return name_ == o.name_ && names_ == o.names_ && parents_ == o.parents_; }
 
@@ -76,4 +76,4 @@ class JointMapping {
   std::vector<Terms> rows_;
 };
 
-}  // namespace hf
+}  // namespace hf::datasets

@@ -10,14 +10,14 @@
 #include <fstream>
 #include <sstream>
 
-namespace hf {
+namespace hf::datasets {
 
 std::string read_text_file(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(fmt::format("{}: cannot open ({})", path.string(), std::strerror(errno)));
+  if (!in) throw core::Error(fmt::format("{}: cannot open ({})", path.string(), std::strerror(errno)));
   std::ostringstream buffer;
   buffer << in.rdbuf();
-  if (in.bad()) throw Error(fmt::format("{}: read failed", path.string()));
+  if (in.bad()) throw core::Error(fmt::format("{}: read failed", path.string()));
   return std::move(buffer).str();
 }
 
@@ -52,7 +52,7 @@ double parse_number(std::string_view token, std::string_view file, std::size_t l
   double value = 0;
   const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), value);
   if (ec != std::errc() || end != t.data() + t.size() || !std::isfinite(value) || t.empty())
-    throw Error(fmt::format("{}:{}: {} is not a number ('{}')", file, line, field, token));
+    throw core::Error(fmt::format("{}:{}: {} is not a number ('{}')", file, line, field, token));
   return value;
 }
 
@@ -60,8 +60,8 @@ long long parse_integer(std::string_view token, std::string_view file, std::size
   long long value = 0;
   const auto [end, ec] = std::from_chars(token.data(), token.data() + token.size(), value);
   if (ec != std::errc() || end != token.data() + token.size() || token.empty())
-    throw Error(fmt::format("{}:{}: {} is not a whole number ('{}')", file, line, field, token));
+    throw core::Error(fmt::format("{}:{}: {} is not a whole number ('{}')", file, line, field, token));
   return value;
 }
 
-}  // namespace hf
+}  // namespace hf::datasets

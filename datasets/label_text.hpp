@@ -2,16 +2,16 @@
 // Tokenising the benchmarks' text label files. The files in the wild end lines with LF, CRLF or
 // CR CR LF (ICVL's test files) and some end every line with a trailing space, so a line ends at
 // '\n' only and '\r' counts as whitespace. Every number is parsed with its file, line and field
-// named, so a bad value gives a one-line hf::Error that points at it.
+// named, so a bad value gives a one-line hf::core::Error that points at it.
 #include <cstddef>
 #include <filesystem>
 #include <string>
 #include <string_view>
 #include <vector>
 
-namespace hf {
+namespace hf::datasets {
 
-// Whole file as bytes; throws hf::Error "<path>: cannot open (...)" when it is missing or unreadable.
+// Whole file as bytes; throws hf::core::Error "<path>: cannot open (...)" when it is missing or unreadable.
 std::string read_text_file(const std::filesystem::path& path);
 
 struct TextLine {
@@ -28,4 +28,4 @@ double parse_number(std::string_view token, std::string_view file, std::size_t l
 // A whole number; throws likewise.
 long long parse_integer(std::string_view token, std::string_view file, std::size_t line, std::string_view field);
 
-}  // namespace hf
+}  // namespace hf::datasets

@@ -9,7 +9,7 @@
 #include <mutex>
 #include <system_error>
 
-namespace hf {
+namespace hf::datasets {
 
 namespace {
 
@@ -53,12 +53,12 @@ std::size_t element_count(const matvar_t* v) {
 // The characters of a char array, row by row (MATLAB stores them column-major).
 std::vector<std::string> char_rows(const matvar_t* v, const std::string& where) {
   if (v->class_type != MAT_C_CHAR || v->rank != 2 || v->data == nullptr)
-    throw Error(fmt::format("{}: expected a char array, found class {} of shape {}", where, static_cast<int>(v->class_type),
+    throw core::Error(fmt::format("{}: expected a char array, found class {} of shape {}", where, static_cast<int>(v->class_type),
                             shape_of(v)));
   const std::size_t rows = v->dims[0], cols = v->dims[1];
   const std::size_t width = static_cast<std::size_t>(v->data_size > 0 ? v->data_size : 1);
-  if (width != 1 && width != 2 && width != 4) throw Error(fmt::format("{}: unsupported character width {}", where, width));
-  if (v->nbytes < rows * cols * width) throw Error(fmt::format("{}: char data is shorter than its shape", where));
+  if (width != 1 && width != 2 && width != 4) throw core::Error(fmt::format("{}: unsupported character width {}", where, width));
+  if (v->nbytes < rows * cols * width) throw core::Error(fmt::format("{}: char data is shorter than its shape", where));
   std::vector<std::string> out(rows);
   for (std::size_t r = 0; r < rows; ++r)
     for (std::size_t c = 0; c < cols; ++c) {
@@ -76,11 +76,11 @@ std::vector<std::string> char_rows(const matvar_t* v, const std::string& where) 
 
 std::size_t MatArray::offset(const std::vector<std::size_t>& index) const {
   if (index.size() != dims.size())
-    throw Error(fmt::format("MAT variable '{}': index of {} dimensions for a {}-D array", name, index.size(), dims.size()));
+    throw core::Error(fmt::format("MAT variable '{}': index of {} dimensions for a {}-D array", name, index.size(), dims.size()));
   std::size_t off = 0, stride = 1;
   for (std::size_t k = 0; k < dims.size(); ++k) {
     if (index[k] >= dims[k])
-      throw Error(fmt::format("MAT variable '{}': index {} of dimension {} is outside {}", name, index[k], k, dims[k]));
+      throw core::Error(fmt::format("MAT variable '{}': index {} of dimension {} is outside {}", name, index[k], k, dims[k]));
     off += index[k] * stride;
     stride *= dims[k];
   }
@@ -104,11 +104,11 @@ struct MatFile::Handle {
 MatFile::MatFile(const std::filesystem::path& path) : path_(path), handle_(std::make_unique<Handle>()) {
   install_matio_log();
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) throw Error(fmt::format("{}: cannot open (no such file)", path.string()));
+  if (!std::filesystem::is_regular_file(path, ec)) throw core::Error(fmt::format("{}: cannot open (no such file)", path.string()));
   // matio trusts every size a file declares: the whole structure is checked before it reads any.
   check_mat_file_structure(path);
   handle_->mat = Mat_Open(path.string().c_str(), MAT_ACC_RDONLY);
-  if (!handle_->mat) throw Error(fmt::format("{}: not a MAT file{}", path.string(), matio_detail()));
+  if (!handle_->mat) throw core::Error(fmt::format("{}: not a MAT file{}", path.string(), matio_detail()));
 }
 
 MatFile::~MatFile() = default;
@@ -140,8 +140,8 @@ std::vector<std::size_t> MatFile::dims(const std::string& name) const {
   }
   if (!info) {
     const std::string detail = matio_detail();
-    if (!has(name)) throw Error(fmt::format("{}: no variable '{}'", path_.string(), name));
-    throw Error(fmt::format("{}: variable '{}' cannot be read{}", path_.string(), name, detail));
+    if (!has(name)) throw core::Error(fmt::format("{}: no variable '{}'", path_.string(), name));
+    throw core::Error(fmt::format("{}: variable '{}' cannot be read{}", path_.string(), name, detail));
   }
   return std::vector<std::size_t>(info->dims, info->dims + info->rank);
 }
@@ -155,8 +155,8 @@ matvar_t* MatFile::read_variable(const std::string& name, const std::string& whe
   }
   if (!v) {
     const std::string detail = matio_detail();
-    if (!has(name)) throw Error(fmt::format("{}: no variable '{}'", path_.string(), name));
-    throw Error(fmt::format("{} cannot be read{}", where, detail));
+    if (!has(name)) throw core::Error(fmt::format("{}: no variable '{}'", path_.string(), name));
+    throw core::Error(fmt::format("{} cannot be read{}", where, detail));
   }
   return v.release();
 }
@@ -164,14 +164,14 @@ matvar_t* MatFile::read_variable(const std::string& name, const std::string& whe
 MatArray MatFile::read_array(const std::string& name) const {
   const std::string where = fmt::format("{}: variable '{}'", path_.string(), name);
   const VarPtr v(read_variable(name, where));
-  if (v->isComplex) throw Error(fmt::format("{} is complex, expected a real array", where));
-  if (v->data == nullptr && element_count(v.get()) > 0) throw Error(fmt::format("{} has no data", where));
+  if (v->isComplex) throw core::Error(fmt::format("{} is complex, expected a real array", where));
+  if (v->data == nullptr && element_count(v.get()) > 0) throw core::Error(fmt::format("{} has no data", where));
   MatArray out;
   out.name = name;
   for (int i = 0; i < v->rank; ++i) out.dims.push_back(v->dims[i]);
   const std::size_t n = element_count(v.get());
   if (n > 0 && v->data_size > 0 && v->nbytes < n * static_cast<std::size_t>(v->data_size))
-    throw Error(fmt::format("{}: data is shorter than its shape {}", where, shape_of(v.get())));
+    throw core::Error(fmt::format("{}: data is shorter than its shape {}", where, shape_of(v.get())));
   out.data.reserve(n);
   switch (v->class_type) {
     case MAT_C_DOUBLE: append_as_double<double>(v->data, n, out.data); break;
@@ -184,7 +184,7 @@ MatArray MatFile::read_array(const std::string& name) const {
     case MAT_C_UINT32: append_as_double<std::uint32_t>(v->data, n, out.data); break;
     case MAT_C_INT64: append_as_double<std::int64_t>(v->data, n, out.data); break;
     case MAT_C_UINT64: append_as_double<std::uint64_t>(v->data, n, out.data); break;
-    default: throw Error(fmt::format("{} is not a numeric array (MAT class {})", where, static_cast<int>(v->class_type)));
+    default: throw core::Error(fmt::format("{} is not a numeric array (MAT class {})", where, static_cast<int>(v->class_type)));
   }
   return out;
 }
@@ -193,12 +193,12 @@ std::vector<std::string> MatFile::read_strings(const std::string& name) const {
   const std::string where = fmt::format("{}: variable '{}'", path_.string(), name);
   const VarPtr v(read_variable(name, where));
   if (v->class_type == MAT_C_CHAR) return char_rows(v.get(), where);
-  if (v->class_type != MAT_C_CELL) throw Error(fmt::format("{} is neither a cell of char nor a char array", where));
+  if (v->class_type != MAT_C_CELL) throw core::Error(fmt::format("{} is neither a cell of char nor a char array", where));
   std::vector<std::string> out;
   const std::size_t n = element_count(v.get());
   for (std::size_t i = 0; i < n; ++i) {
     matvar_t* cell = Mat_VarGetCell(v.get(), static_cast<int>(i));
-    if (!cell) throw Error(fmt::format("{}: cell {} is missing", where, i));
+    if (!cell) throw core::Error(fmt::format("{}: cell {} is missing", where, i));
     std::vector<std::string> rows = char_rows(cell, fmt::format("{} cell {}", where, i));
     std::string joined;
     for (const std::string& r : rows) joined += r;
@@ -214,11 +214,11 @@ void write_mat_file(const std::filesystem::path& path, const std::vector<MatVari
   std::error_code ec;
   std::filesystem::remove(tmp, ec);
   mat_t* mat = Mat_CreateVer(tmp.string().c_str(), nullptr, MAT_FT_MAT5);
-  if (!mat) throw Error(fmt::format("{}: cannot create MAT file{}", tmp.string(), matio_detail()));
+  if (!mat) throw core::Error(fmt::format("{}: cannot create MAT file{}", tmp.string(), matio_detail()));
   auto fail = [&](const std::string& msg) {
     Mat_Close(mat);
     std::filesystem::remove(tmp, ec);
-    throw Error(msg);
+    throw core::Error(msg);
   };
   for (const MatVariable& var : variables) {
     VarPtr v;
@@ -251,10 +251,10 @@ void write_mat_file(const std::filesystem::path& path, const std::vector<MatVari
   }
   if (Mat_Close(mat) != 0) {
     std::filesystem::remove(tmp, ec);
-    throw Error(fmt::format("{}: cannot close MAT file", tmp.string()));
+    throw core::Error(fmt::format("{}: cannot close MAT file", tmp.string()));
   }
   std::filesystem::rename(tmp, path, ec);
-  if (ec) throw Error(fmt::format("{}: cannot rename from {} ({})", path.string(), tmp.string(), ec.message()));
+  if (ec) throw core::Error(fmt::format("{}: cannot rename from {} ({})", path.string(), tmp.string(), ec.message()));
 }
 
-}  // namespace hf
+}  // namespace hf::datasets

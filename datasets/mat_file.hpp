@@ -3,7 +3,7 @@
 // variables; Level 4 and v7.3 files are refused). A file is read only after its whole structure has
 // passed check_mat_file_structure() (mat_file_check.hpp). Arrays come back column-major, exactly as MATLAB stores them: element
 // (i0, i1, ..., ik) of an array with dims (d0, d1, ..., dk) is at i0 + d0 (i1 + d1 (i2 + ...)).
-// Every failure is an hf::Error naming the file and the variable.
+// Every failure is an hf::core::Error naming the file and the variable.
 #include <cstddef>
 #include <filesystem>
 #include <memory>
@@ -12,7 +12,7 @@
 
 struct matvar_t;  // matio's variable
 
-namespace hf {
+namespace hf::datasets {
 
 struct MatArray {
   std::string name;
@@ -60,4 +60,4 @@ struct MatVariable {
 // Level-5 MAT file with zlib-compressed variables, written to `<path>.tmp` and renamed.
 void write_mat_file(const std::filesystem::path& path, const std::vector<MatVariable>& variables);
 
-}  // namespace hf
+}  // namespace hf::datasets

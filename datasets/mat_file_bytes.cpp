@@ -6,7 +6,7 @@
 #include <fmt/format.h>
 #include <zlib.h>
 
-namespace hf {
+namespace hf::datasets {
 
 namespace {
 constexpr std::size_t kChunkBytes = 1 << 16;
@@ -22,28 +22,28 @@ void MatElementBytes::skip(std::uint64_t n) {
 }
 
 MatStoredBytes::MatStoredBytes(std::FILE* file, long offset, std::uint64_t length) : file_(file), left_(length) {
-  if (std::fseek(file_, offset, SEEK_SET) != 0) throw Error(fmt::format("cannot seek to offset {}", offset));
+  if (std::fseek(file_, offset, SEEK_SET) != 0) throw core::Error(fmt::format("cannot seek to offset {}", offset));
 }
 
 void MatStoredBytes::read(unsigned char* out, std::size_t n) {
-  if (n > left_) throw Error(fmt::format("needs {} bytes at byte {} of the element, which has {}", n, position_, position_ + left_));
-  if (std::fread(out, 1, n, file_) != n) throw Error(fmt::format("the file ends at byte {} of the element", position_));
+  if (n > left_) throw core::Error(fmt::format("needs {} bytes at byte {} of the element, which has {}", n, position_, position_ + left_));
+  if (std::fread(out, 1, n, file_) != n) throw core::Error(fmt::format("the file ends at byte {} of the element", position_));
   left_ -= n;
   position_ += n;
 }
 
 void MatStoredBytes::skip(std::uint64_t n) {
-  if (n > left_) throw Error(fmt::format("needs {} bytes at byte {} of the element, which has {}", n, position_, position_ + left_));
-  if (std::fseek(file_, static_cast<long>(n), SEEK_CUR) != 0) throw Error(fmt::format("cannot seek past byte {} of the element", position_));
+  if (n > left_) throw core::Error(fmt::format("needs {} bytes at byte {} of the element, which has {}", n, position_, position_ + left_));
+  if (std::fseek(file_, static_cast<long>(n), SEEK_CUR) != 0) throw core::Error(fmt::format("cannot seek past byte {} of the element", position_));
   left_ -= n;
   position_ += n;
 }
 
 MatInflatedBytes::MatInflatedBytes(std::FILE* file, long offset, std::uint64_t length)
     : file_(file), compressed_left_(length), z_(std::make_unique<z_stream_s>()) {
-  if (std::fseek(file_, offset, SEEK_SET) != 0) throw Error(fmt::format("cannot seek to offset {}", offset));
+  if (std::fseek(file_, offset, SEEK_SET) != 0) throw core::Error(fmt::format("cannot seek to offset {}", offset));
   *z_ = z_stream_s{};
-  if (inflateInit(z_.get()) != Z_OK) throw Error("zlib cannot start inflating");
+  if (inflateInit(z_.get()) != Z_OK) throw core::Error("zlib cannot start inflating");
 }
 
 MatInflatedBytes::~MatInflatedBytes() { inflateEnd(z_.get()); }
@@ -55,7 +55,7 @@ std::size_t MatInflatedBytes::inflate_into(unsigned char* out, std::size_t n) {
     if (z_->avail_in == 0 && compressed_left_ > 0) {
       input_.resize(static_cast<std::size_t>(std::min<std::uint64_t>(compressed_left_, kChunkBytes)));
       if (std::fread(input_.data(), 1, input_.size(), file_) != input_.size())
-        throw Error("the file ends inside the compressed data");
+        throw core::Error("the file ends inside the compressed data");
       compressed_left_ -= input_.size();
       z_->next_in = input_.data();
       z_->avail_in = static_cast<uInt>(input_.size());
@@ -64,9 +64,9 @@ std::size_t MatInflatedBytes::inflate_into(unsigned char* out, std::size_t n) {
     if (rc == Z_STREAM_END) {
       ended_ = true;  // zlib has verified the Adler-32 of everything inflated
     } else if (rc == Z_BUF_ERROR && z_->avail_in == 0 && compressed_left_ == 0) {
-      throw Error(fmt::format("the compressed data is cut short after {} inflated bytes", z_->total_out));
+      throw core::Error(fmt::format("the compressed data is cut short after {} inflated bytes", z_->total_out));
     } else if (rc != Z_OK && rc != Z_BUF_ERROR) {
-      throw Error(fmt::format("the compressed data is corrupt after {} inflated bytes (zlib: {})", z_->total_out,
+      throw core::Error(fmt::format("the compressed data is corrupt after {} inflated bytes (zlib: {})", z_->total_out,
                               z_->msg ? z_->msg : zError(rc)));
     }
   }
@@ -76,7 +76,7 @@ std::size_t MatInflatedBytes::inflate_into(unsigned char* out, std::size_t n) {
 void MatInflatedBytes::read(unsigned char* out, std::size_t n) {
   const std::size_t got = inflate_into(out, n);
   if (got < n)
-    throw Error(fmt::format("needs {} bytes at byte {} of the element, whose compressed data inflates to {}", n,
+    throw core::Error(fmt::format("needs {} bytes at byte {} of the element, whose compressed data inflates to {}", n,
                             position_, position_ + got));
   position_ += n;
 }
@@ -88,4 +88,4 @@ std::uint64_t MatInflatedBytes::finish() {
   return extra;
 }
 
-}  // namespace hf
+}  // namespace hf::datasets

@@ -3,7 +3,7 @@
 // element's bytes as stored (miMATRIX) or the inflated bytes of a zlib stream (miCOMPRESSED). The
 // structure check (mat_file_check.hpp) walks a variable through them before matio reads it. Both
 // stop at the element's end: nothing a header claims makes them read, or allocate, beyond it.
-// Failures throw hf::Error with a message fragment; the caller prefixes file and variable.
+// Failures throw hf::core::Error with a message fragment; the caller prefixes file and variable.
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
@@ -12,7 +12,7 @@
 
 struct z_stream_s;
 
-namespace hf {
+namespace hf::datasets {
 
 class MatElementBytes {
  public:
@@ -63,4 +63,4 @@ class MatInflatedBytes : public MatElementBytes {
   bool ended_ = false;
 };
 
-}  // namespace hf
+}  // namespace hf::datasets

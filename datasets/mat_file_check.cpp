@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-namespace hf {
+namespace hf::datasets {
 
 namespace {
 
@@ -53,11 +53,11 @@ class MatrixWalker {
 
   // The array whose miMATRIX tag declared `bytes`, at nesting `depth` (0 for the variable).
   void matrix(std::uint64_t bytes, int depth) {
-    if (depth > kMaxNesting) throw Error(fmt::format("cells or structs nest deeper than {} levels", kMaxNesting));
+    if (depth > kMaxNesting) throw core::Error(fmt::format("cells or structs nest deeper than {} levels", kMaxNesting));
     std::uint64_t left = bytes;
     const Tag flags_tag = tag(left, "array flags");
     if (flags_tag.type != miUINT32 || flags_tag.bytes != 8)
-      throw Error(fmt::format("array flags are of type {} with {} bytes (expected miUINT32, 8 bytes)", flags_tag.type,
+      throw core::Error(fmt::format("array flags are of type {} with {} bytes (expected miUINT32, 8 bytes)", flags_tag.type,
                               flags_tag.bytes));
     const std::vector<unsigned char> flags = take(flags_tag, left);
     const std::uint32_t array_flags = u32(flags.data());
@@ -66,7 +66,7 @@ class MatrixWalker {
 
     const Tag dims_tag = tag(left, "dimensions");
     if (dims_tag.type != miINT32 || dims_tag.bytes % 4 != 0 || dims_tag.bytes == 0 || dims_tag.bytes > 4 * kMaxRank)
-      throw Error(fmt::format("dimensions are of type {} with {} bytes (expected miINT32, 1 to {} dimensions)",
+      throw core::Error(fmt::format("dimensions are of type {} with {} bytes (expected miINT32, 1 to {} dimensions)",
                               dims_tag.type, dims_tag.bytes, kMaxRank));
     const std::vector<unsigned char> dims_bytes = take(dims_tag, left);
     std::vector<std::uint64_t> dims;
@@ -78,11 +78,11 @@ class MatrixWalker {
       elements *= dims.back();
     }
     const std::string shape = shape_of(dims);
-    if (overflow) throw Error(fmt::format("shape {} has more elements than 64 bits count", shape));
+    if (overflow) throw core::Error(fmt::format("shape {} has more elements than 64 bits count", shape));
 
     const Tag name_tag = tag(left, "name");
     if (name_tag.type != miINT8 || name_tag.bytes > kMaxNameBytes)
-      throw Error(fmt::format("name is of type {} with {} bytes (expected miINT8, at most {})", name_tag.type,
+      throw core::Error(fmt::format("name is of type {} with {} bytes (expected miINT8, at most {})", name_tag.type,
                               name_tag.bytes, kMaxNameBytes));
     const std::vector<unsigned char> name = take(name_tag, left);
     if (depth == 0) variable = std::string(name.begin(), name.end());
@@ -90,29 +90,29 @@ class MatrixWalker {
     if (cls == mxCELL) {
       // Every cell is a miMATRIX element with at least its 8-byte tag.
       if (elements > left / 8)
-        throw Error(fmt::format("cell array of shape {} has {} cells but only {} bytes", shape, elements, left));
+        throw core::Error(fmt::format("cell array of shape {} has {} cells but only {} bytes", shape, elements, left));
       for (std::uint64_t i = 0; i < elements; ++i) child(left, depth, fmt::format("cell {}", i));
     } else if (cls == mxSTRUCT || cls == mxOBJECT) {
       if (cls == mxOBJECT) {
         const Tag class_tag = tag(left, "class name");
         if (class_tag.type != miINT8 || class_tag.bytes > kMaxNameBytes)
-          throw Error(fmt::format("class name is of type {} with {} bytes", class_tag.type, class_tag.bytes));
+          throw core::Error(fmt::format("class name is of type {} with {} bytes", class_tag.type, class_tag.bytes));
         pass(class_tag, left);
       }
       const Tag length_tag = tag(left, "field name length");
       if (length_tag.type != miINT32 || length_tag.bytes != 4)
-        throw Error(fmt::format("field name length is of type {} with {} bytes (expected miINT32, 4 bytes)",
+        throw core::Error(fmt::format("field name length is of type {} with {} bytes (expected miINT32, 4 bytes)",
                                 length_tag.type, length_tag.bytes));
       const std::uint32_t name_length = u32(take(length_tag, left).data());
-      if (name_length > kMaxNameBytes) throw Error(fmt::format("field names of {} bytes each", name_length));
+      if (name_length > kMaxNameBytes) throw core::Error(fmt::format("field names of {} bytes each", name_length));
       const Tag names_tag = tag(left, "field names");
       if (names_tag.type != miINT8 || (name_length == 0 ? names_tag.bytes != 0 : names_tag.bytes % name_length != 0))
-        throw Error(fmt::format("field names are of type {} with {} bytes for names of {} bytes", names_tag.type,
+        throw core::Error(fmt::format("field names are of type {} with {} bytes for names of {} bytes", names_tag.type,
                                 names_tag.bytes, name_length));
       const std::vector<unsigned char> names = take(names_tag, left);
       const std::uint64_t fields = name_length == 0 ? 0 : names.size() / name_length;
       if (fields != 0 && elements > left / 8 / fields)
-        throw Error(fmt::format("struct array of shape {} with {} fields has only {} bytes", shape, fields, left));
+        throw core::Error(fmt::format("struct array of shape {} with {} fields has only {} bytes", shape, fields, left));
       for (std::uint64_t e = 0; fields != 0 && e < elements; ++e)
         for (std::uint64_t f = 0; f < fields; ++f) {
           const auto* first = names.data() + f * name_length;
@@ -127,13 +127,13 @@ class MatrixWalker {
       // Row indices, column starts and values: each must fit; matio sizes them from their tags.
       for (const char* part : {"row indices", "column starts"}) {
         const Tag t = tag(left, part);
-        if (t.type != miINT32) throw Error(fmt::format("sparse {} are of type {} (expected miINT32)", part, t.type));
+        if (t.type != miINT32) throw core::Error(fmt::format("sparse {} are of type {} (expected miINT32)", part, t.type));
         pass(t, left);
       }
       for (int part = 0; part < (complex ? 2 : 1); ++part) {
         const Tag t = tag(left, "sparse values");
         if (numeric_width(t.type) == 0 || t.bytes % numeric_width(t.type) != 0)
-          throw Error(fmt::format("sparse values are of type {} with {} bytes", t.type, t.bytes));
+          throw core::Error(fmt::format("sparse values are of type {} with {} bytes", t.type, t.bytes));
         pass(t, left);
       }
     } else if (cls >= mxDOUBLE && cls <= mxUINT64) {
@@ -141,14 +141,14 @@ class MatrixWalker {
         const char* what = part == 0 ? "real part" : "imaginary part";
         const Tag data = tag(left, what);
         const std::uint64_t width = numeric_width(data.type);
-        if (width == 0) throw Error(fmt::format("{} of shape {} is of type {} (not numeric)", what, shape, data.type));
+        if (width == 0) throw core::Error(fmt::format("{} of shape {} is of type {} (not numeric)", what, shape, data.type));
         if (elements > data.bytes / width || elements * width != data.bytes)
-          throw Error(fmt::format("{} of shape {} holds {} bytes of {}-byte values, expected {} values", what, shape,
+          throw core::Error(fmt::format("{} of shape {} holds {} bytes of {}-byte values, expected {} values", what, shape,
                                   data.bytes, width, elements));
         pass(data, left);
       }
     } else {
-      throw Error(fmt::format("array class {} is not supported (numeric, logical, char, sparse, cell, struct or object)",
+      throw core::Error(fmt::format("array class {} is not supported (numeric, logical, char, sparse, cell, struct or object)",
                               cls));
     }
     in_.skip(left);  // padding after the last sub-element
@@ -171,7 +171,7 @@ class MatrixWalker {
 
   // The next tag; its data (and padding to 8 bytes, where there is room) must fit in `left`.
   Tag tag(std::uint64_t& left, const char* what) {
-    if (left < 8) throw Error(fmt::format("no room for the {} tag ({} bytes left in the array)", what, left));
+    if (left < 8) throw core::Error(fmt::format("no room for the {} tag ({} bytes left in the array)", what, left));
     unsigned char raw[8];
     in_.read(raw, 8);
     left -= 8;
@@ -181,14 +181,14 @@ class MatrixWalker {
       t.small = true;
       t.type = first & 0xffff;
       t.bytes = first >> 16;
-      if (t.bytes > 4) throw Error(fmt::format("the small {} element declares {} bytes (at most 4)", what, t.bytes));
+      if (t.bytes > 4) throw core::Error(fmt::format("the small {} element declares {} bytes (at most 4)", what, t.bytes));
       std::copy(raw + 4, raw + 8, t.payload);
       return t;
     }
     t.type = first;
     t.bytes = u32(raw + 4);
     if (t.bytes > left)
-      throw Error(fmt::format("the {} element declares {} bytes, {} are left in the array", what, t.bytes, left));
+      throw core::Error(fmt::format("the {} element declares {} bytes, {} are left in the array", what, t.bytes, left));
     return t;
   }
 
@@ -229,7 +229,7 @@ class MatrixWalker {
       default: break;
     }
     if (!ok)
-      throw Error(fmt::format("character data of shape {} is of type {} with {} bytes for {} characters", shape, data.type,
+      throw core::Error(fmt::format("character data of shape {} is of type {} with {} bytes for {} characters", shape, data.type,
                               n, elements));
   }
 
@@ -238,7 +238,7 @@ class MatrixWalker {
     const std::string outer = context;
     context = outer.empty() ? where : outer + ", " + where;
     const Tag t = tag(left, "array");
-    if (t.small || t.type != miMATRIX) throw Error(fmt::format("an element of type {} where an array belongs", t.type));
+    if (t.small || t.type != miMATRIX) throw core::Error(fmt::format("an element of type {} where an array belongs", t.type));
     if (t.bytes > 0) matrix(t.bytes, depth + 1);
     left -= t.bytes;
     const std::uint64_t pad = std::min(padding(t), left);
@@ -259,7 +259,7 @@ struct FileCloser {
 
 void check_mat_file_structure(const std::filesystem::path& path) {
   const std::unique_ptr<std::FILE, FileCloser> file(std::fopen(path.string().c_str(), "rb"));
-  if (!file) throw Error(fmt::format("{}: cannot open", path.string()));
+  if (!file) throw core::Error(fmt::format("{}: cannot open", path.string()));
   std::FILE* f = file.get();
   unsigned char header[128];
   const bool full_header = std::fread(header, 1, sizeof header, f) == sizeof header;
@@ -270,7 +270,7 @@ void check_mat_file_structure(const std::filesystem::path& path) {
   const bool little_endian = full_header && header[124] == 0x00 && header[125] == 0x01 && header[126] == 'I' && header[127] == 'M';
   const bool big_endian = full_header && header[124] == 0x01 && header[125] == 0x00 && header[126] == 'M' && header[127] == 'I';
   if (!little_endian && !big_endian)
-    throw Error(fmt::format("{}: not a MAT file of Level 5 (no 128-byte Level-5 header)", path.string()));
+    throw core::Error(fmt::format("{}: not a MAT file of Level 5 (no 128-byte Level-5 header)", path.string()));
   std::fseek(f, 0, SEEK_END);
   const long size = std::ftell(f);
   auto u32 = [&](const unsigned char* p) {
@@ -283,13 +283,13 @@ void check_mat_file_structure(const std::filesystem::path& path) {
     unsigned char raw[8];
     std::fseek(f, offset, SEEK_SET);
     if (std::fread(raw, 1, 8, f) != 8)
-      throw Error(fmt::format("{}: MAT file is truncated (element {} has no complete tag)", path.string(), element));
+      throw core::Error(fmt::format("{}: MAT file is truncated (element {} has no complete tag)", path.string(), element));
     const std::uint32_t type = u32(raw), bytes = u32(raw + 4);
     if (offset + 8 + static_cast<long>(bytes) > size)
-      throw Error(fmt::format("{}: MAT file is truncated (element {} needs {} bytes at offset {}, the file has {})",
+      throw core::Error(fmt::format("{}: MAT file is truncated (element {} needs {} bytes at offset {}, the file has {})",
                               path.string(), element, bytes, offset + 8, size));
     if (type != miMATRIX && type != miCOMPRESSED)
-      throw Error(fmt::format("{}: element {} at offset {} has data type {} (expected miMATRIX or miCOMPRESSED)",
+      throw core::Error(fmt::format("{}: element {} at offset {} has data type {} (expected miMATRIX or miCOMPRESSED)",
                               path.string(), element, offset, type));
     std::unique_ptr<MatElementBytes> in;
     MatInflatedBytes* inflated = nullptr;
@@ -303,11 +303,11 @@ void check_mat_file_structure(const std::filesystem::path& path) {
         unsigned char inner[8];
         in->read(inner, 8);
         if (u32(inner) != miMATRIX)
-          throw Error(fmt::format("compressed data hold an element of type {} (expected miMATRIX)", u32(inner)));
+          throw core::Error(fmt::format("compressed data hold an element of type {} (expected miMATRIX)", u32(inner)));
         matrix_bytes = u32(inner + 4);
         // Deflate expands at most 1032:1 (a 258-byte match coded in 2 bits): a larger claim is corrupt.
         if (matrix_bytes > 1032ull * bytes + 64)
-          throw Error(fmt::format("compressed data of {} bytes declare an array of {} bytes (deflate expands at most 1032:1)",
+          throw core::Error(fmt::format("compressed data of {} bytes declare an array of {} bytes (deflate expands at most 1032:1)",
                                   bytes, matrix_bytes));
       } else {
         in = std::make_unique<MatStoredBytes>(f, offset + 8, bytes);
@@ -316,17 +316,17 @@ void check_mat_file_structure(const std::filesystem::path& path) {
       walker->matrix(matrix_bytes, 0);
       if (inflated) {
         const std::uint64_t extra = inflated->finish();
-        if (extra > 7) throw Error(fmt::format("compressed data hold {} bytes after the array", extra));
+        if (extra > 7) throw core::Error(fmt::format("compressed data hold {} bytes after the array", extra));
       }
-    } catch (const Error& e) {
+    } catch (const core::Error& e) {
       std::string where = fmt::format("element {}", element);
       if (walker && !walker->variable.empty()) where = fmt::format("variable '{}' (element {})", walker->variable, element);
       if (walker && !walker->context.empty()) where += ", " + walker->context;
-      throw Error(fmt::format("{}: {}: {}", path.string(), where, e.what()));
+      throw core::Error(fmt::format("{}: {}: {}", path.string(), where, e.what()));
     }
     offset += 8 + static_cast<long>(bytes);
     if (type != miCOMPRESSED && bytes % 8) offset += 8 - bytes % 8;  // stored elements are padded to 8 bytes
   }
 }
 
-}  // namespace hf
+}  // namespace hf::datasets

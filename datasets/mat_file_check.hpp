@@ -11,9 +11,9 @@
 // pass over the (inflated) bytes, bounded by the file: deflate expands at most 1032:1.
 #include <filesystem>
 
-namespace hf {
+namespace hf::datasets {
 
-// Throws hf::Error naming the file, the element and (once its header is read) the variable.
+// Throws hf::core::Error naming the file, the element and (once its header is read) the variable.
 void check_mat_file_structure(const std::filesystem::path& path);
 
-}  // namespace hf
+}  // namespace hf::datasets

@@ -4,7 +4,7 @@
 
 #include <fmt/format.h>
 
-namespace hf {
+namespace hf::datasets {
 
 namespace {
 std::string shape_string(const std::vector<std::size_t>& dims) {
@@ -16,7 +16,7 @@ std::string shape_string(const std::vector<std::size_t>& dims) {
 void check_shape(const std::string& name, const std::vector<std::size_t>& dims, const std::filesystem::path& path) {
   const bool ok = dims.size() == 4 && dims[0] >= 1 && dims[2] == kNyuJointCount && dims[3] == 3;
   if (!ok)
-    throw Error(fmt::format("{}: variable '{}' has shape {}, expected [kinects, frames, {}, 3]", path.string(), name,
+    throw core::Error(fmt::format("{}: variable '{}' has shape {}, expected [kinects, frames, {}, 3]", path.string(), name,
                             shape_string(dims), kNyuJointCount));
 }
 }  // namespace
@@ -29,12 +29,12 @@ NyuLabels::NyuLabels(const std::filesystem::path& path) : path_(path) {
   const std::vector<std::size_t> xyz_dims = mat.dims("joint_xyz");
   check_shape("joint_xyz", xyz_dims, path);
   if (uvd_dims != xyz_dims)
-    throw Error(fmt::format("{}: variable 'joint_xyz' has shape {} but 'joint_uvd' has {}", path.string(),
+    throw core::Error(fmt::format("{}: variable 'joint_xyz' has shape {} but 'joint_uvd' has {}", path.string(),
                             shape_string(xyz_dims), shape_string(uvd_dims)));
   MatArray uvd = mat.read_array("joint_uvd");
   MatArray xyz = mat.read_array("joint_xyz");
   if (uvd.dims != uvd_dims || xyz.dims != xyz_dims)  // the header read and the full read must agree
-    throw Error(fmt::format("{}: variable 'joint_uvd' or 'joint_xyz' changed shape between its header and its data",
+    throw core::Error(fmt::format("{}: variable 'joint_uvd' or 'joint_xyz' changed shape between its header and its data",
                             path.string()));
   kinects_ = static_cast<int>(uvd.dims[0]);
   frames_ = uvd.dims[1];
@@ -43,21 +43,21 @@ NyuLabels::NyuLabels(const std::filesystem::path& path) : path_(path) {
   if (mat.has("joint_names")) {
     names_ = mat.read_strings("joint_names");
     if (names_.size() != kNyuJointCount)
-      throw Error(fmt::format("{}: variable 'joint_names' holds {} names, expected {}", path.string(), names_.size(),
+      throw core::Error(fmt::format("{}: variable 'joint_names' holds {} names, expected {}", path.string(), names_.size(),
                               kNyuJointCount));
   }
 }
 
 Eigen::Vector3d NyuLabels::uvd(int kinect, std::size_t frame, int joint) const {
   if (kinect < 1 || kinect > kinects_ || frame >= frames_ || joint < 0 || joint >= kNyuJointCount)
-    throw Error(fmt::format("{}: no label for kinect {} frame {} joint {} ({} kinects, {} frames)", path_.string(), kinect,
+    throw core::Error(fmt::format("{}: no label for kinect {} frame {} joint {} ({} kinects, {} frames)", path_.string(), kinect,
                             frame + 1, joint, kinects_, frames_));
   return {at(uvd_, kinect - 1, frame, joint, 0), at(uvd_, kinect - 1, frame, joint, 1), at(uvd_, kinect - 1, frame, joint, 2)};
 }
 
 Eigen::Vector3d NyuLabels::xyz_mm(int kinect, std::size_t frame, int joint) const {
   if (kinect < 1 || kinect > kinects_ || frame >= frames_ || joint < 0 || joint >= kNyuJointCount)
-    throw Error(fmt::format("{}: no label for kinect {} frame {} joint {} ({} kinects, {} frames)", path_.string(), kinect,
+    throw core::Error(fmt::format("{}: no label for kinect {} frame {} joint {} ({} kinects, {} frames)", path_.string(), kinect,
                             frame + 1, joint, kinects_, frames_));
   return {at(xyz_, kinect - 1, frame, joint, 0), at(xyz_, kinect - 1, frame, joint, 1), at(xyz_, kinect - 1, frame, joint, 2)};
 }
@@ -75,4 +75,4 @@ double NyuLabels::max_uvd_xyz_disagreement_mm(int kinect, const Camera& camera, 
   return worst;
 }
 
-}  // namespace hf
+}  // namespace hf::datasets

@@ -13,13 +13,13 @@
 #include <string>
 #include <vector>
 
-namespace hf {
+namespace hf::datasets {
 
 inline constexpr int kNyuJointCount = 36;
 
 class NyuLabels {
  public:
-  // Throws hf::Error naming the file and variable when one is missing or has the wrong shape.
+  // Throws hf::core::Error naming the file and variable when one is missing or has the wrong shape.
   explicit NyuLabels(const std::filesystem::path& joint_data_mat);
 
   int kinect_count() const { return kinects_; }
@@ -44,4 +44,4 @@ class NyuLabels {
   std::vector<double> uvd_, xyz_;
 };
 
-}  // namespace hf
+}  // namespace hf::datasets

@@ -5,29 +5,29 @@
 
 #include <fmt/format.h>
 
-namespace hf {
+namespace hf::datasets {
 
 namespace fs = std::filesystem;
 
 NyuDataset::NyuDataset(const fs::path& root, NyuOptions options) : options_(std::move(options)) {
   if (options_.split != "train" && options_.split != "test")
-    throw Error(fmt::format("NYU split '{}' is unknown (known: train, test)", options_.split));
-  if (options_.kinect < 1 || options_.kinect > 3) throw Error(fmt::format("NYU kinect {} is not 1, 2 or 3", options_.kinect));
+    throw core::Error(fmt::format("NYU split '{}' is unknown (known: train, test)", options_.split));
+  if (options_.kinect < 1 || options_.kinect > 3) throw core::Error(fmt::format("NYU kinect {} is not 1, 2 or 3", options_.kinect));
   if (options_.joint_set != "nyu" && options_.joint_set != "nyu14")
-    throw Error(fmt::format("NYU joint set '{}' is unknown (known: nyu, nyu14)", options_.joint_set));
+    throw core::Error(fmt::format("NYU joint set '{}' is unknown (known: nyu, nyu14)", options_.joint_set));
   if (options_.joint_source != "xyz" && options_.joint_source != "uvd")
-    throw Error(fmt::format("NYU joint source '{}' is unknown (known: xyz, uvd)", options_.joint_source));
+    throw core::Error(fmt::format("NYU joint source '{}' is unknown (known: xyz, uvd)", options_.joint_source));
   // <root>/<split>/ as released, or <root> itself when it is the split folder.
   dir_ = root / options_.split;
   if (!fs::is_regular_file(dir_ / "joint_data.mat") && fs::is_regular_file(root / "joint_data.mat")) dir_ = root;
   labels_ = std::make_shared<const NyuLabels>(dir_ / "joint_data.mat");
   if (options_.kinect > labels_->kinect_count())
-    throw Error(fmt::format("{}: variable 'joint_uvd' holds {} kinects, kinect {} was asked for",
+    throw core::Error(fmt::format("{}: variable 'joint_uvd' holds {} kinects, kinect {} was asked for",
                             labels_->path().string(), labels_->kinect_count(), options_.kinect));
   std::size_t worst = 0;
   disagreement_mm_ = labels_->max_uvd_xyz_disagreement_mm(options_.kinect, options_.camera, &worst);
   if (disagreement_mm_ > options_.max_label_disagreement_mm)
-    throw Error(fmt::format("{}: 'joint_xyz' and 'joint_uvd' disagree by {:.2f} mm at frame {} (tolerance {} mm)",
+    throw core::Error(fmt::format("{}: 'joint_xyz' and 'joint_uvd' disagree by {:.2f} mm at frame {} (tolerance {} mm)",
                             labels_->path().string(), disagreement_mm_, worst + 1, options_.max_label_disagreement_mm));
 
   const std::size_t n = labels_->frame_count();
@@ -37,10 +37,10 @@ NyuDataset::NyuDataset(const fs::path& root, NyuOptions options) : options_(std:
     // The two test subjects, as usually cited: frames 1-2440 and 2441-8252.
     constexpr std::size_t kSubjectBoundary = 2440;
     if (options_.split != "test" || (options_.subset != "subject1" && options_.subset != "subject2"))
-      throw Error(fmt::format("NYU subset '{}' is unknown for split '{}' (test has subject1, subject2)", options_.subset,
+      throw core::Error(fmt::format("NYU subset '{}' is unknown for split '{}' (test has subject1, subject2)", options_.subset,
                               options_.split));
     if (n < kSubjectBoundary)
-      throw Error(fmt::format("{}: {} test frames, fewer than the 2440 of subject 1", labels_->path().string(), n));
+      throw core::Error(fmt::format("{}: {} test frames, fewer than the 2440 of subject 1", labels_->path().string(), n));
     if (options_.subset == "subject1") count_ = kSubjectBoundary;
     else {
       first_ = kSubjectBoundary;
@@ -52,7 +52,7 @@ NyuDataset::NyuDataset(const fs::path& root, NyuOptions options) : options_(std:
   encoding_.width_px = options_.camera.width_px;
   encoding_.height_px = options_.camera.height_px;
   if (!options_.labels_only && count_ > 0 && !fs::is_regular_file(image_path(0)))
-    throw Error(fmt::format("{}: depth image of the first label is missing (use labels-only to read labels alone)",
+    throw core::Error(fmt::format("{}: depth image of the first label is missing (use labels-only to read labels alone)",
                             image_path(0).string()));
 }
 
@@ -63,7 +63,7 @@ fs::path NyuDataset::image_path(std::size_t index) const {
 }
 
 Frame NyuDataset::load(std::size_t index) const {
-  if (index >= count_) throw Error(fmt::format("NYU frame {} out of range ({} frames)", index, count_));
+  if (index >= count_) throw core::Error(fmt::format("NYU frame {} out of range ({} frames)", index, count_));
   const std::size_t frame = first_ + index;
   Frame f;
   f.id = fmt::format("{}/{}_{:07d}", options_.split, options_.kinect, frame + 1);
@@ -91,4 +91,4 @@ Frame NyuDataset::load(std::size_t index) const {
   return f;
 }
 
-}  // namespace hf
+}  // namespace hf::datasets

@@ -15,7 +15,7 @@
 #include <memory>
 #include <string>
 
-namespace hf {
+namespace hf::datasets {
 
 struct NyuOptions {
   std::string split = "test";     // "train" or "test"
@@ -53,4 +53,4 @@ class NyuDataset : public FrameSource {
   double disagreement_mm_ = 0;
 };
 
-}  // namespace hf
+}  // namespace hf::datasets

@@ -8,13 +8,13 @@
 #include <optional>
 #include <vector>
 
-namespace hf {
+namespace hf::datasets {
 
-PackConversionReport convert_to_pack(const FrameSource& source, const std::filesystem::path& out, Provenance provenance,
-                                     const PackConversionOptions& options, Progress* progress) {
+PackConversionReport convert_to_pack(const FrameSource& source, const std::filesystem::path& out, core::Provenance provenance,
+                                     const PackConversionOptions& options, core::Progress* progress) {
   const auto start = std::chrono::steady_clock::now();
   const std::size_t available = source.size();
-  if (available == 0) throw Error(fmt::format("{}: the dataset has no frames to convert", source.name()));
+  if (available == 0) throw core::Error(fmt::format("{}: the dataset has no frames to convert", source.name()));
   std::size_t total = options.limit > 0 ? std::min(options.limit, available) : available;
   const std::size_t distinct = total;
   if (options.cycle_to > 0) total = options.cycle_to;
@@ -23,7 +23,7 @@ PackConversionReport convert_to_pack(const FrameSource& source, const std::files
   // The first frame decides whether the pack carries part labels; every frame must then have them.
   const Frame first = source.load(0);
   if (first.depth.empty())
-    throw Error(fmt::format("{}: frame '{}' has no depth image (labels-only sources cannot be packed)", source.name(), first.id));
+    throw core::Error(fmt::format("{}: frame '{}' has no depth image (labels-only sources cannot be packed)", source.name(), first.id));
   PackHeader header;
   header.camera = source.camera();
   header.joint_layout = source.layout().name();
@@ -51,7 +51,7 @@ PackConversionReport convert_to_pack(const FrameSource& source, const std::files
     }
     std::vector<const Frame*> ready;
     for (std::size_t k = 0; k < n; ++k) {
-      if (!frames[k]) throw Error(errors[k]);
+      if (!frames[k]) throw core::Error(errors[k]);
       ready.push_back(&*frames[k]);
       report.frames_with_parts += frames[k]->parts.has_value() ? 1 : 0;
     }
@@ -65,4 +65,4 @@ PackConversionReport convert_to_pack(const FrameSource& source, const std::files
   return report;
 }
 
-}  // namespace hf
+}  // namespace hf::datasets

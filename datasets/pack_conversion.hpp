@@ -10,7 +10,7 @@
 #include <cstddef>
 #include <filesystem>
 
-namespace hf {
+namespace hf::datasets {
 
 struct PackConversionOptions {
   std::size_t batch_frames = 64;
@@ -24,7 +24,7 @@ struct PackConversionReport {
   double seconds = 0;  // wall time, reported only (never stored in the pack)
 };
 
-PackConversionReport convert_to_pack(const FrameSource& source, const std::filesystem::path& out, Provenance provenance,
-                                     const PackConversionOptions& options = {}, Progress* progress = nullptr);
+PackConversionReport convert_to_pack(const FrameSource& source, const std::filesystem::path& out, core::Provenance provenance,
+                                     const PackConversionOptions& options = {}, core::Progress* progress = nullptr);
 
-}  // namespace hf
+}  // namespace hf::datasets

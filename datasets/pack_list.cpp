@@ -5,18 +5,18 @@
 #include <algorithm>
 #include <fmt/format.h>
 
-namespace hf {
+namespace hf::datasets {
 
 PackList::PackList(const std::vector<std::filesystem::path>& paths) {
-  if (paths.empty()) throw Error("no dataset pack given (--data)");
+  if (paths.empty()) throw core::Error("no dataset pack given (--data)");
   for (const auto& p : paths) {
     packs_.push_back(std::make_unique<DatasetPack>(p));
     const DatasetPack& k = *packs_.back();
     if (!(k.camera() == packs_.front()->camera()))
-      throw Error(fmt::format("{}: camera '{}' differs from '{}' of {}", p.string(), k.camera().name,
+      throw core::Error(fmt::format("{}: camera '{}' differs from '{}' of {}", p.string(), k.camera().name,
                               packs_.front()->camera().name, paths.front().string()));
     if (!(k.layout() == packs_.front()->layout()))
-      throw Error(fmt::format("{}: joint layout '{}' differs from '{}' of {}", p.string(), k.layout().name(),
+      throw core::Error(fmt::format("{}: joint layout '{}' differs from '{}' of {}", p.string(), k.layout().name(),
                               packs_.front()->layout().name(), paths.front().string()));
     first_.push_back(total_);
     total_ += k.size();
@@ -24,7 +24,7 @@ PackList::PackList(const std::vector<std::filesystem::path>& paths) {
 }
 
 Frame PackList::load(std::size_t index) const {
-  if (index >= total_) throw Error(fmt::format("{}: frame {} out of range ({} frames)", name(), index, total_));
+  if (index >= total_) throw core::Error(fmt::format("{}: frame {} out of range ({} frames)", name(), index, total_));
   const std::size_t k = static_cast<std::size_t>(std::upper_bound(first_.begin(), first_.end(), index) - first_.begin()) - 1;
   return packs_[k]->load(index - first_[k]);
 }
@@ -43,11 +43,11 @@ nlohmann::json PackList::identity() const {
   j["frames"] = total_;
   j["packs"] = nlohmann::json::array();
   for (const auto& p : packs_) {
-    const Provenance& pr = p->header().provenance;
+    const core::Provenance& pr = p->header().provenance;
     j["packs"].push_back({{"path", p->path().string()}, {"frames", p->size()}, {"tool", pr.tool}, {"seed", pr.seed},
                           {"git_revision", pr.git_revision}, {"camera", p->camera().name}, {"joint_layout", p->layout().name()}});
   }
   return j;
 }
 
-}  // namespace hf
+}  // namespace hf::datasets

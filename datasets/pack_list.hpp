@@ -8,11 +8,11 @@
 #include <memory>
 #include <vector>
 
-namespace hf {
+namespace hf::datasets {
 
 class PackList : public FrameSource {
  public:
-  // Throws hf::Error naming the first pack whose camera or joint layout differs from the first.
+  // Throws hf::core::Error naming the first pack whose camera or joint layout differs from the first.
   explicit PackList(const std::vector<std::filesystem::path>& paths);
   std::size_t size() const override { return total_; }
   Frame load(std::size_t index) const override;
@@ -29,4 +29,4 @@ class PackList : public FrameSource {
   std::size_t total_ = 0;
 };
 
-}  // namespace hf
+}  // namespace hf::datasets

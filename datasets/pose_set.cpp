@@ -4,7 +4,7 @@
 
 #include <fmt/format.h>
 
-namespace hf {
+namespace hf::datasets {
 
 void PoseSet::resize(std::size_t frames, int joints) {
   joint_count = joints;
@@ -22,7 +22,7 @@ PoseSet concatenate(const std::vector<PoseSet>& parts) {
   out.joint_count = parts.front().joint_count;
   for (const PoseSet& p : parts) {
     if (p.joint_count != out.joint_count || p.joint_set != out.joint_set)
-      throw Error(fmt::format("cannot join pose sets of joint sets {} ({} joints) and {} ({} joints)", out.joint_set,
+      throw core::Error(fmt::format("cannot join pose sets of joint sets {} ({} joints) and {} ({} joints)", out.joint_set,
                               out.joint_count, p.joint_set, p.joint_count));
     out.xyz_mm.insert(out.xyz_mm.end(), p.xyz_mm.begin(), p.xyz_mm.end());
     out.valid.insert(out.valid.end(), p.valid.begin(), p.valid.end());
@@ -34,7 +34,7 @@ PoseSet concatenate(const std::vector<PoseSet>& parts) {
 
 PoseSet select_frames(const PoseSet& poses, std::size_t begin, std::size_t end) {
   if (end > poses.size() || begin >= end)
-    throw Error(fmt::format("frame range {}:{} does not fit {} frames", begin, end, poses.size()));
+    throw core::Error(fmt::format("frame range {}:{} does not fit {} frames", begin, end, poses.size()));
   const std::size_t j = poses.joint_count;
   PoseSet out;
   out.joint_set = poses.joint_set;
@@ -49,7 +49,7 @@ PoseSet select_frames(const PoseSet& poses, std::size_t begin, std::size_t end) 
 
 PoseSet map_joints(const PoseSet& poses, const JointMapping& mapping) {
   if (mapping.source_size() != poses.joint_count)
-    throw Error(fmt::format("joint mapping {} -> {} expects {} joints, the poses have {} ({})", mapping.from(),
+    throw core::Error(fmt::format("joint mapping {} -> {} expects {} joints, the poses have {} ({})", mapping.from(),
                             mapping.to(), mapping.source_size(), poses.joint_count, poses.joint_set));
   PoseSet out;
   out.joint_set = mapping.to();
@@ -75,4 +75,4 @@ PoseSet map_joints(const PoseSet& poses, const JointMapping& mapping) {
   return out;
 }
 
-}  // namespace hf
+}  // namespace hf::datasets

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-namespace hf {
+namespace hf::datasets {
 
 struct PoseSet {
   std::string joint_set;                // benchmark joint-set name (datasets/benchmark_layouts.hpp)
@@ -32,10 +32,10 @@ struct PoseSet {
 };
 
 PoseSet concatenate(const std::vector<PoseSet>& parts);
-// Frames [begin, end). Throws hf::Error when the range is empty or does not fit.
+// Frames [begin, end). Throws hf::core::Error when the range is empty or does not fit.
 PoseSet select_frames(const PoseSet& poses, std::size_t begin, std::size_t end);
 // Maps every frame through `mapping` (e.g. canonical 21 -> icvl 16); a target joint is valid when
 // every source joint it uses is.
 PoseSet map_joints(const PoseSet& poses, const JointMapping& mapping);
 
-}  // namespace hf
+}  // namespace hf::datasets

@@ -6,8 +6,8 @@
 
 #include <span>
 
-namespace hf {
+namespace hf::datasets {
 
 JointPositions joints_from_uvd(std::span<const double> uvd, const Camera& camera);
 
-}  // namespace hf
+}  // namespace hf::datasets

@@ -61,7 +61,7 @@ nlohmann::json ConfusionMatrix::to_json() const {
   nlohmann::json j;
   nlohmann::json names = nlohmann::json::array(), rows = nlohmann::json::array();
   for (int c = 0; c < n_; ++c) {
-    const std::string name(part_name(static_cast<std::uint8_t>(c)));
+    const std::string name(datasets::part_name(static_cast<std::uint8_t>(c)));
     names.push_back(name);
     const double a = class_accuracy(c);
     j["per_class_accuracy"][name] = std::isnan(a) ? nlohmann::json(nullptr) : nlohmann::json(a);

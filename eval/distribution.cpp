@@ -4,7 +4,7 @@
 
 #include <algorithm>
 
-namespace hf::fingertip {
+namespace hf::eval {
 
 Distribution Distribution::of(std::vector<double> v) {
   Distribution d;
@@ -26,4 +26,4 @@ nlohmann::json Distribution::to_json() const {
   return {{"count", count}, {"p10", p10}, {"p25", p25}, {"median", p50}, {"p75", p75}, {"p90", p90}, {"mean", mean}};
 }
 
-}  // namespace hf::fingertip
+}  // namespace hf::eval

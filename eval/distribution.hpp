@@ -5,7 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <vector>
 
-namespace hf::fingertip {
+namespace hf::eval {
 
 struct Distribution {
   std::size_t count = 0;
@@ -14,4 +14,4 @@ struct Distribution {
   nlohmann::json to_json() const;
 };
 
-}  // namespace hf::fingertip
+}  // namespace hf::eval

@@ -42,13 +42,13 @@ fs::path from_base(const fs::path& base, const std::string& p) {
   return fs::path(p).is_absolute() ? fs::path(p) : base / p;
 }
 // A string or an array of strings (gt, visibility and joints take either).
-TomlSetter string_or_strings(std::vector<std::string>& out) {
+core::TomlSetter string_or_strings(std::vector<std::string>& out) {
   return [&out](const toml::node& n, const std::string& at) {
     if (const auto v = n.value<std::string>()) {
       out = {*v};
       return;
     }
-    toml_into::strings(out)(n, at);
+    core::toml_into::strings(out)(n, at);
   };
 }
 }  // namespace
@@ -58,7 +58,7 @@ EvalConfig read_eval_config(const fs::path& path) {
   try {
     t = toml::parse_file(path.string());
   } catch (const toml::parse_error& e) {
-    throw Error(fmt::format("{}:{}: {}", path.string(), e.source().begin.line, e.description()));
+    throw core::Error(fmt::format("{}:{}: {}", path.string(), e.source().begin.line, e.description()));
   }
   const std::string file = path.string();
   const fs::path base = path.parent_path();
@@ -66,8 +66,8 @@ EvalConfig read_eval_config(const fs::path& path) {
   std::string out, frames;
   bool has_out = false, has_frames = false;
   std::vector<std::string> gt, visibility;
-  using namespace toml_into;
-  const std::map<std::string, TomlSetter> setters = {
+  using namespace core::toml_into;
+  const std::map<std::string, core::TomlSetter> setters = {
       {"dataset", string(c.dataset)},
       {"gt", string_or_strings(gt)},
       {"split", string(c.split)},
@@ -84,29 +84,29 @@ EvalConfig read_eval_config(const fs::path& path) {
       {"method",
        [&](const toml::node& n, const std::string& at) {
          const toml::array* a = n.as_array();
-         if (!a) throw Error(fmt::format("{} must be [[method]] tables", at));
+         if (!a) throw core::Error(fmt::format("{} must be [[method]] tables", at));
          for (std::size_t i = 0; i < a->size(); ++i) {
            const toml::table* m = a->get(i)->as_table();
            const std::string where = fmt::format("{}:{}: method[{}]", file, a->get(i)->source().begin.line, i);
-           if (!m) throw Error(fmt::format("{} must be a table with name and file", where));
+           if (!m) throw core::Error(fmt::format("{} must be a table with name and file", where));
            MethodSpec spec;
            std::string method_file, method_frames;
            bool has_name = false, has_file = false;
-           const std::map<std::string, TomlSetter> fields = {
+           const std::map<std::string, core::TomlSetter> fields = {
                {"name", [&](const toml::node& v, const std::string& at2) { string(spec.name)(v, at2); has_name = true; }},
                {"file", [&](const toml::node& v, const std::string& at2) { string(method_file)(v, at2); has_file = true; }},
                {"frames", string(method_frames)},
                {"joint_set", string(spec.joint_set)},
            };
-           apply_toml_settings(*m, file, fields);
-           if (!has_name || !has_file) throw Error(fmt::format("{} needs both 'name' and 'file'", where));
+           core::apply_toml_settings(*m, file, fields);
+           if (!has_name || !has_file) throw core::Error(fmt::format("{} needs both 'name' and 'file'", where));
            spec.file = from_base(base, method_file);
            if (!method_frames.empty()) spec.frames = parse_frame_range(method_frames, where + ".frames");
            c.methods.push_back(spec);
          }
        }},
   };
-  apply_toml_settings(t, file, setters);
+  core::apply_toml_settings(t, file, setters);
   for (const std::string& g : gt) c.gt.push_back(from_base(base, g));
   for (const std::string& v : visibility) c.visibility.push_back(from_base(base, v));
   if (has_out) c.out = from_base(base, out);

@@ -29,7 +29,7 @@ struct EvalConfig {
   nlohmann::json to_json() const;
 };
 
-// Reads a TOML configuration; relative paths are taken from the file's folder. Throws hf::Error
+// Reads a TOML configuration; relative paths are taken from the file's folder. Throws hf::core::Error
 // naming the file and the key for an unknown key or a value of the wrong type.
 EvalConfig read_eval_config(const std::filesystem::path& path);
 

@@ -13,14 +13,14 @@ namespace hf::eval {
 
 namespace fs = std::filesystem;
 
-EvalOutputs write_evaluation_outputs(const EvalRun& run, const Provenance& provenance, const fs::path& dir) {
+EvalOutputs write_evaluation_outputs(const EvalRun& run, const core::Provenance& provenance, const fs::path& dir) {
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec || !fs::is_directory(dir))
-    throw Error(fmt::format("{}: cannot create the output folder ({})", dir.string(), ec.message()));
+    throw core::Error(fmt::format("{}: cannot create the output folder ({})", dir.string(), ec.message()));
   EvalOutputs out;
   out.summary = summary_json(run, provenance);
-  write_file_atomically(dir / "summary.json", out.summary.dump(2) + "\n");
+  core::write_file_atomically(dir / "summary.json", out.summary.dump(2) + "\n");
   out.files.push_back(dir / "summary.json");
   for (const fs::path& p : write_evaluation_csv(run, dir)) out.files.push_back(p);
   if (run.config.plots)

@@ -16,7 +16,7 @@ struct EvalOutputs {
   std::vector<std::filesystem::path> files;
 };
 
-// Creates `dir` when needed. Throws hf::Error when a file cannot be written or gnuplot fails.
-EvalOutputs write_evaluation_outputs(const EvalRun& run, const Provenance& provenance, const std::filesystem::path& dir);
+// Creates `dir` when needed. Throws hf::core::Error when a file cannot be written or gnuplot fails.
+EvalOutputs write_evaluation_outputs(const EvalRun& run, const core::Provenance& provenance, const std::filesystem::path& dir);
 
 }  // namespace hf::eval

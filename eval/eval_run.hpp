@@ -13,16 +13,16 @@ namespace hf::eval {
 
 struct EvalRun {
   EvalConfig config;
-  GroundTruth gt;
+  datasets::GroundTruth gt;
   std::vector<MethodEvaluation> methods;  // in the order of config.methods
 };
 
-// Throws hf::Error for unreadable or malformed inputs and for a method whose frame count differs
+// Throws hf::core::Error for unreadable or malformed inputs and for a method whose frame count differs
 // from the ground truth's (or from its stated frame range): the message says how to restrict it.
 EvalRun run_evaluation(const EvalConfig& config);
 
 // Evaluates already loaded predictions against `gt` (the frame checks of run_evaluation).
-MethodEvaluation evaluate_predictions(const MethodSpec& spec, const PoseSet& predictions, const GroundTruth& gt,
+MethodEvaluation evaluate_predictions(const MethodSpec& spec, const datasets::PoseSet& predictions, const datasets::GroundTruth& gt,
                                       const EvalConfig& config, const FingertipVisibility* visibility);
 
 // Joint names of the subset: each name, with "fingertips" expanded to the joint set's five tips.

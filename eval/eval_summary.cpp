@@ -84,12 +84,12 @@ json method_summary_json(const MethodEvaluation& m) {
   return j;
 }
 
-json summary_json(const EvalRun& run, const Provenance& provenance) {
+json summary_json(const EvalRun& run, const core::Provenance& provenance) {
   json j;
   j["provenance"] = provenance.to_json();
   j["dataset"] = run.config.dataset;
   j["joint_set"] = run.gt.poses.joint_set;
-  const Camera& c = run.gt.camera;
+  const datasets::Camera& c = run.gt.camera;
   j["camera"] = {{"name", c.name}, {"fx_px", c.fx_px}, {"fy_px", c.fy_px}, {"cx_px", c.cx_px},
                  {"cy_px", c.cy_px}, {"y_up", c.y_up}};
   j["ground_truth"] = {{"sources", run.gt.sources}, {"frame_count", run.gt.poses.size()}};

@@ -10,7 +10,7 @@
 namespace hf::eval {
 
 nlohmann::json method_summary_json(const MethodEvaluation& m);
-nlohmann::json summary_json(const EvalRun& run, const Provenance& provenance);
+nlohmann::json summary_json(const EvalRun& run, const core::Provenance& provenance);
 
 // A fixed-width table: one row per method (frames, mean/median/std error, worst-case success at 20
 // and 40 mm, area under the worst-case curve, failures), then per-sequence rows.

@@ -51,7 +51,7 @@ std::string curve_csv(const EvalRun& run, const SuccessCurve MethodEvaluation::*
 std::vector<fs::path> write_evaluation_csv(const EvalRun& run, const fs::path& dir) {
   std::vector<fs::path> written;
   const auto put = [&](const std::string& name, const std::string& content) {
-    write_file_atomically(dir / name, content);
+    core::write_file_atomically(dir / name, content);
     written.push_back(dir / name);
   };
   put("max_error_success.csv", curve_csv(run, &MethodEvaluation::max_error_success));

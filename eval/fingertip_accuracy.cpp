@@ -11,8 +11,8 @@ FingertipMatch match_fingertips(const std::vector<Eigen::Vector3d>& gt, const st
                                 const std::vector<Eigen::Vector3d>& pred, double radius_mm,
                                 FingertipMatching matching) {
   if (gt.size() != visible.size())
-    throw Error(fmt::format("fingertip matching: {} annotated tips but {} visibility flags", gt.size(), visible.size()));
-  if (!(radius_mm > 0)) throw Error(fmt::format("fingertip matching: radius_mm must be positive, got {}", radius_mm));
+    throw core::Error(fmt::format("fingertip matching: {} annotated tips but {} visibility flags", gt.size(), visible.size()));
+  if (!(radius_mm > 0)) throw core::Error(fmt::format("fingertip matching: radius_mm must be positive, got {}", radius_mm));
   FingertipMatch out;
   out.matched_prediction.assign(gt.size(), -1);
   std::vector<int> rows;  // the visible tips
@@ -25,7 +25,7 @@ FingertipMatch match_fingertips(const std::vector<Eigen::Vector3d>& gt, const st
 
   if (matching == FingertipMatching::kByIndex) {
     if (pred.size() != gt.size())
-      throw Error(fmt::format("fingertip matching by index: {} annotated tips but {} predicted", gt.size(), pred.size()));
+      throw core::Error(fmt::format("fingertip matching by index: {} annotated tips but {} predicted", gt.size(), pred.size()));
     for (int i : rows)
       if (pred[i].allFinite() && (pred[i] - gt[i]).norm() <= radius_mm) {
         out.matched_prediction[i] = i;

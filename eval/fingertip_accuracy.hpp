@@ -27,7 +27,7 @@ struct FingertipMatch {
 };
 
 // gt_tips_mm and visible have one entry per annotated tip; predicted tips with a non-finite
-// coordinate are missing. With kByIndex both lists must have the same length (hf::Error otherwise).
+// coordinate are missing. With kByIndex both lists must have the same length (hf::core::Error otherwise).
 FingertipMatch match_fingertips(const std::vector<Eigen::Vector3d>& gt_tips_mm, const std::vector<std::uint8_t>& visible,
                                 const std::vector<Eigen::Vector3d>& predicted_tips_mm, double radius_mm,
                                 FingertipMatching matching);

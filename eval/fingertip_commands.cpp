@@ -44,17 +44,17 @@ nlohmann::json effective_config(const Common& c, const HandModelEstimator& e) {
           {"folders", c.folders}, {"config_file", c.config_path}};
 }
 
-CvarDataset open_cvar(const Common& c, const std::vector<std::string>& folders) {
-  CvarOptions o;
+datasets::CvarDataset open_cvar(const Common& c, const std::vector<std::string>& folders) {
+  datasets::CvarOptions o;
   o.folders = folders;
-  return CvarDataset(c.cvar_root, o);
+  return datasets::CvarDataset(c.cvar_root, o);
 }
 
-FingertipVisibility read_visibility(const Common& c, const CvarDataset& data) {
+FingertipVisibility read_visibility(const Common& c, const datasets::CvarDataset& data) {
   FingertipVisibility vis;
   for (const std::string& f : data.folders()) {
     const fs::path p = fs::path(c.cvar_root) / f / "visible_fingertips.txt";
-    if (!fs::exists(p)) throw Error(fmt::format("{}: no such file (needed for the fingertip evaluation)", p.string()));
+    if (!fs::exists(p)) throw core::Error(fmt::format("{}: no such file (needed for the fingertip evaluation)", p.string()));
     read_fingertip_visibility(p, vis);
   }
   return vis;
@@ -62,12 +62,12 @@ FingertipVisibility read_visibility(const Common& c, const CvarDataset& data) {
 
 void run_eval(const Common& c, const std::string& predictions_path) {
   const HandModelEstimator est = make_estimator(c);
-  const CvarDataset data = open_cvar(c, c.folders);
+  const datasets::CvarDataset data = open_cvar(c, c.folders);
   const FingertipVisibility vis = read_visibility(c, data);
-  Progress progress("fingertips eval", data.size());
+  core::Progress progress("fingertips eval", data.size());
   const auto result = evaluate_fingertips(
-      data, benchmark_joints("cvar").fingertips,
-      [&](std::size_t i, const Frame&) { return vis.find(data.image_path(i).string()); }, est,
+      data, datasets::benchmark_joints("cvar").fingertips,
+      [&](std::size_t i, const datasets::Frame&) { return vis.find(data.image_path(i).string()); }, est,
       !predictions_path.empty(), [&] { progress.tick(); });
   progress.finish();
   fmt::print("fingertip accuracy: visible tips within 15 mm, Hungarian one-to-one matching of unordered detections\n");
@@ -105,7 +105,7 @@ void run_eval(const Common& c, const std::string& predictions_path) {
       fmt::print("\n");
     }
   }
-  const Provenance prov{"hf-eval fingertips", tool_version(), git_revision(), c.seed, effective_config(c, est)};
+  const core::Provenance prov{"hf-eval fingertips", core::tool_version(), core::git_revision(), c.seed, effective_config(c, est)};
   if (!c.json_path.empty()) {
     nlohmann::json j{{"provenance", prov.to_json()},
                      {"metric", "fraction of visible fingertips with a detected fingertip within 15 mm (3D)"},
@@ -114,7 +114,7 @@ void run_eval(const Common& c, const std::string& predictions_path) {
                      {"paper_reference", "Table 1 of Real-Time Hand Model Estimation from Depth Images for Wearable AR Glasses"}};
     for (const auto& a : result.folders) j["folders"].push_back(a.to_json());
     j["all_folders"] = result.total.to_json();
-    write_file_atomically(c.json_path, j.dump(2) + "\n");
+    core::write_file_atomically(c.json_path, j.dump(2) + "\n");
   }
   if (!predictions_path.empty()) {
     nlohmann::json j{{"provenance", prov.to_json()}, {"keypoint_names", HandModel::keypoint_names()}};
@@ -126,21 +126,21 @@ void run_eval(const Common& c, const std::string& predictions_path) {
       fj["correct_fingertips"] = f.correct;
       j["frames"].push_back(fj);
     }
-    write_file_atomically(predictions_path, j.dump(1) + "\n");
+    core::write_file_atomically(predictions_path, j.dump(1) + "\n");
   }
 }
 
 void run_tip_stats(const Common& c, const TipAnnotationSettings& ts) {
   const HandModelEstimator est = make_estimator(c);
-  const CvarDataset data = open_cvar(c, c.folders);
+  const datasets::CvarDataset data = open_cvar(c, c.folders);
   const FingertipVisibility vis = read_visibility(c, data);
-  const BenchmarkJoints& joints = benchmark_joints("cvar");
+  const datasets::BenchmarkJoints& joints = datasets::benchmark_joints("cvar");
   std::vector<int> dips;
   for (int t : joints.fingertips) dips.push_back(data.layout().parent(t));
   std::vector<TipAnnotationSample> samples;
-  Progress progress("fingertips tip-stats", data.size());
+  core::Progress progress("fingertips tip-stats", data.size());
   for (std::size_t i = 0; i < data.size(); ++i) {
-    const Frame f = data.load(i);
+    const datasets::Frame f = data.load(i);
     if (const FingertipFlags* flags = vis.find(data.image_path(i).string())) {
       FingertipFlags visible = *flags;
       for (int t = 0; t < 5; ++t)
@@ -165,10 +165,10 @@ void run_tip_stats(const Common& c, const TipAnnotationSettings& ts) {
     cfg["depth_edge_mm"] = ts.depth_edge_mm;
     cfg["max_walk_mm"] = ts.max_walk_mm;
     cfg["surface_radius_px"] = ts.surface_radius_px;
-    nlohmann::json j{{"provenance", Provenance{"hf-eval tip-stats", tool_version(), git_revision(), c.seed, cfg}.to_json()},
+    nlohmann::json j{{"provenance", core::Provenance{"hf-eval tip-stats", core::tool_version(), core::git_revision(), c.seed, cfg}.to_json()},
                      {"groups", nlohmann::json::array()}};
     for (const auto& s : summaries) j["groups"].push_back(s.to_json());
-    write_file_atomically(c.json_path, j.dump(2) + "\n");
+    core::write_file_atomically(c.json_path, j.dump(2) + "\n");
   }
 }
 

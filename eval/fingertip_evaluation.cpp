@@ -10,7 +10,7 @@
 #include <limits>
 #include <opencv2/imgproc.hpp>
 
-namespace hf::fingertip {
+namespace hf::eval {
 
 std::optional<double> paper_fingertip_accuracy(const std::string& folder) {
   // Table 1 of the AR-glasses paper (P2 is not in the public release).
@@ -51,10 +51,10 @@ namespace {
 // the viewing ray, lands within 15 mm of the annotated 3D tip. A detector that reads the tip's depth
 // from the image with this model cannot do better than this, wherever it puts the tip in the image
 // on the right ray. radius_mm = 0 gives the bare surface ceiling of earlier versions.
-bool depth_agrees_with_annotation(const Frame& frame, const Eigen::Vector3d& tip_mm, int disc_px, double radius_mm) {
+bool depth_agrees_with_annotation(const datasets::Frame& frame, const Eigen::Vector3d& tip_mm, int disc_px, double radius_mm) {
   const Eigen::Vector3d uvd = frame.camera.xyz_to_uvd(tip_mm);
   const int u = static_cast<int>(std::lround(uvd.x())), v = static_cast<int>(std::lround(uvd.y()));
-  const double depth = median_surface_depth_mm(u, v, disc_px, [&](int x, int y) {
+  const double depth = fingertip::median_surface_depth_mm(u, v, disc_px, [&](int x, int y) {
     return x >= 0 && y >= 0 && x < frame.depth.width() && y < frame.depth.height() && frame.depth.valid(x, y)
                ? frame.depth.depth_mm(x, y)
                : 0.0f;
@@ -75,10 +75,10 @@ double image_distance_to_outline_px(const std::vector<Eigen::Vector2i>& contour,
   return signed_px >= 0 ? 0.0 : -signed_px;
 }
 
-void add_frame(FolderFingertipAccuracy& a, const Frame& frame, const HandModel& model,
+void add_frame(FolderFingertipAccuracy& a, const datasets::Frame& frame, const fingertip::HandModel& model,
                const std::vector<Eigen::Vector3d>& gt, const eval::FingertipFlags& visible_flags,
                const eval::FingertipMatch& match, const std::vector<Eigen::Vector3d>& predicted,
-               const FingertipSettings& settings) {
+               const fingertip::FingertipSettings& settings) {
   ++a.frames;
   if (model.found) ++a.frames_with_hand;
   a.visible_tips += match.visible;
@@ -113,8 +113,8 @@ void add_frame(FolderFingertipAccuracy& a, const Frame& frame, const HandModel& 
     if (model.report.blobs_in_area_window == 0) stage = "no_hand_blob";
     else if (!model.found) stage = "rejected_blob";
     else {
-      const CandidateRecord* near_accepted = nullptr;
-      const CandidateRecord* near_rejected = nullptr;
+      const fingertip::CandidateRecord* near_accepted = nullptr;
+      const fingertip::CandidateRecord* near_rejected = nullptr;
       for (const auto& c : model.report.candidate_records) {
         if ((c.xyz_mm - gt[t]).norm() > eval::kFingertipRadiusMm) continue;
         if (c.accepted) near_accepted = &c;
@@ -149,15 +149,15 @@ void add_frame(FolderFingertipAccuracy& a, const Frame& frame, const HandModel& 
 
 }  // namespace
 
-FingertipEvaluation evaluate_fingertips(const FrameSource& source, const std::vector<int>& tip_joints,
-                                       const VisibilityLookup& visibility, const HandModelEstimator& estimator,
+FingertipEvaluation evaluate_fingertips(const datasets::FrameSource& source, const std::vector<int>& tip_joints,
+                                       const VisibilityLookup& visibility, const fingertip::HandModelEstimator& estimator,
                                        bool keep_frames, const std::function<void()>& on_frame) {
-  if (tip_joints.size() != 5) throw Error(fmt::format("fingertip evaluation: {} tip joints given, 5 needed", tip_joints.size()));
+  if (tip_joints.size() != 5) throw core::Error(fmt::format("fingertip evaluation: {} tip joints given, 5 needed", tip_joints.size()));
   FingertipEvaluation out;
   out.total.folder = "all";
   std::map<std::string, std::size_t> folder_index;
   for (std::size_t i = 0; i < source.size(); ++i) {
-    const Frame frame = source.load(i);
+    const datasets::Frame frame = source.load(i);
     const eval::FingertipFlags* flags = visibility(i, frame);
     if (flags) {
       std::vector<Eigen::Vector3d> gt;
@@ -165,13 +165,13 @@ FingertipEvaluation evaluate_fingertips(const FrameSource& source, const std::ve
       for (int t = 0; t < 5; ++t) {
         const int j = tip_joints[t];
         if (j < 0 || j >= frame.joints.size())
-          throw Error(fmt::format("{}: frame {} has no joint {} (fingertip {})", source.name(), frame.id, j, t));
+          throw core::Error(fmt::format("{}: frame {} has no joint {} (fingertip {})", source.name(), frame.id, j, t));
         gt.push_back(frame.joints.xyz_mm.col(j));
         if (!frame.joints.valid[j]) visible[t] = 0;
       }
       eval::FingertipFlags vis_flags{};
       for (int t = 0; t < 5; ++t) vis_flags[t] = visible[t];
-      const HandModel model = estimator.estimate(frame.depth, frame.camera);
+      const fingertip::HandModel model = estimator.estimate(frame.depth, frame.camera);
       const std::vector<Eigen::Vector3d> predicted = model.detected_fingertips_mm();
       const eval::FingertipMatch match = eval::match_fingertips(gt, visible, predicted, eval::kFingertipRadiusMm,
                                                                 eval::FingertipMatching::kHungarian);
@@ -190,4 +190,4 @@ FingertipEvaluation evaluate_fingertips(const FrameSource& source, const std::ve
   return out;
 }
 
-}  // namespace hf::fingertip
+}  // namespace hf::eval

@@ -33,7 +33,7 @@
 #include <string>
 #include <vector>
 
-namespace hf::fingertip {
+namespace hf::eval {
 
 // Paper's Table 1 accuracy per CVAR folder (fraction), absent folders give nullopt.
 std::optional<double> paper_fingertip_accuracy(const std::string& folder);
@@ -71,7 +71,7 @@ struct FolderFingertipAccuracy {
 struct FrameFingertipResult {
   std::string frame_id;
   std::string folder;
-  HandModel model;
+  fingertip::HandModel model;
   int visible = 0, correct = 0;
 };
 
@@ -84,9 +84,9 @@ struct FingertipEvaluation {
 // visibility(i, frame) gives frame i's flags thumb first, or nullptr to skip the frame
 // (unannotated); tip_joints are the indices of the five tips in the source's layout, thumb first
 // (BenchmarkJoints::fingertips). `on_frame` (may be empty) is called after each frame.
-using VisibilityLookup = std::function<const eval::FingertipFlags*(std::size_t, const Frame&)>;
-FingertipEvaluation evaluate_fingertips(const FrameSource& source, const std::vector<int>& tip_joints,
-                                        const VisibilityLookup& visibility, const HandModelEstimator& estimator,
+using VisibilityLookup = std::function<const eval::FingertipFlags*(std::size_t, const datasets::Frame&)>;
+FingertipEvaluation evaluate_fingertips(const datasets::FrameSource& source, const std::vector<int>& tip_joints,
+                                        const VisibilityLookup& visibility, const fingertip::HandModelEstimator& estimator,
                                         bool keep_frames, const std::function<void()>& on_frame = {});
 
-}  // namespace hf::fingertip
+}  // namespace hf::eval

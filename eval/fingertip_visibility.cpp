@@ -26,12 +26,12 @@ const FingertipFlags* FingertipVisibility::find(const std::string& frame_id) con
 
 void read_fingertip_visibility(const fs::path& path, FingertipVisibility& into) {
   const std::string folder = fs::absolute(path).parent_path().filename().string();
-  for (const CvarFingertipVisibility& v : parse_cvar_fingertip_visibility(read_text_file(path), path.string(), folder)) {
+  for (const datasets::CvarFingertipVisibility& v : datasets::parse_cvar_fingertip_visibility(datasets::read_text_file(path), path.string(), folder)) {
     FingertipFlags thumb_first{};
     for (int k = 0; k < 5; ++k) thumb_first[k] = v.visible[4 - k];
     const std::string key = key_of(fs::path(folder) / v.image_name);
     if (!into.frames.emplace(key, thumb_first).second)
-      throw Error(fmt::format("{}:{}: frame {} is listed twice", path.string(), v.line_number, key));
+      throw core::Error(fmt::format("{}:{}: frame {} is listed twice", path.string(), v.line_number, key));
   }
 }
 

@@ -22,7 +22,7 @@ struct FingertipVisibility {
   const FingertipFlags* find(const std::string& frame_id) const;
 };
 
-// Adds one file's frames to the table (several files make one table); throws hf::Error naming the file and line for a
+// Adds one file's frames to the table (several files make one table); throws hf::core::Error naming the file and line for a
 // line that is not a name and five 0/1 flags, a name outside the file's folder, and a frame listed
 // twice.
 void read_fingertip_visibility(const std::filesystem::path& path, FingertipVisibility& into);

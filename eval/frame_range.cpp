@@ -25,7 +25,7 @@ std::string FrameRangeSpec::to_string() const {
 FrameRangeSpec parse_frame_range(std::string_view text, std::string_view where) {
   const auto colon = text.find(':');
   const auto bad = [&] {
-    return Error(fmt::format("{}: frame range '{}' is not BEGIN:END (0-based, END exclusive, e.g. 0:702)", where, text));
+    return core::Error(fmt::format("{}: frame range '{}' is not BEGIN:END (0-based, END exclusive, e.g. 0:702)", where, text));
   };
   if (colon == std::string_view::npos) throw bad();
   const std::string_view a = text.substr(0, colon), b = text.substr(colon + 1);
@@ -38,7 +38,7 @@ FrameRangeSpec parse_frame_range(std::string_view text, std::string_view where) 
   if (!b.empty()) {
     spec.end = parse_index(b);
     if (!spec.end) throw bad();
-    if (*spec.end <= spec.begin) throw Error(fmt::format("{}: frame range '{}' is empty", where, text));
+    if (*spec.end <= spec.begin) throw core::Error(fmt::format("{}: frame range '{}' is empty", where, text));
   }
   return spec;
 }
@@ -46,7 +46,7 @@ FrameRangeSpec parse_frame_range(std::string_view text, std::string_view where) 
 FrameRange resolve(const FrameRangeSpec& spec, std::size_t frame_count, std::string_view where) {
   const std::size_t end = spec.end.value_or(frame_count);
   if (end > frame_count || spec.begin >= end)
-    throw Error(fmt::format("{}: frame range {} does not fit the {} ground-truth frames", where, spec.to_string(),
+    throw core::Error(fmt::format("{}: frame range {} does not fit the {} ground-truth frames", where, spec.to_string(),
                             frame_count));
   return {spec.begin, end};
 }

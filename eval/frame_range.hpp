@@ -27,7 +27,7 @@ struct FrameRangeSpec {
 };
 FrameRangeSpec parse_frame_range(std::string_view text, std::string_view where);
 
-// Resolves against `frame_count` frames; throws hf::Error when the range does not fit.
+// Resolves against `frame_count` frames; throws hf::core::Error when the range does not fit.
 FrameRange resolve(const FrameRangeSpec& spec, std::size_t frame_count, std::string_view where);
 
 }  // namespace hf::eval

@@ -160,7 +160,7 @@ int run_gnuplot(const fs::path& script) {
   while (std::fgets(buf.data(), buf.size(), pipe)) output += buf.data();
   const int rc = pclose(pipe);
   if (rc != 0)
-    throw Error(fmt::format("{}: gnuplot failed: {}", script.string(), output.substr(0, output.find('\n'))));
+    throw core::Error(fmt::format("{}: gnuplot failed: {}", script.string(), output.substr(0, output.find('\n'))));
   return rc;
 }
 
@@ -176,7 +176,7 @@ bool gnuplot_has_pngcairo() {
 std::vector<fs::path> write_plots(const EvalRun& run, const fs::path& dir, const PlotStyle& style) {
   if (run.methods.empty()) return {};
   if (!gnuplot_available())
-    throw Error("gnuplot is not on PATH: install it (Debian: gnuplot-nox) or turn plots off (--no-plots)");
+    throw core::Error("gnuplot is not on PATH: install it (Debian: gnuplot-nox) or turn plots off (--no-plots)");
   const bool cairo = gnuplot_has_pngcairo();
   std::vector<std::pair<std::string, std::string>> plots = {
       {"per_joint_error", per_joint_plot(run)},
@@ -193,10 +193,10 @@ std::vector<fs::path> write_plots(const EvalRun& run, const fs::path& dir, const
   for (const auto& [name, body] : plots) {
     const fs::path png = dir / (name + ".png"), svg = dir / (name + ".svg"), gp = dir / (name + ".gp");
     // The kept script draws into the final names, relative to its folder.
-    write_file_atomically(gp, script(body, name + ".png", name + ".svg", cairo, style));
+    core::write_file_atomically(gp, script(body, name + ".png", name + ".svg", cairo, style));
     // The run draws into temporary names and renames, so that no half-drawn image is left.
     const fs::path png_tmp = png.string() + ".tmp", svg_tmp = svg.string() + ".tmp", run_gp = gp.string() + ".run";
-    write_file_atomically(run_gp, script(body, png_tmp.string(), svg_tmp.string(), cairo, style));
+    core::write_file_atomically(run_gp, script(body, png_tmp.string(), svg_tmp.string(), cairo, style));
     std::error_code ec;
     try {
       run_gnuplot(run_gp);

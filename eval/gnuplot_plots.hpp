@@ -30,7 +30,7 @@ bool gnuplot_available();
 bool gnuplot_has_pngcairo();
 
 // Writes every figure into `dir` (PNG and SVG each atomically, via a temporary name); returns the
-// image paths. Throws hf::Error when gnuplot is missing or fails, naming the script.
+// image paths. Throws hf::core::Error when gnuplot is missing or fails, naming the script.
 std::vector<std::filesystem::path> write_plots(const EvalRun& run, const std::filesystem::path& dir,
                                                const PlotStyle& style = {});
 

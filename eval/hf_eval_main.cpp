@@ -93,8 +93,8 @@ int main(int argc, char** argv) {
         nlohmann::json j = hf::eval::to_json(r);
         const nlohmann::json config = {
             {"frames", bopt.frames}, {"methods", bopt.methods}, {"repeats", bopt.repeats}, {"seed", bopt.seed}};
-        j["provenance"] = hf::Provenance{"hf-eval bench", hf::tool_version(), hf::git_revision(), bopt.seed, config}.to_json();
-        hf::write_file_atomically(bench_json, j.dump(2) + "\n");
+        j["provenance"] = hf::core::Provenance{"hf-eval bench", hf::core::tool_version(), hf::core::git_revision(), bopt.seed, config}.to_json();
+        hf::core::write_file_atomically(bench_json, j.dump(2) + "\n");
       }
       return 0;
     }
@@ -109,14 +109,14 @@ int main(int argc, char** argv) {
     }
     for (const std::string& ps : pred_sets) {
       const auto eq = ps.find('=');
-      if (eq == std::string::npos) throw hf::Error(fmt::format("--pred-joint-set '{}': expected NAME=SET", ps));
+      if (eq == std::string::npos) throw hf::core::Error(fmt::format("--pred-joint-set '{}': expected NAME=SET", ps));
       bool found = false;
       for (auto& m : c.methods)
         if (m.name == ps.substr(0, eq)) {
           m.joint_set = ps.substr(eq + 1);
           found = true;
         }
-      if (!found) throw hf::Error(fmt::format("--pred-joint-set '{}': no method named '{}'", ps, ps.substr(0, eq)));
+      if (!found) throw hf::core::Error(fmt::format("--pred-joint-set '{}': no method named '{}'", ps, ps.substr(0, eq)));
     }
     if (!out.empty()) c.out = out;
     if (!frames.empty()) c.frames = hf::eval::parse_frame_range(frames, "--frames");
@@ -128,15 +128,15 @@ int main(int argc, char** argv) {
     if (radius) c.fingertip_radius_mm = *radius;
     if (no_plots) c.plots = false;
     if (no_html) c.html = false;
-    if (c.out.empty()) throw hf::Error("no output folder: give --out DIR (or out = \"DIR\" in the config)");
+    if (c.out.empty()) throw hf::core::Error("no output folder: give --out DIR (or out = \"DIR\" in the config)");
 
     const hf::eval::EvalRun run = hf::eval::run_evaluation(c);
     for (const std::string& note : run.gt.notes) fmt::print("note: {}\n", note);
-    const hf::Provenance prov{"hf-eval", hf::tool_version(), hf::git_revision(), 0, c.to_json()};
+    const hf::core::Provenance prov{"hf-eval", hf::core::tool_version(), hf::core::git_revision(), 0, c.to_json()};
     const hf::eval::EvalOutputs outputs = hf::eval::write_evaluation_outputs(run, prov, c.out);
     fmt::print("{}", hf::eval::summary_table(outputs.summary));
     fmt::print("\nwrote {} files to {}\n", outputs.files.size(), c.out.string());
-    if (!json_path.empty()) hf::write_file_atomically(json_path, outputs.summary.dump(2) + "\n");
+    if (!json_path.empty()) hf::core::write_file_atomically(json_path, outputs.summary.dump(2) + "\n");
     return 0;
   } catch (const std::exception& e) {
     fmt::print(stderr, "hf-eval: error: {}\n", e.what());

@@ -98,17 +98,17 @@ std::string html_report(const json& s, const fs::path& dir) {
 fs::path write_html_report(const fs::path& dir) {
   const fs::path summary_path = dir / "summary.json";
   std::ifstream in(summary_path);
-  if (!in) throw Error(fmt::format("{}: cannot open (run hf-eval with --out {} first)", summary_path.string(), dir.string()));
+  if (!in) throw core::Error(fmt::format("{}: cannot open (run hf-eval with --out {} first)", summary_path.string(), dir.string()));
   json s;
   try {
     s = json::parse(in);
   } catch (const json::exception& e) {
-    throw Error(fmt::format("{}: not JSON ({})", summary_path.string(), e.what()));
+    throw core::Error(fmt::format("{}: not JSON ({})", summary_path.string(), e.what()));
   }
   if (!s.contains("methods") || !s.contains("method_order") || !s.contains("ground_truth"))
-    throw Error(fmt::format("{}: not an hf-eval summary (no methods, method_order or ground_truth)", summary_path.string()));
+    throw core::Error(fmt::format("{}: not an hf-eval summary (no methods, method_order or ground_truth)", summary_path.string()));
   const fs::path out = dir / "report.html";
-  write_file_atomically(out, html_report(s, dir));
+  core::write_file_atomically(out, html_report(s, dir));
   return out;
 }
 

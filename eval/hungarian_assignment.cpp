@@ -9,8 +9,8 @@ namespace hf::eval {
 
 std::vector<int> hungarian_assignment(const Eigen::MatrixXd& cost) {
   const int n = static_cast<int>(cost.rows()), m = static_cast<int>(cost.cols());
-  if (n > m) throw Error(fmt::format("assignment of {} rows to {} columns: need rows <= columns", n, m));
-  if (!cost.allFinite()) throw Error("assignment cost matrix holds a non-finite value");
+  if (n > m) throw core::Error(fmt::format("assignment of {} rows to {} columns: need rows <= columns", n, m));
+  if (!cost.allFinite()) throw core::Error("assignment cost matrix holds a non-finite value");
   if (n == 0) return {};
   const double inf = std::numeric_limits<double>::infinity();
   // 1-based potentials u (rows), v (columns); p[j] = row matched to column j; way[] = augmenting path.

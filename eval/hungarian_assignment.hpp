@@ -7,7 +7,7 @@
 namespace hf::eval {
 
 // cost: rows x cols with rows <= cols (every row is assigned a distinct column). Returns the
-// column of each row. Throws hf::Error when rows > cols or a cost is not finite.
+// column of each row. Throws hf::core::Error when rows > cols or a cost is not finite.
 std::vector<int> hungarian_assignment(const Eigen::MatrixXd& cost);
 
 }  // namespace hf::eval

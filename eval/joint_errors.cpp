@@ -7,11 +7,11 @@
 
 namespace hf::eval {
 
-JointErrors joint_errors(const PoseSet& gt, const PoseSet& pred) {
+JointErrors joint_errors(const datasets::PoseSet& gt, const datasets::PoseSet& pred) {
   if (gt.size() != pred.size())
-    throw Error(fmt::format("{} ground-truth frames but {} predicted frames", gt.size(), pred.size()));
+    throw core::Error(fmt::format("{} ground-truth frames but {} predicted frames", gt.size(), pred.size()));
   if (gt.joint_count != pred.joint_count)
-    throw Error(fmt::format("ground truth has {} joints ({}) but the prediction {} ({})", gt.joint_count, gt.joint_set,
+    throw core::Error(fmt::format("ground truth has {} joints ({}) but the prediction {} ({})", gt.joint_count, gt.joint_set,
                             pred.joint_count, pred.joint_set));
   JointErrors out;
   out.joint_count = gt.joint_count;

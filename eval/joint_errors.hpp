@@ -24,8 +24,8 @@ struct JointErrors {
   static bool failed(double e) { return std::isinf(e); }
 };
 
-// Both sets must have the same frame count and joint count (throws hf::Error otherwise).
-JointErrors joint_errors(const PoseSet& ground_truth, const PoseSet& prediction);
+// Both sets must have the same frame count and joint count (throws hf::core::Error otherwise).
+JointErrors joint_errors(const datasets::PoseSet& ground_truth, const datasets::PoseSet& prediction);
 
 // Per-frame error over the joints in `joints` (indices into the error table): the mean and the
 // largest joint error. NaN when the frame has no evaluated joint; +inf when any evaluated joint

@@ -24,17 +24,17 @@ std::vector<double> cumulative_moving_average(const std::vector<double>& values)
 }
 
 namespace {
-std::vector<int> selected_joints(const PoseSet& gt, const std::vector<std::string>& names) {
+std::vector<int> selected_joints(const datasets::PoseSet& gt, const std::vector<std::string>& names) {
   std::vector<int> idx;
   if (names.empty()) {
     for (int j = 0; j < gt.joint_count; ++j) idx.push_back(j);
     return idx;
   }
-  const JointLayout& layout = benchmark_joints(gt.joint_set).layout;
+  const datasets::JointLayout& layout = datasets::benchmark_joints(gt.joint_set).layout;
   for (const std::string& n : names) {
     const int j = layout.find(n);
     if (j < 0)
-      throw Error(fmt::format("joint subset: joint set '{}' has no joint '{}' (its joints: {})", gt.joint_set, n,
+      throw core::Error(fmt::format("joint subset: joint set '{}' has no joint '{}' (its joints: {})", gt.joint_set, n,
                               fmt::join(layout.joint_names(), ", ")));
     idx.push_back(j);
   }
@@ -50,11 +50,11 @@ std::vector<double> collect(const JointErrors& e, const std::vector<int>& joints
 }
 }  // namespace
 
-MethodEvaluation evaluate_method(const std::string& name, const std::string& source, const PoseSet& gt,
-                                 const FrameRange& frames, const PoseSet& pred, const EvaluationOptions& options) {
+MethodEvaluation evaluate_method(const std::string& name, const std::string& source, const datasets::PoseSet& gt,
+                                 const FrameRange& frames, const datasets::PoseSet& pred, const EvaluationOptions& options) {
   options.thresholds.check("thresholds");
   if (frames.size() != gt.size())
-    throw Error(fmt::format("method '{}': frame range {} holds {} frames but {} ground-truth frames were given", name,
+    throw core::Error(fmt::format("method '{}': frame range {} holds {} frames but {} ground-truth frames were given", name,
                             frames.to_string(), frames.size(), gt.size()));
   MethodEvaluation m;
   m.name = name;
@@ -64,12 +64,12 @@ MethodEvaluation evaluate_method(const std::string& name, const std::string& sou
   m.frame_ids = gt.frame_ids;
   m.sequences = gt.sequences;
   m.joint_indices = selected_joints(gt, options.joints);
-  const JointLayout& layout = benchmark_joints(gt.joint_set).layout;
+  const datasets::JointLayout& layout = datasets::benchmark_joints(gt.joint_set).layout;
   for (int j : m.joint_indices) m.joint_names.push_back(layout.joint_name(j));
   try {
     m.errors = joint_errors(gt, pred);
-  } catch (const Error& e) {
-    throw Error(fmt::format("method '{}' ({}): {}", name, source, e.what()));
+  } catch (const core::Error& e) {
+    throw core::Error(fmt::format("method '{}' ({}): {}", name, source, e.what()));
   }
 
   m.frame_mean_error_mm = frame_mean_error_mm(m.errors, m.joint_indices);
@@ -87,7 +87,7 @@ MethodEvaluation evaluate_method(const std::string& name, const std::string& sou
   m.joint_success = success_curve(all, t);
 
   // Per sequence: mean error, mean fingertip error and fingertip detection.
-  const std::vector<int>& tips = benchmark_joints(gt.joint_set).fingertips;
+  const std::vector<int>& tips = datasets::benchmark_joints(gt.joint_set).fingertips;
   const std::vector<double> frame_tip_mm = frame_mean_error_mm(m.errors, tips);
   std::map<std::string, std::size_t> seq_index;
   std::vector<std::vector<double>> seq_mean, seq_tip;

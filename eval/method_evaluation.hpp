@@ -62,8 +62,8 @@ struct MethodEvaluation {
 
 // gt_frames: the ground truth restricted to the evaluated frames (`frames` names where they sit
 // in the whole set); prediction: the same frames, already in the ground truth's joint set.
-MethodEvaluation evaluate_method(const std::string& name, const std::string& source, const PoseSet& gt_frames,
-                                 const FrameRange& frames, const PoseSet& prediction, const EvaluationOptions& options);
+MethodEvaluation evaluate_method(const std::string& name, const std::string& source, const datasets::PoseSet& gt_frames,
+                                 const FrameRange& frames, const datasets::PoseSet& prediction, const EvaluationOptions& options);
 
 // Running mean of the finite values; NaN/inf entries repeat the previous mean (NaN before the first).
 std::vector<double> cumulative_moving_average(const std::vector<double>& values);

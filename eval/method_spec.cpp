@@ -14,7 +14,7 @@ namespace hf::eval {
 MethodSpec parse_method_spec(std::string_view text) {
   const auto eq = text.find('=');
   if (eq == std::string_view::npos || eq == 0 || eq + 1 == text.size())
-    throw Error(fmt::format("--pred '{}': expected NAME=FILE or NAME=FILE@BEGIN:END", text));
+    throw core::Error(fmt::format("--pred '{}': expected NAME=FILE or NAME=FILE@BEGIN:END", text));
   MethodSpec spec;
   spec.name = std::string(text.substr(0, eq));
   std::string_view file = text.substr(eq + 1);
@@ -27,12 +27,12 @@ MethodSpec parse_method_spec(std::string_view text) {
   return spec;
 }
 
-PoseSet load_method_predictions(const MethodSpec& spec, const Camera& camera, const std::string& default_joint_set,
+datasets::PoseSet load_method_predictions(const MethodSpec& spec, const datasets::Camera& camera, const std::string& default_joint_set,
                                 const std::string& target_joint_set) {
   if (!std::filesystem::exists(spec.file))
-    throw Error(fmt::format("{}: no such prediction file (method '{}')", spec.file.string(), spec.name));
-  PoseSet poses;
-  if (is_hdf5_file(spec.file)) {
+    throw core::Error(fmt::format("{}: no such prediction file (method '{}')", spec.file.string(), spec.name));
+  datasets::PoseSet poses;
+  if (datasets::is_hdf5_file(spec.file)) {
     PredictionFile pf = read_predictions(spec.file);
     poses = std::move(pf.poses);
     // Errors are invariant to a consistent axis flip, not to a mixed one: bring y to the ground
@@ -41,13 +41,13 @@ PoseSet load_method_predictions(const MethodSpec& spec, const Camera& camera, co
       for (std::size_t k = 1; k < poses.xyz_mm.size(); k += 3) poses.xyz_mm[k] = -poses.xyz_mm[k];
   } else {
     const std::string set = spec.joint_set.empty() ? default_joint_set : spec.joint_set;
-    const int joints = benchmark_joints(set).layout.size();
-    poses = pose_set_from_uvd(read_uvd_file(spec.file, joints), camera, set, spec.name, false);
+    const int joints = datasets::benchmark_joints(set).layout.size();
+    poses = datasets::pose_set_from_uvd(datasets::read_uvd_file(spec.file, joints), camera, set, spec.name, false);
   }
   try {
-    return to_joint_set(poses, target_joint_set);
-  } catch (const Error& e) {
-    throw Error(fmt::format("{}: {}", spec.file.string(), e.what()));
+    return datasets::to_joint_set(poses, target_joint_set);
+  } catch (const core::Error& e) {
+    throw core::Error(fmt::format("{}: {}", spec.file.string(), e.what()));
   }
 }
 

@@ -22,12 +22,12 @@ struct MethodSpec {
   std::string joint_set;
 };
 
-// Throws hf::Error quoting `text` when it is not NAME=FILE[@BEGIN:END].
+// Throws hf::core::Error quoting `text` when it is not NAME=FILE[@BEGIN:END].
 MethodSpec parse_method_spec(std::string_view text);
 
 // Reads the prediction file (community text lifted through `camera`, or handforge HDF5) in its
 // own joint set, then maps it to `target_joint_set`.
-PoseSet load_method_predictions(const MethodSpec& spec, const Camera& camera, const std::string& default_joint_set,
+datasets::PoseSet load_method_predictions(const MethodSpec& spec, const datasets::Camera& camera, const std::string& default_joint_set,
                                 const std::string& target_joint_set);
 
 }  // namespace hf::eval

@@ -8,8 +8,8 @@
 namespace hf::eval {
 
 double percentile_of_sorted(std::span<const double> sorted, double q) {
-  if (sorted.empty()) throw Error("percentile of no values");
-  if (!(q >= 0.0 && q <= 1.0)) throw Error(fmt::format("percentile {} is outside [0, 1]", q));
+  if (sorted.empty()) throw core::Error("percentile of no values");
+  if (!(q >= 0.0 && q <= 1.0)) throw core::Error(fmt::format("percentile {} is outside [0, 1]", q));
   const double h = q * static_cast<double>(sorted.size() - 1);
   const double below = std::floor(h);
   const std::size_t lo = static_cast<std::size_t>(below);

@@ -9,7 +9,7 @@
 
 namespace hf::eval {
 
-// `sorted` ascending and not empty; throws hf::Error for an empty span or q outside [0, 1].
+// `sorted` ascending and not empty; throws hf::core::Error for an empty span or q outside [0, 1].
 double percentile_of_sorted(std::span<const double> sorted, double q);
 
 }  // namespace hf::eval

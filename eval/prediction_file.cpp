@@ -17,12 +17,12 @@ void write_joined(H5::Group& g, const std::string& name, const std::vector<std::
     joined += parts[i];
   }
   const std::vector<hsize_t> dims = {joined.size()};
-  h5::write_dataset(g, name, dims, reinterpret_cast<const std::uint8_t*>(joined.data()));
+  core::h5::write_dataset(g, name, dims, reinterpret_cast<const std::uint8_t*>(joined.data()));
 }
 
 std::vector<std::string> read_joined(const H5::Group& g, const std::string& name, std::size_t n,
                                      const std::string& where) {
-  const std::vector<std::uint8_t> bytes = h5::read_dataset<std::uint8_t>(g, name, nullptr, where);
+  const std::vector<std::uint8_t> bytes = core::h5::read_dataset<std::uint8_t>(g, name, nullptr, where);
   if (n == 0 && bytes.empty()) return {};
   std::vector<std::string> out(1);
   for (std::uint8_t b : bytes) {
@@ -30,37 +30,37 @@ std::vector<std::string> read_joined(const H5::Group& g, const std::string& name
     else out.back() += static_cast<char>(b);
   }
   if (out.size() != n)
-    throw Error(fmt::format("{}: dataset '{}' holds {} names for {} frames", where, name, out.size(), n));
+    throw core::Error(fmt::format("{}: dataset '{}' holds {} names for {} frames", where, name, out.size(), n));
   return out;
 }
 
-void check_layout(const PoseSet& p, const std::string& where) {
-  const int expected = benchmark_joints(p.joint_set).layout.size();
+void check_layout(const datasets::PoseSet& p, const std::string& where) {
+  const int expected = datasets::benchmark_joints(p.joint_set).layout.size();
   if (p.joint_count != expected)
-    throw Error(fmt::format("{}: joint set '{}' has {} joints, the predictions {}", where, p.joint_set, expected,
+    throw core::Error(fmt::format("{}: joint set '{}' has {} joints, the predictions {}", where, p.joint_set, expected,
                             p.joint_count));
 }
 }  // namespace
 
 void write_predictions(const std::filesystem::path& path, const PredictionFile& pf) {
-  const PoseSet& p = pf.poses;
+  const datasets::PoseSet& p = pf.poses;
   check_layout(p, path.string());
-  h5::AtomicFile file(path);
+  core::h5::AtomicFile file(path);
   H5::Group root = file.file().openGroup("/");
-  h5::write_attribute(root, "format", std::string(kPredictionsFormat));
-  h5::write_attribute(root, "format_version", std::int64_t{kPredictionsFormatVersion});
-  h5::write_attribute(root, "method", pf.method);
-  h5::write_attribute(root, "joint_layout", p.joint_set);
-  h5::write_camera(root, pf.camera);
-  h5::write_attribute(root, "frame_count", static_cast<std::int64_t>(p.size()));
-  h5::write_attribute(root, "fingertips_unordered", std::int64_t{p.fingertips_unordered ? 1 : 0});
-  h5::write_provenance(root, pf.provenance);
+  core::h5::write_attribute(root, "format", std::string(kPredictionsFormat));
+  core::h5::write_attribute(root, "format_version", std::int64_t{kPredictionsFormatVersion});
+  core::h5::write_attribute(root, "method", pf.method);
+  core::h5::write_attribute(root, "joint_layout", p.joint_set);
+  datasets::h5::write_camera(root, pf.camera);
+  core::h5::write_attribute(root, "frame_count", static_cast<std::int64_t>(p.size()));
+  core::h5::write_attribute(root, "fingertips_unordered", std::int64_t{p.fingertips_unordered ? 1 : 0});
+  core::h5::write_provenance(root, pf.provenance);
   const hsize_t n = p.size(), j = static_cast<hsize_t>(p.joint_count);
   std::vector<float> xyz(p.xyz_mm.begin(), p.xyz_mm.end());
   const std::vector<hsize_t> chunk3 = {std::max<hsize_t>(1, std::min<hsize_t>(n, 4096)), std::max<hsize_t>(j, 1), 3};
   const std::vector<hsize_t> chunk2 = {chunk3[0], chunk3[1]};
-  h5::write_dataset(root, "joints_xyz_mm", {n, j, 3}, xyz.data(), n && j ? chunk3 : std::vector<hsize_t>{});
-  h5::write_dataset(root, "joints_valid", {n, j}, p.valid.data(), n && j ? chunk2 : std::vector<hsize_t>{});
+  core::h5::write_dataset(root, "joints_xyz_mm", {n, j, 3}, xyz.data(), n && j ? chunk3 : std::vector<hsize_t>{});
+  core::h5::write_dataset(root, "joints_valid", {n, j}, p.valid.data(), n && j ? chunk2 : std::vector<hsize_t>{});
   write_joined(root, "frame_id", p.frame_ids);
   write_joined(root, "sequence", p.sequences);
   file.commit();
@@ -68,34 +68,34 @@ void write_predictions(const std::filesystem::path& path, const PredictionFile& 
 
 PredictionFile read_predictions(const std::filesystem::path& path) {
   const std::string where = path.string();
-  H5::H5File file = h5::open_read(path);
+  H5::H5File file = core::h5::open_read(path);
   H5::Group root = file.openGroup("/");
-  const std::string format = h5::has_attribute(root, "format") ? h5::read_string_attribute(root, "format", where) : "";
+  const std::string format = core::h5::has_attribute(root, "format") ? core::h5::read_string_attribute(root, "format", where) : "";
   if (format != kPredictionsFormat)
-    throw Error(fmt::format("{}: not a handforge predictions file (attribute format is '{}', expected '{}')", where,
+    throw core::Error(fmt::format("{}: not a handforge predictions file (attribute format is '{}', expected '{}')", where,
                             format, kPredictionsFormat));
-  const std::int64_t version = h5::read_int_attribute(root, "format_version", where);
+  const std::int64_t version = core::h5::read_int_attribute(root, "format_version", where);
   if (version != kPredictionsFormatVersion)
-    throw Error(fmt::format("{}: predictions format version {} is not supported (this build reads {})", where, version,
+    throw core::Error(fmt::format("{}: predictions format version {} is not supported (this build reads {})", where, version,
                             kPredictionsFormatVersion));
   PredictionFile pf;
-  pf.method = h5::read_string_attribute(root, "method", where);
-  pf.camera = h5::read_camera(root, where);
-  pf.provenance = h5::read_provenance(root, where);
-  PoseSet& p = pf.poses;
-  p.joint_set = h5::read_string_attribute(root, "joint_layout", where);
-  const auto n = static_cast<std::size_t>(h5::read_int_attribute(root, "frame_count", where));
+  pf.method = core::h5::read_string_attribute(root, "method", where);
+  pf.camera = datasets::h5::read_camera(root, where);
+  pf.provenance = core::h5::read_provenance(root, where);
+  datasets::PoseSet& p = pf.poses;
+  p.joint_set = core::h5::read_string_attribute(root, "joint_layout", where);
+  const auto n = static_cast<std::size_t>(core::h5::read_int_attribute(root, "frame_count", where));
   p.fingertips_unordered =
-      h5::has_attribute(root, "fingertips_unordered") && h5::read_int_attribute(root, "fingertips_unordered", where) != 0;
+      core::h5::has_attribute(root, "fingertips_unordered") && core::h5::read_int_attribute(root, "fingertips_unordered", where) != 0;
   std::vector<hsize_t> dims;
-  const std::vector<float> xyz = h5::read_dataset<float>(root, "joints_xyz_mm", &dims, where);
+  const std::vector<float> xyz = core::h5::read_dataset<float>(root, "joints_xyz_mm", &dims, where);
   if (dims.size() != 3 || dims[0] != n || dims[2] != 3)
-    throw Error(fmt::format("{}: dataset 'joints_xyz_mm' must be [{}, J, 3]", where, n));
+    throw core::Error(fmt::format("{}: dataset 'joints_xyz_mm' must be [{}, J, 3]", where, n));
   p.joint_count = static_cast<int>(dims[1]);
   std::vector<hsize_t> vdims;
-  p.valid = h5::read_dataset<std::uint8_t>(root, "joints_valid", &vdims, where);
+  p.valid = core::h5::read_dataset<std::uint8_t>(root, "joints_valid", &vdims, where);
   if (vdims != std::vector<hsize_t>{n, dims[1]})
-    throw Error(fmt::format("{}: dataset 'joints_valid' must be [{}, {}]", where, n, dims[1]));
+    throw core::Error(fmt::format("{}: dataset 'joints_valid' must be [{}, {}]", where, n, dims[1]));
   p.xyz_mm.assign(xyz.begin(), xyz.end());
   p.frame_ids = read_joined(root, "frame_id", n, where);
   p.sequences = read_joined(root, "sequence", n, where);

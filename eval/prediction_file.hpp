@@ -24,15 +24,15 @@ inline constexpr int kPredictionsFormatVersion = 1;
 
 struct PredictionFile {
   std::string method;  // name of the model or method that made the predictions
-  Camera camera;
-  PoseSet poses;       // poses.joint_set is the file's joint_layout
-  Provenance provenance;
+  datasets::Camera camera;
+  datasets::PoseSet poses;  // poses.joint_set is the file's joint_layout
+  core::Provenance provenance;
 };
 
-// Atomic (temporary name, then rename). Throws hf::Error for an unknown joint set or a joint count
+// Atomic (temporary name, then rename). Throws hf::core::Error for an unknown joint set or a joint count
 // that does not match it.
 void write_predictions(const std::filesystem::path& path, const PredictionFile& predictions);
-// Throws hf::Error naming the file and the attribute or dataset at fault.
+// Throws hf::core::Error naming the file and the attribute or dataset at fault.
 PredictionFile read_predictions(const std::filesystem::path& path);
 
 }  // namespace hf::eval

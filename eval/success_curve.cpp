@@ -37,7 +37,7 @@ SuccessCurve success_curve(std::span<const double> errors_mm, const std::vector<
 
 double SuccessCurve::fraction_at(double t) const {
   if (thresholds_mm.empty() || t < thresholds_mm.front() || t > thresholds_mm.back())
-    throw Error(fmt::format("threshold {} mm is outside the curve's range", t));
+    throw core::Error(fmt::format("threshold {} mm is outside the curve's range", t));
   const auto it = std::lower_bound(thresholds_mm.begin(), thresholds_mm.end(), t);
   const std::size_t i = static_cast<std::size_t>(it - thresholds_mm.begin());
   if (thresholds_mm[i] == t || i == 0) return fraction[i];

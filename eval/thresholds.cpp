@@ -9,10 +9,10 @@ namespace hf::eval {
 
 void ThresholdRange::check(std::string_view where) const {
   if (!(step_mm > 0) || !std::isfinite(min_mm) || !std::isfinite(max_mm) || max_mm < min_mm || min_mm < 0)
-    throw Error(fmt::format("{}: thresholds need 0 <= min_mm <= max_mm and step_mm > 0 (got {}, {}, {})", where,
+    throw core::Error(fmt::format("{}: thresholds need 0 <= min_mm <= max_mm and step_mm > 0 (got {}, {}, {})", where,
                             min_mm, max_mm, step_mm));
   if ((max_mm - min_mm) / step_mm > 1e6)
-    throw Error(fmt::format("{}: more than a million thresholds ({} to {} in steps of {} mm)", where, min_mm, max_mm,
+    throw core::Error(fmt::format("{}: more than a million thresholds ({} to {} in steps of {} mm)", where, min_mm, max_mm,
                             step_mm));
 }
 

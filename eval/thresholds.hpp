@@ -10,7 +10,7 @@ struct ThresholdRange {
   double min_mm = 0.0;
   double max_mm = 80.0;
   double step_mm = 1.0;
-  // Throws hf::Error (naming `where`) when step <= 0 or max < min.
+  // Throws hf::core::Error (naming `where`) when step <= 0 or max < min.
   void check(std::string_view where) const;
   std::vector<double> values_mm() const;
 };

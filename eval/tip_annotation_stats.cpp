@@ -8,20 +8,20 @@
 #include <cmath>
 #include <fmt/format.h>
 
-namespace hf::fingertip {
+namespace hf::eval {
 
 namespace {
 
 constexpr std::array<const char*, 5> kFingerNames{"thumb", "index", "middle", "ring", "pinky"};
 
-bool in_mask(const cv::Mat& mask, const DepthImage& depth, int u, int v) {
+bool in_mask(const cv::Mat& mask, const datasets::DepthImage& depth, int u, int v) {
   return u >= 0 && v >= 0 && u < mask.cols && v < mask.rows && mask.at<std::uint8_t>(v, u) && depth.valid(u, v);
 }
 
 // The blob holding most of the visible annotated tips (ties: the larger blob).
-const HandBlob* blob_of_tips(const std::vector<HandModelEstimator::BlobWithFeature>& blobs,
+const fingertip::HandBlob* blob_of_tips(const std::vector<fingertip::HandModelEstimator::BlobWithFeature>& blobs,
                              const std::vector<Eigen::Vector2d>& tips_px) {
-  const HandBlob* best = nullptr;
+  const fingertip::HandBlob* best = nullptr;
   int best_hits = -1;
   for (const auto& b : blobs) {
     int hits = 0;
@@ -45,20 +45,20 @@ const HandBlob* blob_of_tips(const std::vector<HandModelEstimator::BlobWithFeatu
 
 }  // namespace
 
-std::vector<TipAnnotationSample> measure_tip_annotations(const Frame& frame, const std::vector<int>& tips,
+std::vector<TipAnnotationSample> measure_tip_annotations(const datasets::Frame& frame, const std::vector<int>& tips,
                                                          const std::vector<int>& dips,
                                                          const eval::FingertipFlags& visible,
-                                                         const HandModelEstimator& estimator,
+                                                         const fingertip::HandModelEstimator& estimator,
                                                          const TipAnnotationSettings& s) {
   if (tips.size() != 5 || dips.size() != 5)
-    throw Error(fmt::format("tip annotation statistics: {} tip and {} DIP joints given, 5 each needed", tips.size(),
+    throw core::Error(fmt::format("tip annotation statistics: {} tip and {} DIP joints given, 5 each needed", tips.size(),
                             dips.size()));
   std::vector<Eigen::Vector2d> tip_px(5), dip_px(5);
   std::vector<Eigen::Vector2d> visible_px;
   for (int f = 0; f < 5; ++f) {
     for (int j : {tips[f], dips[f]})
       if (j < 0 || j >= frame.joints.size())
-        throw Error(fmt::format("{}: frame has no joint {} (finger {})", frame.id, j, kFingerNames[f]));
+        throw core::Error(fmt::format("{}: frame has no joint {} (finger {})", frame.id, j, kFingerNames[f]));
     tip_px[f] = frame.camera.xyz_to_uvd(Eigen::Vector3d(frame.joints.xyz_mm.col(tips[f]))).head<2>();
     dip_px[f] = frame.camera.xyz_to_uvd(Eigen::Vector3d(frame.joints.xyz_mm.col(dips[f]))).head<2>();
     if (visible[f]) visible_px.push_back(tip_px[f]);
@@ -66,11 +66,11 @@ std::vector<TipAnnotationSample> measure_tip_annotations(const Frame& frame, con
   std::vector<TipAnnotationSample> out;
   if (visible_px.empty()) return out;
   const auto blobs = estimator.blob_features(frame.depth, frame.camera);
-  const HandBlob* blob = blob_of_tips(blobs, visible_px);
+  const fingertip::HandBlob* blob = blob_of_tips(blobs, visible_px);
   if (!blob) return out;
   const cv::Mat& mask = blob->mask;
-  const DepthImage& depth = frame.depth;
-  const Camera& cam = frame.camera;
+  const datasets::DepthImage& depth = frame.depth;
+  const datasets::Camera& cam = frame.camera;
   for (int f = 0; f < 5; ++f) {
     if (!visible[f]) continue;
     TipAnnotationSample k;
@@ -79,7 +79,7 @@ std::vector<TipAnnotationSample> measure_tip_annotations(const Frame& frame, con
     const double z = frame.joints.xyz_mm.col(tips[f]).z();
     const Eigen::Vector2d a = tip_px[f];
     const int au = static_cast<int>(std::lround(a.x())), av = static_cast<int>(std::lround(a.y()));
-    const double surface = median_surface_depth_mm(au, av, s.surface_radius_px, [&](int u, int v) {
+    const double surface = fingertip::median_surface_depth_mm(au, av, s.surface_radius_px, [&](int u, int v) {
       return in_mask(mask, depth, u, v) ? depth.depth_mm(u, v) : 0.0f;
     });
     k.has_surface = surface > 0;
@@ -167,4 +167,4 @@ std::vector<TipAnnotationSummary> summarise_tip_annotations(const std::vector<Ti
   return out;
 }
 
-}  // namespace hf::fingertip
+}  // namespace hf::eval

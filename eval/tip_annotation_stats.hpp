@@ -20,7 +20,7 @@
 #include <string>
 #include <vector>
 
-namespace hf::fingertip {
+namespace hf::eval {
 
 struct TipAnnotationSample {
   std::string folder;
@@ -40,10 +40,10 @@ struct TipAnnotationSettings {
 
 // The samples of one frame: `tips`/`dips` are the joint indices of the five tips and their parent
 // joints (thumb first), `visible` the flags; blobs come from the estimator's stages 1-2.
-std::vector<TipAnnotationSample> measure_tip_annotations(const Frame& frame, const std::vector<int>& tips,
+std::vector<TipAnnotationSample> measure_tip_annotations(const datasets::Frame& frame, const std::vector<int>& tips,
                                                          const std::vector<int>& dips,
                                                          const eval::FingertipFlags& visible,
-                                                         const HandModelEstimator& estimator,
+                                                         const fingertip::HandModelEstimator& estimator,
                                                          const TipAnnotationSettings& settings);
 
 struct TipAnnotationSummary {
@@ -58,4 +58,4 @@ struct TipAnnotationSummary {
 // One summary over all samples, then one per folder, then one per finger.
 std::vector<TipAnnotationSummary> summarise_tip_annotations(const std::vector<TipAnnotationSample>& samples);
 
-}  // namespace hf::fingertip
+}  // namespace hf::eval

@@ -2,23 +2,23 @@
 
 #include <limits>
 
-namespace hf {
+namespace hf::labeling {
 
-std::vector<BoneSegment> bone_segments(const HandRig& rig, const RigTransforms& world) {
+std::vector<BoneSegment> bone_segments(const hand::HandRig& rig, const hand::RigTransforms& world) {
   std::vector<BoneSegment> out;
   auto pos = [&](int j) { return Eigen::Vector3d(world[j].translation()); };
   for (int d = 0; d < 5; ++d) {
-    out.push_back({pos(rig::kWrist), pos(rig::joint(d, 0)), part_id(HandPart::kPalm)});
-    for (int l = 0; l + 1 < rig::level_count(d); ++l) {
-      const int j = rig::joint(d, l);
-      out.push_back({pos(j), pos(rig::joint(d, l + 1)), part_id(part_of_rig_joint(j))});
+    out.push_back({pos(hand::rig::kWrist), pos(hand::rig::joint(d, 0)), datasets::part_id(datasets::HandPart::kPalm)});
+    for (int l = 0; l + 1 < hand::rig::level_count(d); ++l) {
+      const int j = hand::rig::joint(d, l);
+      out.push_back({pos(j), pos(hand::rig::joint(d, l + 1)), datasets::part_id(hand::part_of_rig_joint(j))});
     }
   }
   if (rig.mesh.vertex_count() > rig.hand_vertex_count) {
     // The forearm's far cap centre is its last vertex, rigidly skinned to the wrist.
     const Eigen::Vector3d far_bind = rig.mesh.vertices_mm.col(rig.mesh.vertex_count() - 1);
-    const Eigen::Vector3d far = world[rig::kWrist] * (rig.joints[rig::kWrist].bind_world.inverse() * far_bind);
-    out.push_back({pos(rig::kWrist), far, part_id(HandPart::kForearm)});
+    const Eigen::Vector3d far = world[hand::rig::kWrist] * (rig.joints[hand::rig::kWrist].bind_world.inverse() * far_bind);
+    out.push_back({pos(hand::rig::kWrist), far, datasets::part_id(datasets::HandPart::kForearm)});
   }
   return out;
 }
@@ -39,4 +39,4 @@ std::pair<int, double> nearest_segment(const std::vector<BoneSegment>& segments,
   return {best, std::sqrt(best_d2)};
 }
 
-}  // namespace hf
+}  // namespace hf::labeling

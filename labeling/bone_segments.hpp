@@ -9,16 +9,16 @@
 #include <cstdint>
 #include <vector>
 
-namespace hf {
+namespace hf::labeling {
 
 struct BoneSegment {
   Eigen::Vector3d a_mm, b_mm;
   std::uint8_t part = 0;
 };
 
-std::vector<BoneSegment> bone_segments(const HandRig& rig, const RigTransforms& world);
+std::vector<BoneSegment> bone_segments(const hand::HandRig& rig, const hand::RigTransforms& world);
 
 // Index of the segment nearest to `point_mm` and its distance (mm); {-1, inf} for no segments.
 std::pair<int, double> nearest_segment(const std::vector<BoneSegment>& segments, const Eigen::Vector3d& point_mm);
 
-}  // namespace hf
+}  // namespace hf::labeling

@@ -11,7 +11,7 @@
 #include <fmt/format.h>
 #include <numbers>
 
-namespace hf {
+namespace hf::labeling {
 
 DepthNoiseSettings DepthNoiseSettings::preset(const std::string& model) {
   DepthNoiseSettings s;
@@ -25,10 +25,10 @@ DepthNoiseSettings DepthNoiseSettings::preset(const std::string& model) {
     s.flying_pixel_probability = 0.05;
     return s;
   }
-  throw Error(fmt::format("noise: unknown model '{}' (known: tof, structured_light, none)", model));
+  throw core::Error(fmt::format("noise: unknown model '{}' (known: tof, structured_light, none)", model));
 }
 
-std::string default_noise_model(const Camera& c) { return c.name == "nyu" ? "structured_light" : "tof"; }
+std::string default_noise_model(const datasets::Camera& c) { return c.name == "nyu" ? "structured_light" : "tof"; }
 
 nlohmann::json DepthNoiseSettings::to_json() const {
   return {{"model", model},
@@ -49,17 +49,17 @@ nlohmann::json DepthNoiseSettings::to_json() const {
 void DepthNoiseSettings::validate() const {
   preset(model);
   auto prob = [](double p, const char* name) {
-    if (!(p >= 0 && p <= 1)) throw Error(fmt::format("noise: {} = {} is not a probability", name, p));
+    if (!(p >= 0 && p <= 1)) throw core::Error(fmt::format("noise: {} = {} is not a probability", name, p));
   };
   prob(grazing_drop_probability, "grazing_drop_probability");
   prob(edge_drop_probability, "edge_drop_probability");
   prob(flying_pixel_probability, "flying_pixel_probability");
   prob(dropout_probability, "dropout_probability");
-  if (sigma_base_mm < 0 || sigma_quadratic_mm < 0) throw Error("noise: sigma_base_mm and sigma_quadratic_mm must be >= 0");
+  if (sigma_base_mm < 0 || sigma_quadratic_mm < 0) throw core::Error("noise: sigma_base_mm and sigma_quadratic_mm must be >= 0");
   if (quantisation_mm < 0 || disparity_step_px < 0 || baseline_mm <= 0)
-    throw Error("noise: quantisation_mm and disparity_step_px must be >= 0 and baseline_mm > 0");
-  if (grazing_angle_deg <= 0 || grazing_angle_deg > 90) throw Error("noise: grazing_angle_deg must lie in (0, 90]");
-  if (edge_jump_mm <= 0) throw Error("noise: edge_jump_mm must be > 0");
+    throw core::Error("noise: quantisation_mm and disparity_step_px must be >= 0 and baseline_mm > 0");
+  if (grazing_angle_deg <= 0 || grazing_angle_deg > 90) throw core::Error("noise: grazing_angle_deg must lie in (0, 90]");
+  if (edge_jump_mm <= 0) throw core::Error("noise: edge_jump_mm must be > 0");
 }
 
 namespace {
@@ -75,8 +75,8 @@ float quantise(float x_steps, float step) {
 
 // The noise of one frame. `ray_x[u]`, `ray_y[v]` give pixel (u, v)'s view ray (ray_x, ray_y, 1)
 // (Camera::ray_direction) for the grazing test.
-void apply_noise(const DepthNoiseSettings& s, const Camera& c, const float* ray_x, const float* ray_y, FrameRandomStream& frame_rng,
-                 DepthImage& depth, PartLabelImage* parts) {
+void apply_noise(const DepthNoiseSettings& s, const datasets::Camera& c, const float* ray_x, const float* ray_y, core::FrameRandomStream& frame_rng,
+                 datasets::DepthImage& depth, datasets::PartLabelImage* parts) {
   if (s.model == "none") return;
   const int w = depth.width(), h = depth.height();
   // Only the box around the valid pixels is visited, and only it is kept noise-free for the edge and
@@ -132,10 +132,10 @@ void apply_noise(const DepthNoiseSettings& s, const Camera& c, const float* ray_
   const bool grazing = s.grazing_drop_probability > 0;
   // The view ray's x and y change per pixel step (1/fx, +-1/fy), from the tables themselves.
   const float x_step = w > 1 ? ray_x[1] - ray_x[0] : 0.0f, y_step = h > 1 ? ray_y[1] - ray_y[0] : 0.0f;
-  const std::uint64_t dropout = FrameRandomStream::threshold53(s.dropout_probability);
-  const std::uint64_t grazing_drop = FrameRandomStream::threshold53(s.grazing_drop_probability);
-  const std::uint64_t edge_drop = FrameRandomStream::threshold53(s.edge_drop_probability);
-  const std::uint64_t flying = FrameRandomStream::threshold53(s.flying_pixel_probability);
+  const std::uint64_t dropout = core::FrameRandomStream::threshold53(s.dropout_probability);
+  const std::uint64_t grazing_drop = core::FrameRandomStream::threshold53(s.grazing_drop_probability);
+  const std::uint64_t edge_drop = core::FrameRandomStream::threshold53(s.edge_drop_probability);
+  const std::uint64_t flying = core::FrameRandomStream::threshold53(s.flying_pixel_probability);
   const bool any_dropout = s.dropout_probability > 0;
   const float edge_jump = static_cast<float>(s.edge_jump_mm), spread = static_cast<float>(s.flying_pixel_spread_mm);
   const float sigma_base = static_cast<float>(s.sigma_base_mm), sigma_quadratic = static_cast<float>(s.sigma_quadratic_mm);
@@ -144,7 +144,7 @@ void apply_noise(const DepthNoiseSettings& s, const Camera& c, const float* ray_
   std::uint8_t* labels = parts ? parts->labels.data() : nullptr;
   // A local copy of the generator: the label and mask writes go through byte pointers, which may
   // alias anything, so the caller's generator would be reloaded and stored around every draw.
-  FrameRandomStream rng = frame_rng;
+  core::FrameRandomStream rng = frame_rng;
   auto relabel = [&](int u, int v, std::uint8_t l) {
     if (labels) labels[static_cast<std::size_t>(v) * w + u] = l;
   };
@@ -158,7 +158,7 @@ void apply_noise(const DepthNoiseSettings& s, const Camera& c, const float* ray_
       if (!(z > 0)) continue;
       if (any_dropout && rng.bernoulli53(dropout)) {
         depth.invalidate(u, v);
-        relabel(u, v, kBackgroundLabel);
+        relabel(u, v, datasets::kBackgroundLabel);
         continue;
       }
       const float zr = mid[u + 1], zl = mid[u - 1], zd = down[u], zu = up[u];
@@ -187,7 +187,7 @@ void apply_noise(const DepthNoiseSettings& s, const Camera& c, const float* ray_
           const float n2 = p * p + q * q + m * m, d2 = rx * rx + ry * ry + 1.0f;
           if (r * r < cos2_grazing * n2 * d2 && rng.bernoulli53(grazing_drop)) {
             depth.invalidate(u, v);
-            relabel(u, v, kBackgroundLabel);
+            relabel(u, v, datasets::kBackgroundLabel);
             continue;
           }
         }
@@ -203,13 +203,13 @@ void apply_noise(const DepthNoiseSettings& s, const Camera& c, const float* ray_
       if (far_missing || far_jump > edge_jump) {
         if (rng.bernoulli53(edge_drop)) {
           depth.invalidate(u, v);
-          relabel(u, v, kBackgroundLabel);
+          relabel(u, v, datasets::kBackgroundLabel);
           continue;
         }
         if (rng.bernoulli53(flying)) {
           const float reach = far_jump > edge_jump ? far_jump : spread;
           zn = z + static_cast<float>(rng.uniform(0.15, 0.85)) * reach;
-          relabel(u, v, kUnlabelledLabel);
+          relabel(u, v, datasets::kUnlabelledLabel);
         }
       }
       const float zm = zn * 1e-3f;
@@ -229,11 +229,11 @@ void apply_noise(const DepthNoiseSettings& s, const Camera& c, const float* ray_
 
 }  // namespace
 
-void apply_depth_noise(const DepthNoiseSettings& s, const Camera& c, FrameRandomStream& rng, DepthImage& depth, PartLabelImage* parts) {
+void apply_depth_noise(const DepthNoiseSettings& s, const datasets::Camera& c, core::FrameRandomStream& rng, datasets::DepthImage& depth, datasets::PartLabelImage* parts) {
   DepthNoiseModel(s, c).apply(rng, depth, parts);
 }
 
-DepthNoiseModel::DepthNoiseModel(DepthNoiseSettings settings, const Camera& camera)
+DepthNoiseModel::DepthNoiseModel(DepthNoiseSettings settings, const datasets::Camera& camera)
     : settings_(std::move(settings)), camera_(camera) {
   if (camera_.width_px <= 0 || camera_.height_px <= 0) return;
   // Camera::ray_direction's x and y (z = 1), per column and per row.
@@ -243,12 +243,12 @@ DepthNoiseModel::DepthNoiseModel(DepthNoiseSettings settings, const Camera& came
   for (int v = 0; v < camera_.height_px; ++v) ray_y_[v] = static_cast<float>(camera_.ray_direction(0, v).y());
 }
 
-void DepthNoiseModel::apply(FrameRandomStream& rng, DepthImage& depth, PartLabelImage* parts) const {
+void DepthNoiseModel::apply(core::FrameRandomStream& rng, datasets::DepthImage& depth, datasets::PartLabelImage* parts) const {
   if (settings_.model == "none") return;
   if (depth.width() != camera_.width_px || depth.height() != camera_.height_px)
-    throw Error(fmt::format("noise: depth image {}x{} does not match camera '{}' ({}x{})", depth.width(), depth.height(),
+    throw core::Error(fmt::format("noise: depth image {}x{} does not match camera '{}' ({}x{})", depth.width(), depth.height(),
                             camera_.name, camera_.width_px, camera_.height_px));
   apply_noise(settings_, camera_, ray_x_.data(), ray_y_.data(), rng, depth, parts);
 }
 
-}  // namespace hf
+}  // namespace hf::labeling

@@ -23,7 +23,7 @@
 #include <string>
 #include <vector>
 
-namespace hf {
+namespace hf::labeling {
 
 struct DepthNoiseSettings {
   std::string model = "tof";  // tof, structured_light, none
@@ -41,34 +41,34 @@ struct DepthNoiseSettings {
   double dropout_probability = 0.002;
 
   // The preset for a sensor model: "tof" (Creative / Intel ToF of ICVL, CVAR, Dexter1), or
-  // "structured_light" (PrimeSense of NYU), "none". Throws hf::Error for another name.
+  // "structured_light" (PrimeSense of NYU), "none". Throws hf::core::Error for another name.
   static DepthNoiseSettings preset(const std::string& model);
   nlohmann::json to_json() const;
   void validate() const;
 };
 
 // The noise model's choice for a camera preset: structured light for nyu, tof otherwise.
-std::string default_noise_model(const Camera& camera);
+std::string default_noise_model(const datasets::Camera& camera);
 
 // The noise model prepared for one camera: the per-column and per-row view-ray components the
 // grazing-angle test needs. apply() keeps no state, so threads may share a model.
 class DepthNoiseModel {
  public:
   DepthNoiseModel() = default;
-  DepthNoiseModel(DepthNoiseSettings settings, const Camera& camera);
+  DepthNoiseModel(DepthNoiseSettings settings, const datasets::Camera& camera);
   const DepthNoiseSettings& settings() const { return settings_; }
-  // As apply_depth_noise(settings(), camera, ...); throws hf::Error when `depth` is not the camera's size.
-  void apply(FrameRandomStream& rng, DepthImage& depth, PartLabelImage* parts) const;
+  // As apply_depth_noise(settings(), camera, ...); throws hf::core::Error when `depth` is not the camera's size.
+  void apply(core::FrameRandomStream& rng, datasets::DepthImage& depth, datasets::PartLabelImage* parts) const;
 
  private:
   DepthNoiseSettings settings_;
-  Camera camera_;
+  datasets::Camera camera_;
   std::vector<float> ray_x_, ray_y_;  // Camera::ray_direction(u, v) = (ray_x_[u], ray_y_[v], 1)
 };
 
 // Applies the noise in place. `parts` is relabelled as described above and may be null. Pixels are
 // visited in a fixed order, so the result depends only on the rng's stream.
-void apply_depth_noise(const DepthNoiseSettings& settings, const Camera& camera, FrameRandomStream& rng, DepthImage& depth,
-                       PartLabelImage* parts);
+void apply_depth_noise(const DepthNoiseSettings& settings, const datasets::Camera& camera, core::FrameRandomStream& rng, datasets::DepthImage& depth,
+                       datasets::PartLabelImage* parts);
 
-}  // namespace hf
+}  // namespace hf::labeling

@@ -5,15 +5,15 @@
 #include <fmt/format.h>
 #include <numbers>
 
-namespace hf {
+namespace hf::labeling {
 
 namespace {
 constexpr double kRad = std::numbers::pi / 180.0;
 }
 
-void apply_hand_shape(const HandKinematics& k, const HandShape& s, HandPose& pose) {
-  auto set = [&](std::string_view dof, double rad) { pose.angles_rad[articulation_dof_index(dof)] = rad; };
-  auto bind = [&](std::string_view dof) { return k.bind_angle_rad(articulation_dof_index(dof)); };
+void apply_hand_shape(const hand::HandKinematics& k, const HandShape& s, hand::HandPose& pose) {
+  auto set = [&](std::string_view dof, double rad) { pose.angles_rad[hand::articulation_dof_index(dof)] = rad; };
+  auto bind = [&](std::string_view dof) { return k.bind_angle_rad(hand::articulation_dof_index(dof)); };
   set("thumb_cmc_flex", bind("thumb_cmc_flex") + s.thumb_opposition * 40 * kRad);
   set("thumb_cmc_abd", bind("thumb_cmc_abd") + s.thumb_opposition * 15 * kRad);
   set("thumb_mcp_flex", s.curl[0] * 50 * kRad);
@@ -50,7 +50,7 @@ HandShape gesture_shape(std::string_view name) {
   if (name == "count5") return shape({0.0, 0.0, 0.0, 0.0, 0.0}, 0.0, 1.0);
   if (name == "ok") return shape({0.4, 0.55, 0.1, 0.05, 0.0}, 0.9, 0.5);
   if (name == "grasp") return shape({0.3, 0.5, 0.55, 0.6, 0.65}, 0.7, 0.1);
-  throw Error(fmt::format("unknown gesture '{}' (known: open, fist, pinch, point, count1..count5, ok, grasp)", name));
+  throw core::Error(fmt::format("unknown gesture '{}' (known: open, fist, pinch, point, count1..count5, ok, grasp)", name));
 }
 
-}  // namespace hf
+}  // namespace hf::labeling

@@ -13,7 +13,7 @@
 #include <string_view>
 #include <vector>
 
-namespace hf {
+namespace hf::labeling {
 
 struct HandShape {
   std::array<double, 5> curl{};  // thumb, index, middle, ring, pinky
@@ -23,11 +23,11 @@ struct HandShape {
 
 // Writes the 20 articulation angles of `shape` into pose.angles_rad (angles relative to the rig's
 // bind where the rig has no anatomical zero: thumb CMC and abduction).
-void apply_hand_shape(const HandKinematics& kinematics, const HandShape& shape, HandPose& pose);
+void apply_hand_shape(const hand::HandKinematics& kinematics, const HandShape& shape, hand::HandPose& pose);
 
 // open, fist, pinch, point, count1 .. count5, ok, grasp.
 const std::vector<std::string>& gesture_names();
-// Throws hf::Error naming the gesture when unknown.
+// Throws hf::core::Error naming the gesture when unknown.
 HandShape gesture_shape(std::string_view name);
 
-}  // namespace hf
+}  // namespace hf::labeling

@@ -7,9 +7,9 @@
 #include <cstring>
 #include <omp.h>
 
-namespace hf {
+namespace hf::labeling {
 
-HandRenderer::HandRenderer(std::shared_ptr<const HandKinematics> kinematics)
+HandRenderer::HandRenderer(std::shared_ptr<const hand::HandKinematics> kinematics)
     : kinematics_(std::move(kinematics)),
       scene_(kinematics_->rig().mesh.vertex_count(), kinematics_->rig().mesh.triangles) {
   // The first commit builds the BVH on the rest (open, flat) hand; every later pose refits it.
@@ -18,7 +18,7 @@ HandRenderer::HandRenderer(std::shared_ptr<const HandKinematics> kinematics)
   set_pose(kinematics_->rest_pose());
 }
 
-void HandRenderer::set_pose(const HandPose& pose) {
+void HandRenderer::set_pose(const hand::HandPose& pose) {
   pose_ = pose;
   kinematics_->forward(pose_, world_);
   kinematics_->skin_matrices(pose_, world_, skin_);
@@ -44,7 +44,7 @@ std::pair<float, float> HandRenderer::depth_range_mm() const {
   return {lo, hi};
 }
 
-PixelBox HandRenderer::projected_box(const Camera& c, int margin_px) const {
+PixelBox HandRenderer::projected_box(const datasets::Camera& c, int margin_px) const {
   const PixelBox whole{0, 0, c.width_px, c.height_px};
   if (!project_vertices(c)) return whole;  // part of the mesh at or behind the camera plane
   float umin = std::numeric_limits<float>::max(), vmin = umin, umax = std::numeric_limits<float>::lowest(), vmax = umax;
@@ -63,7 +63,7 @@ PixelBox HandRenderer::projected_box(const Camera& c, int margin_px) const {
   return b;
 }
 
-std::vector<std::uint8_t> HandRenderer::occupied_blocks(const Camera& c, const PixelBox& box) const {
+std::vector<std::uint8_t> HandRenderer::occupied_blocks(const datasets::Camera& c, const PixelBox& box) const {
   std::vector<std::uint8_t> occ;
   mark_occupied_blocks(c, box, occ);
   return occ;
@@ -93,7 +93,7 @@ PixelBox centres_near(const float* a, const float* b, const float* q, const Pixe
 }
 }  // namespace
 
-void HandRenderer::mark_occupied_blocks(const Camera& c, const PixelBox& box, std::vector<std::uint8_t>& occ) const {
+void HandRenderer::mark_occupied_blocks(const datasets::Camera& c, const PixelBox& box, std::vector<std::uint8_t>& occ) const {
   const int rows = (box.v1 - box.v0 + 3) / 4, cols = (box.u1 - box.u0 + 3) / 4;
   if (!project_vertices(c)) {  // part of the mesh at or behind the camera: every block
     occ.assign(static_cast<std::size_t>(rows) * cols, 1);
@@ -123,7 +123,7 @@ void HandRenderer::mark_occupied_blocks(const Camera& c, const PixelBox& box, st
   }
 }
 
-int fill_block_packet(const Camera& c, const PixelBox& box, int u0, int v0, float t_far, RayPacket& p) {
+int fill_block_packet(const datasets::Camera& c, const PixelBox& box, int u0, int v0, float t_far, RayPacket& p) {
   int n = 0;
   const float fx = static_cast<float>(c.fx_px), fy = static_cast<float>(c.fy_px);
   const float cx = static_cast<float>(c.cx_px), cy = static_cast<float>(c.cy_px);
@@ -176,7 +176,7 @@ int fill_packed_packet(const float* dir_x, const float* dir_y, const std::int32_
 }
 }  // namespace
 
-bool HandRenderer::project_vertices(const Camera& c) const {
+bool HandRenderer::project_vertices(const datasets::Camera& c) const {
   // One projection per pose and camera, shared by the box, the block culling and the coverage test.
   if (projection_pose_ == pose_generation_ && projection_camera_ == c) return projection_ok_;
   const int n = scene_.vertex_count();
@@ -255,7 +255,7 @@ void HandRenderer::cover_pixels(const PixelBox& box, std::vector<std::uint8_t>& 
   }
 }
 
-std::vector<std::uint8_t> HandRenderer::covered_pixels(const Camera& c, const PixelBox& box) const {
+std::vector<std::uint8_t> HandRenderer::covered_pixels(const datasets::Camera& c, const PixelBox& box) const {
   std::vector<std::uint8_t> mask;
   if (box.empty() || !project_vertices(c)) return mask;
   cover_pixels(box, mask);
@@ -270,7 +270,7 @@ void HandRenderer::recycle_normals(RenderedFrame& frame) const {
   pool_width_px_ = frame.depth.empty() ? frame.parts.width_px : frame.depth.width();
 }
 
-void HandRenderer::prepare_directions(const Camera& c) const {
+void HandRenderer::prepare_directions(const datasets::Camera& c) const {
   if (directions_camera_ == c && !dir_x_.empty()) return;
   const float fx = static_cast<float>(c.fx_px), fy = static_cast<float>(c.fy_px);
   const float cx = static_cast<float>(c.cx_px), cy = static_cast<float>(c.cy_px);
@@ -282,7 +282,7 @@ void HandRenderer::prepare_directions(const Camera& c) const {
   directions_camera_ = c;
 }
 
-void HandRenderer::build_ray_list(const Camera& c, const RenderSettings& s, const PixelBox& box) const {
+void HandRenderer::build_ray_list(const datasets::Camera& c, const RenderSettings& s, const PixelBox& box) const {
   const int block_rows = (box.v1 - box.v0 + 3) / 4, block_cols = (box.u1 - box.u0 + 3) / 4;
   // The rays to cast, as pixel indices in 4x4-block order (block rows top to bottom, blocks left to
   // right, lanes row-major inside a block), so that 16 consecutive ones are neighbours.
@@ -327,7 +327,7 @@ void HandRenderer::build_ray_list(const Camera& c, const RenderSettings& s, cons
   }
 }
 
-std::vector<RayPacket> HandRenderer::ray_packets(const Camera& c, const RenderSettings& s) const {
+std::vector<RayPacket> HandRenderer::ray_packets(const datasets::Camera& c, const RenderSettings& s) const {
   const PixelBox box = s.restrict_to_hand_box ? projected_box(c, s.box_margin_px) : PixelBox{0, 0, c.width_px, c.height_px};
   std::vector<RayPacket> packets;
   if (box.empty()) return packets;
@@ -342,16 +342,16 @@ std::vector<RayPacket> HandRenderer::ray_packets(const Camera& c, const RenderSe
   return packets;
 }
 
-RenderedFrame HandRenderer::render(const Camera& c, const RenderSettings& s) const {
-  if (c.width_px <= 0 || c.height_px <= 0) throw Error("render: the camera has no image size");
+RenderedFrame HandRenderer::render(const datasets::Camera& c, const RenderSettings& s) const {
+  if (c.width_px <= 0 || c.height_px <= 0) throw core::Error("render: the camera has no image size");
   if (c.width_px >= (1 << kPackShift) || c.height_px >= (1 << 15))
-    throw Error("render: camera '" + c.name + "' is larger than 65535 x 32767 pixels");
+    throw core::Error("render: camera '" + c.name + "' is larger than 65535 x 32767 pixels");
   RenderedFrame out;
-  out.depth = DepthImage(c.width_px, c.height_px);
+  out.depth = datasets::DepthImage(c.width_px, c.height_px);
   out.parts.width_px = c.width_px;
   out.parts.height_px = c.height_px;
   const std::size_t n = static_cast<std::size_t>(c.width_px) * c.height_px;
-  out.parts.labels.assign(n, kBackgroundLabel);
+  out.parts.labels.assign(n, datasets::kBackgroundLabel);
   if (s.normals) {
     if (normals_pool_.size() == 3 * n && pool_width_px_ == c.width_px) {
       // The recycled buffer is 0 outside its last frame's box: clearing that box zeroes it all.
@@ -410,4 +410,4 @@ RenderedFrame HandRenderer::render(const Camera& c, const RenderSettings& s) con
   return out;
 }
 
-}  // namespace hf
+}  // namespace hf::labeling

@@ -21,7 +21,7 @@
 #include <memory>
 #include <vector>
 
-namespace hf {
+namespace hf::labeling {
 
 // Half-open pixel rectangle [u0, u1) x [v0, v1).
 struct PixelBox {
@@ -48,8 +48,8 @@ struct RenderSettings {
 };
 
 struct RenderedFrame {
-  DepthImage depth;                 // valid where a ray hit the hand
-  PartLabelImage parts;             // part per pixel, kBackgroundLabel where no hit
+  datasets::DepthImage depth;       // valid where a ray hit the hand
+  datasets::PartLabelImage parts;   // part per pixel, kBackgroundLabel where no hit
   std::vector<float> normals;       // 3 per pixel (camera frame, unit, facing the camera); 0 where no hit
   std::vector<std::int32_t> triangle_ids;  // hit triangle per pixel, -1 where no hit
   PixelBox region;                  // the pixels rays were cast for
@@ -59,78 +59,78 @@ struct RenderedFrame {
 
 class HandRenderer {
  public:
-  explicit HandRenderer(std::shared_ptr<const HandKinematics> kinematics);
+  explicit HandRenderer(std::shared_ptr<const hand::HandKinematics> kinematics);
 
-  const HandKinematics& kinematics() const { return *kinematics_; }
-  const HandRig& rig() const { return kinematics_->rig(); }
+  const hand::HandKinematics& kinematics() const { return *kinematics_; }
+  const hand::HandRig& rig() const { return kinematics_->rig(); }
   // Poses the hand: forward kinematics, skinning into the vertex buffer, BVH refit.
-  void set_pose(const HandPose& pose);
-  const HandPose& pose() const { return pose_; }
-  const RigTransforms& joint_transforms() const { return world_; }
+  void set_pose(const hand::HandPose& pose);
+  const hand::HandPose& pose() const { return pose_; }
+  const hand::RigTransforms& joint_transforms() const { return world_; }
   // Posed vertex v (mm).
   Eigen::Vector3f vertex(int v) const;
 
   // Bounding box of the posed mesh's projection, grown by margin_px and clipped to the image; the
   // whole image when part of the mesh lies behind the camera.
-  PixelBox projected_box(const Camera& camera, int margin_px) const;
+  PixelBox projected_box(const datasets::Camera& camera, int margin_px) const;
   // Nearest and farthest posed vertex depth (mm).
   std::pair<float, float> depth_range_mm() const;
 
-  RenderedFrame render(const Camera& camera, const RenderSettings& settings = {}) const;
+  RenderedFrame render(const datasets::Camera& camera, const RenderSettings& settings = {}) const;
   // Takes `frame`'s normals back for the next render() with normals: it then clears only the old
   // frame's normals_box instead of allocating and zeroing 3 floats per pixel.
   // The next frame's normals are the same as without recycling.
   void recycle_normals(RenderedFrame& frame) const;
   // Which 4x4 pixel blocks of `box` (row-major) any triangle's projection touches.
-  std::vector<std::uint8_t> occupied_blocks(const Camera& camera, const PixelBox& box) const;
+  std::vector<std::uint8_t> occupied_blocks(const datasets::Camera& camera, const PixelBox& box) const;
   // Per pixel of `box` (row-major, box width per row): 1 where the pixel's ray may hit the posed
   // mesh, i.e. its centre lies within kCoverageMarginPx of a projected triangle. Empty when part of
   // the mesh lies at or behind the camera plane (projection cannot bound the hits then).
-  std::vector<std::uint8_t> covered_pixels(const Camera& camera, const PixelBox& box) const;
+  std::vector<std::uint8_t> covered_pixels(const datasets::Camera& camera, const PixelBox& box) const;
   // How far outside a projected triangle a pixel centre still counts as covered: float rounding in
   // the projection is ~1e-4 px, so this never drops a ray Embree would report as a hit.
   static constexpr float kCoverageMarginPx = 0.05f;
 
   // The packets render() would trace for this pose and camera (benchmarks time Embree alone on them).
-  std::vector<RayPacket> ray_packets(const Camera& camera, const RenderSettings& settings = {}) const;
+  std::vector<RayPacket> ray_packets(const datasets::Camera& camera, const RenderSettings& settings = {}) const;
   // Traces the rays of `packet` through the posed hand.
   void trace(RayPacket& packet, PacketWidth width) const { scene_.intersect(packet, width); }
   std::uint8_t triangle_part(int triangle) const { return rig().mesh.triangle_part[triangle]; }
   const RayScene& scene() const { return scene_; }
 
  private:
-  std::shared_ptr<const HandKinematics> kinematics_;
+  std::shared_ptr<const hand::HandKinematics> kinematics_;
   RayScene scene_;
-  HandPose pose_;
-  RigTransforms world_, skin_;
+  hand::HandPose pose_;
+  hand::RigTransforms world_, skin_;
   bool posed_ = false;
   std::uint64_t pose_generation_ = 0;  // counts set_pose() calls
   // occupied_blocks() into `occ` (scratch reused across frames).
-  void mark_occupied_blocks(const Camera& camera, const PixelBox& box, std::vector<std::uint8_t>& occ) const;
+  void mark_occupied_blocks(const datasets::Camera& camera, const PixelBox& box, std::vector<std::uint8_t>& occ) const;
   // The view-ray x per column and y per row of `camera` into dir_x_ / dir_y_ (once per camera).
-  void prepare_directions(const Camera& camera) const;
+  void prepare_directions(const datasets::Camera& camera) const;
   // Fills pixels_ with the rays to cast inside `box`, 16 per packet.
-  void build_ray_list(const Camera& camera, const RenderSettings& settings, const PixelBox& box) const;
+  void build_ray_list(const datasets::Camera& camera, const RenderSettings& settings, const PixelBox& box) const;
   // Per-frame scratch, reused so that a frame allocates only its outputs.
   mutable std::vector<float> uv_;
   mutable std::uint64_t projection_pose_ = ~0ull;  // the pose_generation_ uv_ was projected for
-  mutable Camera projection_camera_;
+  mutable datasets::Camera projection_camera_;
   mutable bool projection_ok_ = false;
   mutable std::vector<std::uint8_t> mask_;
   mutable std::vector<std::uint8_t> occupied_;
   mutable std::vector<float> dir_x_, dir_y_;
-  mutable Camera directions_camera_;
+  mutable datasets::Camera directions_camera_;
   mutable std::vector<float> normals_pool_;  // a recycled normals buffer, 0 outside pool_box_
   mutable PixelBox pool_box_;
   mutable int pool_width_px_ = 0;
   mutable std::vector<std::int32_t> pixels_;  // the rays to cast, (v << 16) | u, -1 = inactive lane
   // Projects the posed vertices into uv_; false when a vertex lies at or behind the camera plane.
-  bool project_vertices(const Camera& camera) const;
+  bool project_vertices(const datasets::Camera& camera) const;
   void cover_pixels(const PixelBox& box, std::vector<std::uint8_t>& mask) const;
 };
 
 // Fills a packet with the rays of a 4x4 pixel block at (u0, v0), clipped to `box`; lanes outside it
 // are inactive. Lane i is pixel (u0 + i % 4, v0 + i / 4). Returns the number of active lanes.
-int fill_block_packet(const Camera& camera, const PixelBox& box, int u0, int v0, float t_far, RayPacket& packet);
+int fill_block_packet(const datasets::Camera& camera, const PixelBox& box, int u0, int v0, float t_far, RayPacket& packet);
 
-}  // namespace hf
+}  // namespace hf::labeling

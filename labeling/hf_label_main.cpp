@@ -22,7 +22,7 @@
 namespace {
 
 void write_json(const std::string& path, const nlohmann::json& j) {
-  if (!path.empty()) hf::write_file_atomically(path, j.dump(2) + "\n");
+  if (!path.empty()) hf::core::write_file_atomically(path, j.dump(2) + "\n");
 }
 
 std::vector<std::size_t> parse_frame_list(const std::string& text) {
@@ -36,7 +36,7 @@ std::vector<std::size_t> parse_frame_list(const std::string& text) {
       if (used != item.size()) throw std::invalid_argument(item);
       out.push_back(v);
     } catch (const std::exception&) {
-      throw hf::Error(fmt::format("--frames: '{}' is not a frame index", item));
+      throw hf::core::Error(fmt::format("--frames: '{}' is not a frame index", item));
     }
   }
   return out;
@@ -45,7 +45,7 @@ std::vector<std::size_t> parse_frame_list(const std::string& text) {
 int run_synth(const std::string& config, const std::string& camera, std::optional<std::size_t> frames,
               std::optional<std::uint64_t> seed, const std::string& out, const std::string& icvl_out,
               const std::string& json_path) {
-  hf::SynthSettings s = config.empty() ? hf::SynthSettings{} : hf::load_synth_config(config);
+  hf::labeling::SynthSettings s = config.empty() ? hf::labeling::SynthSettings{} : hf::labeling::load_synth_config(config);
   if (!camera.empty()) s.camera = camera;
   if (frames) s.frames = *frames;
   if (seed) s.seed = *seed;
@@ -53,16 +53,16 @@ int run_synth(const std::string& config, const std::string& camera, std::optiona
   const auto t0 = std::chrono::steady_clock::now();
   std::size_t rays = 0;
   {
-    hf::Progress progress("synth", s.frames);
-    rays = hf::write_synthetic_pack(s, out, "hf-label synth", &progress);
+    hf::core::Progress progress("synth", s.frames);
+    rays = hf::labeling::write_synthetic_pack(s, out, "hf-label synth", &progress);
   }
   const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   nlohmann::json j = {{"output", out},        {"frames", s.frames}, {"seed", s.seed}, {"camera", s.camera},
                       {"rays_cast", rays},    {"seconds", sec},     {"frames_per_second_including_writing", s.frames / sec}};
   if (!icvl_out.empty()) {
-    const hf::DatasetPack pack(out);
-    hf::Progress progress("icvl export", pack.size());
-    hf::write_icvl_dataset(pack, icvl_out, {}, &progress);
+    const hf::datasets::DatasetPack pack(out);
+    hf::core::Progress progress("icvl export", pack.size());
+    hf::labeling::write_icvl_dataset(pack, icvl_out, {}, &progress);
     j["icvl_output"] = icvl_out;
   }
   fmt::print("{:<40} {}\n", "output", out);
@@ -77,40 +77,40 @@ int run_synth(const std::string& config, const std::string& camera, std::optiona
 }
 
 int run_relabel(const std::string& dataset, const std::string& root, const std::vector<std::string>& sequences,
-                const std::string& out, hf::RelabelSettings rs, const std::string& overlay_dir, std::size_t overlay_every,
+                const std::string& out, hf::labeling::RelabelSettings rs, const std::string& overlay_dir, std::size_t overlay_every,
                 const std::string& json_path, bool per_part, const std::string& side) {
-  hf::DatasetOptions o;
+  hf::datasets::DatasetOptions o;
   o.sequences = sequences;
-  const hf::OpenedDataset ds = hf::open_dataset(dataset, root, o);
+  const hf::datasets::OpenedDataset ds = hf::datasets::open_dataset(dataset, root, o);
   for (const auto& note : ds.notes) fmt::print(stderr, "hf-label: note: {}\n", note);
-  const hf::FrameSource& src = *ds.source;
-  const auto kin = std::make_shared<const hf::HandKinematics>(std::make_shared<hf::HandRig>(
-      hf::load_default_hand_rig(side == "left" ? hf::Handedness::kLeft : hf::Handedness::kRight)));
-  std::unique_ptr<hf::DatasetPackWriter> writer;
+  const hf::datasets::FrameSource& src = *ds.source;
+  const auto kin = std::make_shared<const hf::hand::HandKinematics>(std::make_shared<hf::hand::HandRig>(
+      hf::hand::load_default_hand_rig(side == "left" ? hf::hand::Handedness::kLeft : hf::hand::Handedness::kRight)));
+  std::unique_ptr<hf::datasets::DatasetPackWriter> writer;
   if (!out.empty()) {
-    hf::PackHeader h;
+    hf::datasets::PackHeader h;
     h.camera = src.camera();
     h.joint_layout = src.layout().name();
-    h.pose_param_names = hf::pose_param_names();
+    h.pose_param_names = hf::labeling::pose_param_names();
     h.with_parts = true;
     h.provenance.tool = "hf-label relabel";
     h.provenance.config = {{"dataset", ds.config}, {"relabel", rs.to_json()}, {"hand", side}};
-    writer = std::make_unique<hf::DatasetPackWriter>(out, h);
+    writer = std::make_unique<hf::datasets::DatasetPackWriter>(out, h);
   }
   if (!overlay_dir.empty()) std::filesystem::create_directories(overlay_dir);
   std::size_t index = 0;
   const std::size_t n = rs.max_frames ? std::min(rs.max_frames, src.size()) : src.size();
-  hf::RelabelSummary sum;
+  hf::labeling::RelabelSummary sum;
   {
-    hf::Progress progress("relabel", n);
-    sum = hf::relabel_source(
+    hf::core::Progress progress("relabel", n);
+    sum = hf::labeling::relabel_source(
         src, kin, rs,
-        [&](hf::FrameRelabel&& f) {
-          if (writer) writer->append(f.frame, hf::pose_params(f.ik.pose));
+        [&](hf::labeling::FrameRelabel&& f) {
+          if (writer) writer->append(f.frame, hf::labeling::pose_params(f.ik.pose));
           if (!overlay_dir.empty() && overlay_every > 0 && index % overlay_every == 0) {
             std::string name = f.frame.id;
             std::replace(name.begin(), name.end(), '/', '_');
-            hf::write_overlay_png(f.frame, std::filesystem::path(overlay_dir) / (name + ".png"));
+            hf::labeling::write_overlay_png(f.frame, std::filesystem::path(overlay_dir) / (name + ".png"));
           }
           ++index;
         },
@@ -132,15 +132,15 @@ int run_relabel(const std::string& dataset, const std::string& root, const std::
   fmt::print("{:<44} {:.2f} %\n", "  of which: missed by the model", 100.0 * sum.stats.missed_hand / std::max<std::size_t>(1, sum.stats.hand_pixels()));
   fmt::print("{:<44} {:.2f} %\n", "ray-cast vs nearest-bone label agreement", 100.0 * sum.nearest_agreement.fraction());
   fmt::print("\n{:<14} {:>18}\n", "joint", "IK residual mm");
-  for (int c = 0; c < hf::canonical::kCount; ++c)
-    fmt::print("{:<14} {:>18.2f}\n", hf::canonical_layout().joint_name(c), j["ik_mean_residual_per_joint_mm"][hf::canonical_layout().joint_name(c)].get<double>());
+  for (int c = 0; c < hf::datasets::canonical::kCount; ++c)
+    fmt::print("{:<14} {:>18.2f}\n", hf::datasets::canonical_layout().joint_name(c), j["ik_mean_residual_per_joint_mm"][hf::datasets::canonical_layout().joint_name(c)].get<double>());
   if (per_part) {
     fmt::print("\n{:<12} {:>12} {:>22}\n", "part", "pixels", "nearest-bone agrees %");
-    for (int p = 0; p < hf::kLabelledPartCount; ++p) {
+    for (int p = 0; p < hf::datasets::kLabelledPartCount; ++p) {
       const auto& a = sum.nearest_agreement;
       const double f = a.compared_per_part[p] ? 100.0 * a.agreed_per_part[p] / a.compared_per_part[p] : 0.0;
-      fmt::print("{:<12} {:>12} {:>22.2f}\n", hf::part_name(p), a.compared_per_part[p], f);
-      j["ray_vs_nearest_bone_agreement_per_part"][std::string(hf::part_name(p))] = {{"pixels", a.compared_per_part[p]}, {"agreement", f / 100.0}};
+      fmt::print("{:<12} {:>12} {:>22.2f}\n", hf::datasets::part_name(p), a.compared_per_part[p], f);
+      j["ray_vs_nearest_bone_agreement_per_part"][std::string(hf::datasets::part_name(p))] = {{"pixels", a.compared_per_part[p]}, {"agreement", f / 100.0}};
     }
   }
   write_json(json_path, j);
@@ -172,7 +172,7 @@ int main(int argc, char** argv) {
   std::string r_dataset = "cvar", r_root, r_out, r_overlays, r_json;
   std::vector<std::string> r_sequences;
   std::size_t r_every = 50;
-  hf::RelabelSettings rs;
+  hf::labeling::RelabelSettings rs;
   bool no_bone_scales = false;
   std::string r_side = "right";
   double wrist_weight = 1.0;
@@ -217,7 +217,7 @@ int main(int argc, char** argv) {
   icvl->add_option("--sequence", e_seq, "sequence folder name (default synth)");
 
   auto* bench = app.add_subcommand("bench", "measure ray, synthesis and relabelling throughput");
-  hf::LabelBenchSettings bs;
+  hf::labeling::LabelBenchSettings bs;
   std::string b_cvar = std::string(HANDFORGE_DEFAULT_SHARED_DATA) + "/cvar", b_json, b_camera = "icvl";
   bench->add_option("--frames", bs.synth_frames, "synthetic frames to time (default 4000)");
   bench->add_option("--camera", b_camera, "camera preset for the synthetic frames (default icvl, 320x240)");
@@ -229,41 +229,41 @@ int main(int argc, char** argv) {
   try {
     if (threads > 0) omp_set_num_threads(threads);
     rs.ik.fit_bone_scales = !no_bone_scales;
-    rs.ik.joint_weight[hf::canonical::kWrist] = wrist_weight;
+    rs.ik.joint_weight[hf::datasets::canonical::kWrist] = wrist_weight;
     if (*synth) return run_synth(s_config, s_camera, s_frames, s_seed, s_out, s_icvl, s_json);
     if (*relabel) return run_relabel(r_dataset, r_root, r_sequences, r_out, rs, r_overlays, r_every, r_json, false, r_side);
     if (*compare) return run_relabel(r_dataset, r_root, r_sequences, "", rs, "", 0, r_json, true, r_side);
     if (*overlay) {
-      std::unique_ptr<hf::FrameSource> src;
-      if (!o_pack.empty()) src = std::make_unique<hf::DatasetPack>(o_pack);
-      else if (!o_dataset.empty()) src = hf::open_dataset(o_dataset, o_root).source;
-      else throw hf::Error("overlay: give --pack FILE or --dataset NAME --root DIR");
+      std::unique_ptr<hf::datasets::FrameSource> src;
+      if (!o_pack.empty()) src = std::make_unique<hf::datasets::DatasetPack>(o_pack);
+      else if (!o_dataset.empty()) src = hf::datasets::open_dataset(o_dataset, o_root).source;
+      else throw hf::core::Error("overlay: give --pack FILE or --dataset NAME --root DIR");
       std::filesystem::create_directories(o_dir);
-      hf::OverlaySettings os;
+      hf::labeling::OverlaySettings os;
       os.upscale = o_scale;
       for (std::size_t i : parse_frame_list(o_frames)) {
-        if (i >= src->size()) throw hf::Error(fmt::format("overlay: frame {} is beyond the {} frames of {}", i, src->size(), src->name()));
-        const hf::Frame f = src->load(i);
+        if (i >= src->size()) throw hf::core::Error(fmt::format("overlay: frame {} is beyond the {} frames of {}", i, src->size(), src->name()));
+        const hf::datasets::Frame f = src->load(i);
         std::string name = f.id.empty() ? fmt::format("frame_{:06d}", i) : f.id;
         std::replace(name.begin(), name.end(), '/', '_');
         const auto path = std::filesystem::path(o_dir) / (name + ".png");
-        hf::write_overlay_png(f, path, os);
+        hf::labeling::write_overlay_png(f, path, os);
         fmt::print("{}\n", path.string());
       }
       return 0;
     }
     if (*icvl) {
-      const hf::DatasetPack pack(e_pack);
-      hf::Progress progress("icvl export", pack.size());
-      const std::size_t n = hf::write_icvl_dataset(pack, e_out, {e_seq, 32001}, &progress);
+      const hf::datasets::DatasetPack pack(e_pack);
+      hf::core::Progress progress("icvl export", pack.size());
+      const std::size_t n = hf::labeling::write_icvl_dataset(pack, e_out, {e_seq, 32001}, &progress);
       fmt::print("wrote {} frames in ICVL format to {}\n", n, e_out);
       return 0;
     }
     if (*bench) {
       bs.synth.camera = b_camera;
-      std::unique_ptr<hf::FrameSource> cvar;
-      if (!b_cvar.empty() && std::filesystem::exists(b_cvar)) cvar = hf::open_dataset("cvar", b_cvar).source;
-      const nlohmann::json j = hf::run_label_bench(bs, cvar.get());
+      std::unique_ptr<hf::datasets::FrameSource> cvar;
+      if (!b_cvar.empty() && std::filesystem::exists(b_cvar)) cvar = hf::datasets::open_dataset("cvar", b_cvar).source;
+      const nlohmann::json j = hf::labeling::run_label_bench(bs, cvar.get());
       const auto& r = j["raw_rays_one_thread"];
       fmt::print("hf-label bench ({} threads, camera {} {}x{})\n\n", j["threads"].get<int>(), j["camera"].get<std::string>(),
                  j["image_px"][0].get<int>(), j["image_px"][1].get<int>());

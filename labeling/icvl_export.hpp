@@ -11,15 +11,15 @@
 #include <filesystem>
 #include <string>
 
-namespace hf {
+namespace hf::labeling {
 
 struct IcvlExportSettings {
   std::string sequence = "synth";
   std::uint16_t invalid_raw = 32001;  // ICVL's no-reading value
 };
 
-// Returns the number of frames written. Throws hf::Error naming the file on failure.
-std::size_t write_icvl_dataset(const FrameSource& source, const std::filesystem::path& root,
-                               const IcvlExportSettings& settings = {}, Progress* progress = nullptr);
+// Returns the number of frames written. Throws hf::core::Error naming the file on failure.
+std::size_t write_icvl_dataset(const datasets::FrameSource& source, const std::filesystem::path& root,
+                               const IcvlExportSettings& settings = {}, core::Progress* progress = nullptr);
 
-}  // namespace hf
+}  // namespace hf::labeling

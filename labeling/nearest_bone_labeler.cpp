@@ -5,13 +5,13 @@
 
 #include <fmt/format.h>
 
-namespace hf {
+namespace hf::labeling {
 
-PartLabelImage label_by_nearest_bone(const std::vector<BoneSegment>& segments, const DepthImage& depth,
-                                     const Camera& c, const std::vector<std::uint8_t>& mask) {
+datasets::PartLabelImage label_by_nearest_bone(const std::vector<BoneSegment>& segments, const datasets::DepthImage& depth,
+                                     const datasets::Camera& c, const std::vector<std::uint8_t>& mask) {
   const int w = depth.width(), h = depth.height();
-  if (mask.size() != depth.size()) throw Error("nearest-bone labelling: the hand mask does not match the image size");
-  PartLabelImage out{w, h, std::vector<std::uint8_t>(depth.size(), kBackgroundLabel)};
+  if (mask.size() != depth.size()) throw core::Error("nearest-bone labelling: the hand mask does not match the image size");
+  datasets::PartLabelImage out{w, h, std::vector<std::uint8_t>(depth.size(), datasets::kBackgroundLabel)};
   for (int v = 0; v < h; ++v)
     for (int u = 0; u < w; ++u) {
       const std::size_t k = static_cast<std::size_t>(v) * w + u;
@@ -32,12 +32,12 @@ LabelAgreement& LabelAgreement::operator+=(const LabelAgreement& o) {
   return *this;
 }
 
-LabelAgreement compare_labels(const PartLabelImage& a, const PartLabelImage& b) {
-  if (a.labels.size() != b.labels.size()) throw Error("label comparison: the images differ in size");
+LabelAgreement compare_labels(const datasets::PartLabelImage& a, const datasets::PartLabelImage& b) {
+  if (a.labels.size() != b.labels.size()) throw core::Error("label comparison: the images differ in size");
   LabelAgreement out;
   for (std::size_t k = 0; k < a.labels.size(); ++k) {
     const std::uint8_t la = a.labels[k], lb = b.labels[k];
-    if (la >= kLabelledPartCount || lb >= kLabelledPartCount) continue;
+    if (la >= datasets::kLabelledPartCount || lb >= datasets::kLabelledPartCount) continue;
     ++out.compared;
     ++out.compared_per_part[la];
     if (la == lb) {
@@ -48,4 +48,4 @@ LabelAgreement compare_labels(const PartLabelImage& a, const PartLabelImage& b) 
   return out;
 }
 
-}  // namespace hf
+}  // namespace hf::labeling

@@ -13,20 +13,20 @@
 #include <cstdint>
 #include <vector>
 
-namespace hf {
+namespace hf::labeling {
 
 // hand_mask: 1 for pixels to label (same size as the image); other pixels become background.
-PartLabelImage label_by_nearest_bone(const std::vector<BoneSegment>& segments, const DepthImage& depth,
-                                     const Camera& camera, const std::vector<std::uint8_t>& hand_mask);
+datasets::PartLabelImage label_by_nearest_bone(const std::vector<BoneSegment>& segments, const datasets::DepthImage& depth,
+                                     const datasets::Camera& camera, const std::vector<std::uint8_t>& hand_mask);
 
 struct LabelAgreement {
   std::size_t compared = 0, agreed = 0;
-  std::array<std::size_t, kLabelledPartCount> compared_per_part{}, agreed_per_part{};  // by the first image's part
+  std::array<std::size_t, datasets::kLabelledPartCount> compared_per_part{}, agreed_per_part{};  // by the first image's part
   double fraction() const { return compared ? double(agreed) / compared : 0.0; }
   LabelAgreement& operator+=(const LabelAgreement& o);
 };
 
 // Compares `a` with `b` over the pixels where both hold a part (0..16).
-LabelAgreement compare_labels(const PartLabelImage& a, const PartLabelImage& b);
+LabelAgreement compare_labels(const datasets::PartLabelImage& a, const datasets::PartLabelImage& b);
 
-}  // namespace hf
+}  // namespace hf::labeling

@@ -9,11 +9,11 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
-namespace hf {
+namespace hf::labeling {
 
-std::string encode_overlay_png(const Frame& f, const OverlaySettings& s) {
+std::string encode_overlay_png(const datasets::Frame& f, const OverlaySettings& s) {
   const int w = f.depth.width(), h = f.depth.height();
-  if (w <= 0 || h <= 0) throw Error(fmt::format("overlay of frame '{}': empty depth image", f.id));
+  if (w <= 0 || h <= 0) throw core::Error(fmt::format("overlay of frame '{}': empty depth image", f.id));
   // Grey range over the depths near the hand: the 2nd..98th percentile of valid depths, so that a far
   // wall does not flatten the hand.
   std::vector<float> valid;
@@ -36,8 +36,8 @@ std::string encode_overlay_png(const Frame& f, const OverlaySettings& s) {
       double rgb[3] = {g, g, g};
       if (parts) {
         const std::uint8_t l = f.parts->at(u, v);
-        if (l != kBackgroundLabel) {
-          const auto c = part_colour(l);
+        if (l != datasets::kBackgroundLabel) {
+          const auto c = datasets::part_colour(l);
           for (int k = 0; k < 3; ++k) rgb[k] = (1 - s.part_opacity) * g + s.part_opacity * c[k];
         }
       }
@@ -64,12 +64,12 @@ std::string encode_overlay_png(const Frame& f, const OverlaySettings& s) {
       }
   }
   std::vector<std::uint8_t> bytes;
-  if (!cv::imencode(".png", big, bytes)) throw Error(fmt::format("overlay of frame '{}': PNG encoding failed", f.id));
+  if (!cv::imencode(".png", big, bytes)) throw core::Error(fmt::format("overlay of frame '{}': PNG encoding failed", f.id));
   return {bytes.begin(), bytes.end()};
 }
 
-void write_overlay_png(const Frame& f, const std::filesystem::path& path, const OverlaySettings& s) {
-  write_file_atomically(path, encode_overlay_png(f, s));
+void write_overlay_png(const datasets::Frame& f, const std::filesystem::path& path, const OverlaySettings& s) {
+  core::write_file_atomically(path, encode_overlay_png(f, s));
 }
 
-}  // namespace hf
+}  // namespace hf::labeling

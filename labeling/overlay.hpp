@@ -7,7 +7,7 @@
 #include <filesystem>
 #include <string>
 
-namespace hf {
+namespace hf::labeling {
 
 struct OverlaySettings {
   int upscale = 2;               // nearest-neighbour enlargement, so joints and parts are easy to see
@@ -16,11 +16,11 @@ struct OverlaySettings {
   bool draw_parts = true;
 };
 
-// Writes `frame` (depth, its parts when present, its joints) as a PNG, atomically. Throws hf::Error
+// Writes `frame` (depth, its parts when present, its joints) as a PNG, atomically. Throws hf::core::Error
 // naming the file when it cannot be encoded or written.
-void write_overlay_png(const Frame& frame, const std::filesystem::path& path, const OverlaySettings& settings = {});
+void write_overlay_png(const datasets::Frame& frame, const std::filesystem::path& path, const OverlaySettings& settings = {});
 
 // The same image as encoded PNG bytes.
-std::string encode_overlay_png(const Frame& frame, const OverlaySettings& settings = {});
+std::string encode_overlay_png(const datasets::Frame& frame, const OverlaySettings& settings = {});
 
-}  // namespace hf
+}  // namespace hf::labeling

@@ -7,7 +7,7 @@
 #include <cmath>
 #include <fmt/format.h>
 
-namespace hf {
+namespace hf::labeling {
 
 nlohmann::json PartLabelSettings::to_json() const {
   return {{"agreement_tolerance_mm", agreement_tolerance_mm},
@@ -25,16 +25,16 @@ LabelStats& LabelStats::operator+=(const LabelStats& o) {
   return *this;
 }
 
-LabelResult label_by_ray_casting(const HandRenderer& r, const DepthImage& depth, const Camera& c,
+LabelResult label_by_ray_casting(const HandRenderer& r, const datasets::DepthImage& depth, const datasets::Camera& c,
                                  const PartLabelSettings& s) {
   if (depth.width() != c.width_px || depth.height() != c.height_px)
-    throw Error(fmt::format("ray-cast labelling: depth image {}x{} does not match camera '{}' ({}x{})", depth.width(),
+    throw core::Error(fmt::format("ray-cast labelling: depth image {}x{} does not match camera '{}' ({}x{})", depth.width(),
                             depth.height(), c.name, c.width_px, c.height_px));
   const int w = c.width_px, h = c.height_px;
   LabelResult out;
   out.parts.width_px = w;
   out.parts.height_px = h;
-  out.parts.labels.assign(static_cast<std::size_t>(w) * h, kBackgroundLabel);
+  out.parts.labels.assign(static_cast<std::size_t>(w) * h, datasets::kBackgroundLabel);
   out.outcome.assign(out.parts.labels.size(), PixelOutcome::kInvalid);
 
   const std::vector<BoneSegment> segments = bone_segments(r.rig(), r.joint_transforms());
@@ -92,7 +92,7 @@ LabelResult label_by_ray_casting(const HandRenderer& r, const DepthImage& depth,
           const Eigen::Vector3d x = c.uvd_to_xyz(Eigen::Vector3d(u, v, z));
           o = nearest_segment(segments, x).second <= s.hand_region_mm ? PixelOutcome::kMissedHand : PixelOutcome::kBackground;
         }
-        if (o != PixelOutcome::kAgree && o != PixelOutcome::kBackground) out.parts.labels[k] = kUnlabelledLabel;
+        if (o != PixelOutcome::kAgree && o != PixelOutcome::kBackground) out.parts.labels[k] = datasets::kUnlabelledLabel;
         out.outcome[k] = o;
         switch (o) {
           case PixelOutcome::kAgree: ++st.agree; break;
@@ -116,4 +116,4 @@ LabelResult label_by_ray_casting(const HandRenderer& r, const DepthImage& depth,
   return out;
 }
 
-}  // namespace hf
+}  // namespace hf::labeling

@@ -25,7 +25,7 @@
 #include <nlohmann/json.hpp>
 #include <vector>
 
-namespace hf {
+namespace hf::labeling {
 
 struct PartLabelSettings {
   double agreement_tolerance_mm = 20.0;
@@ -48,14 +48,14 @@ struct LabelStats {
 };
 
 struct LabelResult {
-  PartLabelImage parts;
+  datasets::PartLabelImage parts;
   std::vector<PixelOutcome> outcome;  // per pixel
   LabelStats stats;
   std::size_t rays_cast = 0;
 };
 
 // `renderer` must already hold the fitted pose. The camera must match the depth image's size.
-LabelResult label_by_ray_casting(const HandRenderer& renderer, const DepthImage& depth, const Camera& camera,
+LabelResult label_by_ray_casting(const HandRenderer& renderer, const datasets::DepthImage& depth, const datasets::Camera& camera,
                                  const PartLabelSettings& settings = {});
 
-}  // namespace hf
+}  // namespace hf::labeling

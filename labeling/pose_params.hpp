@@ -8,13 +8,13 @@
 #include <string>
 #include <vector>
 
-namespace hf {
+namespace hf::labeling {
 
 // wrist_x_mm, wrist_y_mm, wrist_z_mm, rotation_x_rad, rotation_y_rad, rotation_z_rad,
 // <dof>_rad for the 20 DoFs, global_scale, bone_scale_<rig joint> for the 24 non-root rig joints.
 const std::vector<std::string>& pose_param_names();
-std::vector<double> pose_params(const HandPose& pose);
-// Throws hf::Error when the vector has the wrong length.
-HandPose pose_from_params(std::span<const double> params);
+std::vector<double> pose_params(const hand::HandPose& pose);
+// Throws hf::core::Error when the vector has the wrong length.
+hand::HandPose pose_from_params(std::span<const double> params);
 
-}  // namespace hf
+}  // namespace hf::labeling

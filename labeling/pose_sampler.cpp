@@ -9,7 +9,7 @@
 #include <fmt/format.h>
 #include <numbers>
 
-namespace hf {
+namespace hf::labeling {
 
 namespace {
 constexpr double kRad = std::numbers::pi / 180.0;
@@ -38,7 +38,7 @@ nlohmann::json PoseSamplerSettings::to_json() const {
 
 void PoseSamplerSettings::validate() const {
   auto need = [](bool ok, const char* what) {
-    if (!ok) throw Error(fmt::format("pose sampler: {}", what));
+    if (!ok) throw core::Error(fmt::format("pose sampler: {}", what));
   };
   need(uniform_fraction >= 0 && natural_fraction >= 0 && gesture_fraction >= 0 &&
            uniform_fraction + natural_fraction + gesture_fraction > 0,
@@ -54,7 +54,7 @@ void PoseSamplerSettings::validate() const {
   for (const auto& g : gestures) gesture_shape(g);
 }
 
-std::pair<double, double> preset_distance_range_mm(const Camera& c) {
+std::pair<double, double> preset_distance_range_mm(const datasets::Camera& c) {
   if (c.name == "icvl") return {250, 450};
   if (c.name == "nyu") return {600, 1000};
   if (c.name == "cvar") return {200, 450};
@@ -63,8 +63,8 @@ std::pair<double, double> preset_distance_range_mm(const Camera& c) {
   return {300, 600};
 }
 
-PoseSampler::PoseSampler(std::shared_ptr<const HandKinematics> kinematics, JointLimits limits,
-                         PoseSamplerSettings settings, Camera camera)
+PoseSampler::PoseSampler(std::shared_ptr<const hand::HandKinematics> kinematics, hand::JointLimits limits,
+                         PoseSamplerSettings settings, datasets::Camera camera)
     : kinematics_(std::move(kinematics)), limits_(limits), settings_(std::move(settings)), camera_(std::move(camera)) {
   settings_.validate();
   gestures_ = settings_.gestures.empty() ? gesture_names() : settings_.gestures;
@@ -72,15 +72,15 @@ PoseSampler::PoseSampler(std::shared_ptr<const HandKinematics> kinematics, Joint
   if (settings_.distance_min_mm > 0) distance_mm_.first = settings_.distance_min_mm;
   if (settings_.distance_max_mm > 0) distance_mm_.second = settings_.distance_max_mm;
   if (distance_mm_.second < distance_mm_.first)
-    throw Error(fmt::format("pose sampler: distance range {}..{} mm is empty", distance_mm_.first, distance_mm_.second));
+    throw core::Error(fmt::format("pose sampler: distance range {}..{} mm is empty", distance_mm_.first, distance_mm_.second));
 }
 
-void PoseSampler::sample_articulation(FrameRandomStream& rng, HandPose& pose) const {
+void PoseSampler::sample_articulation(core::FrameRandomStream& rng, hand::HandPose& pose) const {
   const PoseSamplerSettings& s = settings_;
   const double total = s.uniform_fraction + s.natural_fraction + s.gesture_fraction;
   const double pick = rng.uniform() * total;
   if (pick < s.uniform_fraction) {
-    for (int i = 0; i < kArticulationDofs; ++i)
+    for (int i = 0; i < hand::kArticulationDofs; ++i)
       pose.angles_rad[i] = rng.uniform(limits_.range(i).min_deg, limits_.range(i).max_deg) * kRad;
     return;
   }
@@ -105,17 +105,17 @@ void PoseSampler::sample_articulation(FrameRandomStream& rng, HandPose& pose) co
   for (double& a : pose.angles_rad) a += rng.normal(0, s.gesture_jitter_deg) * kRad;
 }
 
-HandPose PoseSampler::sample(FrameRandomStream& rng) const {
+hand::HandPose PoseSampler::sample(core::FrameRandomStream& rng) const {
   const PoseSamplerSettings& s = settings_;
-  HandPose pose = kinematics_->rest_pose();
+  hand::HandPose pose = kinematics_->rest_pose();
   sample_articulation(rng, pose);
   limits_.clamp(pose);
 
   pose.global_scale = rng.uniform(s.scale_min, s.scale_max);
   // Digit bones only (beyond the MCP / thumb CMC); each canonical bone gets one factor.
   for (int d = 0; d < 5; ++d)
-    for (int l = d == 0 ? 1 : 2; l < rig::level_count(d); ++l)
-      pose.bone_length_scale[rig::joint(d, l)] = std::max(0.5, 1.0 + rng.normal(0, s.bone_scale_sigma));
+    for (int l = d == 0 ? 1 : 2; l < hand::rig::level_count(d); ++l)
+      pose.bone_length_scale[hand::rig::joint(d, l)] = std::max(0.5, 1.0 + rng.normal(0, s.bone_scale_sigma));
 
   double roll = rng.uniform(-s.roll_range_deg, s.roll_range_deg);
   if (s.roll_step_deg > 0) {
@@ -138,4 +138,4 @@ HandPose PoseSampler::sample(FrameRandomStream& rng) const {
   return pose;
 }
 
-}  // namespace hf
+}  // namespace hf::labeling

@@ -24,7 +24,7 @@
 #include <string>
 #include <vector>
 
-namespace hf {
+namespace hf::labeling {
 
 struct PoseSamplerSettings {
   double uniform_fraction = 0.2;
@@ -45,29 +45,29 @@ struct PoseSamplerSettings {
   double centre_fraction = 0.5;    // palm centre within this central fraction of the image width/height
 
   nlohmann::json to_json() const;
-  // Throws hf::Error naming the setting when a value is out of range.
+  // Throws hf::core::Error naming the setting when a value is out of range.
   void validate() const;
 };
 
 // Typical hand distances of each camera preset (mm): icvl 250-450, nyu 600-1000, cvar 200-450,
 // dexter1 300-550, kinect2 500-900; others 300-600.
-std::pair<double, double> preset_distance_range_mm(const Camera& camera);
+std::pair<double, double> preset_distance_range_mm(const datasets::Camera& camera);
 
 class PoseSampler {
  public:
-  PoseSampler(std::shared_ptr<const HandKinematics> kinematics, JointLimits limits, PoseSamplerSettings settings,
-              Camera camera);
-  HandPose sample(FrameRandomStream& rng) const;
+  PoseSampler(std::shared_ptr<const hand::HandKinematics> kinematics, hand::JointLimits limits, PoseSamplerSettings settings,
+              datasets::Camera camera);
+  hand::HandPose sample(core::FrameRandomStream& rng) const;
   const PoseSamplerSettings& settings() const { return settings_; }
 
  private:
-  void sample_articulation(FrameRandomStream& rng, HandPose& pose) const;
-  std::shared_ptr<const HandKinematics> kinematics_;
-  JointLimits limits_;
+  void sample_articulation(core::FrameRandomStream& rng, hand::HandPose& pose) const;
+  std::shared_ptr<const hand::HandKinematics> kinematics_;
+  hand::JointLimits limits_;
   PoseSamplerSettings settings_;
-  Camera camera_;
+  datasets::Camera camera_;
   std::vector<std::string> gestures_;
   std::pair<double, double> distance_mm_;
 };
 
-}  // namespace hf
+}  // namespace hf::labeling

@@ -7,7 +7,7 @@
 #include <fmt/format.h>
 #include <limits>
 
-namespace hf {
+namespace hf::labeling {
 
 namespace {
 // One Embree device for the process: creating a device starts Embree's task system, which should
@@ -18,7 +18,7 @@ namespace {
 RTCDevice shared_device() {
   static RTCDevice device = [] {
     RTCDevice d = rtcNewDevice("threads=1");
-    if (!d) throw Error(fmt::format("embree: cannot create a device (error {})", static_cast<int>(rtcGetDeviceError(nullptr))));
+    if (!d) throw core::Error(fmt::format("embree: cannot create a device (error {})", static_cast<int>(rtcGetDeviceError(nullptr))));
     return d;
   }();
   return device;
@@ -26,7 +26,7 @@ RTCDevice shared_device() {
 
 void check(RTCDevice device, const char* what) {
   const RTCError e = rtcGetDeviceError(device);
-  if (e != RTC_ERROR_NONE) throw Error(fmt::format("embree: {} failed (error {})", what, static_cast<int>(e)));
+  if (e != RTC_ERROR_NONE) throw core::Error(fmt::format("embree: {} failed (error {})", what, static_cast<int>(e)));
 }
 
 // RayPacket mirrors RTCRayHit16 field for field, so rtcIntersect16 can take it as it is.
@@ -124,9 +124,9 @@ struct RayScene::Impl {
 
 RayScene::RayScene(int vertex_count, const Eigen::Matrix3Xi& triangles) : impl_(std::make_unique<Impl>()) {
   Impl& m = *impl_;
-  if (vertex_count <= 0 || triangles.cols() == 0) throw Error("ray scene: the mesh has no vertices or no triangles");
+  if (vertex_count <= 0 || triangles.cols() == 0) throw core::Error("ray scene: the mesh has no vertices or no triangles");
   if (triangles.size() > 0 && (triangles.minCoeff() < 0 || triangles.maxCoeff() >= vertex_count))
-    throw Error(fmt::format("ray scene: a triangle indexes outside the {} vertices", vertex_count));
+    throw core::Error(fmt::format("ray scene: a triangle indexes outside the {} vertices", vertex_count));
   m.device = shared_device();
   m.vertex_count = vertex_count;
   m.triangle_count = static_cast<int>(triangles.cols());
@@ -234,4 +234,4 @@ void RayScene::intersect(RayPacket& p, PacketWidth width) const {
   finish_lanes(p);
 }
 
-}  // namespace hf
+}  // namespace hf::labeling

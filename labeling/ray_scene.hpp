@@ -10,7 +10,7 @@
 #include <cstdint>
 #include <memory>
 
-namespace hf {
+namespace hf::labeling {
 
 // A single ray result. triangle < 0 is a miss; t is in units of the direction's length (with a
 // direction whose z is 1, t is the depth along the optical axis).
@@ -72,4 +72,4 @@ class RayScene {
   std::unique_ptr<Impl> impl_;
 };
 
-}  // namespace hf
+}  // namespace hf::labeling

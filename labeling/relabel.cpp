@@ -10,7 +10,7 @@
 #include <fmt/format.h>
 #include <omp.h>
 
-namespace hf {
+namespace hf::labeling {
 
 nlohmann::json RelabelSettings::to_json() const {
   return {{"ik",
@@ -37,8 +37,8 @@ double mean_abs(const std::vector<double>& x) {
 
 nlohmann::json RelabelSummary::to_json() const {
   nlohmann::json per_joint = nlohmann::json::object();
-  for (int c = 0; c < canonical::kCount; ++c)
-    per_joint[canonical_layout().joint_name(c)] = joint_residual_count[c] ? joint_residual_sum_mm[c] / joint_residual_count[c] : 0.0;
+  for (int c = 0; c < datasets::canonical::kCount; ++c)
+    per_joint[datasets::canonical_layout().joint_name(c)] = joint_residual_count[c] ? joint_residual_sum_mm[c] / joint_residual_count[c] : 0.0;
   double ik_mean = 0, unl = 0;
   for (double x : ik_mean_residual_mm) ik_mean += x;
   for (double x : unlabelled_fraction) unl += x;
@@ -64,21 +64,21 @@ nlohmann::json RelabelSummary::to_json() const {
           {"rays_cast", rays_cast}};
 }
 
-FrameRelabel relabel_frame(const Frame& frame, HandRenderer& renderer, const HandIk& ik, const RelabelSettings& s) {
+FrameRelabel relabel_frame(const datasets::Frame& frame, HandRenderer& renderer, const hand::HandIk& ik, const RelabelSettings& s) {
   FrameRelabel out;
-  if (!frame.layout) throw Error(fmt::format("frame '{}': no joint layout", frame.id));
-  JointPositions targets;
+  if (!frame.layout) throw core::Error(fmt::format("frame '{}': no joint layout", frame.id));
+  datasets::JointPositions targets;
   try {
-    targets = canonical_joints(frame);
+    targets = datasets::canonical_joints(frame);
     if (s.surface_to_joint_depth_mm != 0)
       for (int c = 0; c < targets.size(); ++c)
         if (targets.valid[c]) targets.xyz_mm.col(c) += s.surface_to_joint_depth_mm * targets.xyz_mm.col(c).normalized();
     out.ik = ik.fit(targets);
-  } catch (const Error& e) {
-    throw Error(fmt::format("frame '{}': {}", frame.id, e.what()));
+  } catch (const core::Error& e) {
+    throw core::Error(fmt::format("frame '{}': {}", frame.id, e.what()));
   }
   renderer.set_pose(out.ik.pose);
-  HandPose aligned = out.ik.pose;
+  hand::HandPose aligned = out.ik.pose;
   for (int it = 0; it < s.depth_alignment_iterations; ++it) {
     const RenderedFrame r = renderer.render(frame.camera);
     std::vector<float> diffs;
@@ -114,7 +114,7 @@ FrameRelabel relabel_frame(const Frame& frame, HandRenderer& renderer, const Han
   std::vector<std::uint8_t> mask(l.outcome.size());
   for (std::size_t k = 0; k < mask.size(); ++k)
     mask[k] = l.outcome[k] != PixelOutcome::kInvalid && l.outcome[k] != PixelOutcome::kBackground;
-  const PartLabelImage nearest =
+  const datasets::PartLabelImage nearest =
       label_by_nearest_bone(bone_segments(renderer.rig(), renderer.joint_transforms()), frame.depth, frame.camera, mask);
   out.nearest_agreement = compare_labels(l.parts, nearest);
   out.stats = l.stats;
@@ -124,15 +124,15 @@ FrameRelabel relabel_frame(const Frame& frame, HandRenderer& renderer, const Han
   return out;
 }
 
-RelabelSummary relabel_source(const FrameSource& source, std::shared_ptr<const HandKinematics> kinematics,
-                              const RelabelSettings& s, const std::function<void(FrameRelabel&&)>& sink, Progress* progress) {
-  const HandIk ik(kinematics, JointLimits::anatomical(), s.ik);
+RelabelSummary relabel_source(const datasets::FrameSource& source, std::shared_ptr<const hand::HandKinematics> kinematics,
+                              const RelabelSettings& s, const std::function<void(FrameRelabel&&)>& sink, core::Progress* progress) {
+  const hand::HandIk ik(kinematics, hand::JointLimits::anatomical(), s.ik);
   const std::size_t n = s.max_frames ? std::min(s.max_frames, source.size()) : source.size();
   std::vector<std::unique_ptr<HandRenderer>> renderers(static_cast<std::size_t>(omp_get_max_threads()));
   for (auto& r : renderers) r = std::make_unique<HandRenderer>(kinematics);
   RelabelSummary sum;
-  sum.joint_residual_sum_mm.assign(canonical::kCount, 0.0);
-  sum.joint_residual_count.assign(canonical::kCount, 0);
+  sum.joint_residual_sum_mm.assign(datasets::canonical::kCount, 0.0);
+  sum.joint_residual_count.assign(datasets::canonical::kCount, 0);
   constexpr std::size_t kBatch = 32;
   std::vector<FrameRelabel> batch(kBatch);
   for (std::size_t first = 0; first < n; first += kBatch) {
@@ -155,7 +155,7 @@ RelabelSummary relabel_source(const FrameSource& source, std::shared_ptr<const H
       sum.ik_mean_residual_mm.push_back(f.ik.mean_residual_mm);
       sum.depth_shift_mm.push_back(f.depth_shift_mm);
       sum.unlabelled_fraction.push_back(f.stats.unlabelled_fraction());
-      for (int c = 0; c < canonical::kCount; ++c)
+      for (int c = 0; c < datasets::canonical::kCount; ++c)
         if (f.ik.residual_mm[c] >= 0) {
           sum.joint_residual_sum_mm[c] += f.ik.residual_mm[c];
           ++sum.joint_residual_count[c];
@@ -169,4 +169,4 @@ RelabelSummary relabel_source(const FrameSource& source, std::shared_ptr<const H
   return sum;
 }
 
-}  // namespace hf
+}  // namespace hf::labeling

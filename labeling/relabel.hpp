@@ -14,10 +14,10 @@
 #include <nlohmann/json.hpp>
 #include <vector>
 
-namespace hf {
+namespace hf::labeling {
 
 struct RelabelSettings {
-  HandIkSettings ik;
+  hand::HandIkSettings ik;
   PartLabelSettings label;
   std::size_t max_frames = 0;  // 0: all
   // Annotations that mark joints on the visible skin (depth read off the depth map, as CVAR's appear
@@ -36,8 +36,8 @@ struct RelabelSettings {
 };
 
 struct FrameRelabel {
-  Frame frame;  // with parts
-  HandIkResult ik;
+  datasets::Frame frame;  // with parts
+  hand::HandIkResult ik;
   double depth_shift_mm = 0;  // the depth alignment's total slide (0 without it)
   LabelStats stats;
   LabelAgreement nearest_agreement;  // ray-cast vs nearest-bone labels of the same frame
@@ -57,13 +57,13 @@ struct RelabelSummary {
   nlohmann::json to_json() const;
 };
 
-// Relabels one frame with `renderer` (one per thread). Throws hf::Error naming the frame when its
+// Relabels one frame with `renderer` (one per thread). Throws hf::core::Error naming the frame when its
 // joints cannot be fitted.
-FrameRelabel relabel_frame(const Frame& frame, HandRenderer& renderer, const HandIk& ik, const RelabelSettings& settings);
+FrameRelabel relabel_frame(const datasets::Frame& frame, HandRenderer& renderer, const hand::HandIk& ik, const RelabelSettings& settings);
 
 // Relabels every frame of `source` in parallel batches; frames reach `sink` (may be empty) in order.
-RelabelSummary relabel_source(const FrameSource& source, std::shared_ptr<const HandKinematics> kinematics,
+RelabelSummary relabel_source(const datasets::FrameSource& source, std::shared_ptr<const hand::HandKinematics> kinematics,
                               const RelabelSettings& settings, const std::function<void(FrameRelabel&&)>& sink,
-                              Progress* progress = nullptr);
+                              core::Progress* progress = nullptr);
 
-}  // namespace hf
+}  // namespace hf::labeling

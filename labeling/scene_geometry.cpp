@@ -7,7 +7,7 @@
 #include <fmt/format.h>
 #include <numbers>
 
-namespace hf {
+namespace hf::labeling {
 
 namespace {
 constexpr double kRad = std::numbers::pi / 180.0;
@@ -18,7 +18,7 @@ void merge(RenderedFrame& f, int u, int v, float z, const Eigen::Vector3f& norma
   if (f.depth.valid(u, v) && f.depth.depth_mm(u, v) <= z) return;
   const std::size_t k = static_cast<std::size_t>(v) * f.depth.width() + u;
   f.depth.set(u, v, z);
-  f.parts.labels[k] = kBackgroundLabel;
+  f.parts.labels[k] = datasets::kBackgroundLabel;
   if (!f.triangle_ids.empty()) f.triangle_ids[k] = -1;
   if (!f.normals.empty()) {
     PixelBox& b = f.normals_box;  // keeps "normals are 0 outside normals_box" true
@@ -46,16 +46,16 @@ nlohmann::json SceneSettings::to_json() const {
 
 void SceneSettings::validate() const {
   if (plane != "none" && plane != "table" && plane != "wall")
-    throw Error(fmt::format("scene: unknown plane '{}' (known: none, table, wall)", plane));
-  if (!(plane_probability >= 0 && plane_probability <= 1)) throw Error("scene: plane_probability must lie in [0, 1]");
-  if (distractor_count < 0 || distractor_count > 64) throw Error("scene: distractor_count must lie in [0, 64]");
+    throw core::Error(fmt::format("scene: unknown plane '{}' (known: none, table, wall)", plane));
+  if (!(plane_probability >= 0 && plane_probability <= 1)) throw core::Error("scene: plane_probability must lie in [0, 1]");
+  if (distractor_count < 0 || distractor_count > 64) throw core::Error("scene: distractor_count must lie in [0, 64]");
   if (distractor_radius_min_mm <= 0 || distractor_radius_max_mm < distractor_radius_min_mm)
-    throw Error("scene: distractor radii must satisfy 0 < min <= max");
+    throw core::Error("scene: distractor radii must satisfy 0 < min <= max");
   if (distractor_depth_min_mm <= 0 || distractor_depth_max_mm < distractor_depth_min_mm)
-    throw Error("scene: distractor depths must satisfy 0 < min <= max");
+    throw core::Error("scene: distractor depths must satisfy 0 < min <= max");
 }
 
-void add_scene_geometry(const SceneSettings& s, const Camera& c, const HandRenderer& r, FrameRandomStream& rng, RenderedFrame& f) {
+void add_scene_geometry(const SceneSettings& s, const datasets::Camera& c, const HandRenderer& r, core::FrameRandomStream& rng, RenderedFrame& f) {
   const int w = c.width_px, h = c.height_px;
   if (s.plane != "none" && rng.bernoulli(s.plane_probability)) {
     // Plane n . x = offset with n pointing from the plane towards the camera side of the hand.
@@ -99,4 +99,4 @@ void add_scene_geometry(const SceneSettings& s, const Camera& c, const HandRende
   }
 }
 
-}  // namespace hf
+}  // namespace hf::labeling

@@ -13,7 +13,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-namespace hf {
+namespace hf::labeling {
 
 struct SceneSettings {
   std::string plane = "none";  // none, table, wall
@@ -31,7 +31,7 @@ struct SceneSettings {
 
 // Traces the scene for `camera` and merges it into `frame` (depth, parts, normals when present).
 // Uses the renderer's posed vertices to place the plane.
-void add_scene_geometry(const SceneSettings& settings, const Camera& camera, const HandRenderer& renderer, FrameRandomStream& rng,
+void add_scene_geometry(const SceneSettings& settings, const datasets::Camera& camera, const HandRenderer& renderer, core::FrameRandomStream& rng,
                         RenderedFrame& frame);
 
-}  // namespace hf
+}  // namespace hf::labeling

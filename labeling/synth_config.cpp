@@ -10,33 +10,33 @@
 #include <toml++/toml.h>
 #include <limits>
 
-namespace hf {
+namespace hf::labeling {
 
 SynthSettings parse_synth_config(std::string_view text, const std::string& where) {
   toml::table root;
   try {
     root = toml::parse(text, where);
   } catch (const toml::parse_error& e) {
-    throw Error(fmt::format("{}:{}: {}", where, e.source().begin.line, e.description()));
+    throw core::Error(fmt::format("{}:{}: {}", where, e.source().begin.line, e.description()));
   }
   SynthSettings s;
   // The noise model's preset first (for the camera given in the file, or the default), then every
   // explicit setting over it.
   if (const auto camera = root["camera"].value<std::string>()) s.camera = *camera;
   if (const toml::table* noise = root["noise"].as_table()) {
-    const std::string model = (*noise)["model"].value_or(std::string(default_noise_model(camera_preset(s.camera))));
+    const std::string model = (*noise)["model"].value_or(std::string(default_noise_model(datasets::camera_preset(s.camera))));
     try {
       s.noise = DepthNoiseSettings::preset(model);
-    } catch (const Error& e) {
-      throw Error(fmt::format("{}:{}: setting 'noise.model': {}", where, (*noise)["model"].node() ? (*noise)["model"].node()->source().begin.line : 0, e.what()));
+    } catch (const core::Error& e) {
+      throw core::Error(fmt::format("{}:{}: setting 'noise.model': {}", where, (*noise)["model"].node() ? (*noise)["model"].node()->source().begin.line : 0, e.what()));
     }
   }
   PoseSamplerSettings& p = s.sampler;
   DepthNoiseSettings& n = s.noise;
   SceneSettings& c = s.scene;
   constexpr long long kMaxCount = 1ll << 40;
-  using namespace toml_into;
-  const std::map<std::string, TomlSetter> setters = {
+  using namespace core::toml_into;
+  const std::map<std::string, core::TomlSetter> setters = {
       {"camera", string(s.camera)},
       {"frames", integer(s.frames, 1, kMaxCount)},
       {"seed", integer(s.seed, 0, std::numeric_limits<long long>::max())},
@@ -83,21 +83,21 @@ SynthSettings parse_synth_config(std::string_view text, const std::string& where
       {"scene.distractor_depth_min_mm", real(c.distractor_depth_min_mm)},
       {"scene.distractor_depth_max_mm", real(c.distractor_depth_max_mm)},
   };
-  apply_toml_settings(root, where, setters);
+  core::apply_toml_settings(root, where, setters);
   try {
     s.validate();
-  } catch (const Error& e) {
-    throw Error(fmt::format("{}: {}", where, e.what()));
+  } catch (const core::Error& e) {
+    throw core::Error(fmt::format("{}: {}", where, e.what()));
   }
   return s;
 }
 
 SynthSettings load_synth_config(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(fmt::format("{}: cannot open the configuration file", path.string()));
+  if (!in) throw core::Error(fmt::format("{}: cannot open the configuration file", path.string()));
   std::stringstream ss;
   ss << in.rdbuf();
   return parse_synth_config(ss.str(), path.string());
 }
 
-}  // namespace hf
+}  // namespace hf::labeling

@@ -10,14 +10,14 @@
 //   [noise]    model (tof | structured_light | none; its preset fills the rest), sigma_base_mm, ...
 //   [scene]    plane (none | table | wall), plane_probability, table_tilt_deg, wall_tilt_deg,
 //              plane_gap_mm, distractor_count, distractor_radius_{min,max}_mm, distractor_depth_{min,max}_mm
-// An unknown key or a value of the wrong type is an hf::Error naming the file and the key.
+// An unknown key or a value of the wrong type is an hf::core::Error naming the file and the key.
 #include "labeling/synthetic_frames.hpp"
 
 #include <filesystem>
 
-namespace hf {
+namespace hf::labeling {
 
 SynthSettings load_synth_config(const std::filesystem::path& path);
 SynthSettings parse_synth_config(std::string_view toml_text, const std::string& source_name);
 
-}  // namespace hf
+}  // namespace hf::labeling

@@ -9,7 +9,7 @@
 #include <fmt/format.h>
 #include <omp.h>
 
-namespace hf {
+namespace hf::labeling {
 
 namespace {
 // Separate streams of one frame's generator: the sampler's draws never shift the noise's.
@@ -24,9 +24,9 @@ nlohmann::json SynthSettings::to_json() const {
 }
 
 void SynthSettings::validate() const {
-  camera_preset(camera);
-  if (frames == 0) throw Error("synth: frames must be > 0");
-  if (batch_frames == 0) throw Error("synth: batch_frames must be > 0");
+  datasets::camera_preset(camera);
+  if (frames == 0) throw core::Error("synth: frames must be > 0");
+  if (batch_frames == 0) throw core::Error("synth: batch_frames must be > 0");
   sampler.validate();
   if (!noise.model.empty()) noise.validate();
   scene.validate();
@@ -34,7 +34,7 @@ void SynthSettings::validate() const {
 
 SyntheticFrameGenerator::SyntheticFrameGenerator(SynthSettings settings) : settings_(std::move(settings)) {
   settings_.validate();
-  camera_ = camera_preset(settings_.camera);
+  camera_ = datasets::camera_preset(settings_.camera);
   if (settings_.noise.model.empty()) {
     // The camera's own sensor model, keeping any explicitly given settings other than the model.
     const DepthNoiseSettings preset = DepthNoiseSettings::preset(default_noise_model(camera_));
@@ -44,10 +44,10 @@ SyntheticFrameGenerator::SyntheticFrameGenerator(SynthSettings settings) : setti
     noise_ = settings_.noise;
   }
   noise_model_ = DepthNoiseModel(noise_, camera_);
-  RigLoadOptions rig_options;
+  hand::RigLoadOptions rig_options;
   rig_options.add_forearm = settings_.forearm;
-  kinematics_ = std::make_shared<HandKinematics>(std::make_shared<HandRig>(load_default_hand_rig(Handedness::kRight, rig_options)));
-  sampler_ = std::make_unique<PoseSampler>(kinematics_, JointLimits::anatomical(), settings_.sampler, camera_);
+  kinematics_ = std::make_shared<hand::HandKinematics>(std::make_shared<hand::HandRig>(hand::load_default_hand_rig(hand::Handedness::kRight, rig_options)));
+  sampler_ = std::make_unique<PoseSampler>(kinematics_, hand::JointLimits::anatomical(), settings_.sampler, camera_);
 }
 
 std::unique_ptr<HandRenderer> SyntheticFrameGenerator::make_renderer() const { return std::make_unique<HandRenderer>(kinematics_); }
@@ -59,28 +59,28 @@ RenderSettings SyntheticFrameGenerator::render_settings() const {
 }
 
 SyntheticFrame SyntheticFrameGenerator::generate(std::size_t index, HandRenderer& renderer) const {
-  FrameRandomStream pose_rng(settings_.seed, stream_of(index, kPoseStream));
+  core::FrameRandomStream pose_rng(settings_.seed, stream_of(index, kPoseStream));
   SyntheticFrame out;
   out.pose = sampler_->sample(pose_rng);
   renderer.set_pose(out.pose);
   RenderedFrame r = renderer.render(camera_, render_settings());
-  FrameRandomStream scene_rng(settings_.seed, stream_of(index, kSceneStream));
+  core::FrameRandomStream scene_rng(settings_.seed, stream_of(index, kSceneStream));
   add_scene_geometry(settings_.scene, camera_, renderer, scene_rng, r);
-  FrameRandomStream noise_rng(settings_.seed, stream_of(index, kNoiseStream));
+  core::FrameRandomStream noise_rng(settings_.seed, stream_of(index, kNoiseStream));
   noise_model_.apply(noise_rng, r.depth, &r.parts);
-  Frame& f = out.frame;
+  datasets::Frame& f = out.frame;
   f.id = fmt::format("synth/{:07d}", index);
   f.sequence = "synth";
   f.depth = std::move(r.depth);
   f.camera = camera_;
-  f.layout = &canonical_layout();
-  f.joints = HandKinematics::canonical_joints(renderer.joint_transforms());
+  f.layout = &datasets::canonical_layout();
+  f.joints = hand::HandKinematics::canonical_joints(renderer.joint_transforms());
   f.parts = std::move(r.parts);
   out.rays_cast = r.rays_cast;
   return out;
 }
 
-void SyntheticFrameGenerator::generate_all(const std::function<void(SyntheticFrame&&)>& sink, Progress* progress) const {
+void SyntheticFrameGenerator::generate_all(const std::function<void(SyntheticFrame&&)>& sink, core::Progress* progress) const {
   const int threads = omp_get_max_threads();
   std::vector<std::unique_ptr<HandRenderer>> renderers(static_cast<std::size_t>(threads));
   for (auto& r : renderers) r = make_renderer();
@@ -106,9 +106,9 @@ void SyntheticFrameGenerator::generate_all(const std::function<void(SyntheticFra
 }
 
 std::size_t write_synthetic_pack(const SynthSettings& settings, const std::filesystem::path& out, const std::string& tool,
-                                 Progress* progress) {
+                                 core::Progress* progress) {
   const SyntheticFrameGenerator gen(settings);
-  PackHeader header;
+  datasets::PackHeader header;
   header.camera = gen.camera();
   header.joint_layout = "canonical";
   header.pose_param_names = pose_param_names();
@@ -116,12 +116,12 @@ std::size_t write_synthetic_pack(const SynthSettings& settings, const std::files
   header.provenance.tool = tool;
   header.provenance.seed = settings.seed;
   header.provenance.config = gen.settings().to_json();
-  DatasetPackWriter writer(out, header);
+  datasets::DatasetPackWriter writer(out, header);
   std::size_t rays = 0;
   // Frames are handed to the writer a batch at a time, so that their compression runs in parallel.
   std::vector<SyntheticFrame> pending;
   const auto flush = [&] {
-    std::vector<const Frame*> frames;
+    std::vector<const datasets::Frame*> frames;
     std::vector<std::vector<double>> poses;
     for (const SyntheticFrame& f : pending) {
       frames.push_back(&f.frame);
@@ -142,4 +142,4 @@ std::size_t write_synthetic_pack(const SynthSettings& settings, const std::files
   return rays;
 }
 
-}  // namespace hf
+}  // namespace hf::labeling

@@ -18,7 +18,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-namespace hf {
+namespace hf::labeling {
 
 struct SynthSettings {
   std::string camera = "icvl";  // a camera preset (datasets/camera.hpp)
@@ -38,8 +38,8 @@ struct SynthSettings {
 };
 
 struct SyntheticFrame {
-  Frame frame;    // canonical-layout joints, depth with noise, parts
-  HandPose pose;
+  datasets::Frame frame;  // canonical-layout joints, depth with noise, parts
+  hand::HandPose pose;
   std::size_t rays_cast = 0;
 };
 
@@ -47,23 +47,23 @@ class SyntheticFrameGenerator {
  public:
   explicit SyntheticFrameGenerator(SynthSettings settings);
   const SynthSettings& settings() const { return settings_; }
-  const Camera& camera() const { return camera_; }
+  const datasets::Camera& camera() const { return camera_; }
   // How generate() renders (benchmarks time the same render on its own).
   RenderSettings render_settings() const;
   const DepthNoiseSettings& noise() const { return noise_; }
-  std::shared_ptr<const HandKinematics> kinematics() const { return kinematics_; }
+  std::shared_ptr<const hand::HandKinematics> kinematics() const { return kinematics_; }
   std::unique_ptr<HandRenderer> make_renderer() const;
   // Frame `index` rendered with `renderer` (one per thread).
   SyntheticFrame generate(std::size_t index, HandRenderer& renderer) const;
   // Generates frames [0, frames) in parallel batches and hands them to `sink` in index order.
-  void generate_all(const std::function<void(SyntheticFrame&&)>& sink, Progress* progress = nullptr) const;
+  void generate_all(const std::function<void(SyntheticFrame&&)>& sink, core::Progress* progress = nullptr) const;
 
  private:
   SynthSettings settings_;
-  Camera camera_;
+  datasets::Camera camera_;
   DepthNoiseSettings noise_;
   DepthNoiseModel noise_model_;  // noise_ prepared for camera_ (per-pixel unit rays computed once)
-  std::shared_ptr<const HandKinematics> kinematics_;
+  std::shared_ptr<const hand::HandKinematics> kinematics_;
   std::unique_ptr<PoseSampler> sampler_;
 };
 
@@ -71,6 +71,6 @@ class SyntheticFrameGenerator {
 // "canonical", part labels, pose parameters (labeling/pose_params.hpp), provenance with the
 // effective configuration. Returns the number of rays cast.
 std::size_t write_synthetic_pack(const SynthSettings& settings, const std::filesystem::path& out, const std::string& tool,
-                                 Progress* progress = nullptr);
+                                 core::Progress* progress = nullptr);
 
-}  // namespace hf
+}  // namespace hf::labeling

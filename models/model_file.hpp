@@ -20,26 +20,26 @@
 #include <string>
 #include <vector>
 
-namespace hf {
+namespace hf::models {
 
 inline constexpr const char* kModelMagic = "handforge-model";
 
 struct ModelFileHeader {
   std::string kind;
   int format_version = 0;
-  Provenance provenance;
+  core::Provenance provenance;
   nlohmann::json training_data = nlohmann::json::object();
 };
 
 void write_model_header(H5::H5Object& root, const ModelFileHeader& header);
 
-// The kind the model file at `path` states, for choosing the family that reads it. Throws hf::Error
+// The kind the model file at `path` states, for choosing the family that reads it. Throws hf::core::Error
 // naming `path` when the file is missing, not HDF5, or not a handforge model file (no magic).
 std::string read_model_kind(const std::filesystem::path& path);
 
-// Reads and checks the header: throws hf::Error naming `path` when the magic is missing, the kind
+// Reads and checks the header: throws hf::core::Error naming `path` when the magic is missing, the kind
 // differs from `expected_kind`, or the version is not one of `supported_versions`.
 ModelFileHeader read_model_header(const H5::H5Object& root, const std::filesystem::path& path,
                                   const std::string& expected_kind, const std::vector<int>& supported_versions);
 
-}  // namespace hf
+}  // namespace hf::models

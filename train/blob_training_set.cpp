@@ -4,7 +4,7 @@
 
 #include "datasets/core/random_stream.hpp"
 
-namespace hf::fingertip {
+namespace hf::train {
 
 namespace {
 bool inside(const cv::Mat& mask, const Eigen::Vector3d& uvd) {
@@ -13,11 +13,11 @@ bool inside(const cv::Mat& mask, const Eigen::Vector3d& uvd) {
 }
 }  // namespace
 
-TrainingSetCounts add_annotated_blobs(const FrameSource& source, const HandModelEstimator& estimator,
-                                      std::vector<LabelledFeature>& samples, const std::function<void()>& on_frame) {
+TrainingSetCounts add_annotated_blobs(const datasets::FrameSource& source, const fingertip::HandModelEstimator& estimator,
+                                      std::vector<fingertip::LabelledFeature>& samples, const std::function<void()>& on_frame) {
   TrainingSetCounts counts;
   for (std::size_t i = 0; i < source.size(); ++i) {
-    const Frame frame = source.load(i);
+    const datasets::Frame frame = source.load(i);
     ++counts.frames;
     Eigen::Vector3d mean = Eigen::Vector3d::Zero();
     int n = 0;
@@ -38,14 +38,14 @@ TrainingSetCounts add_annotated_blobs(const FrameSource& source, const HandModel
   return counts;
 }
 
-TrainingSetCounts add_synthetic_blobs(const Camera& camera, std::size_t hands, std::size_t distractors, std::uint64_t seed,
-                                      const HandModelEstimator& estimator, std::vector<LabelledFeature>& samples) {
+TrainingSetCounts add_synthetic_blobs(const datasets::Camera& camera, std::size_t hands, std::size_t distractors, std::uint64_t seed,
+                                      const fingertip::HandModelEstimator& estimator, std::vector<fingertip::LabelledFeature>& samples) {
   TrainingSetCounts counts;
   for (std::size_t i = 0; i < hands + distractors; ++i) {
-    FrameRandomStream rng(seed, i);  // scene i's own stream: the set does not depend on the order of drawing
+    core::FrameRandomStream rng(seed, i);  // scene i's own stream: the set does not depend on the order of drawing
     const bool hand = i < hands;
-    const DepthImage depth = hand ? make_synthetic_hand(camera, random_hand_pose(rng)).scene.render()
-                                  : make_distractor_scene(camera, rng).render();
+    const datasets::DepthImage depth = hand ? labeling::make_synthetic_hand(camera, labeling::random_hand_pose(rng)).scene.render()
+                                  : labeling::make_distractor_scene(camera, rng).render();
     ++counts.frames;
     const auto blobs = estimator.blob_features(depth, camera);
     if (blobs.empty()) ++counts.frames_without_blob;
@@ -57,4 +57,4 @@ TrainingSetCounts add_synthetic_blobs(const Camera& camera, std::size_t hands, s
   return counts;
 }
 
-}  // namespace hf::fingertip
+}  // namespace hf::train

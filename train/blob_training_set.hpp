@@ -12,7 +12,7 @@
 #include <functional>
 #include <vector>
 
-namespace hf::fingertip {
+namespace hf::train {
 
 struct TrainingSetCounts {
   std::size_t frames = 0;
@@ -21,10 +21,10 @@ struct TrainingSetCounts {
 };
 
 // Appends the blobs of every frame of `source` to `samples`.
-TrainingSetCounts add_annotated_blobs(const FrameSource& source, const HandModelEstimator& estimator,
-                                      std::vector<LabelledFeature>& samples, const std::function<void()>& on_frame = {});
+TrainingSetCounts add_annotated_blobs(const datasets::FrameSource& source, const fingertip::HandModelEstimator& estimator,
+                                      std::vector<fingertip::LabelledFeature>& samples, const std::function<void()>& on_frame = {});
 // Appends blobs of `hands` synthetic hands and `distractors` synthetic non-hand scenes, seeded.
-TrainingSetCounts add_synthetic_blobs(const Camera& camera, std::size_t hands, std::size_t distractors, std::uint64_t seed,
-                                      const HandModelEstimator& estimator, std::vector<LabelledFeature>& samples);
+TrainingSetCounts add_synthetic_blobs(const datasets::Camera& camera, std::size_t hands, std::size_t distractors, std::uint64_t seed,
+                                      const fingertip::HandModelEstimator& estimator, std::vector<fingertip::LabelledFeature>& samples);
 
-}  // namespace hf::fingertip
+}  // namespace hf::train

@@ -48,7 +48,7 @@ int main(int argc, char** argv) {
   bench->add_option("--seed", b.seed, "seed (default 1)");
   bench->add_option("--json", bench_json, "also write the figures as JSON to this file");
   CLI::App* svm = app.add_subcommand("svm", "the AR-glasses false-positive rejection SVR (EPS_SVR, RBF) on 48 contour distances");
-  hf::fingertip::SvmTrainingJob svm_job;
+  hf::train::SvmTrainingJob svm_job;
   std::string svm_settings, svm_json, svm_cvar;
   svm->add_option("--cvar", svm_cvar, "CVAR root holding P1, P3, ... (annotated hand blobs)");
   svm->add_option("--folders", svm_job.folders, "CVAR folders to train on (tune on P1 P3; P4 P5 are held out)");
@@ -77,19 +77,19 @@ int main(int argc, char** argv) {
       const hf::train::RdfTrainingSummary s = hf::train::run_rdf_training(job);
       fmt::print("{}", s.table());
       fmt::print("wrote {}\n", job.out.string());
-      if (!json_path.empty()) hf::write_file_atomically(json_path, s.to_json().dump(2) + "\n");
+      if (!json_path.empty()) hf::core::write_file_atomically(json_path, s.to_json().dump(2) + "\n");
     } else if (svm->parsed()) {
-      if (!svm_job.folders.empty() && svm_cvar.empty()) throw hf::Error("--folders needs --cvar");
+      if (!svm_job.folders.empty() && svm_cvar.empty()) throw hf::core::Error("--folders needs --cvar");
       svm_job.cvar_root = svm_cvar;
       if (!svm_settings.empty()) svm_job.settings = hf::fingertip::EstimatorSettings::from_toml_file(svm_settings);
       svm_job.extra_config = {{"settings_file", svm_settings}};
-      const hf::fingertip::SvmTrainingSummary s = hf::fingertip::run_svm_training(svm_job);
+      const hf::train::SvmTrainingSummary s = hf::train::run_svm_training(svm_job);
       fmt::print("{}wrote {}\n", s.table(), svm_job.out.string());
-      if (!svm_json.empty()) hf::write_file_atomically(svm_json, s.to_json().dump(2) + "\n");
+      if (!svm_json.empty()) hf::core::write_file_atomically(svm_json, s.to_json().dump(2) + "\n");
     } else if (bench->parsed()) {
       const nlohmann::json r = hf::train::run_rdf_benchmark(b);
       fmt::print("{}", hf::train::rdf_benchmark_table(r));
-      if (!bench_json.empty()) hf::write_file_atomically(bench_json, r.dump(2) + "\n");
+      if (!bench_json.empty()) hf::core::write_file_atomically(bench_json, r.dump(2) + "\n");
     }
     return 0;
   } catch (const std::exception& e) {

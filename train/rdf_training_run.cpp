@@ -19,17 +19,17 @@ RdfTrainingSummary run_rdf_training(const RdfTrainingJob& job) {
   job.settings.validate(job.config_file.empty() ? "rdf settings" : job.config_file);
   RdfTrainingSummary s;
   auto t0 = std::chrono::steady_clock::now();
-  const PackList data(job.data);
+  const datasets::PackList data(job.data);
   forest::PixelTrainingSet set;
   {
-    Progress p("reading frames", data.size());
+    core::Progress p("reading frames", data.size());
     set = forest::build_pixel_training_set(data, job.settings.pixel_sampling(), job.settings.seed, &p);
   }
   s.load_seconds = seconds_since(t0);
   t0 = std::chrono::steady_clock::now();
   forest::HandPartForest f;
   {
-    Progress p("growing trees (levels)", static_cast<std::size_t>(job.settings.trees) * (job.settings.max_depth + 1));
+    core::Progress p("growing trees (levels)", static_cast<std::size_t>(job.settings.trees) * (job.settings.max_depth + 1));
     f = forest::train_hand_part_forest(set, job.settings, &s.report, &p);
   }
   s.train_seconds = seconds_since(t0);
@@ -41,7 +41,7 @@ RdfTrainingSummary run_rdf_training(const RdfTrainingJob& job) {
   config["data"] = nlohmann::json::array();
   for (const auto& d : job.data) config["data"].push_back(d.string());
   config["config_file"] = job.config_file;
-  f.provenance = Provenance{"hf-train rdf", tool_version(), git_revision(), job.settings.seed, config};
+  f.provenance = core::Provenance{"hf-train rdf", core::tool_version(), core::git_revision(), job.settings.seed, config};
   forest::save_hand_part_forest(job.out, f);
   s.model_file_bytes = std::filesystem::file_size(job.out);
   s.levels = f.levels;
@@ -54,7 +54,7 @@ nlohmann::json RdfTrainingSummary::to_json() const {
   j["training_frames"] = report.images;
   j["training_pixels"] = report.samples;
   for (std::size_t c = 0; c < report.class_counts.size(); ++c)
-    j["training_pixels_per_class"][std::string(part_name(static_cast<std::uint8_t>(c)))] = report.class_counts[c];
+    j["training_pixels_per_class"][std::string(datasets::part_name(static_cast<std::uint8_t>(c)))] = report.class_counts[c];
   j["training_set_bytes"] = report.training_set_bytes;
   j["peak_tree_working_bytes"] = report.peak_working_bytes;
   j["model_memory_bytes"] = report.model_bytes;

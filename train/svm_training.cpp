@@ -9,7 +9,7 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
-namespace hf::fingertip {
+namespace hf::train {
 
 std::string SvmTrainingSummary::table() const {
   std::string t = fmt::format("{:<22} {:>7} {:>10} {:>14} {:>14}\n", "source", "frames", "hand", "non-hand", "no blob");
@@ -37,25 +37,25 @@ nlohmann::json SvmTrainingSummary::to_json() const {
 }
 
 SvmTrainingSummary run_svm_training(const SvmTrainingJob& job) {
-  if (job.out.empty()) throw Error("svm training needs an output model file");
-  const HandModelEstimator estimator(job.settings);  // no classifier: every blob in the area window
-  std::vector<LabelledFeature> samples;
+  if (job.out.empty()) throw core::Error("svm training needs an output model file");
+  const fingertip::HandModelEstimator estimator(job.settings);  // no classifier: every blob in the area window
+  std::vector<fingertip::LabelledFeature> samples;
   SvmTrainingSummary summary;
   if (!job.folders.empty()) {
-    if (job.cvar_root.empty()) throw Error("svm training: CVAR folders given without a CVAR root");
-    CvarOptions o;
+    if (job.cvar_root.empty()) throw core::Error("svm training: CVAR folders given without a CVAR root");
+    datasets::CvarOptions o;
     o.folders = job.folders;
-    const CvarDataset data(job.cvar_root, o);
-    Progress progress("svm samples", data.size());
+    const datasets::CvarDataset data(job.cvar_root, o);
+    core::Progress progress("svm samples", data.size());
     const TrainingSetCounts n = add_annotated_blobs(data, estimator, samples, [&] { progress.tick(); });
     progress.finish();
     summary.sources.push_back({fmt::format("cvar {}", fmt::join(job.folders, ",")), n.frames, n.hand_blobs,
                                n.non_hand_blobs, n.frames_without_blob});
   }
-  const TrainingSetCounts s = add_synthetic_blobs(cvar_camera(), job.synthetic_hands, job.synthetic_distractors, job.seed,
+  const TrainingSetCounts s = add_synthetic_blobs(datasets::cvar_camera(), job.synthetic_hands, job.synthetic_distractors, job.seed,
                                                   estimator, samples);
   summary.sources.push_back({"synthetic", s.frames, s.hand_blobs, s.non_hand_blobs, s.frames_without_blob});
-  if (samples.empty()) throw Error("svm training: no blobs to train on");
+  if (samples.empty()) throw core::Error("svm training: no blobs to train on");
   nlohmann::json config = {{"settings", job.settings.to_json()},
                            {"cvar_root", job.cvar_root.string()},
                            {"folders", job.folders},
@@ -63,11 +63,11 @@ SvmTrainingSummary run_svm_training(const SvmTrainingJob& job) {
                            {"synthetic_distractors", job.synthetic_distractors},
                            {"svr", job.svr.to_json()}};
   config.update(job.extra_config);
-  const BlobClassifier clf =
-      BlobClassifier::train(samples, job.svr, job.settings.classifier.ray_count, job.settings.classifier.ray_step_deg,
-                            Provenance{job.tool, tool_version(), git_revision(), job.seed, config});
+  const fingertip::BlobClassifier clf =
+      fingertip::BlobClassifier::train(samples, job.svr, job.settings.classifier.ray_count, job.settings.classifier.ray_step_deg,
+                            core::Provenance{job.tool, core::tool_version(), core::git_revision(), job.seed, config});
   std::size_t agree = 0;
-  for (const LabelledFeature& x : samples)
+  for (const fingertip::LabelledFeature& x : samples)
     agree += (clf.confidence(x.feature) >= job.settings.classifier.confidence_threshold) == x.is_hand;
   clf.save(job.out);
   summary.hand_samples = clf.hand_samples();
@@ -77,4 +77,4 @@ SvmTrainingSummary run_svm_training(const SvmTrainingJob& job) {
   return summary;
 }
 
-}  // namespace hf::fingertip
+}  // namespace hf::train

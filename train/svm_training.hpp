@@ -11,14 +11,14 @@
 #include <string>
 #include <vector>
 
-namespace hf::fingertip {
+namespace hf::train {
 
 struct SvmTrainingJob {
-  EstimatorSettings settings;             // the estimator whose blobs are classified
+  fingertip::EstimatorSettings settings;  // the estimator whose blobs are classified
   std::filesystem::path cvar_root;        // CVAR root; empty = synthetic blobs only
   std::vector<std::string> folders;       // CVAR folders to take annotated blobs from (e.g. P1, P3)
   std::size_t synthetic_hands = 300, synthetic_distractors = 300;
-  SvrParameters svr;
+  fingertip::SvrParameters svr;
   std::uint64_t seed = 1;
   std::filesystem::path out;              // model file
   std::string tool = "hf-train svm";      // recorded in the provenance
@@ -40,4 +40,4 @@ struct SvmTrainingSummary {
 
 SvmTrainingSummary run_svm_training(const SvmTrainingJob& job);
 
-}  // namespace hf::fingertip
+}  // namespace hf::train

@@ -6,7 +6,7 @@
 #include <fstream>
 #include <system_error>
 
-namespace hf {
+namespace hf::core {
 
 void write_file_atomically(const std::filesystem::path& path, std::string_view content) {
   std::filesystem::path tmp = path;
@@ -27,4 +27,4 @@ void write_file_atomically(const std::filesystem::path& path, std::string_view c
   if (ec) throw Error(fmt::format("{}: cannot rename from {} ({})", path.string(), tmp.string(), ec.message()));
 }
 
-}  // namespace hf
+}  // namespace hf::core

@@ -4,8 +4,8 @@
 #include <filesystem>
 #include <string_view>
 
-namespace hf {
+namespace hf::core {
 
 void write_file_atomically(const std::filesystem::path& path, std::string_view content);
 
-}  // namespace hf
+}  // namespace hf::core

@@ -4,11 +4,11 @@
 #include <stdexcept>
 #include <string>
 
-namespace hf {
+namespace hf::core {
 
 class Error : public std::runtime_error {
  public:
   explicit Error(const std::string& what) : std::runtime_error(what) {}
 };
 
-}  // namespace hf
+}  // namespace hf::core

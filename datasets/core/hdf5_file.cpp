@@ -5,7 +5,7 @@
 #include <fmt/format.h>
 #include <system_error>
 
-namespace hf::h5 {
+namespace hf::core::h5 {
 
 namespace {
 struct QuietHdf5 {
@@ -194,4 +194,4 @@ HF_H5_INSTANTIATE(float)
 HF_H5_INSTANTIATE(double)
 #undef HF_H5_INSTANTIATE
 
-}  // namespace hf::h5
+}  // namespace hf::core::h5

@@ -1,7 +1,7 @@
 #pragma once
 // Small helpers over the HDF5 C++ API shared by dataset packs and model files: atomic creation
 // (write to a temporary name, rename on commit), string and scalar attributes, and chunked,
-// compressed datasets. Errors become hf::Error naming the file and the object.
+// compressed datasets. Errors become hf::core::Error naming the file and the object.
 #include "datasets/core/provenance.hpp"
 
 #include <H5Cpp.h>
@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-namespace hf::h5 {
+namespace hf::core::h5 {
 
 // Creates `<path>.tmp`; commit() closes it and renames it over `path`. Destroyed without
 // commit(), the temporary file is removed, so no half-written output is ever left behind.
@@ -30,7 +30,7 @@ class AtomicFile {
   bool committed_ = false;
 };
 
-// Opens an existing file read-only; a missing or non-HDF5 file gives a one-line hf::Error.
+// Opens an existing file read-only; a missing or non-HDF5 file gives a one-line hf::core::Error.
 H5::H5File open_read(const std::filesystem::path& path);
 
 void write_attribute(H5::H5Object& obj, const std::string& name, const std::string& value);
@@ -54,4 +54,4 @@ template <typename T>
 std::vector<T> read_dataset(const H5::Group& group, const std::string& name, std::vector<hsize_t>* dims,
                             const std::string& where);
 
-}  // namespace hf::h5
+}  // namespace hf::core::h5

@@ -4,7 +4,7 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
-namespace hf {
+namespace hf::core {
 
 Progress::Progress(std::string label, std::size_t total)
     : label_(std::move(label)), total_(total), enabled_(isatty(STDERR_FILENO) != 0),
@@ -40,4 +40,4 @@ void Progress::draw(bool final_line) {
   std::fflush(stderr);
 }
 
-}  // namespace hf
+}  // namespace hf::core

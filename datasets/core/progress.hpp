@@ -8,7 +8,7 @@
 #include <mutex>
 #include <string>
 
-namespace hf {
+namespace hf::core {
 
 class Progress {
  public:
@@ -32,4 +32,4 @@ class Progress {
   std::chrono::steady_clock::time_point start_, last_draw_;
 };
 
-}  // namespace hf
+}  // namespace hf::core

@@ -1,6 +1,6 @@
 #include "datasets/core/provenance.hpp"
 
-namespace hf {
+namespace hf::core {
 
 nlohmann::json Provenance::to_json() const {
   return {{"tool", tool}, {"version", version}, {"git_revision", git_revision}, {"seed", seed}, {"config", config}};
@@ -16,4 +16,4 @@ Provenance Provenance::from_json(const nlohmann::json& j) {
   return p;
 }
 
-}  // namespace hf
+}  // namespace hf::core

@@ -6,7 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-namespace hf {
+namespace hf::core {
 
 const char* tool_version();   // handforge's version (CMake project version)
 const char* git_revision();   // short git hash of the source tree at build time, "-dirty" if modified
@@ -14,7 +14,7 @@ const char* git_revision();   // short git hash of the source tree at build time
 struct Provenance {
   std::string tool;             // the executable or library entry point, e.g. "hf-label synth"
   std::string version = tool_version();
-  std::string git_revision = hf::git_revision();
+  std::string git_revision = hf::core::git_revision();
   std::uint64_t seed = 0;
   nlohmann::json config = nlohmann::json::object();  // effective configuration, after flags
 
@@ -22,4 +22,4 @@ struct Provenance {
   static Provenance from_json(const nlohmann::json& j);
 };
 
-}  // namespace hf
+}  // namespace hf::core

@@ -13,7 +13,7 @@
 #include <cstdint>
 #include <numbers>
 
-namespace hf {
+namespace hf::core {
 
 // SplitMix64's finaliser: a bijective 64-bit mix.
 constexpr std::uint64_t splitmix64_mix(std::uint64_t z) {
@@ -130,4 +130,4 @@ class FrameRandomStream : public BasicRandomStream<Xoshiro256StarStarEngine> {
       : BasicRandomStream(Xoshiro256StarStarEngine(seed ^ (0xD1B54A32D192ED03ull * (stream + 1)))) {}
 };
 
-}  // namespace hf
+}  // namespace hf::core

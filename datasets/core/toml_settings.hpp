@@ -13,7 +13,7 @@
 #include <toml++/toml.h>
 #include <vector>
 
-namespace hf {
+namespace hf::core {
 
 // `at` is "file:line: setting 'name'", for the setter's own errors.
 using TomlSetter = std::function<void(const toml::node& value, const std::string& at)>;
@@ -97,4 +97,4 @@ inline TomlSetter strings(std::vector<std::string>& out) {
 
 }  // namespace toml_into
 
-}  // namespace hf
+}  // namespace hf::core

@@ -14,8 +14,8 @@ namespace hf::eval {
 namespace {
 // NYU-like ground truth (two sequences, as the test set's two subjects) and predictions with
 // per-method Gaussian noise, a few missing joints, and one method per seed stream.
-PoseSet synthetic_ground_truth(std::size_t frames, FrameRandomStream& rng) {
-  PoseSet gt;
+datasets::PoseSet synthetic_ground_truth(std::size_t frames, core::FrameRandomStream& rng) {
+  datasets::PoseSet gt;
   gt.joint_set = "nyu14";
   gt.resize(frames, 14);
   for (std::size_t f = 0; f < frames; ++f) {
@@ -33,8 +33,8 @@ PoseSet synthetic_ground_truth(std::size_t frames, FrameRandomStream& rng) {
   return gt;
 }
 
-PoseSet noisy_prediction(const PoseSet& gt, double sigma_mm, FrameRandomStream& rng) {
-  PoseSet p = gt;
+datasets::PoseSet noisy_prediction(const datasets::PoseSet& gt, double sigma_mm, core::FrameRandomStream& rng) {
+  datasets::PoseSet p = gt;
   for (double& v : p.xyz_mm) v += rng.normal(0.0, sigma_mm);
   for (auto& v : p.valid) v = rng.bernoulli(0.001) ? 0 : 1;  // a missing joint now and then
   return p;
@@ -43,10 +43,10 @@ PoseSet noisy_prediction(const PoseSet& gt, double sigma_mm, FrameRandomStream& 
 
 EvalBenchmarkResult run_eval_benchmark(const EvalBenchmarkOptions& options) {
   if (options.frames == 0 || options.methods <= 0 || options.repeats <= 0)
-    throw Error("bench: frames, methods and repeats must be positive");
-  FrameRandomStream rng(options.seed, 0);
-  const PoseSet gt = synthetic_ground_truth(options.frames, rng);
-  std::vector<PoseSet> preds;
+    throw core::Error("bench: frames, methods and repeats must be positive");
+  core::FrameRandomStream rng(options.seed, 0);
+  const datasets::PoseSet gt = synthetic_ground_truth(options.frames, rng);
+  std::vector<datasets::PoseSet> preds;
   for (int m = 0; m < options.methods; ++m) preds.push_back(noisy_prediction(gt, 5.0 + 3.0 * m, rng));
   const FrameRange all{0, options.frames};
   EvalBenchmarkResult r;

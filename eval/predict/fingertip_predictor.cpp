@@ -14,7 +14,7 @@
 #include <CLI/CLI.hpp>
 #include <optional>
 
-namespace hf::eval {
+namespace hf::predict {
 
 namespace {
 
@@ -33,21 +33,21 @@ class FingertipPredictor final : public Predictor {
     return {{"estimator", estimator_.settings().to_json()}, {"classifier_model", classifier_model_.string()}, {"tracked", tracked_}};
   }
   std::uint64_t seed() const override { return 0; }
-  const JointLayout& joint_layout(const JointLayout& data_layout) const override { return data_layout; }
+  const datasets::JointLayout& joint_layout(const datasets::JointLayout& data_layout) const override { return data_layout; }
   bool fingertips_unordered() const override { return true; }
   int part_class_count() const override { return 0; }
   bool stateful() const override { return tracked_; }
 
   void begin_sequence(const std::string&) override { tracker_.reset(); }
 
-  FramePrediction predict(const Frame& frame, std::size_t) override {
+  FramePrediction predict(const datasets::Frame& frame, std::size_t) override {
     const fingertip::HandModel m =
         tracked_ ? estimator_.estimate_tracked(frame.depth, frame.camera, tracker_) : estimator_.estimate(frame.depth, frame.camera);
-    const BenchmarkJoints& joints = benchmark_joints(frame.layout->name());
+    const datasets::BenchmarkJoints& joints = datasets::benchmark_joints(frame.layout->name());
     const int wrist = joints.layout.find("wrist");
     const std::vector<Eigen::Vector3d> tips = m.detected_fingertips_mm();
     FramePrediction p;
-    p.joints = JointPositions(joints.layout.size());
+    p.joints = datasets::JointPositions(joints.layout.size());
     for (std::size_t k = 0; k < tips.size() && k < joints.fingertips.size(); ++k) p.joints.set(joints.fingertips[k], tips[k]);
     if (m.found && wrist >= 0 && m.wrist[0].valid && m.wrist[1].valid)
       p.joints.set(wrist, 0.5 * (m.wrist[0].xyz_mm + m.wrist[1].xyz_mm));
@@ -59,12 +59,12 @@ class FingertipPredictor final : public Predictor {
     return p;
   }
 
-  void finish(const std::vector<nlohmann::json>& records, const Provenance& provenance) override {
+  void finish(const std::vector<nlohmann::json>& records, const core::Provenance& provenance) override {
     if (keypoints_out_.empty()) return;
     const nlohmann::json j{{"provenance", provenance.to_json()},
                            {"keypoint_names", fingertip::HandModel::keypoint_names()},
                            {"frames", records}};
-    write_file_atomically(keypoints_out_, j.dump(1) + "\n");
+    core::write_file_atomically(keypoints_out_, j.dump(1) + "\n");
   }
 
  private:
@@ -103,4 +103,4 @@ class FingertipFactory final : public PredictorFactory {
 
 }  // namespace
 
-}  // namespace hf::eval
+}  // namespace hf::predict

@@ -13,7 +13,7 @@
 #include <CLI/CLI.hpp>
 #include <optional>
 
-namespace hf::eval {
+namespace hf::predict {
 
 namespace {
 
@@ -37,12 +37,12 @@ class HandPartForestPredictor final : public Predictor {
             {"model_provenance", model_.provenance.to_json()}};
   }
   std::uint64_t seed() const override { return labelling_.seed; }
-  const JointLayout& joint_layout(const JointLayout&) const override { return canonical_layout(); }
+  const datasets::JointLayout& joint_layout(const datasets::JointLayout&) const override { return datasets::canonical_layout(); }
   bool fingertips_unordered() const override { return false; }
   int part_class_count() const override { return model_.class_count(); }
   bool stateful() const override { return false; }
 
-  FramePrediction predict(const Frame& frame, std::size_t frame_index) override {
+  FramePrediction predict(const datasets::Frame& frame, std::size_t frame_index) override {
     forest::FrameLabelling l = forest::label_frame(model_, frame, labelling_, frame_index);
     FramePrediction p;
     p.joints = model_.joints.apply(forest::part_modes(l, frame, mean_shift_));
@@ -80,7 +80,7 @@ class HandPartForestFactory final : public PredictorFactory {
   }
 
   std::unique_ptr<Predictor> create(const std::filesystem::path& model) const override {
-    if (model.empty()) throw Error("the hand-part forest needs its model file (--model, from hf-train rdf)");
+    if (model.empty()) throw core::Error("the hand-part forest needs its model file (--model, from hf-train rdf)");
     forest::HandPartForest forest = forest::load_hand_part_forest(model);
     forest::LabellingSettings labelling = labelling_;
     labelling.segmentation.radius_mm = segment_radius_mm_.value_or(forest.settings.segment_radius_mm);
@@ -102,4 +102,4 @@ class HandPartForestFactory final : public PredictorFactory {
 
 }  // namespace
 
-}  // namespace hf::eval
+}  // namespace hf::predict

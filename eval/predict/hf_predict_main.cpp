@@ -22,14 +22,14 @@ namespace {
 
 // One family's factory and the option group its flags went into.
 struct FamilyFlags {
-  const hf::eval::PredictorFamily* family;
-  std::unique_ptr<hf::eval::PredictorFactory> factory;
+  const hf::predict::PredictorFamily* family;
+  std::unique_ptr<hf::predict::PredictorFactory> factory;
   CLI::App* group;
 };
 
 // The chosen family's factory. Flags of another family would be silently ignored: refuses them.
-const hf::eval::PredictorFactory& factory_of(const std::vector<FamilyFlags>& all, const hf::eval::PredictorFamily& chosen) {
-  const hf::eval::PredictorFactory* factory = nullptr;
+const hf::predict::PredictorFactory& factory_of(const std::vector<FamilyFlags>& all, const hf::predict::PredictorFamily& chosen) {
+  const hf::predict::PredictorFactory* factory = nullptr;
   for (const FamilyFlags& f : all) {
     if (f.family == &chosen) {
       factory = f.factory.get();
@@ -37,7 +37,7 @@ const hf::eval::PredictorFactory& factory_of(const std::vector<FamilyFlags>& all
     }
     for (const CLI::Option* o : f.group->get_options())
       if (o->count() > 0)
-        throw hf::Error(fmt::format("{} is a flag of the {}; this run is the {}", o->get_name(), f.family->title, chosen.title));
+        throw hf::core::Error(fmt::format("{} is a flag of the {}; this run is the {}", o->get_name(), f.family->title, chosen.title));
   }
   return *factory;
 }
@@ -55,14 +55,14 @@ int main(int argc, char** argv) {
   std::string dataset = "cvar";
   std::filesystem::path root;
   std::vector<std::string> folders;
-  hf::eval::PredictionOutputs outputs;
+  hf::predict::PredictionOutputs outputs;
   app.require_subcommand(0, 1);
   app.add_option("--model", model, "model file from hf-train; its kind picks the predictor")->check(CLI::ExistingFile);
   app.add_option("--method", method, "run a family without a model file: fingertips (the AR-glasses estimator)")
-      ->check(CLI::IsMember(hf::eval::untrained_methods()));
+      ->check(CLI::IsMember(hf::predict::untrained_methods()));
   app.add_option("--data", packs, "dataset pack(s) to predict, read in order (repeatable)")->check(CLI::ExistingFile);
   CLI::Option* dataset_option = app.add_option("--dataset", dataset, "with --root: the dataset's loader (default cvar)")
-                                    ->check(CLI::IsMember(hf::dataset_names()));
+                                    ->check(CLI::IsMember(hf::datasets::dataset_names()));
   app.add_option("--root", root, "dataset root read by its loader (or the pack file with --dataset pack)")->check(CLI::ExistingPath);
   app.add_option("--folders", folders, "with --root: sequences/folders to read (e.g. P1 P3; default all)");
   app.add_option("--out", outputs.predictions, "HDF5 predictions for hf-eval (joints in the data's joint layout)");
@@ -72,7 +72,7 @@ int main(int argc, char** argv) {
   app.add_option("--json", json_path, "also write the figures as JSON to this file");
 
   std::vector<FamilyFlags> families;
-  for (const hf::eval::PredictorFamily& family : hf::eval::predictor_families()) {
+  for (const hf::predict::PredictorFamily& family : hf::predict::predictor_families()) {
     families.push_back({&family, family.make_factory(), app.add_option_group(family.title)});
     families.back().factory->add_flags(*families.back().group);
   }
@@ -98,28 +98,28 @@ int main(int argc, char** argv) {
           std::move(clf));
       const nlohmann::json config{{"settings", est.settings().to_json()}, {"settings_file", bench_settings},
                                   {"svm_model", bench_model}, {"frames", bench_frames}, {"repeats", bench_repeats}};
-      const nlohmann::json j = hf::fingertip::run_speed_benchmark_report(est, bench_frames, bench_repeats, bench_seed, config);
-      if (!bench_json.empty()) hf::write_file_atomically(bench_json, j.dump(2) + "\n");
+      const nlohmann::json j = hf::predict::run_speed_benchmark_report(est, bench_frames, bench_repeats, bench_seed, config);
+      if (!bench_json.empty()) hf::core::write_file_atomically(bench_json, j.dump(2) + "\n");
       return 0;
     }
-    if (outputs.predictions.empty()) throw hf::Error("--out is required");
+    if (outputs.predictions.empty()) throw hf::core::Error("--out is required");
     if (model.empty() == method.empty())
-      throw hf::Error(fmt::format("give either --model FILE (a trained model) or --method NAME (runs untrained; known: {})",
-                                  fmt::join(hf::eval::untrained_methods(), ", ")));
-    if (packs.empty() == root.empty()) throw hf::Error("give the frames as --data PACK... or as --root DIR [--dataset NAME]");
+      throw hf::core::Error(fmt::format("give either --model FILE (a trained model) or --method NAME (runs untrained; known: {})",
+                                  fmt::join(hf::predict::untrained_methods(), ", ")));
+    if (packs.empty() == root.empty()) throw hf::core::Error("give the frames as --data PACK... or as --root DIR [--dataset NAME]");
     if (!packs.empty() && (dataset_option->count() > 0 || !folders.empty()))
-      throw hf::Error("--dataset and --folders go with --root, not with --data");
-    const hf::eval::PredictorFamily& family =
-        model.empty() ? hf::eval::predictor_family_for_method(method) : hf::eval::predictor_family_for_model(model);
-    const std::unique_ptr<hf::eval::Predictor> predictor = factory_of(families, family).create(model);
-    hf::DatasetOptions options;
+      throw hf::core::Error("--dataset and --folders go with --root, not with --data");
+    const hf::predict::PredictorFamily& family =
+        model.empty() ? hf::predict::predictor_family_for_method(method) : hf::predict::predictor_family_for_model(model);
+    const std::unique_ptr<hf::predict::Predictor> predictor = factory_of(families, family).create(model);
+    hf::datasets::DatasetOptions options;
     options.sequences = folders;
-    const hf::eval::PredictionInput input =
-        packs.empty() ? hf::eval::open_dataset_input(dataset, root, options) : hf::eval::open_pack_input(packs);
-    const hf::eval::PredictionSummary s = hf::eval::run_prediction(*predictor, input, outputs);
+    const hf::predict::PredictionInput input =
+        packs.empty() ? hf::predict::open_dataset_input(dataset, root, options) : hf::predict::open_pack_input(packs);
+    const hf::predict::PredictionSummary s = hf::predict::run_prediction(*predictor, input, outputs);
     fmt::print("{}", s.table());
     fmt::print("wrote {}\n", outputs.predictions.string());
-    if (!json_path.empty()) hf::write_file_atomically(json_path, s.to_json().dump(2) + "\n");
+    if (!json_path.empty()) hf::core::write_file_atomically(json_path, s.to_json().dump(2) + "\n");
     return 0;
   } catch (const std::exception& e) {
     fmt::print(stderr, "hf-predict: error: {}\n", e.what());

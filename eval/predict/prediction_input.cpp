@@ -2,17 +2,17 @@
 
 #include "datasets/pack_list.hpp"
 
-namespace hf::eval {
+namespace hf::predict {
 
 PredictionInput open_pack_input(const std::vector<std::filesystem::path>& packs) {
-  auto list = std::make_unique<PackList>(packs);
+  auto list = std::make_unique<datasets::PackList>(packs);
   nlohmann::json identity = list->identity();
   return {std::move(list), "data", std::move(identity)};
 }
 
-PredictionInput open_dataset_input(std::string_view name, const std::filesystem::path& root, const DatasetOptions& options) {
-  OpenedDataset opened = open_dataset(name, root, options);
+PredictionInput open_dataset_input(std::string_view name, const std::filesystem::path& root, const datasets::DatasetOptions& options) {
+  datasets::OpenedDataset opened = datasets::open_dataset(name, root, options);
   return {std::move(opened.source), "dataset", std::move(opened.config)};
 }
 
-}  // namespace hf::eval
+}  // namespace hf::predict

@@ -12,17 +12,17 @@
 #include <string_view>
 #include <vector>
 
-namespace hf::eval {
+namespace hf::predict {
 
 struct PredictionInput {
-  std::unique_ptr<FrameSource> source;
+  std::unique_ptr<datasets::FrameSource> source;
   std::string identity_key;  // its key in the provenance config: "data" (packs) or "dataset" (a loader)
   nlohmann::json identity;   // PackList::identity() or the loader's effective configuration
 };
 
-// Throws hf::Error for no packs, a pack that cannot be read, or packs of different camera or layout.
+// Throws hf::core::Error for no packs, a pack that cannot be read, or packs of different camera or layout.
 PredictionInput open_pack_input(const std::vector<std::filesystem::path>& packs);
-// Throws hf::Error for an unknown dataset name or a dataset that cannot be opened.
-PredictionInput open_dataset_input(std::string_view name, const std::filesystem::path& root, const DatasetOptions& options);
+// Throws hf::core::Error for an unknown dataset name or a dataset that cannot be opened.
+PredictionInput open_dataset_input(std::string_view name, const std::filesystem::path& root, const datasets::DatasetOptions& options);
 
-}  // namespace hf::eval
+}  // namespace hf::predict

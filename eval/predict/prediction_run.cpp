@@ -14,37 +14,37 @@
 #include <mutex>
 #include <optional>
 
-namespace hf::eval {
+namespace hf::predict {
 
 namespace {
 
 // What the driver keeps of one frame's prediction.
 struct FrameResult {
   std::string id, sequence;
-  JointPositions joints;  // in the data's layout
+  datasets::JointPositions joints;  // in the data's layout
   std::map<std::string, std::uint64_t> figures;
   std::uint64_t classified_pixels = 0;
   bool has_truth = false, filtered = false;
-  std::optional<ConfusionMatrix> confusion, before_filter;
-  std::optional<PartLabelImage> labels;  // only when writing the label pack
+  std::optional<eval::ConfusionMatrix> confusion, before_filter;
+  std::optional<datasets::PartLabelImage> labels;  // only when writing the label pack
   nlohmann::json record;
 };
 
-void check_part_labels(const FramePartLabels& p, const Frame& f, const std::string& method) {
+void check_part_labels(const FramePartLabels& p, const datasets::Frame& f, const std::string& method) {
   const std::size_t size = f.depth.size();
   if (p.image.width_px != f.depth.width() || p.image.labels.size() != size)
-    throw Error(fmt::format("{}: frame {}: part labels of {} pixels for a {}x{} image", method, f.id,
+    throw core::Error(fmt::format("{}: frame {}: part labels of {} pixels for a {}x{} image", method, f.id,
                             p.image.labels.size(), f.depth.width(), f.depth.height()));
   for (const std::uint32_t px : p.pixel)
-    if (px >= size) throw Error(fmt::format("{}: frame {}: classified pixel {} outside the image", method, f.id, px));
+    if (px >= size) throw core::Error(fmt::format("{}: frame {}: classified pixel {} outside the image", method, f.id, px));
   if (p.before_filter && p.before_filter->size() != p.pixel.size())
-    throw Error(fmt::format("{}: frame {}: {} labels before the filter for {} classified pixels", method, f.id,
+    throw core::Error(fmt::format("{}: frame {}: {} labels before the filter for {} classified pixels", method, f.id,
                             p.before_filter->size(), p.pixel.size()));
 }
 
 // Tallies the frame's labels against the data's (Eq. (5)'s argmax per classified pixel, and the
 // labels before the family's filter when it ran one).
-void score(const FramePartLabels& p, const PartLabelImage& truth, int classes, FrameResult& r) {
+void score(const FramePartLabels& p, const datasets::PartLabelImage& truth, int classes, FrameResult& r) {
   r.has_truth = true;
   r.confusion.emplace(classes);
   for (const std::uint32_t px : p.pixel) r.confusion->add(truth.labels[px], p.image.labels[px]);
@@ -59,26 +59,26 @@ PredictionSummary run_prediction(Predictor& predictor, const PredictionInput& in
   // Order: check the request, predict every frame (in order on one thread for a stateful predictor,
   // in parallel otherwise, each frame into its own slot), total the figures and scores in frame
   // order, then write the predictions, the text, the label pack, and let the predictor finish.
-  if (outputs.predictions.empty()) throw Error("hf-predict needs --out");
+  if (outputs.predictions.empty()) throw core::Error("hf-predict needs --out");
   const int classes = predictor.part_class_count();
   if (!outputs.labels.empty() && classes == 0)
-    throw Error(fmt::format("--labels: {} gives no per-pixel part labels", predictor.method()));
+    throw core::Error(fmt::format("--labels: {} gives no per-pixel part labels", predictor.method()));
   const auto t0 = std::chrono::steady_clock::now();
-  const FrameSource& data = *input.source;
-  const JointLayout& layout = data.layout();
-  const JointLayout& predicted = predictor.joint_layout(layout);
-  const std::optional<JointMapping> to_layout =
-      predicted.name() == layout.name() ? std::nullopt : std::optional(map_between(predicted.name(), layout.name()));
+  const datasets::FrameSource& data = *input.source;
+  const datasets::JointLayout& layout = data.layout();
+  const datasets::JointLayout& predicted = predictor.joint_layout(layout);
+  const std::optional<datasets::JointMapping> to_layout =
+      predicted.name() == layout.name() ? std::nullopt : std::optional(datasets::map_between(predicted.name(), layout.name()));
   const int J = layout.size();
   const std::size_t n = data.size();
   const std::string method = predictor.method();
   const bool keep_labels = !outputs.labels.empty();
 
   std::vector<FrameResult> results(n);
-  const auto predict_frame = [&](const Frame& f, std::size_t i) {
+  const auto predict_frame = [&](const datasets::Frame& f, std::size_t i) {
     FramePrediction p = predictor.predict(f, i);
     if (p.joints.size() != predicted.size())
-      throw Error(fmt::format("{}: frame {}: {} joints where layout '{}' has {}", method, f.id, p.joints.size(),
+      throw core::Error(fmt::format("{}: frame {}: {} joints where layout '{}' has {}", method, f.id, p.joints.size(),
                               predicted.name(), predicted.size()));
     FrameResult& r = results[i];
     r.id = f.id, r.sequence = f.sequence;
@@ -92,14 +92,14 @@ PredictionSummary run_prediction(Predictor& predictor, const PredictionInput& in
       if (f.parts) score(*p.parts, *f.parts, classes, r);
       if (keep_labels) r.labels = std::move(p.parts->image);
     } else if (classes > 0) {
-      throw Error(fmt::format("{}: frame {}: no part labels", method, f.id));
+      throw core::Error(fmt::format("{}: frame {}: no part labels", method, f.id));
     }
   };
   {
-    Progress progress(fmt::format("predicting ({})", method), n);
+    core::Progress progress(fmt::format("predicting ({})", method), n);
     if (predictor.stateful()) {
       for (std::size_t i = 0; i < n; ++i) {
-        const Frame f = data.load(i);
+        const datasets::Frame f = data.load(i);
         if (i == 0 || f.sequence != results[i - 1].sequence) predictor.begin_sequence(f.sequence);
         predict_frame(f, i);
         progress.tick();
@@ -129,8 +129,8 @@ PredictionSummary run_prediction(Predictor& predictor, const PredictionInput& in
   s.joint_layout = layout.name();
   s.frames = n;
   s.part_classes = classes;
-  s.confusion = ConfusionMatrix(classes);
-  s.before_filter = ConfusionMatrix(classes);
+  s.confusion = eval::ConfusionMatrix(classes);
+  s.before_filter = eval::ConfusionMatrix(classes);
   for (const FrameResult& r : results) {
     for (const auto& [name, value] : r.figures) s.figures[name] += value;
     s.classified_pixels += r.classified_pixels;
@@ -143,9 +143,9 @@ PredictionSummary run_prediction(Predictor& predictor, const PredictionInput& in
   nlohmann::json config = predictor.config();
   config[input.identity_key] = input.identity;
   s.config = config;
-  const Provenance prov{"hf-predict", tool_version(), git_revision(), predictor.seed(), std::move(config)};
+  const core::Provenance prov{"hf-predict", core::tool_version(), core::git_revision(), predictor.seed(), std::move(config)};
 
-  PredictionFile pred;
+  eval::PredictionFile pred;
   pred.method = method;
   pred.camera = data.camera();
   pred.provenance = prov;
@@ -153,7 +153,7 @@ PredictionSummary run_prediction(Predictor& predictor, const PredictionInput& in
   pred.poses.fingertips_unordered = predictor.fingertips_unordered();
   pred.poses.resize(n, J);
   for (std::size_t i = 0; i < n; ++i) {
-    const JointPositions& q = results[i].joints;
+    const datasets::JointPositions& q = results[i].joints;
     pred.poses.frame_ids[i] = results[i].id;
     pred.poses.sequences[i] = results[i].sequence;
     for (int j = 0; j < J; ++j) {
@@ -162,10 +162,10 @@ PredictionSummary run_prediction(Predictor& predictor, const PredictionInput& in
       for (int a = 0; a < 3; ++a) pred.poses.xyz_mm[(i * J + j) * 3 + a] = ok ? q.xyz_mm(a, j) : 0.0;
     }
   }
-  write_predictions(outputs.predictions, pred);
+  eval::write_predictions(outputs.predictions, pred);
 
   if (!outputs.text.empty()) {
-    UvdTable t;
+    datasets::UvdTable t;
     t.joint_count = J;
     t.frame_names = pred.poses.frame_ids;
     t.uvd.assign(n * 3 * J, std::numeric_limits<double>::quiet_NaN());
@@ -175,12 +175,12 @@ PredictionSummary run_prediction(Predictor& predictor, const PredictionInput& in
           const Eigen::Vector3d uvd = pred.camera.xyz_to_uvd(Eigen::Vector3d(pred.poses.joint(i, j)));
           for (int a = 0; a < 3; ++a) t.uvd[(i * J + j) * 3 + a] = uvd(a);
         }
-    write_uvd_file(outputs.text, t);
+    datasets::write_uvd_file(outputs.text, t);
   }
   if (keep_labels) {
-    DatasetPackWriter w(outputs.labels, PackHeader{data.camera(), layout.name(), {}, true, prov});
+    datasets::DatasetPackWriter w(outputs.labels, datasets::PackHeader{data.camera(), layout.name(), {}, true, prov});
     for (std::size_t i = 0; i < n; ++i) {
-      Frame f = data.load(i);
+      datasets::Frame f = data.load(i);
       f.parts = std::move(results[i].labels);
       f.joints = std::move(results[i].joints);
       w.append(f);
@@ -194,4 +194,4 @@ PredictionSummary run_prediction(Predictor& predictor, const PredictionInput& in
   return s;
 }
 
-}  // namespace hf::eval
+}  // namespace hf::predict

@@ -12,7 +12,7 @@
 
 #include <filesystem>
 
-namespace hf::eval {
+namespace hf::predict {
 
 struct PredictionOutputs {
   std::filesystem::path predictions;  // HDF5 predictions (required)
@@ -21,9 +21,9 @@ struct PredictionOutputs {
 };
 
 // Same predictor settings and input: the same bytes in every output on any thread count. Throws
-// hf::Error for a missing output path, a label pack asked of a family that labels no pixels, or a
+// hf::core::Error for a missing output path, a label pack asked of a family that labels no pixels, or a
 // prediction that breaks the Predictor contract (joints of another layout size, labels of another
 // image size).
 PredictionSummary run_prediction(Predictor& predictor, const PredictionInput& input, const PredictionOutputs& outputs);
 
-}  // namespace hf::eval
+}  // namespace hf::predict

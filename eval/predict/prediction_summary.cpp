@@ -5,7 +5,7 @@
 #include <fmt/format.h>
 #include <string_view>
 
-namespace hf::eval {
+namespace hf::predict {
 
 namespace {
 double per_second(std::size_t frames, double seconds) { return seconds > 0 ? frames / seconds : 0.0; }
@@ -48,7 +48,7 @@ std::string PredictionSummary::table() const {
   };
   for (int c = 0; c < confusion.class_count(); ++c) {
     if (!confusion.truth_total(c)) continue;
-    row(part_name(static_cast<std::uint8_t>(c)), std::to_string(confusion.truth_total(c)), confusion.class_accuracy(c),
+    row(datasets::part_name(static_cast<std::uint8_t>(c)), std::to_string(confusion.truth_total(c)), confusion.class_accuracy(c),
         before_filter.class_accuracy(c));
   }
   row("mean (class)", "", confusion.mean_class_accuracy(), before_filter.mean_class_accuracy());
@@ -59,7 +59,7 @@ std::string PredictionSummary::table() const {
   for (int c = 0; c < confusion.class_count(); ++c) {
     const auto t = confusion.truth_total(c);
     if (!t) continue;
-    o += fmt::format("  {:<10}", part_name(static_cast<std::uint8_t>(c)));
+    o += fmt::format("  {:<10}", datasets::part_name(static_cast<std::uint8_t>(c)));
     for (int p = 0; p < confusion.class_count(); ++p)
       o += fmt::format("{:>5.0f}", 100.0 * static_cast<double>(confusion.count(c, p)) / static_cast<double>(t));
     o += "\n";
@@ -67,4 +67,4 @@ std::string PredictionSummary::table() const {
   return o;
 }
 
-}  // namespace hf::eval
+}  // namespace hf::predict

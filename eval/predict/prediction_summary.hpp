@@ -9,7 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-namespace hf::eval {
+namespace hf::predict {
 
 struct PredictionSummary {
   std::string method, joint_layout;
@@ -21,7 +21,7 @@ struct PredictionSummary {
   std::uint64_t classified_pixels = 0;
   bool scored = false;                            // some frame carried part labels
   bool filtered = false;                          // the family reported labels before a filter
-  ConfusionMatrix confusion{0}, before_filter{0};  // both of part_classes classes
+  eval::ConfusionMatrix confusion{0}, before_filter{0};  // both of part_classes classes
 
   // {method, frames, seconds, frames_per_second, joint_layout, config, <each figure>, and with part
   //  labels classified_pixels, scored_against_pack_labels, per_pixel, per_pixel_before_filter}
@@ -29,4 +29,4 @@ struct PredictionSummary {
   std::string table() const;
 };
 
-}  // namespace hf::eval
+}  // namespace hf::predict

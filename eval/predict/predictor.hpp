@@ -18,20 +18,20 @@
 #include <string>
 #include <vector>
 
-namespace hf::eval {
+namespace hf::predict {
 
 // Per-pixel part labels of one frame, in [0, Predictor::part_class_count()).
 struct FramePartLabels {
   // Full size: the label at each classified pixel, background off the hand, unlabelled at hand
   // pixels the family left out (datasets/hand_parts.hpp); the image a label pack stores.
-  PartLabelImage image;
+  datasets::PartLabelImage image;
   std::vector<std::uint32_t> pixel;          // the classified pixels (y * width + x), the ones scored
   // Per classified pixel, its label before the family's filter of the labels; unset when no filter ran.
   std::optional<std::vector<std::uint8_t>> before_filter;
 };
 
 struct FramePrediction {
-  JointPositions joints;                 // in Predictor::joint_layout(), xyz mm in the frame's camera frame
+  datasets::JointPositions joints;       // in Predictor::joint_layout(), xyz mm in the frame's camera frame
   std::optional<FramePartLabels> parts;  // set by families with part_class_count() > 0
   std::map<std::string, std::uint64_t> figures;  // counts the driver sums over frames (name: JSON key)
   nlohmann::json record;                 // what finish() receives for this frame; null when it needs none
@@ -49,7 +49,7 @@ class Predictor {
   virtual std::uint64_t seed() const = 0;
   // The layout of FramePrediction::joints over a dataset of `data_layout`; the driver maps them
   // into the data's layout through the canonical skeleton when the two differ.
-  virtual const JointLayout& joint_layout(const JointLayout& data_layout) const = 0;
+  virtual const datasets::JointLayout& joint_layout(const datasets::JointLayout& data_layout) const = 0;
   // The fingertip slots hold detections without finger identity (datasets/pose_set.hpp).
   virtual bool fingertips_unordered() const = 0;
   // The number of part classes of FramePrediction::parts; 0 when the family labels no pixels.
@@ -59,10 +59,10 @@ class Predictor {
   // Stateful predictors only: the frames that follow belong to a new sequence.
   virtual void begin_sequence(const std::string& /*sequence*/) {}
   // `frame_index`: the frame's index in the dataset, the key of any per-frame random stream.
-  virtual FramePrediction predict(const Frame& frame, std::size_t frame_index) = 0;
+  virtual FramePrediction predict(const datasets::Frame& frame, std::size_t frame_index) = 0;
   // After the last frame: every frame's `record` in dataset order and the provenance of the run's
   // outputs, for what a family writes beside the predictions (the AR estimator's --keypoints).
-  virtual void finish(const std::vector<nlohmann::json>& /*records*/, const Provenance& /*provenance*/) {}
+  virtual void finish(const std::vector<nlohmann::json>& /*records*/, const core::Provenance& /*provenance*/) {}
 };
 
-}  // namespace hf::eval
+}  // namespace hf::predict

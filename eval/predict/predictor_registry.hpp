@@ -21,7 +21,7 @@ namespace CLI {
 class App;
 }
 
-namespace hf::eval {
+namespace hf::predict {
 
 // A family's flags and how it makes its Predictor: hf-predict makes one factory per family, lets
 // each add its flags, parses the command line, then asks the chosen family for the Predictor.
@@ -31,7 +31,7 @@ class PredictorFactory {
   // Adds the family's flags, each with its checked range, to `flags` (an option group of hf-predict).
   virtual void add_flags(CLI::App& flags) = 0;
   // `model`: a model file of the family's kind, or empty to run untrained (families with an
-  // untrained method only). Throws hf::Error for a model it cannot read or settings that do not fit.
+  // untrained method only). Throws hf::core::Error for a model it cannot read or settings that do not fit.
   virtual std::unique_ptr<Predictor> create(const std::filesystem::path& model) const = 0;
 };
 
@@ -42,17 +42,17 @@ struct PredictorFamily {
   std::function<std::unique_ptr<PredictorFactory>()> make_factory;
 };
 
-// Called from a family's file during static initialisation. Throws hf::Error for a kind or an
+// Called from a family's file during static initialisation. Throws hf::core::Error for a kind or an
 // untrained method registered twice.
 bool register_predictor_family(PredictorFamily family);
 
 // Every registered family, ordered by kind (so listings do not depend on the link order).
 const std::vector<PredictorFamily>& predictor_families();
-// The family of the model file at `model`, by the kind its header states. Throws hf::Error naming the
+// The family of the model file at `model`, by the kind its header states. Throws hf::core::Error naming the
 // file for a file that is not a handforge model, or naming its kind and the known kinds.
 const PredictorFamily& predictor_family_for_model(const std::filesystem::path& model);
-// The family `hf-predict --method NAME` runs untrained. Throws hf::Error naming the known methods.
+// The family `hf-predict --method NAME` runs untrained. Throws hf::core::Error naming the known methods.
 const PredictorFamily& predictor_family_for_method(std::string_view method);
 std::vector<std::string> untrained_methods();
 
-}  // namespace hf::eval
+}  // namespace hf::predict

@@ -9,7 +9,7 @@
 #include <ctime>
 #include <omp.h>
 
-namespace hf {
+namespace hf::labeling {
 
 namespace {
 double seconds_since(std::chrono::steady_clock::time_point t0) {
@@ -40,7 +40,7 @@ nlohmann::json measure_synthetic(const SyntheticFrameGenerator& gen, const Label
     for (std::size_t i = 0; i < s.synth_frames; ++i) {
       const SyntheticFrame f = gen.generate(i, *renderers[static_cast<std::size_t>(omp_get_thread_num())]);
       rays += f.rays_cast;
-      for (std::uint8_t l : f.frame.parts->labels) hand_pixels += l < kLabelledPartCount;
+      for (std::uint8_t l : f.frame.parts->labels) hand_pixels += l < datasets::kLabelledPartCount;
     }
     cpu += thread_cpu_seconds() - c0;
   }
@@ -109,14 +109,14 @@ nlohmann::json measure_synthetic(const SyntheticFrameGenerator& gen, const Label
 
 }  // namespace
 
-nlohmann::json run_label_bench(const LabelBenchSettings& s, const FrameSource* real_frames) {
+nlohmann::json run_label_bench(const LabelBenchSettings& s, const datasets::FrameSource* real_frames) {
   nlohmann::json out;
   const int threads = omp_get_max_threads();
   out["threads"] = threads;
   SynthSettings synth = s.synth;
   synth.frames = s.synth_frames;
   const SyntheticFrameGenerator gen(synth);
-  const Camera cam = gen.camera();
+  const datasets::Camera cam = gen.camera();
   out["camera"] = cam.name;
   out["image_px"] = {cam.width_px, cam.height_px};
 
@@ -124,7 +124,7 @@ nlohmann::json run_label_bench(const LabelBenchSettings& s, const FrameSource* r
   {
     HandRenderer r(gen.kinematics());
     const auto& k = *gen.kinematics();
-    HandPose p = k.rest_pose();
+    hand::HandPose p = k.rest_pose();
     apply_hand_shape(k, gesture_shape("grasp"), p);
     place_hand(k, facing_camera_rotation(k, cam), cam.uvd_to_xyz(Eigen::Vector3d(cam.width_px / 2.0, cam.height_px / 2.0, 350)), p);
     r.set_pose(p);
@@ -201,20 +201,20 @@ nlohmann::json run_label_bench(const LabelBenchSettings& s, const FrameSource* r
 
   // 3. Relabelling real frames (decoded beforehand: the figure is IK + labelling, not PNG reading).
   if (real_frames && s.relabel_frames > 0) {
-    struct Preloaded : FrameSource {
-      std::vector<Frame> frames;
-      const FrameSource* base;
+    struct Preloaded : datasets::FrameSource {
+      std::vector<datasets::Frame> frames;
+      const datasets::FrameSource* base;
       std::size_t size() const override { return frames.size(); }
-      Frame load(std::size_t i) const override { return frames.at(i); }
-      const JointLayout& layout() const override { return base->layout(); }
-      Camera camera() const override { return base->camera(); }
+      datasets::Frame load(std::size_t i) const override { return frames.at(i); }
+      const datasets::JointLayout& layout() const override { return base->layout(); }
+      datasets::Camera camera() const override { return base->camera(); }
       std::string name() const override { return base->name(); }
     } pre;
     pre.base = real_frames;
     const std::size_t n = std::min(s.relabel_frames, real_frames->size());
     for (std::size_t i = 0; i < n; ++i) pre.frames.push_back(real_frames->load(i));
     const auto t0 = std::chrono::steady_clock::now();
-    const RelabelSummary sum = hf::relabel_source(pre, gen.kinematics(), RelabelSettings{}, {});
+    const RelabelSummary sum = hf::labeling::relabel_source(pre, gen.kinematics(), RelabelSettings{}, {});
     const double t = seconds_since(t0);
     const nlohmann::json j = sum.to_json();
     out["relabel"] = {{"dataset", real_frames->name()},
@@ -226,4 +226,4 @@ nlohmann::json run_label_bench(const LabelBenchSettings& s, const FrameSource* r
   return out;
 }
 
-}  // namespace hf
+}  // namespace hf::labeling

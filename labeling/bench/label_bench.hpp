@@ -9,7 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
-namespace hf {
+namespace hf::labeling {
 
 struct LabelBenchSettings {
   std::size_t synth_frames = 4000;
@@ -19,6 +19,6 @@ struct LabelBenchSettings {
 };
 
 // `relabel_source` may be null. Returns the figures as self-explaining JSON.
-nlohmann::json run_label_bench(const LabelBenchSettings& settings, const FrameSource* relabel_source);
+nlohmann::json run_label_bench(const LabelBenchSettings& settings, const datasets::FrameSource* relabel_source);
 
-}  // namespace hf
+}  // namespace hf::labeling

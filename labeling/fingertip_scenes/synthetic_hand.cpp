@@ -6,7 +6,7 @@
 #include <fmt/format.h>
 #include <numbers>
 
-namespace hf::fingertip {
+namespace hf::labeling {
 
 namespace {
 constexpr double kDeg = std::numbers::pi / 180.0;
@@ -54,11 +54,11 @@ SyntheticHand add_synthetic_hand(DepthScene scene, const SyntheticHandPose& pose
   return hand;
 }
 
-SyntheticHand make_synthetic_hand(const Camera& camera, const SyntheticHandPose& pose) {
+SyntheticHand make_synthetic_hand(const datasets::Camera& camera, const SyntheticHandPose& pose) {
   return add_synthetic_hand(DepthScene(camera), pose);
 }
 
-SyntheticHandPose random_hand_pose(FrameRandomStream& rng) {
+SyntheticHandPose random_hand_pose(core::FrameRandomStream& rng) {
   SyntheticHandPose p;
   p.palm_center_mm = {rng.uniform(-50, 50), rng.uniform(-50, 0), rng.uniform(380, 600)};
   p.roll_deg = rng.uniform(-30, 30);
@@ -67,7 +67,7 @@ SyntheticHandPose random_hand_pose(FrameRandomStream& rng) {
   return p;
 }
 
-DepthScene make_distractor_scene(const Camera& camera, FrameRandomStream& rng, std::string* kind) {
+DepthScene make_distractor_scene(const datasets::Camera& camera, core::FrameRandomStream& rng, std::string* kind) {
   DepthScene scene(camera);
   const int k = rng.integer(0, 4);
   const double z = rng.uniform(380, 600), x = rng.uniform(-60, 60);
@@ -108,9 +108,9 @@ DepthScene make_distractor_scene(const Camera& camera, FrameRandomStream& rng, s
 
 std::vector<std::string> benchmark_configurations() { return {"hand", "hand+clutter", "hand+clutter+plane"}; }
 
-DepthImage make_benchmark_scene(const Camera& camera, const std::string& configuration, FrameRandomStream& rng) {
+datasets::DepthImage make_benchmark_scene(const datasets::Camera& camera, const std::string& configuration, core::FrameRandomStream& rng) {
   if (configuration != "hand" && configuration != "hand+clutter" && configuration != "hand+clutter+plane")
-    throw Error(fmt::format("unknown benchmark configuration '{}' (known: hand, hand+clutter, hand+clutter+plane)",
+    throw core::Error(fmt::format("unknown benchmark configuration '{}' (known: hand, hand+clutter, hand+clutter+plane)",
                             configuration));
   SyntheticHandPose pose = random_hand_pose(rng);
   pose.extended = {true, true, true, true, true};
@@ -133,4 +133,4 @@ DepthImage make_benchmark_scene(const Camera& camera, const std::string& configu
   return add_synthetic_hand(scene, pose).scene.render();
 }
 
-}  // namespace hf::fingertip
+}  // namespace hf::labeling

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-namespace hf::fingertip {
+namespace hf::labeling {
 
 struct SyntheticHandPose {
   Eigen::Vector3d palm_center_mm{0, -20, 450};
@@ -29,20 +29,20 @@ struct SyntheticHand {
 };
 
 // Adds the hand to a fresh scene with the given camera.
-SyntheticHand make_synthetic_hand(const Camera& camera, const SyntheticHandPose& pose);
+SyntheticHand make_synthetic_hand(const datasets::Camera& camera, const SyntheticHandPose& pose);
 // Adds a hand to an existing scene (for clutter and planes), returning the tips.
 SyntheticHand add_synthetic_hand(DepthScene scene, const SyntheticHandPose& pose);
 
 // A random plausible pose (extended fingers, roll, depth, scale) from `rng`.
-SyntheticHandPose random_hand_pose(FrameRandomStream& rng);
+SyntheticHandPose random_hand_pose(core::FrameRandomStream& rng);
 
 // Non-hand blobs that reach the bottom edge: 0 forearm only, 1 box, 2 ball on a stick, 3 plane
 // strip (a remnant of a removed table), 4 mug-like cylinder; kind chosen from `rng`.
-DepthScene make_distractor_scene(const Camera& camera, FrameRandomStream& rng, std::string* kind = nullptr);
+DepthScene make_distractor_scene(const datasets::Camera& camera, core::FrameRandomStream& rng, std::string* kind = nullptr);
 
 // The speed benchmark's configurations (the paper's Table 2): "hand", "hand+clutter",
 // "hand+clutter+plane" (the hand's fingertips resting on a table).
 std::vector<std::string> benchmark_configurations();
-DepthImage make_benchmark_scene(const Camera& camera, const std::string& configuration, FrameRandomStream& rng);
+datasets::DepthImage make_benchmark_scene(const datasets::Camera& camera, const std::string& configuration, core::FrameRandomStream& rng);
 
-}  // namespace hf::fingertip
+}  // namespace hf::labeling

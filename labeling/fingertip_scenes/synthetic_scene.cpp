@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-namespace hf::fingertip {
+namespace hf::labeling {
 
 void DepthScene::add_plane(const Eigen::Vector3d& point_mm, const Eigen::Vector3d& normal) {
   primitives_.push_back({Primitive::kPlane, point_mm, normal.normalized()});
@@ -25,7 +25,7 @@ void DepthScene::add_box(const Eigen::Vector3d& min_mm, const Eigen::Vector3d& m
   primitives_.push_back({Primitive::kBox, min_mm, max_mm});
 }
 
-DepthImage DepthScene::render() const {
+datasets::DepthImage DepthScene::render() const {
   const int w = camera_.width_px, h = camera_.height_px;
   std::vector<double> z(static_cast<std::size_t>(w) * h, std::numeric_limits<double>::infinity());
   // Ray through pixel (u, v): t * d with d.z = 1, so the ray parameter is the depth.
@@ -84,7 +84,7 @@ DepthImage DepthScene::render() const {
         }
       }
   }
-  DepthImage out(w, h);
+  datasets::DepthImage out(w, h);
   for (int v = 0; v < h; ++v)
     for (int u = 0; u < w; ++u) {
       const double t = z[static_cast<std::size_t>(v) * w + u];
@@ -93,4 +93,4 @@ DepthImage DepthScene::render() const {
   return out;
 }
 
-}  // namespace hf::fingertip
+}  // namespace hf::labeling

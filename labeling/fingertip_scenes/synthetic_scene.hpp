@@ -9,11 +9,11 @@
 #include <Eigen/Geometry>
 #include <vector>
 
-namespace hf::fingertip {
+namespace hf::labeling {
 
 class DepthScene {
  public:
-  explicit DepthScene(Camera camera, double max_depth_mm = 3000) : camera_(std::move(camera)), max_depth_mm_(max_depth_mm) {}
+  explicit DepthScene(datasets::Camera camera, double max_depth_mm = 3000) : camera_(std::move(camera)), max_depth_mm_(max_depth_mm) {}
   void add_plane(const Eigen::Vector3d& point_mm, const Eigen::Vector3d& normal);
   void add_sphere(const Eigen::Vector3d& center_mm, double radius_mm);
   // A capsule drawn as overlapping spheres every quarter radius along the axis (exact at the
@@ -22,8 +22,8 @@ class DepthScene {
   // Ellipsoid with semi-axes `radii_mm` along the columns of `rotation`.
   void add_ellipsoid(const Eigen::Vector3d& center_mm, const Eigen::Matrix3d& rotation, const Eigen::Vector3d& radii_mm);
   void add_box(const Eigen::Vector3d& min_mm, const Eigen::Vector3d& max_mm);  // axis-aligned, camera frame
-  DepthImage render() const;
-  const Camera& camera() const { return camera_; }
+  datasets::DepthImage render() const;
+  const datasets::Camera& camera() const { return camera_; }
 
  private:
   struct Primitive {
@@ -31,9 +31,9 @@ class DepthScene {
     Eigen::Vector3d a, b;  // plane: point, normal; sphere: centre, (r,0,0); box: min, max; ellipsoid: centre, radii
     Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
   };
-  Camera camera_;
+  datasets::Camera camera_;
   double max_depth_mm_;
   std::vector<Primitive> primitives_;
 };
 
-}  // namespace hf::fingertip
+}  // namespace hf::labeling

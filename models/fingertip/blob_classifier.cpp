@@ -15,24 +15,24 @@ constexpr int kFormatVersion = 1;
 }  // namespace
 
 BlobClassifier BlobClassifier::train(const std::vector<LabelledFeature>& samples, const SvrParameters& params,
-                                     int ray_count, double ray_step_deg, Provenance provenance) {
-  if (samples.empty()) throw Error("fingertip SVR training: no samples");
+                                     int ray_count, double ray_step_deg, core::Provenance provenance) {
+  if (samples.empty()) throw core::Error("fingertip SVR training: no samples");
   const std::size_t dim = samples.front().feature.size();
   cv::Mat x(static_cast<int>(samples.size()), static_cast<int>(dim), CV_32F), y(static_cast<int>(samples.size()), 1, CV_32F);
   BlobClassifier c;
   for (std::size_t i = 0; i < samples.size(); ++i) {
     if (samples[i].feature.size() != dim)
-      throw Error(fmt::format("fingertip SVR training: sample {} has {} values, the first has {}", i,
+      throw core::Error(fmt::format("fingertip SVR training: sample {} has {} values, the first has {}", i,
                               samples[i].feature.size(), dim));
     std::copy(samples[i].feature.begin(), samples[i].feature.end(), x.ptr<float>(static_cast<int>(i)));
     y.at<float>(static_cast<int>(i)) = samples[i].is_hand ? 1.0f : 0.0f;
     (samples[i].is_hand ? c.hand_samples_ : c.non_hand_samples_)++;
   }
   if (c.hand_samples_ == 0 || c.non_hand_samples_ == 0)
-    throw Error(fmt::format("fingertip SVR training: needs both classes (hand {}, non-hand {})", c.hand_samples_,
+    throw core::Error(fmt::format("fingertip SVR training: needs both classes (hand {}, non-hand {})", c.hand_samples_,
                             c.non_hand_samples_));
   if (static_cast<int>(dim) != ray_count)
-    throw Error(fmt::format("fingertip SVR training: features have {} values but ray_count is {}", dim, ray_count));
+    throw core::Error(fmt::format("fingertip SVR training: features have {} values but ray_count is {}", dim, ray_count));
   c.svm_ = cv::ml::SVM::create();
   c.svm_->setType(cv::ml::SVM::EPS_SVR);
   c.svm_->setKernel(cv::ml::SVM::RBF);
@@ -49,53 +49,53 @@ BlobClassifier BlobClassifier::train(const std::vector<LabelledFeature>& samples
 }
 
 double BlobClassifier::confidence(const std::vector<float>& feature) const {
-  if (!svm_) throw Error("fingertip SVR: no model loaded");
+  if (!svm_) throw core::Error("fingertip SVR: no model loaded");
   if (static_cast<int>(feature.size()) != ray_count_)
-    throw Error(fmt::format("fingertip SVR: feature has {} values, the model expects {}", feature.size(), ray_count_));
+    throw core::Error(fmt::format("fingertip SVR: feature has {} values, the model expects {}", feature.size(), ray_count_));
   cv::Mat x(1, ray_count_, CV_32F, const_cast<float*>(feature.data()));
   return std::clamp(static_cast<double>(svm_->predict(x)), 0.0, 1.0);
 }
 
 void BlobClassifier::save(const std::filesystem::path& path) const {
-  if (!svm_) throw Error(fmt::format("{}: no trained fingertip SVR to save", path.string()));
+  if (!svm_) throw core::Error(fmt::format("{}: no trained fingertip SVR to save", path.string()));
   cv::FileStorage fs(".yml", cv::FileStorage::WRITE | cv::FileStorage::MEMORY);
   fs << svm_->getDefaultName() << "{";
   svm_->write(fs);
   fs << "}";
   const std::string text = fs.releaseAndGetString();
-  h5::AtomicFile out(path);
+  core::h5::AtomicFile out(path);
   H5::Group root = out.file().openGroup("/");
-  write_model_header(root, ModelFileHeader{kBlobClassifierKind, kFormatVersion, provenance_,
+  models::write_model_header(root, models::ModelFileHeader{kBlobClassifierKind, kFormatVersion, provenance_,
                                            {{"hand_blobs", hand_samples_}, {"non_hand_blobs", non_hand_samples_},
                                             {"sources", provenance_.config.value("training_sources", nlohmann::json::array())}}});
-  h5::write_attribute(root, "ray_count", static_cast<std::int64_t>(ray_count_));
-  h5::write_attribute(root, "ray_step_deg", ray_step_deg_);
-  h5::write_attribute(root, "hand_samples", static_cast<std::int64_t>(hand_samples_));
-  h5::write_attribute(root, "non_hand_samples", static_cast<std::int64_t>(non_hand_samples_));
+  core::h5::write_attribute(root, "ray_count", static_cast<std::int64_t>(ray_count_));
+  core::h5::write_attribute(root, "ray_step_deg", ray_step_deg_);
+  core::h5::write_attribute(root, "hand_samples", static_cast<std::int64_t>(hand_samples_));
+  core::h5::write_attribute(root, "non_hand_samples", static_cast<std::int64_t>(non_hand_samples_));
   const std::vector<std::uint8_t> bytes(text.begin(), text.end());
-  h5::write_dataset(root, "opencv_svm", {bytes.size()}, bytes.data());
+  core::h5::write_dataset(root, "opencv_svm", {bytes.size()}, bytes.data());
   out.commit();
 }
 
 BlobClassifier BlobClassifier::load(const std::filesystem::path& path) {
-  H5::H5File f = h5::open_read(path);
+  H5::H5File f = core::h5::open_read(path);
   H5::Group root = f.openGroup("/");
   const std::string where = path.string();
-  const ModelFileHeader header = read_model_header(root, path, kBlobClassifierKind, {kFormatVersion});
+  const models::ModelFileHeader header = models::read_model_header(root, path, kBlobClassifierKind, {kFormatVersion});
   BlobClassifier c;
-  c.ray_count_ = static_cast<int>(h5::read_int_attribute(root, "ray_count", where));
-  c.ray_step_deg_ = h5::read_double_attribute(root, "ray_step_deg", where);
-  c.hand_samples_ = static_cast<int>(h5::read_int_attribute(root, "hand_samples", where));
-  c.non_hand_samples_ = static_cast<int>(h5::read_int_attribute(root, "non_hand_samples", where));
+  c.ray_count_ = static_cast<int>(core::h5::read_int_attribute(root, "ray_count", where));
+  c.ray_step_deg_ = core::h5::read_double_attribute(root, "ray_step_deg", where);
+  c.hand_samples_ = static_cast<int>(core::h5::read_int_attribute(root, "hand_samples", where));
+  c.non_hand_samples_ = static_cast<int>(core::h5::read_int_attribute(root, "non_hand_samples", where));
   c.provenance_ = header.provenance;
-  const auto bytes = h5::read_dataset<std::uint8_t>(root, "opencv_svm", nullptr, where);
+  const auto bytes = core::h5::read_dataset<std::uint8_t>(root, "opencv_svm", nullptr, where);
   try {
     c.svm_ = cv::Algorithm::loadFromString<cv::ml::SVM>(std::string(bytes.begin(), bytes.end()));
   } catch (const cv::Exception& e) {
-    throw Error(fmt::format("{}: dataset opencv_svm is not a readable OpenCV SVM ({})", where, e.what()));
+    throw core::Error(fmt::format("{}: dataset opencv_svm is not a readable OpenCV SVM ({})", where, e.what()));
   }
   if (!c.svm_ || c.svm_->empty() || c.svm_->getVarCount() != c.ray_count_)
-    throw Error(fmt::format("{}: dataset opencv_svm does not hold a trained SVM of {} inputs", where, c.ray_count_));
+    throw core::Error(fmt::format("{}: dataset opencv_svm does not hold a trained SVM of {} inputs", where, c.ray_count_));
   return c;
 }
 

@@ -34,9 +34,9 @@ struct LabelledFeature {
 class BlobClassifier {
  public:
   BlobClassifier() = default;
-  // Throws hf::Error when the samples are empty, of unequal length, or of one class only.
+  // Throws hf::core::Error when the samples are empty, of unequal length, or of one class only.
   static BlobClassifier train(const std::vector<LabelledFeature>& samples, const SvrParameters& params,
-                              int ray_count, double ray_step_deg, Provenance provenance);
+                              int ray_count, double ray_step_deg, core::Provenance provenance);
   static BlobClassifier load(const std::filesystem::path& path);
   void save(const std::filesystem::path& path) const;
 
@@ -44,7 +44,7 @@ class BlobClassifier {
   double confidence(const std::vector<float>& feature) const;
   int ray_count() const { return ray_count_; }
   double ray_step_deg() const { return ray_step_deg_; }
-  const Provenance& provenance() const { return provenance_; }
+  const core::Provenance& provenance() const { return provenance_; }
   int hand_samples() const { return hand_samples_; }
   int non_hand_samples() const { return non_hand_samples_; }
 
@@ -53,7 +53,7 @@ class BlobClassifier {
   int ray_count_ = 0;
   double ray_step_deg_ = 0;
   int hand_samples_ = 0, non_hand_samples_ = 0;
-  Provenance provenance_;
+  core::Provenance provenance_;
 };
 
 }  // namespace hf::fingertip

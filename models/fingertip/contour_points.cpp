@@ -7,7 +7,7 @@
 namespace hf::fingertip {
 
 ContourPoints::ContourPoints(const std::vector<cv::Point>& contour, const PixelCloud& cloud, const cv::Mat& mask,
-                             const Camera& camera, int median_window_px)
+                             const datasets::Camera& camera, int median_window_px)
     : pixels_(contour) {
   const int n = static_cast<int>(contour.size());
   std::vector<float> raw(n, 0.0f);

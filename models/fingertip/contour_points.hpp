@@ -15,7 +15,7 @@ class ContourPoints {
  public:
   ContourPoints() = default;
   ContourPoints(const std::vector<cv::Point>& contour, const PixelCloud& cloud, const cv::Mat& mask,
-                const Camera& camera, int median_window_px);
+                const datasets::Camera& camera, int median_window_px);
 
   int size() const { return static_cast<int>(pixels_.size()); }
   const cv::Point& pixel(int i) const { return pixels_[wrap(i)]; }

@@ -82,20 +82,20 @@ void visit(EstimatorSettings& s, F&& f) {
 // The checks every source of settings (a TOML file, a model file's JSON) passes through.
 void validate(const EstimatorSettings& s, const std::string& where) {
   if (s.planes.normal_method != "cross" && s.planes.normal_method != "pcl_integral")
-    throw Error(fmt::format("{}: planes.normal_method must be \"cross\" or \"pcl_integral\", not \"{}\"", where,
+    throw core::Error(fmt::format("{}: planes.normal_method must be \"cross\" or \"pcl_integral\", not \"{}\"", where,
                             s.planes.normal_method));
   if (s.planes.grid_step_px < 1 || s.planes.normal_step_px < 1)
-    throw Error(fmt::format("{}: planes.grid_step_px and planes.normal_step_px must be >= 1", where));
+    throw core::Error(fmt::format("{}: planes.grid_step_px and planes.normal_step_px must be >= 1", where));
   if (s.fingertips.median_window_px < 1 || s.fingertips.median_window_px % 2 == 0)
-    throw Error(fmt::format("{}: fingertips.median_window_px must be odd and >= 1", where));
+    throw core::Error(fmt::format("{}: fingertips.median_window_px must be odd and >= 1", where));
   if (s.fingertips.tip_depth_disc_px < 0 || s.fingertips.tip_depth_disc_px > 6)
-    throw Error(fmt::format("{}: fingertips.tip_depth_disc_px must be within 0-6, not {}", where,
+    throw core::Error(fmt::format("{}: fingertips.tip_depth_disc_px must be within 0-6, not {}", where,
                             s.fingertips.tip_depth_disc_px));
-  if (s.classifier.ray_count < 1) throw Error(fmt::format("{}: classifier.ray_count must be >= 1", where));
+  if (s.classifier.ray_count < 1) throw core::Error(fmt::format("{}: classifier.ray_count must be >= 1", where));
   if (s.blobs.far_end_candidates < 1)
-    throw Error(fmt::format("{}: blobs.far_end_candidates must be >= 1", where));
+    throw core::Error(fmt::format("{}: blobs.far_end_candidates must be >= 1", where));
   if (s.blobs.min_area_m2 > s.blobs.max_area_m2)
-    throw Error(fmt::format("{}: blobs.min_area_m2 exceeds blobs.max_area_m2", where));
+    throw core::Error(fmt::format("{}: blobs.min_area_m2 exceeds blobs.max_area_m2", where));
 }
 
 }  // namespace
@@ -109,7 +109,7 @@ nlohmann::json EstimatorSettings::to_json() const {
 
 EstimatorSettings EstimatorSettings::from_json(const nlohmann::json& j, const std::string& where) {
   EstimatorSettings s;
-  if (!j.is_object()) throw Error(fmt::format("{}: settings must be a table", where));
+  if (!j.is_object()) throw core::Error(fmt::format("{}: settings must be a table", where));
   std::size_t known = 0;
   visit(s, [&](const char* table, const char* key, auto& value) {
     if (!j.contains(table) || !j[table].contains(key)) return;
@@ -118,22 +118,22 @@ EstimatorSettings EstimatorSettings::from_json(const nlohmann::json& j, const st
     using T = std::decay_t<decltype(value)>;
     const std::string name = fmt::format("{}.{}", table, key);
     if constexpr (std::is_same_v<T, bool>) {
-      if (!v.is_boolean()) throw Error(fmt::format("{}: {} must be true or false", where, name));
+      if (!v.is_boolean()) throw core::Error(fmt::format("{}: {} must be true or false", where, name));
       value = v.get<bool>();
     } else if constexpr (std::is_same_v<T, std::string>) {
-      if (!v.is_string()) throw Error(fmt::format("{}: {} must be a string", where, name));
+      if (!v.is_string()) throw core::Error(fmt::format("{}: {} must be a string", where, name));
       value = v.get<std::string>();
     } else if constexpr (std::is_same_v<T, int>) {
-      if (!v.is_number_integer()) throw Error(fmt::format("{}: {} must be an integer", where, name));
+      if (!v.is_number_integer()) throw core::Error(fmt::format("{}: {} must be an integer", where, name));
       value = v.get<int>();
     } else {
-      if (!v.is_number()) throw Error(fmt::format("{}: {} must be a number", where, name));
+      if (!v.is_number()) throw core::Error(fmt::format("{}: {} must be a number", where, name));
       value = v.get<double>();
     }
   });
   std::size_t given = 0;
   for (auto& [table, entries] : j.items()) {
-    if (!entries.is_object()) throw Error(fmt::format("{}: '{}' must be a table of settings", where, table));
+    if (!entries.is_object()) throw core::Error(fmt::format("{}: '{}' must be a table of settings", where, table));
     given += entries.size();
   }
   if (given != known) {
@@ -142,7 +142,7 @@ EstimatorSettings EstimatorSettings::from_json(const nlohmann::json& j, const st
     for (auto& [table, entries] : j.items())
       for (auto& [key, _] : entries.items())
         if (!defaults.contains(table) || !defaults[table].contains(key))
-          throw Error(fmt::format("{}: unknown setting {}.{}", where, table, key));
+          throw core::Error(fmt::format("{}: unknown setting {}.{}", where, table, key));
   }
   validate(s, where);
   return s;
@@ -153,21 +153,21 @@ EstimatorSettings EstimatorSettings::from_toml_file(const std::filesystem::path&
   try {
     t = toml::parse_file(path.string());
   } catch (const toml::parse_error& e) {
-    throw Error(fmt::format("{}:{}: {}", path.string(), e.source().begin.line, e.description()));
+    throw core::Error(fmt::format("{}:{}: {}", path.string(), e.source().begin.line, e.description()));
   }
   // The same (table, key, value) list as to_json/from_json, as typed setters for the shared walker:
   // errors name the file, the line and the dotted setting.
   EstimatorSettings s;
-  std::map<std::string, TomlSetter> setters;
+  std::map<std::string, core::TomlSetter> setters;
   visit(s, [&](const char* table, const char* key, auto& value) {
     using T = std::decay_t<decltype(value)>;
     const std::string name = fmt::format("{}.{}", table, key);
-    if constexpr (std::is_same_v<T, bool>) setters[name] = toml_into::boolean(value);
-    else if constexpr (std::is_same_v<T, std::string>) setters[name] = toml_into::string(value);
-    else if constexpr (std::is_same_v<T, int>) setters[name] = toml_into::integer(value, std::numeric_limits<int>::min(), std::numeric_limits<int>::max());
-    else setters[name] = toml_into::real(value);
+    if constexpr (std::is_same_v<T, bool>) setters[name] = core::toml_into::boolean(value);
+    else if constexpr (std::is_same_v<T, std::string>) setters[name] = core::toml_into::string(value);
+    else if constexpr (std::is_same_v<T, int>) setters[name] = core::toml_into::integer(value, std::numeric_limits<int>::min(), std::numeric_limits<int>::max());
+    else setters[name] = core::toml_into::real(value);
   });
-  apply_toml_settings(t, path.string(), setters);
+  core::apply_toml_settings(t, path.string(), setters);
   validate(s, path.string());
   return s;
 }

@@ -16,7 +16,7 @@ bool usable(const PixelCloud& c, int u, int v, const BlobSettings& s) {
 
 }  // namespace
 
-BlobSearchResult find_hand_blobs(const PixelCloud& cloud, const Camera& camera, const BlobSettings& settings) {
+BlobSearchResult find_hand_blobs(const PixelCloud& cloud, const datasets::Camera& camera, const BlobSettings& settings) {
   BlobSearchResult result;
   const int w = cloud.width_px, h = cloud.height_px;
   std::vector<int> label(static_cast<std::size_t>(w) * h, -1);

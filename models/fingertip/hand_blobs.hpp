@@ -29,6 +29,6 @@ struct BlobSearchResult {
   std::vector<double> rejected_area_m2;  // clusters outside it (for the error analysis)
 };
 
-BlobSearchResult find_hand_blobs(const PixelCloud& cloud, const Camera& camera, const BlobSettings& settings);
+BlobSearchResult find_hand_blobs(const PixelCloud& cloud, const datasets::Camera& camera, const BlobSettings& settings);
 
 }  // namespace hf::fingertip

@@ -30,13 +30,13 @@ HandModelEstimator::HandModelEstimator(EstimatorSettings settings, std::optional
     : settings_(std::move(settings)), classifier_(std::move(classifier)) {
   if (classifier_ && (classifier_->ray_count() != settings_.classifier.ray_count ||
                       std::abs(classifier_->ray_step_deg() - settings_.classifier.ray_step_deg) > 1e-9))
-    throw Error(fmt::format("fingertip estimator: the SVR model was trained on {} rays at {} deg, the settings ask for "
+    throw core::Error(fmt::format("fingertip estimator: the SVR model was trained on {} rays at {} deg, the settings ask for "
                             "{} at {} deg", classifier_->ray_count(), classifier_->ray_step_deg(),
                             settings_.classifier.ray_count, settings_.classifier.ray_step_deg));
 }
 
-std::vector<HandModelEstimator::BlobWithFeature> HandModelEstimator::blob_features(const DepthImage& depth,
-                                                                                   const Camera& camera) const {
+std::vector<HandModelEstimator::BlobWithFeature> HandModelEstimator::blob_features(const datasets::DepthImage& depth,
+                                                                                   const datasets::Camera& camera) const {
   PixelCloud cloud(depth, camera);
   remove_planes(cloud, camera, settings_.planes);
   BlobSearchResult blobs = find_hand_blobs(cloud, camera, settings_.blobs);
@@ -50,7 +50,7 @@ std::vector<HandModelEstimator::BlobWithFeature> HandModelEstimator::blob_featur
   return out;
 }
 
-HandModel HandModelEstimator::estimate(const DepthImage& depth, const Camera& camera) const {
+HandModel HandModelEstimator::estimate(const datasets::DepthImage& depth, const datasets::Camera& camera) const {
   HandModel model;
   PixelCloud cloud(depth, camera);
   // Stage 1.
@@ -117,7 +117,7 @@ HandModel HandModelEstimator::estimate(const DepthImage& depth, const Camera& ca
   return model;
 }
 
-HandModel HandModelEstimator::estimate_tracked(const DepthImage& depth, const Camera& camera,
+HandModel HandModelEstimator::estimate_tracked(const datasets::DepthImage& depth, const datasets::Camera& camera,
                                                FingertipTracker& tracker) const {
   HandModel model = estimate(depth, camera);
   tracker.update(model);

@@ -26,9 +26,9 @@ class HandModelEstimator {
   // largest wins; with one, the most confident blob above the threshold.
   explicit HandModelEstimator(EstimatorSettings settings, std::optional<BlobClassifier> classifier = std::nullopt);
 
-  HandModel estimate(const DepthImage& depth, const Camera& camera) const;
+  HandModel estimate(const datasets::DepthImage& depth, const datasets::Camera& camera) const;
   // estimate() followed by the tracker: call in frame order.
-  HandModel estimate_tracked(const DepthImage& depth, const Camera& camera, FingertipTracker& tracker) const;
+  HandModel estimate_tracked(const datasets::DepthImage& depth, const datasets::Camera& camera, FingertipTracker& tracker) const;
 
   // The blobs of stage 2 with their ray features (stage 3), for classifier training.
   struct BlobWithFeature {
@@ -36,7 +36,7 @@ class HandModelEstimator {
     std::vector<float> feature;
     cv::Point palm_center_px;
   };
-  std::vector<BlobWithFeature> blob_features(const DepthImage& depth, const Camera& camera) const;
+  std::vector<BlobWithFeature> blob_features(const datasets::DepthImage& depth, const datasets::Camera& camera) const;
 
   const EstimatorSettings& settings() const { return settings_; }
   bool has_classifier() const { return classifier_.has_value(); }

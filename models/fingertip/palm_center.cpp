@@ -4,7 +4,7 @@
 
 namespace hf::fingertip {
 
-PalmCircle find_palm_center(const HandBlob& blob, const PixelCloud& cloud, const Camera& camera) {
+PalmCircle find_palm_center(const HandBlob& blob, const PixelCloud& cloud, const datasets::Camera& camera) {
   cv::Mat dist;
   cv::distanceTransform(blob.mask, dist, cv::DIST_L2, cv::DIST_MASK_5);
   PalmCircle palm;

@@ -16,6 +16,6 @@ struct PalmCircle {
   double radius_px = 0;
 };
 
-PalmCircle find_palm_center(const HandBlob& blob, const PixelCloud& cloud, const Camera& camera);
+PalmCircle find_palm_center(const HandBlob& blob, const PixelCloud& cloud, const datasets::Camera& camera);
 
 }  // namespace hf::fingertip

@@ -2,7 +2,7 @@
 
 namespace hf::fingertip {
 
-PixelCloud::PixelCloud(const DepthImage& depth, const Camera& camera)
+PixelCloud::PixelCloud(const datasets::DepthImage& depth, const datasets::Camera& camera)
     : width_px(depth.width()), height_px(depth.height()),
       xyz_mm(depth.size(), Eigen::Vector3f::Zero()), valid(depth.valid_mask().begin(), depth.valid_mask().end()) {
   const float inv_fx = static_cast<float>(1.0 / camera.fx_px), inv_fy = static_cast<float>(1.0 / camera.fy_px);

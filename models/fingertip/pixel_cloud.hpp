@@ -17,7 +17,7 @@ struct PixelCloud {
   std::vector<std::uint8_t> valid;      // 1 = a usable point
 
   PixelCloud() = default;
-  PixelCloud(const DepthImage& depth, const Camera& camera);
+  PixelCloud(const datasets::DepthImage& depth, const datasets::Camera& camera);
   std::size_t index(int u, int v) const { return static_cast<std::size_t>(v) * width_px + u; }
   bool inside(int u, int v) const { return u >= 0 && v >= 0 && u < width_px && v < height_px; }
   bool ok(int u, int v) const { return inside(u, v) && valid[index(u, v)]; }

@@ -39,7 +39,7 @@ bool fit_plane(const PixelCloud& cloud, const NormalGrid& g, const std::vector<i
 
 }  // namespace
 
-PlaneRemovalResult remove_planes(PixelCloud& cloud, const Camera& camera, const PlaneSettings& settings) {
+PlaneRemovalResult remove_planes(PixelCloud& cloud, const datasets::Camera& camera, const PlaneSettings& settings) {
   PlaneRemovalResult result;
   if (!settings.enabled) return result;
   const NormalGrid g = compute_normals(cloud, settings);

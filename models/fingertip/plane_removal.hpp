@@ -26,6 +26,6 @@ struct PlaneRemovalResult {
 };
 
 // Marks the pixels of every accepted plane invalid in `cloud` (valid = 0).
-PlaneRemovalResult remove_planes(PixelCloud& cloud, const Camera& camera, const PlaneSettings& settings);
+PlaneRemovalResult remove_planes(PixelCloud& cloud, const datasets::Camera& camera, const PlaneSettings& settings);
 
 }  // namespace hf::fingertip

@@ -20,7 +20,7 @@ Keypoint at_contour(const ContourPoints& contour, int index) {
 }  // namespace
 
 Keypoint locate_fingertip(int index, const ContourPoints& contour, const HandBlob& blob, const PixelCloud& cloud,
-                          const Camera& camera, const FingertipSettings& s) {
+                          const datasets::Camera& camera, const FingertipSettings& s) {
   Keypoint k = at_contour(contour, index);
   const double rim_depth_mm = contour.depth_mm(index);
   if (rim_depth_mm <= 0) return k;

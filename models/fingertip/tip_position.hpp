@@ -22,6 +22,6 @@ namespace hf::fingertip {
 // The keypoint of the fingertip at contour index `index`; falls back to the contour point's own
 // 3D position when the pulled point leaves the blob or no pixel near it has a depth.
 Keypoint locate_fingertip(int index, const ContourPoints& contour, const HandBlob& blob, const PixelCloud& cloud,
-                          const Camera& camera, const FingertipSettings& settings);
+                          const datasets::Camera& camera, const FingertipSettings& settings);
 
 }  // namespace hf::fingertip

@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-namespace hf {
+namespace hf::hand {
 
 namespace {
 double median(std::vector<double> v, double fallback) {
@@ -27,7 +27,7 @@ CapsuleHandModel build_capsule_model(const HandKinematics& kin) {
       const int c = rig::joint(d, (d == 0 ? s : s + 1) + 1);
       Capsule& cap = model.capsules[3 * d + s];
       cap.rig_joint = j;
-      cap.part = digit_part(d, s);
+      cap.part = datasets::digit_part(d, s);
       const Eigen::Isometry3d inv = rig.joints[j].bind_world.inverse();
       cap.a_local_mm = Eigen::Vector3d::Zero();
       cap.b_local_mm = inv * rig.bind_position_mm(c);
@@ -48,7 +48,7 @@ CapsuleHandModel build_capsule_model(const HandKinematics& kin) {
   const Eigen::Isometry3d inv = rig.joints[rig::kWrist].bind_world.inverse();
   std::array<std::vector<double>, 3> coord;
   for (int v = 0; v < rig.hand_vertex_count; ++v) {
-    if (part_of_rig_joint(m.bone[v][0]) != HandPart::kPalm) continue;
+    if (part_of_rig_joint(m.bone[v][0]) != datasets::HandPart::kPalm) continue;
     const Eigen::Vector3d p = inv * m.vertices_mm.col(v);
     for (int k = 0; k < 3; ++k) coord[k].push_back(p[k]);
   }
@@ -74,4 +74,4 @@ std::array<CapsuleHandModel::PosedCapsule, 15> CapsuleHandModel::posed(const Rig
   return out;
 }
 
-}  // namespace hf
+}  // namespace hf::hand

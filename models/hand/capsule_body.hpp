@@ -8,11 +8,11 @@
 #include <array>
 #include <vector>
 
-namespace hf {
+namespace hf::hand {
 
 struct Capsule {
   int rig_joint = -1;            // frame it is attached to (the segment's proximal joint)
-  HandPart part = HandPart::kPalm;
+  datasets::HandPart part = datasets::HandPart::kPalm;
   Eigen::Vector3d a_local_mm, b_local_mm;  // axis end points in the joint's bind-local frame
   double radius_a_mm = 0, radius_b_mm = 0; // proximal and distal radii
 };
@@ -29,7 +29,7 @@ struct CapsuleHandModel {
 
   // World-space end points and radii under the given joint transforms.
   struct PosedCapsule {
-    HandPart part;
+    datasets::HandPart part;
     Eigen::Vector3d a_mm, b_mm;
     double radius_a_mm, radius_b_mm;
   };
@@ -41,4 +41,4 @@ struct CapsuleHandModel {
 // box bounds the 2nd-98th percentile of the palm vertices in the wrist frame.
 CapsuleHandModel build_capsule_model(const HandKinematics& kinematics);
 
-}  // namespace hf
+}  // namespace hf::hand

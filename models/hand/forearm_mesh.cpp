@@ -3,7 +3,7 @@
 #include <cmath>
 #include <numbers>
 
-namespace hf {
+namespace hf::hand {
 
 void append_forearm(HandRig& rig, const RigLoadOptions::Forearm& s) {
   const Eigen::Vector3d wrist = rig.bind_position_mm(rig::kWrist);
@@ -63,7 +63,7 @@ void append_forearm(HandRig& rig, const RigLoadOptions::Forearm& s) {
     m.bone.push_back({rig::kWrist, -1, -1, -1});
     m.weight.push_back({1.0, 0.0, 0.0, 0.0});
   }
-  m.triangle_part.resize(first_tri + nt, part_id(HandPart::kForearm));
+  m.triangle_part.resize(first_tri + nt, datasets::part_id(datasets::HandPart::kForearm));
 }
 
-}  // namespace hf
+}  // namespace hf::hand

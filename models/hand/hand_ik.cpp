@@ -10,7 +10,7 @@
 #include <fmt/format.h>
 #include <numbers>
 
-namespace hf {
+namespace hf::hand {
 
 namespace {
 constexpr int kParams = kPoseDofs;  // 3 translation + 3 rotation increment + 20 angles
@@ -38,35 +38,35 @@ HandPose step(const HandPose& p, const Eigen::Matrix<double, kParams, 1>& delta,
 }
 
 bool is_palm_joint(int c) {
-  return c == canonical::kWrist || c == canonical::finger_joint(0, 0) || c == canonical::kIndexMcp ||
-         c == canonical::kMiddleMcp || c == canonical::kRingMcp || c == canonical::kPinkyMcp;
+  return c == datasets::canonical::kWrist || c == datasets::canonical::finger_joint(0, 0) || c == datasets::canonical::kIndexMcp ||
+         c == datasets::canonical::kMiddleMcp || c == datasets::canonical::kRingMcp || c == datasets::canonical::kPinkyMcp;
 }
 }  // namespace
 
 HandIk::HandIk(std::shared_ptr<const HandKinematics> kinematics, JointLimits limits, HandIkSettings settings)
     : kinematics_(std::move(kinematics)), limits_(limits), settings_(settings) {
   if (settings_.max_iterations < 0 || settings_.scale_min <= 0 || settings_.scale_max < settings_.scale_min)
-    throw Error("hand IK: max_iterations must be >= 0 and 0 < scale_min <= scale_max");
+    throw core::Error("hand IK: max_iterations must be >= 0 and 0 < scale_min <= scale_max");
 }
 
-HandIkResult HandIk::fit(const JointPositions& targets) const {
-  if (targets.size() != canonical::kCount)
-    throw Error(fmt::format("hand IK: {} target joints, the canonical layout has {}", targets.size(), canonical::kCount));
+HandIkResult HandIk::fit(const datasets::JointPositions& targets) const {
+  if (targets.size() != datasets::canonical::kCount)
+    throw core::Error(fmt::format("hand IK: {} target joints, the canonical layout has {}", targets.size(), datasets::canonical::kCount));
   const HandKinematics& k = *kinematics_;
   HandPose pose = k.rest_pose();
   limits_.clamp(pose);
-  const JointPositions rest = k.canonical_joints(k.rest_pose());
+  const datasets::JointPositions rest = k.canonical_joints(k.rest_pose());
 
   // 1. Global similarity from the palm joints.
   std::vector<int> palm, trusted_palm;
-  for (int c = 0; c < canonical::kCount; ++c)
+  for (int c = 0; c < datasets::canonical::kCount; ++c)
     if (is_palm_joint(c) && targets.valid[c]) {
       palm.push_back(c);
       if (settings_.joint_weight[c] >= 0.5) trusted_palm.push_back(c);
     }
   if (trusted_palm.size() >= 3) palm = trusted_palm;
   if (palm.size() < 3)
-    throw Error(fmt::format("hand IK: {} valid palm joints (wrist, thumb CMC, finger MCPs); at least 3 are needed", palm.size()));
+    throw core::Error(fmt::format("hand IK: {} valid palm joints (wrist, thumb CMC, finger MCPs); at least 3 are needed", palm.size()));
   Eigen::Matrix3Xd src(3, palm.size()), dst(3, palm.size());
   for (std::size_t i = 0; i < palm.size(); ++i) {
     src.col(i) = rest.xyz_mm.col(palm[i]);
@@ -84,9 +84,9 @@ HandIkResult HandIk::fit(const JointPositions& targets) const {
 
   // 2. Digit bone scales.
   if (settings_.fit_bone_scales) {
-    for (int d = 0; d < canonical::kFingerCount; ++d)
+    for (int d = 0; d < datasets::canonical::kFingerCount; ++d)
       for (int l = 1; l < 4; ++l) {
-        const int c = canonical::finger_joint(d, l), pc = canonical::finger_joint(d, l - 1);
+        const int c = datasets::canonical::finger_joint(d, l), pc = datasets::canonical::finger_joint(d, l - 1);
         if (!targets.valid[c] || !targets.valid[pc]) continue;
         const double model = s * (rest.xyz_mm.col(c) - rest.xyz_mm.col(pc)).norm();
         const double ratio = (targets.xyz_mm.col(c) - targets.xyz_mm.col(pc)).norm() / model;
@@ -96,7 +96,7 @@ HandIkResult HandIk::fit(const JointPositions& targets) const {
 
   // 3. Levenberg-Marquardt over translation, rotation and angles.
   std::vector<int> used;
-  for (int c = 0; c < canonical::kCount; ++c)
+  for (int c = 0; c < datasets::canonical::kCount; ++c)
     if (targets.valid[c] && settings_.joint_weight[c] > 0) used.push_back(c);
   const int m = 3 * static_cast<int>(used.size());
   RigTransforms world;
@@ -159,13 +159,13 @@ HandIkResult HandIk::fit(const JointPositions& targets) const {
   return out;
 }
 
-HandIkResult HandIk::evaluate(const HandPose& pose, const JointPositions& targets) const {
+HandIkResult HandIk::evaluate(const HandPose& pose, const datasets::JointPositions& targets) const {
   HandIkResult out;
   out.pose = pose;
-  out.residual_mm.assign(canonical::kCount, -1.0);
-  const JointPositions fitted = kinematics_->canonical_joints(pose);
+  out.residual_mm.assign(datasets::canonical::kCount, -1.0);
+  const datasets::JointPositions fitted = kinematics_->canonical_joints(pose);
   double sum = 0;
-  for (int c = 0; c < canonical::kCount; ++c) {
+  for (int c = 0; c < datasets::canonical::kCount; ++c) {
     if (!targets.valid[c]) continue;
     const double e = (fitted.xyz_mm.col(c) - targets.xyz_mm.col(c)).norm();
     out.residual_mm[c] = e;
@@ -177,4 +177,4 @@ HandIkResult HandIk::evaluate(const HandPose& pose, const JointPositions& target
   return out;
 }
 
-}  // namespace hf
+}  // namespace hf::hand

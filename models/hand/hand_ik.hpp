@@ -18,7 +18,7 @@
 #include <memory>
 #include <vector>
 
-namespace hf {
+namespace hf::hand {
 
 struct HandIkSettings {
   int max_iterations = 100;
@@ -49,11 +49,11 @@ struct HandIkResult {
 class HandIk {
  public:
   HandIk(std::shared_ptr<const HandKinematics> kinematics, JointLimits limits, HandIkSettings settings = {});
-  // `targets` in the canonical layout (21 joints). Throws hf::Error when fewer than three palm joints
+  // `targets` in the canonical layout (21 joints). Throws hf::core::Error when fewer than three palm joints
   // are valid (the global transform is then undetermined).
-  HandIkResult fit(const JointPositions& targets) const;
+  HandIkResult fit(const datasets::JointPositions& targets) const;
   // The residuals of a given pose against `targets` (what fit() reports for its own pose; 0 iterations).
-  HandIkResult evaluate(const HandPose& pose, const JointPositions& targets) const;
+  HandIkResult evaluate(const HandPose& pose, const datasets::JointPositions& targets) const;
   const HandIkSettings& settings() const { return settings_; }
 
  private:
@@ -62,4 +62,4 @@ class HandIk {
   HandIkSettings settings_;
 };
 
-}  // namespace hf
+}  // namespace hf::hand

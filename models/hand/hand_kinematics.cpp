@@ -6,10 +6,10 @@
 #include <cmath>
 #include <fmt/format.h>
 
-namespace hf {
+namespace hf::hand {
 
 int rig_joint_of_canonical(int c) {
-  if (c == canonical::kWrist) return rig::kWrist;
+  if (c == datasets::canonical::kWrist) return rig::kWrist;
   const int digit = (c - 1) / 4, level = (c - 1) % 4;
   // Thumb: CMC, MCP, IP, tip are rig levels 0..3. Fingers skip their metacarpal (rig level 0).
   return digit == 0 ? rig::joint(0, level) : rig::joint(digit, level + 1);
@@ -24,7 +24,7 @@ double signed_angle(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Ei
 }  // namespace
 
 HandKinematics::HandKinematics(std::shared_ptr<const HandRig> rig) : rig_(std::move(rig)) {
-  if (!rig_ || rig_->joints.size() != rig::kJointCount) throw Error("hand kinematics needs a loaded 25-joint rig");
+  if (!rig_ || rig_->joints.size() != rig::kJointCount) throw core::Error("hand kinematics needs a loaded 25-joint rig");
   child_.fill(-1);
   flex_dof_.fill(-1);
   abd_dof_.fill(-1);
@@ -95,13 +95,13 @@ void HandKinematics::forward(const HandPose& pose, RigTransforms& world) const {
   }
 }
 
-JointPositions HandKinematics::canonical_joints(const RigTransforms& world) {
-  JointPositions out(canonical::kCount);
-  for (int c = 0; c < canonical::kCount; ++c) out.set(c, world[rig_joint_of_canonical(c)].translation());
+datasets::JointPositions HandKinematics::canonical_joints(const RigTransforms& world) {
+  datasets::JointPositions out(datasets::canonical::kCount);
+  for (int c = 0; c < datasets::canonical::kCount; ++c) out.set(c, world[rig_joint_of_canonical(c)].translation());
   return out;
 }
 
-JointPositions HandKinematics::canonical_joints(const HandPose& pose) const { return canonical_joints(forward(pose)); }
+datasets::JointPositions HandKinematics::canonical_joints(const HandPose& pose) const { return canonical_joints(forward(pose)); }
 
 void HandKinematics::skin_matrices(const HandPose& pose, const RigTransforms& world, RigTransforms& skin) const {
   for (int j = 0; j < rig::kJointCount; ++j) {
@@ -146,4 +146,4 @@ void HandKinematics::skin(const HandPose& pose, Eigen::Matrix3Xd& vertices_mm, E
   }
 }
 
-}  // namespace hf
+}  // namespace hf::hand

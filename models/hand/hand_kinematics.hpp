@@ -17,7 +17,7 @@
 #include <array>
 #include <memory>
 
-namespace hf {
+namespace hf::hand {
 
 using RigTransforms = std::array<Eigen::Affine3d, rig::kJointCount>;
 
@@ -43,8 +43,8 @@ class HandKinematics {
     return w;
   }
   // Positions of the 21 canonical joints (all valid).
-  JointPositions canonical_joints(const HandPose& pose) const;
-  static JointPositions canonical_joints(const RigTransforms& world);
+  datasets::JointPositions canonical_joints(const HandPose& pose) const;
+  static datasets::JointPositions canonical_joints(const RigTransforms& world);
 
   // M_j of Eq. 2 for every rig joint.
   void skin_matrices(const HandPose& pose, const RigTransforms& world, RigTransforms& skin) const;
@@ -65,4 +65,4 @@ class HandKinematics {
   std::array<int, rig::kJointCount> flex_dof_, abd_dof_;
 };
 
-}  // namespace hf
+}  // namespace hf::hand

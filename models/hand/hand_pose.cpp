@@ -4,7 +4,7 @@
 
 #include <fmt/format.h>
 
-namespace hf {
+namespace hf::hand {
 
 const std::array<DofInfo, kArticulationDofs>& articulation_dofs() {
   using K = DofKind;
@@ -37,7 +37,7 @@ int articulation_dof_index(std::string_view name) {
   const auto& d = articulation_dofs();
   for (int i = 0; i < kArticulationDofs; ++i)
     if (d[i].name == name) return i;
-  throw Error(fmt::format("unknown hand DoF '{}'", name));
+  throw core::Error(fmt::format("unknown hand DoF '{}'", name));
 }
 
 Eigen::Matrix<double, kPoseDofs, 1> HandPose::to_vector() const {
@@ -54,4 +54,4 @@ void HandPose::set_from_vector(const Eigen::Matrix<double, kPoseDofs, 1>& x) {
   for (int i = 0; i < kArticulationDofs; ++i) angles_rad[i] = x[kGlobalDofs + i];
 }
 
-}  // namespace hf
+}  // namespace hf::hand

@@ -16,7 +16,7 @@
 #include <string>
 #include <string_view>
 
-namespace hf {
+namespace hf::hand {
 
 inline constexpr int kArticulationDofs = 20;
 inline constexpr int kGlobalDofs = 6;  // translation (3) + axis-angle rotation (3)
@@ -32,7 +32,7 @@ struct DofInfo {
 // The 20 articulation DoFs: thumb (cmc_flex, cmc_abd, mcp_flex, ip_flex), then for index, middle,
 // ring, pinky (mcp_flex, mcp_abd, pip_flex, dip_flex).
 const std::array<DofInfo, kArticulationDofs>& articulation_dofs();
-int articulation_dof_index(std::string_view name);  // throws hf::Error for unknown names
+int articulation_dof_index(std::string_view name);  // throws hf::core::Error for unknown names
 
 struct HandPose {
   Eigen::Vector3d wrist_position_mm = Eigen::Vector3d::Zero();    // world position of the wrist joint
@@ -48,4 +48,4 @@ struct HandPose {
   void set_from_vector(const Eigen::Matrix<double, kPoseDofs, 1>& x);
 };
 
-}  // namespace hf
+}  // namespace hf::hand

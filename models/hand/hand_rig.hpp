@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-namespace hf {
+namespace hf::hand {
 
 enum class Handedness { kLeft, kRight };
 
@@ -73,7 +73,7 @@ struct RigLoadOptions {
 };
 
 // Loads a rigged hand with assimp (glTF/GLB; FBX and Collada through the same path). Throws
-// hf::Error with one line naming the file when it is missing, unreadable, or not a hand rig.
+// hf::core::Error with one line naming the file when it is missing, unreadable, or not a hand rig.
 HandRig load_hand_rig(const std::filesystem::path& path, const RigLoadOptions& options = {});
 
 // The bundled WebXR generic-hand asset: $HANDFORGE_ASSET_DIR or the folder scripts/setup fills.
@@ -82,6 +82,6 @@ std::filesystem::path default_hand_asset(Handedness side);
 HandRig load_default_hand_rig(Handedness side = Handedness::kRight, const RigLoadOptions& options = {});
 
 // Part of a rig joint's bone (the bone from the joint to its child).
-HandPart part_of_rig_joint(int joint);
+datasets::HandPart part_of_rig_joint(int joint);
 
-}  // namespace hf
+}  // namespace hf::hand

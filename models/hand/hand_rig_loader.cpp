@@ -17,7 +17,7 @@
 #define HANDFORGE_ASSET_DIR ""
 #endif
 
-namespace hf {
+namespace hf::hand {
 
 namespace rig {
 const std::array<const char*, kJointCount> kJointNames = {
@@ -33,13 +33,13 @@ const std::array<const char*, kJointCount> kJointNames = {
     "pinky-finger-phalanx-distal", "pinky-finger-tip"};
 }  // namespace rig
 
-HandPart part_of_rig_joint(int joint) {
-  if (joint == rig::kWrist) return HandPart::kPalm;
+datasets::HandPart part_of_rig_joint(int joint) {
+  if (joint == rig::kWrist) return datasets::HandPart::kPalm;
   const int digit = joint <= 4 ? 0 : 1 + (joint - 5) / 5;
   const int level = digit == 0 ? joint - 1 : (joint - 5) % 5;
-  if (digit == 0) return digit_part(0, std::min(level, 2));  // metacarpal, proximal, distal(+tip)
-  if (level == 0) return HandPart::kPalm;                    // finger metacarpals lie in the palm
-  return digit_part(digit, std::min(level - 1, 2));          // proximal, intermediate, distal(+tip)
+  if (digit == 0) return datasets::digit_part(0, std::min(level, 2));  // metacarpal, proximal, distal(+tip)
+  if (level == 0) return datasets::HandPart::kPalm;                    // finger metacarpals lie in the palm
+  return datasets::digit_part(digit, std::min(level - 1, 2));          // proximal, intermediate, distal(+tip)
 }
 
 namespace {
@@ -76,7 +76,7 @@ int rig_parent(int j) {
 Eigen::Isometry3d to_isometry(const Eigen::Matrix4d& m, double mm_per_unit, const std::string& where) {
   Eigen::Matrix3d r = m.topLeftCorner<3, 3>();
   const double s = std::cbrt(r.determinant());
-  if (!(s > 0)) throw Error(fmt::format("{}: degenerate joint transform", where));
+  if (!(s > 0)) throw core::Error(fmt::format("{}: degenerate joint transform", where));
   r /= s;
   Eigen::JacobiSVD<Eigen::Matrix3d> svd(r, Eigen::ComputeFullU | Eigen::ComputeFullV);
   Eigen::Isometry3d iso = Eigen::Isometry3d::Identity();
@@ -89,7 +89,7 @@ void verify_tree(const HandRig& rig, const std::string& where) {
   for (int j = 1; j < rig::kJointCount; ++j) {
     const double len = (rig.bind_position_mm(j) - rig.bind_position_mm(rig.joints[j].parent)).norm();
     if (!(len > 1.0 && len < 150.0))
-      throw Error(fmt::format("{}: bone {} -> {} is {:.2f} mm long; not a hand rig in the expected units", where,
+      throw core::Error(fmt::format("{}: bone {} -> {} is {:.2f} mm long; not a hand rig in the expected units", where,
                               rig.joints[rig.joints[j].parent].name, rig.joints[j].name, len));
   }
   // Along each finger the chain must not fold back on itself at bind.
@@ -99,7 +99,7 @@ void verify_tree(const HandRig& rig, const std::string& where) {
       const Eigen::Vector3d u = (rig.bind_position_mm(b) - rig.bind_position_mm(a)).normalized();
       const Eigen::Vector3d v = (rig.bind_position_mm(c) - rig.bind_position_mm(b)).normalized();
       if (u.dot(v) < 0.0)
-        throw Error(fmt::format("{}: joint '{}' bends back by more than 90 degrees at bind", where, rig.joints[b].name));
+        throw core::Error(fmt::format("{}: joint '{}' bends back by more than 90 degrees at bind", where, rig.joints[b].name));
     }
 }
 
@@ -107,11 +107,11 @@ void verify_tree(const HandRig& rig, const std::string& where) {
 
 HandRig load_hand_rig(const std::filesystem::path& path, const RigLoadOptions& options) {
   const std::string where = path.string();
-  if (!std::filesystem::exists(path)) throw Error(fmt::format("{}: no such mesh file", where));
+  if (!std::filesystem::exists(path)) throw core::Error(fmt::format("{}: no such mesh file", where));
   Assimp::Importer importer;
   const aiScene* scene = importer.ReadFile(path.string(), aiProcess_Triangulate | aiProcess_LimitBoneWeights);
   if (!scene || !scene->mRootNode || (scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE))
-    throw Error(fmt::format("{}: cannot read mesh ({})", where, importer.GetErrorString()));
+    throw core::Error(fmt::format("{}: cannot read mesh ({})", where, importer.GetErrorString()));
 
   const aiMesh* mesh = nullptr;
   const aiNode* mesh_node = nullptr;
@@ -119,7 +119,7 @@ HandRig load_hand_rig(const std::filesystem::path& path, const RigLoadOptions& o
   for (unsigned m = 0; m < scene->mNumMeshes; ++m)
     if (scene->mMeshes[m]->HasBones() && (!mesh || scene->mMeshes[m]->mNumBones > mesh->mNumBones))
       mesh = scene->mMeshes[m];
-  if (!mesh) throw Error(fmt::format("{}: no skinned mesh (a rigged hand needs bones)", where));
+  if (!mesh) throw core::Error(fmt::format("{}: no skinned mesh (a rigged hand needs bones)", where));
   std::vector<const aiNode*> stack = {scene->mRootNode};
   while (!stack.empty() && !mesh_node) {
     const aiNode* n = stack.back();
@@ -143,13 +143,13 @@ HandRig load_hand_rig(const std::filesystem::path& path, const RigLoadOptions& o
     for (unsigned c = 0; c < n->mNumChildren; ++c) stack.push_back(n->mChildren[c]);
     const auto it = index_of.find(normalise_joint_name(n->mName.C_Str()));
     if (it == index_of.end()) continue;
-    if (found[it->second]) throw Error(fmt::format("{}: joint '{}' appears twice", where, it->first));
+    if (found[it->second]) throw core::Error(fmt::format("{}: joint '{}' appears twice", where, it->first));
     found[it->second] = true;
     rig.joints[it->second].name = it->first;
     rig.joints[it->second].bind_world = to_isometry(global_transform(n), mm, where);
   }
   for (int j = 0; j < rig::kJointCount; ++j) {
-    if (!found[j]) throw Error(fmt::format("{}: hand joint '{}' not found in the node tree", where, rig::kJointNames[j]));
+    if (!found[j]) throw core::Error(fmt::format("{}: hand joint '{}' not found in the node tree", where, rig::kJointNames[j]));
     rig.joints[j].parent = rig_parent(j);
   }
   // Decide the side from the geometry: seen from the back of a right hand (dorsal normal towards
@@ -172,7 +172,7 @@ HandRig load_hand_rig(const std::filesystem::path& path, const RigLoadOptions& o
   for (unsigned b = 0; b < mesh->mNumBones; ++b) {
     const aiBone* bone = mesh->mBones[b];
     const auto it = index_of.find(normalise_joint_name(bone->mName.C_Str()));
-    if (it == index_of.end()) throw Error(fmt::format("{}: bone '{}' is not a hand joint", where, bone->mName.C_Str()));
+    if (it == index_of.end()) throw core::Error(fmt::format("{}: bone '{}' is not a hand joint", where, bone->mName.C_Str()));
     const aiNode* node = scene->mRootNode->FindNode(bone->mName);
     bind_skin[it->second] = (node ? global_transform(node) : Eigen::Matrix4d::Identity()) * to_eigen(bone->mOffsetMatrix);
     for (unsigned k = 0; k < bone->mNumWeights; ++k) {
@@ -188,7 +188,7 @@ HandRig load_hand_rig(const std::filesystem::path& path, const RigLoadOptions& o
   out.weight.assign(nv, {0, 0, 0, 0});
   for (int v = 0; v < nv; ++v) {
     auto& inf = influences[v];
-    if (inf.empty()) throw Error(fmt::format("{}: vertex {} has no skin weight", where, v));
+    if (inf.empty()) throw core::Error(fmt::format("{}: vertex {} has no skin weight", where, v));
     std::sort(inf.begin(), inf.end(), [](auto& a, auto& b) { return a.second > b.second; });
     if (inf.size() > 4) inf.resize(4);
     double total = 0;
@@ -210,17 +210,17 @@ HandRig load_hand_rig(const std::filesystem::path& path, const RigLoadOptions& o
   out.triangles.resize(3, mesh->mNumFaces);
   for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
     const aiFace& face = mesh->mFaces[f];
-    if (face.mNumIndices != 3) throw Error(fmt::format("{}: face {} is not a triangle", where, f));
+    if (face.mNumIndices != 3) throw core::Error(fmt::format("{}: face {} is not a triangle", where, f));
     out.triangles.col(f) << face.mIndices[0], face.mIndices[1], face.mIndices[2];
   }
   // Triangle part: the part with the largest summed skin weight over the triangle's vertices.
   out.triangle_part.resize(mesh->mNumFaces);
   for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
-    std::array<double, kHandPartCount> score{};
+    std::array<double, datasets::kHandPartCount> score{};
     for (int c = 0; c < 3; ++c) {
       const int v = out.triangles(c, f);
       for (int k = 0; k < 4; ++k)
-        if (out.bone[v][k] >= 0) score[part_id(part_of_rig_joint(out.bone[v][k]))] += out.weight[v][k];
+        if (out.bone[v][k] >= 0) score[datasets::part_id(part_of_rig_joint(out.bone[v][k]))] += out.weight[v][k];
     }
     out.triangle_part[f] = static_cast<std::uint8_t>(std::max_element(score.begin(), score.end()) - score.begin());
   }
@@ -239,9 +239,9 @@ std::filesystem::path default_hand_asset(Handedness side) {
 HandRig load_default_hand_rig(Handedness side, const RigLoadOptions& options) {
   const std::filesystem::path path = default_hand_asset(side);
   if (!std::filesystem::exists(path))
-    throw Error(fmt::format("{}: hand asset not found; run scripts/setup to fetch it (or set HANDFORGE_ASSET_DIR)",
+    throw core::Error(fmt::format("{}: hand asset not found; run scripts/setup to fetch it (or set HANDFORGE_ASSET_DIR)",
                             path.string()));
   return load_hand_rig(path, options);
 }
 
-}  // namespace hf
+}  // namespace hf::hand

@@ -22,24 +22,24 @@ int main(int argc, char** argv) {
   app.add_option("--json", json_path, "also write the figures as JSON to this file");
   CLI11_PARSE(app, argc, argv);
   try {
-    const hf::Handedness hand = side == "left" ? hf::Handedness::kLeft : hf::Handedness::kRight;
-    auto rig = std::make_shared<hf::HandRig>(asset.empty() ? hf::load_default_hand_rig(hand) : hf::load_hand_rig(asset));
-    const hf::HandKinematics kin(rig);
-    const hf::HandPose rest = kin.rest_pose();
-    const hf::RigTransforms world = kin.forward(rest);
+    const hf::hand::Handedness hand = side == "left" ? hf::hand::Handedness::kLeft : hf::hand::Handedness::kRight;
+    auto rig = std::make_shared<hf::hand::HandRig>(asset.empty() ? hf::hand::load_default_hand_rig(hand) : hf::hand::load_hand_rig(asset));
+    const hf::hand::HandKinematics kin(rig);
+    const hf::hand::HandPose rest = kin.rest_pose();
+    const hf::hand::RigTransforms world = kin.forward(rest);
     double fk_err = 0;
-    for (int j = 0; j < hf::rig::kJointCount; ++j)
+    for (int j = 0; j < hf::hand::rig::kJointCount; ++j)
       fk_err = std::max(fk_err, (world[j].translation() - rig->bind_position_mm(j)).norm());
     Eigen::Matrix3Xd verts;
     kin.skin(rest, verts, nullptr);
     const double skin_err = (verts - rig->mesh.vertices_mm).colwise().norm().maxCoeff();
-    const hf::JointLimits limits = hf::JointLimits::anatomical();
-    const auto caps = hf::build_capsule_model(kin);
+    const hf::hand::JointLimits limits = hf::hand::JointLimits::anatomical();
+    const auto caps = hf::hand::build_capsule_model(kin);
     constexpr double deg = 180.0 / std::numbers::pi;
 
     nlohmann::json j;
-    j["provenance"] = hf::Provenance{"hf-rig", hf::tool_version(), hf::git_revision(), 0, {{"asset", rig->source.string()}}}.to_json();
-    j["side"] = rig->side == hf::Handedness::kRight ? "right" : "left";
+    j["provenance"] = hf::core::Provenance{"hf-rig", hf::core::tool_version(), hf::core::git_revision(), 0, {{"asset", rig->source.string()}}}.to_json();
+    j["side"] = rig->side == hf::hand::Handedness::kRight ? "right" : "left";
     j["hand_vertices"] = rig->hand_vertex_count;
     j["hand_triangles"] = rig->hand_triangle_count;
     j["total_vertices_with_forearm"] = rig->mesh.vertex_count();
@@ -52,7 +52,7 @@ int main(int argc, char** argv) {
                rig->mesh.triangle_count() - rig->hand_triangle_count);
     fmt::print("  rest pose: FK max error {:.2e} mm, skinning max error {:.2e} mm\n", fk_err, skin_err);
     fmt::print("\n  {:<36} {:>10} {:>12}\n", "joint", "parent", "bone mm");
-    for (int i = 0; i < hf::rig::kJointCount; ++i) {
+    for (int i = 0; i < hf::hand::rig::kJointCount; ++i) {
       const auto& jt = rig->joints[i];
       const double len = jt.parent < 0 ? 0 : (rig->bind_position_mm(i) - rig->bind_position_mm(jt.parent)).norm();
       fmt::print("  {:<36} {:>10} {:>12.2f}\n", jt.name, jt.parent, len);
@@ -60,27 +60,27 @@ int main(int argc, char** argv) {
     }
     int outside = 0;
     fmt::print("\n  {:<18} {:>10} {:>18}\n", "DoF", "bind deg", "limits deg");
-    for (int i = 0; i < hf::kArticulationDofs; ++i) {
+    for (int i = 0; i < hf::hand::kArticulationDofs; ++i) {
       const auto& r = limits.range(i);
       const double b = kin.bind_angle_rad(i) * deg;
       const bool in = b >= r.min_deg && b <= r.max_deg;
       outside += !in;
-      fmt::print("  {:<18} {:>10.2f} {:>8.0f} .. {:<6.0f}{}\n", hf::articulation_dofs()[i].name, b, r.min_deg, r.max_deg,
+      fmt::print("  {:<18} {:>10.2f} {:>8.0f} .. {:<6.0f}{}\n", hf::hand::articulation_dofs()[i].name, b, r.min_deg, r.max_deg,
                  in ? "" : " outside");
-      j["bind_angle_deg"][std::string(hf::articulation_dofs()[i].name)] = b;
+      j["bind_angle_deg"][std::string(hf::hand::articulation_dofs()[i].name)] = b;
     }
     fmt::print("\n  {:<10} {:>10} {:>12} {:>12}\n", "capsule", "length mm", "r_prox mm", "r_dist mm");
     for (const auto& c : caps.capsules) {
-      fmt::print("  {:<10} {:>10.2f} {:>12.2f} {:>12.2f}\n", hf::part_name(hf::part_id(c.part)), c.b_local_mm.norm(),
+      fmt::print("  {:<10} {:>10.2f} {:>12.2f} {:>12.2f}\n", hf::datasets::part_name(hf::datasets::part_id(c.part)), c.b_local_mm.norm(),
                  c.radius_a_mm, c.radius_b_mm);
-      j["capsules"][std::string(hf::part_name(hf::part_id(c.part)))] = {
+      j["capsules"][std::string(hf::datasets::part_name(hf::datasets::part_id(c.part)))] = {
           {"length_mm", c.b_local_mm.norm()}, {"radius_proximal_mm", c.radius_a_mm}, {"radius_distal_mm", c.radius_b_mm}};
     }
     const auto& h = caps.palm.half_extent_mm;
     fmt::print("  palm box {:.1f} x {:.1f} x {:.1f} mm\n", 2 * h.x(), 2 * h.y(), 2 * h.z());
     j["palm_box_size_mm"] = {2 * h.x(), 2 * h.y(), 2 * h.z()};
     j["bind_angles_outside_limits"] = outside;
-    if (!json_path.empty()) hf::write_file_atomically(json_path, j.dump(2) + "\n");
+    if (!json_path.empty()) hf::core::write_file_atomically(json_path, j.dump(2) + "\n");
     const bool ok = fk_err <= 1e-4 && skin_err <= 1e-4;
     if (!ok) fmt::print(stderr, "hf-rig: error: rest pose does not reproduce the asset\n");
     return ok ? 0 : 1;

@@ -6,7 +6,7 @@
 #include <fmt/format.h>
 #include <numbers>
 
-namespace hf {
+namespace hf::hand {
 
 namespace {
 constexpr double kRadPerDeg = std::numbers::pi / 180.0;
@@ -35,7 +35,7 @@ const AngleRangeDeg& JointLimits::range(std::string_view dof_name) const {
 
 void JointLimits::set(std::string_view dof_name, AngleRangeDeg r) {
   if (r.min_deg > r.max_deg)
-    throw Error(fmt::format("joint limit {}: min {} deg exceeds max {} deg", dof_name, r.min_deg, r.max_deg));
+    throw core::Error(fmt::format("joint limit {}: min {} deg exceeds max {} deg", dof_name, r.min_deg, r.max_deg));
   ranges_.at(articulation_dof_index(dof_name)) = r;
 }
 
@@ -57,4 +57,4 @@ bool JointLimits::contains(const HandPose& pose) const {
   return true;
 }
 
-}  // namespace hf
+}  // namespace hf::hand

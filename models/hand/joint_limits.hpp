@@ -14,7 +14,7 @@
 #include <array>
 #include <string_view>
 
-namespace hf {
+namespace hf::hand {
 
 struct AngleRangeDeg {
   double min_deg = 0, max_deg = 0;
@@ -35,4 +35,4 @@ class JointLimits {
   std::array<AngleRangeDeg, kArticulationDofs> ranges_{};
 };
 
-}  // namespace hf
+}  // namespace hf::hand

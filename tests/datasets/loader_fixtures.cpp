@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <unistd.h>
 
-namespace hf::test {
+namespace hf::datasets::test {
 
 namespace fs = std::filesystem;
 
@@ -43,4 +43,4 @@ fs::path shared_data() { return fs::path(HANDFORGE_SHARED_DATA); }
 
 bool has_shared_data(const std::string& relative) { return fs::exists(shared_data() / relative); }
 
-}  // namespace hf::test
+}  // namespace hf::datasets::test

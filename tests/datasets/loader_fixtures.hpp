@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-namespace hf::test {
+namespace hf::datasets::test {
 
 class TempDir {
  public:
@@ -29,4 +29,4 @@ void write_depth_disc(const std::filesystem::path& path, int width, int height, 
 std::filesystem::path shared_data();  // HANDFORGE_SHARED_DATA
 bool has_shared_data(const std::string& relative);
 
-}  // namespace hf::test
+}  // namespace hf::datasets::test

@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-namespace hf {
+namespace hf::datasets {
 
 TEST(Camera, UvdXyzRoundTripForEveryPreset) {
   for (const std::string& name : camera_preset_names()) {
@@ -50,10 +50,10 @@ TEST(Camera, UnknownPresetNamesTheKnownOnes) {
   try {
     camera_preset("kinect9");
     FAIL();
-  } catch (const Error& e) {
+  } catch (const core::Error& e) {
     EXPECT_NE(std::string(e.what()).find("kinect9"), std::string::npos);
     EXPECT_NE(std::string(e.what()).find("icvl"), std::string::npos);
   }
 }
 
-}  // namespace hf
+}  // namespace hf::datasets

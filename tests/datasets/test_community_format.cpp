@@ -9,7 +9,7 @@
 #include <fstream>
 #include <gtest/gtest.h>
 
-namespace hf {
+namespace hf::datasets {
 namespace {
 
 namespace fs = std::filesystem;
@@ -23,7 +23,7 @@ fs::path write_text(const std::string& name, const std::string& text) {
 std::string error_of(const fs::path& p, int joints) {
   try {
     read_uvd_file(p, joints);
-  } catch (const Error& e) {
+  } catch (const core::Error& e) {
     return e.what();
   }
   return "";
@@ -108,4 +108,4 @@ TEST(CommunityFormat, LiftsThroughTheCameraWithSequencesFromNames) {
 }
 
 }  // namespace
-}  // namespace hf
+}  // namespace hf::datasets

@@ -9,7 +9,7 @@
 #include <omp.h>
 #include <iterator>
 
-namespace hf {
+namespace hf::datasets {
 
 namespace fs = std::filesystem;
 
@@ -39,7 +39,7 @@ std::string read_bytes(const fs::path& p) {
 }
 
 void write_pack(const fs::path& path, int n) {
-  PackHeader h{icvl_camera(), "icvl", {"a", "b"}, true, Provenance{"test", "1", "rev", 7, {{"k", 1}}}};
+  PackHeader h{icvl_camera(), "icvl", {"a", "b"}, true, core::Provenance{"test", "1", "rev", 7, {{"k", 1}}}};
   DatasetPackWriter w(path, h);
   for (int i = 0; i < n; ++i) {
     const std::vector<double> pose = {0.5 * i, -1.0};
@@ -102,10 +102,10 @@ TEST(DatasetPack, ErrorsNameTheFile) {
     PackHeader h{icvl_camera(), "icvl", {}, true, {}};
     DatasetPackWriter w(path, h);
     Frame f = make_frame(0, false);
-    EXPECT_THROW(w.append(f), Error);  // parts missing
+    EXPECT_THROW(w.append(f), core::Error);  // parts missing
     f = make_frame(0, true);
     f.joints = JointPositions(21);
-    EXPECT_THROW(w.append(f), Error);  // wrong joint count
+    EXPECT_THROW(w.append(f), core::Error);  // wrong joint count
     // destroyed without commit: nothing left behind
   }
   EXPECT_FALSE(fs::exists(path));
@@ -114,10 +114,10 @@ TEST(DatasetPack, ErrorsNameTheFile) {
   try {
     DatasetPack p(path);
     FAIL();
-  } catch (const Error& e) {
+  } catch (const core::Error& e) {
     EXPECT_NE(std::string(e.what()).find(path.string()), std::string::npos);
   }
   fs::remove(path);
 }
 
-}  // namespace hf
+}  // namespace hf::datasets

@@ -7,7 +7,7 @@
 #include <pcl/point_types.h>
 #include <vector>
 
-namespace hf {
+namespace hf::datasets {
 
 TEST(DepthImage, SentinelsBecomeInvalid) {
   const std::vector<std::uint16_t> raw = {500, 32001, 0, 731, 2001, 1000};
@@ -56,4 +56,4 @@ TEST(DepthImage, ToPointClouds) {
   ASSERT_EQ(cloud->size(), 2u);
 }
 
-}  // namespace hf
+}  // namespace hf::datasets

@@ -5,11 +5,11 @@
 
 #include <gtest/gtest.h>
 
-namespace hf {
+namespace hf::datasets {
 
 namespace {
 JointPositions random_joints(int n, unsigned seed) {
-  FrameRandomStream rng(seed, 0);
+  core::FrameRandomStream rng(seed, 0);
   JointPositions p(n);
   for (int i = 0; i < n; ++i) {
     const double x = rng.uniform(-100, 100), y = rng.uniform(-100, 100), z = 500 + rng.uniform(-100, 100);
@@ -104,10 +104,10 @@ TEST(JointLayouts, InvalidSourceJointsPropagate) {
 }
 
 TEST(JointLayouts, Errors) {
-  EXPECT_THROW(benchmark_joints("msra2"), Error);
-  EXPECT_THROW(JointLayout("bad", {"a", "b"}, {1, 0}), Error);  // a cycle
-  EXPECT_THROW(JointMapping("a", "b", 2, {{{0, 0.5}}}), Error);  // weights must sum to 1
-  EXPECT_THROW(benchmark_joints("icvl").to_canonical.apply(JointPositions(21)), Error);
+  EXPECT_THROW(benchmark_joints("msra2"), core::Error);
+  EXPECT_THROW(JointLayout("bad", {"a", "b"}, {1, 0}), core::Error);  // a cycle
+  EXPECT_THROW(JointMapping("a", "b", 2, {{{0, 0.5}}}), core::Error);  // weights must sum to 1
+  EXPECT_THROW(benchmark_joints("icvl").to_canonical.apply(JointPositions(21)), core::Error);
 }
 
 TEST(JointLayouts, MapBetweenBenchmarks) {
@@ -121,4 +121,4 @@ TEST(JointLayouts, MapBetweenBenchmarks) {
   EXPECT_NEAR((q.xyz_mm.col(6) - p.xyz_mm.col(4)).norm(), 0.0, 1e-12);
 }
 
-}  // namespace hf
+}  // namespace hf::datasets

@@ -12,7 +12,7 @@
 #include <gtest/gtest.h>
 #include <map>
 
-namespace hf {
+namespace hf::datasets {
 
 namespace {
 using test::error_of;
@@ -155,4 +155,4 @@ TEST(CvarLabels, HeaderCountPrefixAndValueErrors) {
             "v.txt:1: fingertip 2 flag is 2, not 0 or 1");
 }
 
-}  // namespace hf
+}  // namespace hf::datasets

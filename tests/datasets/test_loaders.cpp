@@ -17,7 +17,7 @@
 #include <gtest/gtest.h>
 #include <numeric>
 
-namespace hf {
+namespace hf::datasets {
 
 namespace fs = std::filesystem;
 
@@ -430,4 +430,4 @@ TEST(GroundTruth, NeedsADatasetWithLabelFilesAndAPath) {
             "/nonexistent/gt.txt: no such file or folder (--gt)");
 }
 
-}  // namespace hf
+}  // namespace hf::datasets

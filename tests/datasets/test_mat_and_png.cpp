@@ -15,7 +15,7 @@
 
 #include <gtest/gtest.h>
 
-namespace hf {
+namespace hf::datasets {
 
 namespace {
 using test::error_of;
@@ -148,4 +148,4 @@ TEST(Png, Gray16RoundTripAndBadFiles) {
             (dir / "d.png").string() + ": PNG is 16-bit grayscale, expected 8-bit RGB");
 }
 
-}  // namespace hf
+}  // namespace hf::datasets

@@ -19,7 +19,7 @@
 
 #include <gtest/gtest.h>
 
-namespace hf {
+namespace hf::datasets {
 
 namespace {
 using test::error_of;
@@ -234,4 +234,4 @@ TEST(MatFileCheck, RealNyuPredictionsPass) {
   EXPECT_NO_THROW(check_mat_file_structure(path));
 }
 
-}  // namespace hf
+}  // namespace hf::datasets

@@ -14,7 +14,7 @@
 #include <fstream>
 #include <gtest/gtest.h>
 
-namespace hf {
+namespace hf::datasets {
 
 namespace fs = std::filesystem;
 
@@ -41,7 +41,7 @@ TEST(PackConversion, RoundTripIdenticalBytesAndChecks) {
   test::TempDir dir("pack_conversion");
   write_cvar(dir / "cvar", 5);
   const OpenedDataset d = open_dataset("cvar", dir / "cvar");
-  const Provenance prov{"test", tool_version(), git_revision(), 0, d.config};
+  const core::Provenance prov{"test", core::tool_version(), core::git_revision(), 0, d.config};
   PackConversionOptions o;
   o.batch_frames = 2;  // batches that do not divide the frame count
   const PackConversionReport r = convert_to_pack(*d.source, dir / "a.h5", prov, o);
@@ -87,11 +87,11 @@ TEST(PackConversion, FailuresLeaveNoFileAndChecksReportThem) {
   write_cvar(dir / "cvar", 4);
   fs::remove(dir / "cvar/P7/000002_depth.png");
   const OpenedDataset d = open_dataset("cvar", dir / "cvar");
-  const Provenance prov{"test", tool_version(), git_revision(), 0, d.config};
+  const core::Provenance prov{"test", core::tool_version(), core::git_revision(), 0, d.config};
   try {
     convert_to_pack(*d.source, dir / "out.h5", prov);
     FAIL() << "conversion of a dataset with a missing image succeeded";
-  } catch (const Error& e) {
+  } catch (const core::Error& e) {
     EXPECT_EQ(std::string(e.what()), (dir / "cvar/P7/000002_depth.png").string() + ": image is missing");
   }
   EXPECT_FALSE(fs::exists(dir / "out.h5"));
@@ -108,7 +108,7 @@ TEST(PackConversion, FailuresLeaveNoFileAndChecksReportThem) {
   try {
     convert_to_pack(*labels.source, dir / "labels.h5", prov);
     FAIL() << "a labels-only source was packed";
-  } catch (const Error& e) {
+  } catch (const core::Error& e) {
     EXPECT_NE(std::string(e.what()).find("has no depth image"), std::string::npos);
   }
   EXPECT_FALSE(fs::exists(dir / "labels.h5"));
@@ -142,7 +142,7 @@ label_colours = [[255, 0, 0, 1], [0, 0, 0, 17]]
   auto error_of = [](const std::string& text) {
     try {
       parse_dataset_config(text, "c.toml");
-    } catch (const Error& e) {
+    } catch (const core::Error& e) {
       return std::string(e.what());
     }
     return std::string();
@@ -153,4 +153,4 @@ label_colours = [[255, 0, 0, 1], [0, 0, 0, 17]]
   EXPECT_EQ(error_of("dataset = \n").rfind("c.toml:1: ", 0), 0u);
 }
 
-}  // namespace hf
+}  // namespace hf::datasets

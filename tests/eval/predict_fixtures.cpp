@@ -19,9 +19,9 @@ void write_toy_forest(const std::filesystem::path& model) {
   s.trees = 2, s.max_depth = 8, s.candidate_features = 20, s.pixels_per_image = 200, s.offset_radius_px_m = 20;
   s.posterior_filter_radius_mm = 10;
   s.seed = 77;
-  const DatasetPack pack(pack_path);
+  const datasets::DatasetPack pack(pack_path);
   forest::HandPartForest f = forest::train_hand_part_forest(forest::build_pixel_training_set(pack, s.pixel_sampling(), s.seed), s);
-  f.provenance = Provenance{"test", "0.1.0", "abc", s.seed, s.to_json()};
+  f.provenance = core::Provenance{"test", "0.1.0", "abc", s.seed, s.to_json()};
   f.training_data = {{"frames", 6}};
   forest::save_hand_part_forest(model, f);
   std::filesystem::remove(pack_path);
@@ -37,21 +37,21 @@ void write_toy_blob_classifier(const std::filesystem::path& model) {
     samples.push_back(std::move(s));
   }
   fingertip::BlobClassifier::train(samples, fingertip::SvrParameters{}, defaults.ray_count, defaults.ray_step_deg,
-                                   Provenance{"test", "0.1.0", "abc", 0, {}})
+                                   core::Provenance{"test", "0.1.0", "abc", 0, {}})
       .save(model);
 }
 
 void write_sequence_pack(const std::filesystem::path& path, const std::vector<std::string>& sequences) {
-  const Camera cam = icvl_camera();
-  DatasetPackWriter w(path, PackHeader{cam, "icvl", {}, false, Provenance{"test", "0.1.0", "abc", 0, {}}});
+  const datasets::Camera cam = datasets::icvl_camera();
+  datasets::DatasetPackWriter w(path, datasets::PackHeader{cam, "icvl", {}, false, core::Provenance{"test", "0.1.0", "abc", 0, {}}});
   for (std::size_t i = 0; i < sequences.size(); ++i) {
-    Frame f;
+    datasets::Frame f;
     f.id = fmt::format("f{}", i);
     f.sequence = sequences[i];
     f.camera = cam;
-    f.depth = DepthImage(cam.width_px, cam.height_px);
-    f.layout = &benchmark_joints("icvl").layout;
-    f.joints = JointPositions(16);
+    f.depth = datasets::DepthImage(cam.width_px, cam.height_px);
+    f.layout = &datasets::benchmark_joints("icvl").layout;
+    f.joints = datasets::JointPositions(16);
     w.append(f);
   }
   w.commit();

@@ -8,23 +8,23 @@
 #include <filesystem>
 #include <gtest/gtest.h>
 
-namespace hf::fingertip {
+namespace hf::eval {
 namespace {
 
 const std::filesystem::path kCvar = std::filesystem::path(HANDFORGE_SHARED_DATA) / "cvar";
 
 TEST(CvarFingertips, FirstFramesOfP1) {
   if (!std::filesystem::exists(kCvar / "P1" / "joint.txt")) GTEST_SKIP() << "no CVAR data at " << kCvar;
-  CvarOptions o;
+  datasets::CvarOptions o;
   o.folders = {"P1"};
-  const CvarDataset data(kCvar, o);
+  const datasets::CvarDataset data(kCvar, o);
   eval::FingertipVisibility vis;
   eval::read_fingertip_visibility(kCvar / "P1" / "visible_fingertips.txt", vis);
-  const HandModelEstimator est{EstimatorSettings{}};
+  const fingertip::HandModelEstimator est{fingertip::EstimatorSettings{}};
   std::size_t frames = 0;
   const auto r = evaluate_fingertips(
-      data, benchmark_joints("cvar").fingertips,
-      [&](std::size_t i, const Frame&) { return i < 40 ? vis.find(data.image_path(i).string()) : nullptr; }, est, true,
+      data, datasets::benchmark_joints("cvar").fingertips,
+      [&](std::size_t i, const datasets::Frame&) { return i < 40 ? vis.find(data.image_path(i).string()) : nullptr; }, est, true,
       [&] { ++frames; });
   EXPECT_EQ(frames, data.size());
   ASSERT_EQ(r.folders.size(), 1u);
@@ -48,4 +48,4 @@ TEST(CvarFingertips, FirstFramesOfP1) {
 }
 
 }  // namespace
-}  // namespace hf::fingertip
+}  // namespace hf::eval

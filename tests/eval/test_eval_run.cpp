@@ -37,7 +37,7 @@ struct Fixture {
     dir = fs::temp_directory_path() / "hf_eval_run";
     fs::remove_all(dir);
     fs::create_directories(dir);
-    UvdTable g, p;
+    datasets::UvdTable g, p;
     g.joint_count = p.joint_count = 16;
     for (int f = 0; f < 4; ++f) {
       g.frame_names.push_back(fmt_name(f));
@@ -51,13 +51,13 @@ struct Fixture {
     g.source_lines = p.source_lines = {1, 2, 3, 4};
     gt = dir / "labels.txt";
     pred = dir / "pred.txt";
-    write_uvd_file(gt, g);
-    write_uvd_file(pred, p);
-    UvdTable s = p;
+    datasets::write_uvd_file(gt, g);
+    datasets::write_uvd_file(pred, p);
+    datasets::UvdTable s = p;
     s.frame_names.resize(2);
     s.uvd.resize(2 * 48);
     short_pred = dir / "short.txt";
-    write_uvd_file(short_pred, s);
+    datasets::write_uvd_file(short_pred, s);
   }
   static std::string fmt_name(int f) {
     return fmt::format("test_seq_{}/image_000{}.png", f < 2 ? 1 : 2, f);
@@ -89,7 +89,7 @@ TEST(EvalRun, FrameCountMismatchIsAnErrorUnlessRestricted) {
   try {
     run_evaluation(c);
     FAIL() << "no error";
-  } catch (const Error& e) {
+  } catch (const core::Error& e) {
     const std::string msg = e.what();
     EXPECT_NE(msg.find("2 predicted frames but 4 ground-truth frames"), std::string::npos) << msg;
     EXPECT_NE(msg.find(fx.short_pred.string()), std::string::npos) << msg;
@@ -101,7 +101,7 @@ TEST(EvalRun, FrameCountMismatchIsAnErrorUnlessRestricted) {
   ASSERT_EQ(run.methods[0].per_sequence.size(), 1u);
   EXPECT_EQ(run.methods[0].per_sequence[0].name, "test_seq_2");
   c.methods[0].frames = parse_frame_range("0:3", "test");
-  EXPECT_THROW(run_evaluation(c), Error);
+  EXPECT_THROW(run_evaluation(c), core::Error);
 }
 
 TEST(EvalRun, MalformedPredictionLineNamesFileAndLine) {
@@ -112,7 +112,7 @@ TEST(EvalRun, MalformedPredictionLineNamesFileAndLine) {
   try {
     run_evaluation(c);
     FAIL() << "no error";
-  } catch (const Error& e) {
+  } catch (const core::Error& e) {
     EXPECT_NE(std::string(e.what()).find((fx.dir / "broken.txt").string() + ":5:"), std::string::npos) << e.what();
   }
 }
@@ -121,7 +121,7 @@ TEST(EvalRun, OutputsAreCompleteAndReproducible) {
   const Fixture fx;
   EvalConfig c = fx.config();
   c.plots = gnuplot_available();
-  const Provenance prov{"hf-eval", "0.1.0", "test", 0, c.to_json()};
+  const core::Provenance prov{"hf-eval", "0.1.0", "test", 0, c.to_json()};
   const EvalOutputs a = write_evaluation_outputs(run_evaluation(c), prov, c.out);
   for (const char* f : {"summary.json", "max_error_success.csv", "mean_error_success.csv", "joint_success.csv",
                         "per_joint_mean_error.csv", "per_sequence.csv", "per_frame_error_mine.csv", "report.html"})
@@ -153,21 +153,21 @@ TEST(EvalRun, OutputsAreCompleteAndReproducible) {
 
 TEST(EvalRun, HdfPredictionsInTheirOwnAxisConventionAndJointSet) {
   const Fixture fx;
-  const GroundTruth gt = load_ground_truth({"icvl", {fx.gt}, ""});
+  const datasets::GroundTruth gt = datasets::load_ground_truth({"icvl", {fx.gt}, ""});
   // The ground truth itself, stored y-up in the canonical 21-joint layout: after the y flip and
   // the canonical -> icvl mapping the error must vanish on every joint ICVL can express.
   PredictionFile pf;
   pf.method = "oracle";
-  pf.camera = icvl_camera();
+  pf.camera = datasets::icvl_camera();
   pf.camera.y_up = true;
-  PoseSet canon;
+  datasets::PoseSet canon;
   canon.joint_set = "canonical";
   canon.resize(gt.poses.size(), 21);
-  const JointMapping to_canon = benchmark_joints("icvl").to_canonical;
+  const datasets::JointMapping to_canon = datasets::benchmark_joints("icvl").to_canonical;
   for (std::size_t f = 0; f < gt.poses.size(); ++f) {
-    JointPositions j(16);
+    datasets::JointPositions j(16);
     for (int k = 0; k < 16; ++k) j.set(k, gt.poses.joint(f, k));
-    const JointPositions c = to_canon.apply(j);
+    const datasets::JointPositions c = to_canon.apply(j);
     for (int k = 0; k < 21; ++k) {
       Eigen::Map<Eigen::Vector3d>(canon.xyz_mm.data() + (f * 21 + k) * 3) = c.xyz_mm.col(k);
       canon.xyz_mm[(f * 21 + k) * 3 + 1] *= -1;  // y-up
@@ -204,7 +204,7 @@ TEST(EvalConfig, TomlWithFlagsLikeKeysAndErrors) {
   try {
     read_eval_config(fx.dir / "typo.toml");
     FAIL() << "no error";
-  } catch (const Error& e) {
+  } catch (const core::Error& e) {
     EXPECT_NE(std::string(e.what()).find("typo.toml:2: setting 'threshold' is not a known setting"), std::string::npos) << e.what();
   }
 }
@@ -218,13 +218,13 @@ TEST(EvalRun, PublishedIcvlThroughTheWholePipeline) {
   c.methods = {parse_method_spec(fmt::format("LRF={}", (icvl / "results/CVPR14_LRF_Results.txt").string())),
                parse_method_spec(fmt::format("DeepPrior={}@0:702", (icvl / "results/CVWW15_ICVL_Prior.txt").string()))};
   const EvalRun run = run_evaluation(c);
-  const nlohmann::json s = summary_json(run, Provenance{});
+  const nlohmann::json s = summary_json(run, core::Provenance{});
   EXPECT_EQ(std::round(s["methods"]["LRF"]["mean_error_mm"].get<double>() * 1000) / 1000, 12.578);
   EXPECT_EQ(std::round(s["methods"]["LRF"]["max_error_success"][40][1].get<double>() * 1e4) / 1e4, 0.7086);
   EXPECT_EQ(std::round(s["methods"]["DeepPrior"]["mean_error_mm"].get<double>() * 1000) / 1000, 10.427);
   EXPECT_EQ(s["ground_truth"]["frame_count"], 1596);
   c.methods[1].frames.reset();  // DeepPrior over both sequences: a clear mismatch error
-  EXPECT_THROW(run_evaluation(c), Error);
+  EXPECT_THROW(run_evaluation(c), core::Error);
 }
 
 }  // namespace

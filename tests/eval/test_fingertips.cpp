@@ -28,7 +28,7 @@ TEST(HungarianAssignment, FindsTheMinimumCostAssignment) {
   Eigen::MatrixXd wide(1, 3);
   wide << 5, 1, 3;
   EXPECT_EQ(hungarian_assignment(wide), std::vector<int>{1});
-  EXPECT_THROW(hungarian_assignment(Eigen::MatrixXd::Zero(3, 2)), Error);
+  EXPECT_THROW(hungarian_assignment(Eigen::MatrixXd::Zero(3, 2)), core::Error);
 }
 
 TEST(FingertipAccuracy, ByIndexCountsVisibleTipsWithinRadius) {
@@ -67,7 +67,7 @@ TEST(FingertipAccuracy, HungarianWithFewerPredictionsThanTipsAndInvisibleTips) {
 }
 
 TEST(FingertipAccuracy, ByIndexNeedsOnePredictionPerTip) {
-  EXPECT_THROW(match_fingertips({V(0, 0, 0)}, {1}, {}, 15.0, FingertipMatching::kByIndex), Error);
+  EXPECT_THROW(match_fingertips({V(0, 0, 0)}, {1}, {}, 15.0, FingertipMatching::kByIndex), core::Error);
 }
 
 TEST(FingertipVisibility, ReadsFlagsThumbFirstAndRejectsBadLines) {
@@ -84,7 +84,7 @@ TEST(FingertipVisibility, ReadsFlagsThumbFirstAndRejectsBadLines) {
   try {
     read_fingertip_visibility(dir / "bad.txt", v);
     FAIL() << "no error";
-  } catch (const Error& e) {
+  } catch (const core::Error& e) {
     EXPECT_NE(std::string(e.what()).find("bad.txt:1:"), std::string::npos) << e.what();
   }
 }
@@ -94,10 +94,10 @@ TEST(FingertipVisibility, FrameListedTwiceAndNameOfAnotherFolderAreErrors) {
   fs::create_directories(dir);
   std::ofstream(dir / "twice.txt") << "000000_depth.png 1 1 1 1 1\n./CVAR/P8/000000_depth.png 0 0 0 0 0\n";
   FingertipVisibility v;
-  EXPECT_EQ(test::error_of([&] { read_fingertip_visibility(dir / "twice.txt", v); }),
+  EXPECT_EQ(datasets::test::error_of([&] { read_fingertip_visibility(dir / "twice.txt", v); }),
             (dir / "twice.txt").string() + ":2: frame P8/000000 is listed twice");
   std::ofstream(dir / "foreign.txt") << "./CVAR/P1/000001_depth.png 1 1 1 1 1\n";
-  EXPECT_EQ(test::error_of([&] { read_fingertip_visibility(dir / "foreign.txt", v); }),
+  EXPECT_EQ(datasets::test::error_of([&] { read_fingertip_visibility(dir / "foreign.txt", v); }),
             (dir / "foreign.txt").string() + ":1: frame './CVAR/P1/000001_depth.png' belongs to folder 'P1', not 'P8'");
 }
 

@@ -17,8 +17,8 @@ namespace {
 
 // Dexter1's set (five tips + palm) keeps the numbers small. Ground truth: joint j of frame f at
 // (10 j, 0, 500). Prediction: shifted along x by (f + 1) mm, so every error of frame f is f + 1.
-PoseSet dexter_poses(std::size_t frames, double shift_per_frame) {
-  PoseSet p;
+datasets::PoseSet dexter_poses(std::size_t frames, double shift_per_frame) {
+  datasets::PoseSet p;
   p.joint_set = "dexter1";
   p.resize(frames, 6);
   for (std::size_t f = 0; f < frames; ++f) {
@@ -35,10 +35,10 @@ PoseSet dexter_poses(std::size_t frames, double shift_per_frame) {
 }
 
 TEST(MethodEvaluation, HandComputedFigures) {
-  PoseSet gt = dexter_poses(4, 0.0);
-  PoseSet pred = dexter_poses(4, 1.0);  // errors 1, 2, 3, 4 mm per frame
-  gt.valid[1 * 6 + 5] = 0;              // frame 1: palm not annotated -> not evaluated
-  pred.valid[3 * 6 + 0] = 0;            // frame 3: thumb tip missing -> a failure
+  datasets::PoseSet gt = dexter_poses(4, 0.0);
+  datasets::PoseSet pred = dexter_poses(4, 1.0);  // errors 1, 2, 3, 4 mm per frame
+  gt.valid[1 * 6 + 5] = 0;                        // frame 1: palm not annotated -> not evaluated
+  pred.valid[3 * 6 + 0] = 0;                      // frame 3: thumb tip missing -> a failure
   EvaluationOptions o;
   o.thresholds = {0, 4, 1};
   const MethodEvaluation m = evaluate_method("m", "mem", gt, {0, 4}, pred, o);
@@ -66,8 +66,8 @@ TEST(MethodEvaluation, HandComputedFigures) {
 }
 
 TEST(MethodEvaluation, JointSubsetByNameAndFingertips) {
-  const PoseSet gt = dexter_poses(2, 0.0);
-  PoseSet pred = dexter_poses(2, 1.0);
+  const datasets::PoseSet gt = dexter_poses(2, 0.0);
+  datasets::PoseSet pred = dexter_poses(2, 1.0);
   pred.xyz_mm[(0 * 6 + 5) * 3] += 10;  // palm of frame 0 is 11 mm off
   EvaluationOptions o;
   o.joints = expand_joint_subset({"fingertips"}, "dexter1");
@@ -77,12 +77,12 @@ TEST(MethodEvaluation, JointSubsetByNameAndFingertips) {
   o.joints = {"palm"};
   EXPECT_DOUBLE_EQ(evaluate_method("m", "mem", gt, {0, 2}, pred, o).frame_mean_error.mean_mm, 6.5);
   o.joints = {"elbow"};
-  EXPECT_THROW(evaluate_method("m", "mem", gt, {0, 2}, pred, o), Error);
+  EXPECT_THROW(evaluate_method("m", "mem", gt, {0, 2}, pred, o), core::Error);
 }
 
 TEST(MethodEvaluation, FingertipDetectionWithVisibility) {
-  const PoseSet gt = dexter_poses(2, 0.0);
-  PoseSet pred = dexter_poses(2, 0.0);
+  const datasets::PoseSet gt = dexter_poses(2, 0.0);
+  datasets::PoseSet pred = dexter_poses(2, 0.0);
   pred.xyz_mm[(1 * 6 + 2) * 3 + 2] += 20;  // frame 1, middle tip 20 mm off
   FingertipVisibility vis;
   vis.frames["seq/0"] = {1, 1, 1, 1, 0};
@@ -97,9 +97,9 @@ TEST(MethodEvaluation, FingertipDetectionWithVisibility) {
 
 TEST(MethodEvaluation, UnorderedFingertipsAreMatchedOneToOne) {
   // Detections without finger identity: the tips arrive rotated by one slot and one is missing.
-  PoseSet gt = dexter_poses(1, 0.0);
+  datasets::PoseSet gt = dexter_poses(1, 0.0);
   for (int j = 0; j < 6; ++j) gt.xyz_mm[j * 3] *= 4.0;  // tips 40 mm apart: a neighbour's tip is no match
-  PoseSet pred = gt;
+  datasets::PoseSet pred = gt;
   for (int k = 0; k < 5; ++k)
     for (int a = 0; a < 3; ++a) pred.xyz_mm[k * 3 + a] = gt.xyz_mm[((k + 1) % 5) * 3 + a];
   pred.valid[4] = 0;  // slot 4 (which holds the thumb tip) has no detection
@@ -117,7 +117,7 @@ TEST(MethodEvaluation, UnorderedFingertipsAreMatchedOneToOne) {
 TEST(MethodEvaluation, CanonicalPredictionOnIcvlThroughTheMapping) {
   // A canonical 21-joint hand; ICVL's 16 are copies of canonical joints except the palm, which
   // is 0.5 wrist + 0.125 (four finger MCPs).
-  PoseSet canon;
+  datasets::PoseSet canon;
   canon.joint_set = "canonical";
   canon.resize(1, 21);
   for (int j = 0; j < 21; ++j) {
@@ -126,35 +126,35 @@ TEST(MethodEvaluation, CanonicalPredictionOnIcvlThroughTheMapping) {
     canon.xyz_mm[3 * j + 2] = 400 + j;
     canon.valid[j] = 1;
   }
-  const PoseSet icvl = to_joint_set(canon, "icvl");
+  const datasets::PoseSet icvl = datasets::to_joint_set(canon, "icvl");
   ASSERT_EQ(icvl.joint_count, 16);
-  const BenchmarkJoints& b = benchmark_joints("icvl");
-  EXPECT_EQ(icvl.joint(0, b.layout.index("index_tip")), canon.joint(0, canonical::kIndexTip));
+  const datasets::BenchmarkJoints& b = datasets::benchmark_joints("icvl");
+  EXPECT_EQ(icvl.joint(0, b.layout.index("index_tip")), canon.joint(0, datasets::canonical::kIndexTip));
   const Eigen::Vector3d palm = 0.5 * canon.joint(0, 0) +
-                               0.125 * (canon.joint(0, canonical::kIndexMcp) + canon.joint(0, canonical::kMiddleMcp) +
-                                        canon.joint(0, canonical::kRingMcp) + canon.joint(0, canonical::kPinkyMcp));
+                               0.125 * (canon.joint(0, datasets::canonical::kIndexMcp) + canon.joint(0, datasets::canonical::kMiddleMcp) +
+                                        canon.joint(0, datasets::canonical::kRingMcp) + canon.joint(0, datasets::canonical::kPinkyMcp));
   EXPECT_TRUE(icvl.joint(0, 0).isApprox(palm));
   // Evaluated against itself through the mapping: zero error on all 16 joints.
-  const MethodEvaluation m = evaluate_method("m", "mem", icvl, {0, 1}, to_joint_set(canon, "icvl"), {});
+  const MethodEvaluation m = evaluate_method("m", "mem", icvl, {0, 1}, datasets::to_joint_set(canon, "icvl"), {});
   EXPECT_EQ(m.joint_error.count, 16u);
   EXPECT_DOUBLE_EQ(m.frame_mean_error.mean_mm, 0.0);
   // A missing canonical wrist makes the mapped palm missing: a failure, not a silent drop.
   canon.valid[0] = 0;
-  const MethodEvaluation w = evaluate_method("m", "mem", icvl, {0, 1}, to_joint_set(canon, "icvl"), {});
+  const MethodEvaluation w = evaluate_method("m", "mem", icvl, {0, 1}, datasets::to_joint_set(canon, "icvl"), {});
   EXPECT_EQ(w.joint_error.failed, 1u);
 }
 
 TEST(MethodEvaluation, NyuFullSetSelectsTheFourteenEvaluationJoints) {
-  PoseSet nyu;
+  datasets::PoseSet nyu;
   nyu.joint_set = "nyu";
   nyu.resize(1, 36);
   for (int j = 0; j < 36; ++j) {
     nyu.xyz_mm[3 * j] = j;
     nyu.valid[j] = 1;
   }
-  const PoseSet n14 = to_joint_set(nyu, "nyu14");
+  const datasets::PoseSet n14 = datasets::to_joint_set(nyu, "nyu14");
   ASSERT_EQ(n14.joint_count, 14);
-  for (int k = 0; k < 14; ++k) EXPECT_EQ(n14.joint(0, k).x(), nyu_evaluation_joints()[k]);
+  for (int k = 0; k < 14; ++k) EXPECT_EQ(n14.joint(0, k).x(), datasets::nyu_evaluation_joints()[k]);
 }
 
 }  // namespace

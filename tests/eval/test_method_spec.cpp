@@ -13,9 +13,9 @@ TEST(FrameRange, ParseResolveAndErrors) {
   const FrameRangeSpec s = parse_frame_range("0:702", "--frames");
   EXPECT_EQ(resolve(s, 1596, "x"), (FrameRange{0, 702}));
   EXPECT_EQ(resolve(parse_frame_range("702:", "--frames"), 1596, "x"), (FrameRange{702, 1596}));
-  EXPECT_THROW(parse_frame_range("702", "--frames"), Error);
-  EXPECT_THROW(parse_frame_range("5:5", "--frames"), Error);
-  EXPECT_THROW(resolve(parse_frame_range("0:2000", "--frames"), 1596, "x"), Error);
+  EXPECT_THROW(parse_frame_range("702", "--frames"), core::Error);
+  EXPECT_THROW(parse_frame_range("5:5", "--frames"), core::Error);
+  EXPECT_THROW(resolve(parse_frame_range("0:2000", "--frames"), 1596, "x"), core::Error);
 }
 
 TEST(MethodSpec, NameFileAndOptionalRange) {
@@ -27,8 +27,8 @@ TEST(MethodSpec, NameFileAndOptionalRange) {
   const MethodSpec b = parse_method_spec("mine=/tmp/x@home/pred.h5");  // '@' without a range stays in the path
   EXPECT_EQ(b.file, "/tmp/x@home/pred.h5");
   EXPECT_FALSE(b.frames);
-  EXPECT_THROW(parse_method_spec("noequals.txt"), Error);
-  EXPECT_THROW(parse_method_spec("=file.txt"), Error);
+  EXPECT_THROW(parse_method_spec("noequals.txt"), core::Error);
+  EXPECT_THROW(parse_method_spec("=file.txt"), core::Error);
 }
 
 }  // namespace

@@ -20,8 +20,8 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
 
 // Two frames of two joints; ground truth at the origin-ish, predictions offset by 3-4-5 triangles.
-PoseSet two_by_two(std::initializer_list<double> xyz, std::initializer_list<int> valid) {
-  PoseSet p;
+datasets::PoseSet two_by_two(std::initializer_list<double> xyz, std::initializer_list<int> valid) {
+  datasets::PoseSet p;
   p.joint_set = "test";
   p.resize(2, 2);
   p.xyz_mm.assign(xyz.begin(), xyz.end());
@@ -30,8 +30,8 @@ PoseSet two_by_two(std::initializer_list<double> xyz, std::initializer_list<int>
 }
 
 TEST(JointErrors, EuclideanInvalidGroundTruthAndMissingPrediction) {
-  const PoseSet gt = two_by_two({0, 0, 0, 10, 0, 0, 0, 0, 100, 1, 1, 1}, {1, 1, 1, 0});
-  const PoseSet pred = two_by_two({3, 4, 0, 10, 0, 12, 0, 0, 0, 0, 0, 0}, {1, 1, 0, 1});
+  const datasets::PoseSet gt = two_by_two({0, 0, 0, 10, 0, 0, 0, 0, 100, 1, 1, 1}, {1, 1, 1, 0});
+  const datasets::PoseSet pred = two_by_two({3, 4, 0, 10, 0, 12, 0, 0, 0, 0, 0, 0}, {1, 1, 0, 1});
   const JointErrors e = joint_errors(gt, pred);
   EXPECT_DOUBLE_EQ(e.at(0, 0), 5.0);
   EXPECT_DOUBLE_EQ(e.at(0, 1), 12.0);
@@ -46,18 +46,18 @@ TEST(JointErrors, EuclideanInvalidGroundTruthAndMissingPrediction) {
 }
 
 TEST(JointErrors, NanCoordinateInAValidPredictionIsAFailure) {
-  const PoseSet gt = two_by_two({0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0}, {1, 1, 1, 1});
-  PoseSet pred = gt;
+  const datasets::PoseSet gt = two_by_two({0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0}, {1, 1, 1, 1});
+  datasets::PoseSet pred = gt;
   pred.xyz_mm[4] = kNan;
   EXPECT_TRUE(std::isinf(joint_errors(gt, pred).at(0, 1)));
 }
 
 TEST(JointErrors, CountMismatchIsAnError) {
-  const PoseSet gt = two_by_two({0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0}, {1, 1, 1, 1});
-  PoseSet one;
+  const datasets::PoseSet gt = two_by_two({0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0}, {1, 1, 1, 1});
+  datasets::PoseSet one;
   one.joint_set = "test";
   one.resize(1, 2);
-  EXPECT_THROW(joint_errors(gt, one), Error);
+  EXPECT_THROW(joint_errors(gt, one), core::Error);
 }
 
 TEST(ErrorStatistics, MeanMedianStdWithFailuresCountedApart) {
@@ -93,9 +93,9 @@ TEST(Percentile, EvenMedianIsExactlyTheMeanOfTheMiddlePair) {
 }
 
 TEST(Percentile, EmptyValuesAndOutOfRangeQuantilesAreErrors) {
-  EXPECT_THROW(percentile_of_sorted(std::vector<double>{}, 0.5), Error);
-  EXPECT_THROW(percentile_of_sorted(std::vector<double>{1, 2}, -0.1), Error);
-  EXPECT_THROW(percentile_of_sorted(std::vector<double>{1, 2}, 1.5), Error);
+  EXPECT_THROW(percentile_of_sorted(std::vector<double>{}, 0.5), core::Error);
+  EXPECT_THROW(percentile_of_sorted(std::vector<double>{1, 2}, -0.1), core::Error);
+  EXPECT_THROW(percentile_of_sorted(std::vector<double>{1, 2}, 1.5), core::Error);
 }
 
 TEST(Thresholds, IncludeBothEndsWithoutDrift) {
@@ -106,8 +106,8 @@ TEST(Thresholds, IncludeBothEndsWithoutDrift) {
   const std::vector<double> fine = ThresholdRange{0, 1, 0.1}.values_mm();
   ASSERT_EQ(fine.size(), 11u);
   EXPECT_DOUBLE_EQ(fine[3], 0.3);
-  EXPECT_THROW((ThresholdRange{0, 80, 0}.check("thresholds")), Error);
-  EXPECT_THROW((ThresholdRange{10, 5, 1}.check("thresholds")), Error);
+  EXPECT_THROW((ThresholdRange{0, 80, 0}.check("thresholds")), core::Error);
+  EXPECT_THROW((ThresholdRange{10, 5, 1}.check("thresholds")), core::Error);
 }
 
 TEST(SuccessCurve, FractionAtOrBelowEachThresholdAndArea) {
@@ -123,7 +123,7 @@ TEST(SuccessCurve, FractionAtOrBelowEachThresholdAndArea) {
   // Trapezoids: (0 + .5)/2 + (.5 + .5)/2 + (.5 + .75)/2 = 1.375 over a span of 3.
   EXPECT_DOUBLE_EQ(c.area_under_curve, 1.375 / 3.0);
   EXPECT_DOUBLE_EQ(c.fraction_at(2.5), 0.625);
-  EXPECT_THROW(c.fraction_at(4.0), Error);
+  EXPECT_THROW(c.fraction_at(4.0), core::Error);
 }
 
 TEST(SuccessCurve, PerfectPredictionsHaveUnitArea) {

@@ -19,14 +19,14 @@ namespace fs = std::filesystem;
 PredictionFile sample() {
   PredictionFile pf;
   pf.method = "forest-v1";
-  pf.camera = icvl_camera();
+  pf.camera = datasets::icvl_camera();
   pf.poses.joint_set = "icvl";
   pf.poses.resize(3, 16);
   for (std::size_t k = 0; k < pf.poses.xyz_mm.size(); ++k) pf.poses.xyz_mm[k] = 0.25 * static_cast<double>(k);
   for (std::size_t k = 0; k < pf.poses.valid.size(); ++k) pf.poses.valid[k] = k % 7 ? 1 : 0;
   pf.poses.frame_ids = {"test_seq_1/image_0000.png", "test_seq_1/image_0001.png", "test_seq_2/image_0000.png"};
   pf.poses.sequences = {"test_seq_1", "test_seq_1", "test_seq_2"};
-  pf.provenance = Provenance{"hf-predict", "0.1.0", "abc", 7, {{"model", "m.h5"}}};
+  pf.provenance = core::Provenance{"hf-predict", "0.1.0", "abc", 7, {{"model", "m.h5"}}};
   return pf;
 }
 
@@ -39,7 +39,7 @@ TEST(PredictionFile, RoundTrip) {
   const fs::path p = fs::temp_directory_path() / "hf_eval_pred.h5";
   const PredictionFile pf = sample();
   write_predictions(p, pf);
-  EXPECT_TRUE(is_hdf5_file(p));
+  EXPECT_TRUE(datasets::is_hdf5_file(p));
   EXPECT_FALSE(fs::exists(p.string() + ".tmp"));
   const PredictionFile r = read_predictions(p);
   EXPECT_EQ(r.method, "forest-v1");
@@ -69,18 +69,18 @@ TEST(PredictionFile, SameInputSameBytes) {
 TEST(PredictionFile, WrongJointCountAndForeignFilesAreErrors) {
   PredictionFile pf = sample();
   pf.poses.joint_set = "nyu14";
-  EXPECT_THROW(write_predictions(fs::temp_directory_path() / "hf_eval_bad.h5", pf), Error);
+  EXPECT_THROW(write_predictions(fs::temp_directory_path() / "hf_eval_bad.h5", pf), core::Error);
   const fs::path other = fs::temp_directory_path() / "hf_eval_other.h5";
   {
-    h5::AtomicFile f(other);
+    core::h5::AtomicFile f(other);
     H5::Group root = f.file().openGroup("/");
-    h5::write_attribute(root, "format", std::string("handforge-pack"));
+    core::h5::write_attribute(root, "format", std::string("handforge-pack"));
     f.commit();
   }
   try {
     read_predictions(other);
     FAIL() << "no error";
-  } catch (const Error& e) {
+  } catch (const core::Error& e) {
     EXPECT_NE(std::string(e.what()).find("not a handforge predictions file"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find(other.string()), std::string::npos);
   }

@@ -26,34 +26,34 @@ namespace {
 namespace fs = std::filesystem;
 
 // Records every call; predicts joint 0 of the data's layout at (frame index, 0, 500) mm.
-class RecordingPredictor final : public Predictor {
+class RecordingPredictor final : public predict::Predictor {
  public:
   explicit RecordingPredictor(bool stateful) : stateful_(stateful) {}
   std::string method() const override { return "recording"; }
   nlohmann::json config() const override { return {{"stateful", stateful_}}; }
   std::uint64_t seed() const override { return 3; }
-  const JointLayout& joint_layout(const JointLayout& data_layout) const override { return data_layout; }
+  const datasets::JointLayout& joint_layout(const datasets::JointLayout& data_layout) const override { return data_layout; }
   bool fingertips_unordered() const override { return false; }
   int part_class_count() const override { return 0; }
   bool stateful() const override { return stateful_; }
   void begin_sequence(const std::string& sequence) override { calls.push_back("begin " + sequence); }
-  FramePrediction predict(const Frame& frame, std::size_t index) override {
+  predict::FramePrediction predict(const datasets::Frame& frame, std::size_t index) override {
     if (stateful_) calls.push_back(frame.id);
-    FramePrediction p;
-    p.joints = JointPositions(frame.layout->size() + joint_count_offset);
+    predict::FramePrediction p;
+    p.joints = datasets::JointPositions(frame.layout->size() + joint_count_offset);
     if (p.joints.size() > 0) p.joints.set(0, Eigen::Vector3d(static_cast<double>(index), 0, 500));
     p.figures["seen"] = 1;
     p.record = {{"index", index}};
     return p;
   }
-  void finish(const std::vector<nlohmann::json>& r, const Provenance& provenance) override {
+  void finish(const std::vector<nlohmann::json>& r, const core::Provenance& provenance) override {
     records = r;
     finished_with = provenance;
   }
 
   std::vector<std::string> calls;
   std::vector<nlohmann::json> records;
-  Provenance finished_with;
+  core::Provenance finished_with;
   int joint_count_offset = 0;
 
  private:
@@ -65,15 +65,15 @@ std::string read_bytes(const fs::path& p) {
   return {std::istreambuf_iterator<char>(in), {}};
 }
 
-PredictionOutputs outputs_in(const fs::path& dir, bool labels) {
+predict::PredictionOutputs outputs_in(const fs::path& dir, bool labels) {
   fs::create_directories(dir);
   return {dir / "pred.h5", dir / "pred.txt", labels ? dir / "labels.h5" : fs::path()};
 }
 
-std::unique_ptr<Predictor> forest_predictor(const fs::path& model, const std::string& flags) {
-  const PredictorFamily& family = predictor_family_for_model(model);
+std::unique_ptr<predict::Predictor> forest_predictor(const fs::path& model, const std::string& flags) {
+  const predict::PredictorFamily& family = predict::predictor_family_for_model(model);
   CLI::App app;
-  const std::unique_ptr<PredictorFactory> factory = family.make_factory();
+  const std::unique_ptr<predict::PredictorFactory> factory = family.make_factory();
   factory->add_flags(app);
   app.parse(flags, false);
   return factory->create(model);
@@ -90,7 +90,7 @@ TEST(PredictionRun, StatefulPredictorSeesBeginSequenceAtEachNewSequenceAndFrames
   testing::write_sequence_pack(pack, {"a", "a", "b", "b", "b", "a"});
   const ThreadCount two(2);
   RecordingPredictor p(true);
-  const PredictionSummary s = run_prediction(p, open_pack_input({pack}), outputs_in(fs::temp_directory_path() / "stateful", false));
+  const predict::PredictionSummary s = predict::run_prediction(p, predict::open_pack_input({pack}), outputs_in(fs::temp_directory_path() / "stateful", false));
   EXPECT_EQ(p.calls, (std::vector<std::string>{"begin a", "f0", "f1", "begin b", "f2", "f3", "f4", "begin a", "f5"}));
   EXPECT_EQ(s.frames, 6u);
   EXPECT_EQ(s.figures.at("seen"), 6u);
@@ -101,8 +101,8 @@ TEST(PredictionRun, FinishGetsEveryRecordInFrameOrderAndTheProvenance) {
   testing::write_sequence_pack(pack, std::vector<std::string>(40, "s"));
   const ThreadCount two(2);
   RecordingPredictor p(false);
-  const PredictionOutputs out = outputs_in(fs::temp_directory_path() / "stateless", false);
-  const PredictionSummary s = run_prediction(p, open_pack_input({pack}), out);
+  const predict::PredictionOutputs out = outputs_in(fs::temp_directory_path() / "stateless", false);
+  const predict::PredictionSummary s = predict::run_prediction(p, predict::open_pack_input({pack}), out);
   EXPECT_TRUE(p.calls.empty());  // no begin_sequence for a stateless predictor
   ASSERT_EQ(p.records.size(), 40u);
   for (std::size_t i = 0; i < 40; ++i) EXPECT_EQ(p.records[i]["index"], i);
@@ -128,18 +128,18 @@ TEST(PredictionRun, ContractBreachesAndImpossibleRequestsAreClearErrors) {
   const fs::path pack = fs::temp_directory_path() / "sequences.h5";
   testing::write_sequence_pack(pack, {"a", "a"});
   RecordingPredictor p(false);
-  EXPECT_THROW(run_prediction(p, open_pack_input({pack}), PredictionOutputs{}), Error);  // no --out
+  EXPECT_THROW(predict::run_prediction(p, predict::open_pack_input({pack}), predict::PredictionOutputs{}), core::Error);  // no --out
   try {
-    run_prediction(p, open_pack_input({pack}), outputs_in(fs::temp_directory_path() / "labels", true));
+    predict::run_prediction(p, predict::open_pack_input({pack}), outputs_in(fs::temp_directory_path() / "labels", true));
     ADD_FAILURE() << "a label pack from a family without part labels";
-  } catch (const Error& e) {
+  } catch (const core::Error& e) {
     EXPECT_STREQ(e.what(), "--labels: recording gives no per-pixel part labels");
   }
   p.joint_count_offset = 1;
   try {
-    run_prediction(p, open_pack_input({pack}), outputs_in(fs::temp_directory_path() / "size", false));
+    predict::run_prediction(p, predict::open_pack_input({pack}), outputs_in(fs::temp_directory_path() / "size", false));
     ADD_FAILURE() << "joints of the wrong count";
-  } catch (const Error& e) {
+  } catch (const core::Error& e) {
     EXPECT_STREQ(e.what(), "recording: frame f0: 17 joints where layout 'icvl' has 16");
   }
 }
@@ -152,9 +152,9 @@ TEST(PredictionRun, StatelessPredictorWritesTheSameBytesOnOneAndTwoThreads) {
   nlohmann::json figures[2];
   for (int threads : {1, 2}) {
     const ThreadCount count(threads);
-    const std::unique_ptr<Predictor> p = forest_predictor(model, "--max-pixels 300 --seed 4");
-    const PredictionOutputs out = outputs_in(fs::temp_directory_path() / fmt::format("threads{}", threads), true);
-    nlohmann::json j = run_prediction(*p, open_pack_input({pack}), out).to_json();
+    const std::unique_ptr<predict::Predictor> p = forest_predictor(model, "--max-pixels 300 --seed 4");
+    const predict::PredictionOutputs out = outputs_in(fs::temp_directory_path() / fmt::format("threads{}", threads), true);
+    nlohmann::json j = predict::run_prediction(*p, predict::open_pack_input({pack}), out).to_json();
     j.erase("seconds"), j.erase("frames_per_second");
     figures[threads - 1] = j;
     bytes[threads - 1] = {read_bytes(out.predictions), read_bytes(out.text), read_bytes(out.labels)};
@@ -171,12 +171,12 @@ TEST(PredictionRun, ForestRoundTripThroughPredictionsTextAndLabelPack) {
   const fs::path model = fs::temp_directory_path() / "forest.h5", pack = fs::temp_directory_path() / "toy.h5";
   testing::write_toy_forest(model);
   forest::testing::write_toy_hand_pack(pack, 4, 5);
-  const std::unique_ptr<Predictor> p = forest_predictor(model, "");
-  const PredictionOutputs out = outputs_in(fs::temp_directory_path() / "round_trip", true);
-  const PredictionSummary s = run_prediction(*p, open_pack_input({pack}), out);
+  const std::unique_ptr<predict::Predictor> p = forest_predictor(model, "");
+  const predict::PredictionOutputs out = outputs_in(fs::temp_directory_path() / "round_trip", true);
+  const predict::PredictionSummary s = predict::run_prediction(*p, predict::open_pack_input({pack}), out);
 
   // Every valid pixel of a toy frame is hand (segment radius 0) and carries a part label.
-  const DatasetPack data(pack);
+  const datasets::DatasetPack data(pack);
   std::uint64_t valid = 0;
   for (std::size_t i = 0; i < data.size(); ++i)
     valid += data.load(i).depth.valid_count();
@@ -197,7 +197,7 @@ TEST(PredictionRun, ForestRoundTripThroughPredictionsTextAndLabelPack) {
   ASSERT_EQ(pred.poses.size(), 4u);
   EXPECT_EQ(pred.poses.frame_ids[3], "toy/3");
 
-  const UvdTable text = read_uvd_file(out.text, 16);
+  const datasets::UvdTable text = datasets::read_uvd_file(out.text, 16);
   ASSERT_EQ(text.size(), 4u);
   for (std::size_t i = 0; i < 4; ++i)
     for (int j = 0; j < 16; ++j) {
@@ -207,7 +207,7 @@ TEST(PredictionRun, ForestRoundTripThroughPredictionsTextAndLabelPack) {
       EXPECT_NEAR((xyz - pred.poses.joint(i, j)).norm(), 0.0, 1e-3);
     }
 
-  const DatasetPack labels(out.labels);
+  const datasets::DatasetPack labels(out.labels);
   ASSERT_EQ(labels.size(), 4u);
   EXPECT_TRUE(labels.has_parts());
   EXPECT_EQ(labels.header().provenance.config, pred.provenance.config);
@@ -216,15 +216,15 @@ TEST(PredictionRun, ForestRoundTripThroughPredictionsTextAndLabelPack) {
   std::uint64_t right = 0, diagonal = 0;
   for (int c = 0; c < s.confusion.class_count(); ++c) diagonal += s.confusion.count(c, c);
   for (std::size_t i = 0; i < 4; ++i) {
-    const Frame truth = data.load(i), labelled = labels.load(i);
-    const auto depth = [](const Frame& f) { return std::vector<float>(f.depth.depth_mm().begin(), f.depth.depth_mm().end()); };
+    const datasets::Frame truth = data.load(i), labelled = labels.load(i);
+    const auto depth = [](const datasets::Frame& f) { return std::vector<float>(f.depth.depth_mm().begin(), f.depth.depth_mm().end()); };
     EXPECT_EQ(depth(labelled), depth(truth));
     for (std::size_t px = 0; px < truth.depth.size(); ++px) {
       if (!truth.depth.valid_mask()[px]) {
-        EXPECT_EQ(labelled.parts->labels[px], kBackgroundLabel);
+        EXPECT_EQ(labelled.parts->labels[px], datasets::kBackgroundLabel);
         continue;
       }
-      EXPECT_LT(labelled.parts->labels[px], kLabelledPartCount);
+      EXPECT_LT(labelled.parts->labels[px], datasets::kLabelledPartCount);
       right += labelled.parts->labels[px] == truth.parts->labels[px];
     }
   }

@@ -19,17 +19,17 @@ namespace fs = std::filesystem;
 
 std::string family_error(const fs::path& p) {
   try {
-    predictor_family_for_model(p);
-  } catch (const Error& e) {
+    predict::predictor_family_for_model(p);
+  } catch (const core::Error& e) {
     return e.what();
   }
   return "";
 }
 
 // The family's predictor after parsing `flags` as hf-predict would.
-std::unique_ptr<Predictor> make(const PredictorFamily& family, const fs::path& model, const std::string& flags = "") {
+std::unique_ptr<predict::Predictor> make(const predict::PredictorFamily& family, const fs::path& model, const std::string& flags = "") {
   CLI::App app;
-  const std::unique_ptr<PredictorFactory> factory = family.make_factory();
+  const std::unique_ptr<predict::PredictorFactory> factory = family.make_factory();
   factory->add_flags(app);
   app.parse(flags, false);
   return factory->create(model);
@@ -40,18 +40,18 @@ TEST(PredictorRegistry, PicksThePredictorByTheModelFilesKind) {
   testing::write_toy_forest(forest);
   testing::write_toy_blob_classifier(svr);
 
-  const PredictorFamily& f = predictor_family_for_model(forest);
+  const predict::PredictorFamily& f = predict::predictor_family_for_model(forest);
   EXPECT_EQ(f.kind, "hand-part-rdf");
-  const std::unique_ptr<Predictor> rdf = make(f, forest);
+  const std::unique_ptr<predict::Predictor> rdf = make(f, forest);
   EXPECT_EQ(rdf->method(), "hand-part-rdf");
   EXPECT_EQ(rdf->part_class_count(), 17);
   EXPECT_FALSE(rdf->stateful());
   EXPECT_EQ(rdf->config()["model"], forest.string());
   EXPECT_EQ(rdf->config()["posterior_filter"]["radius_mm"], 10.0);  // the model's inference setting
 
-  const PredictorFamily& s = predictor_family_for_model(svr);
+  const predict::PredictorFamily& s = predict::predictor_family_for_model(svr);
   EXPECT_EQ(s.kind, "fingertip-blob-svr");
-  const std::unique_ptr<Predictor> tips = make(s, svr);
+  const std::unique_ptr<predict::Predictor> tips = make(s, svr);
   EXPECT_EQ(tips->method(), "ar-glasses-fingertips");
   EXPECT_EQ(tips->config()["classifier_model"], svr.string());
   EXPECT_TRUE(tips->fingertips_unordered());
@@ -60,17 +60,17 @@ TEST(PredictorRegistry, PicksThePredictorByTheModelFilesKind) {
 
 TEST(PredictorRegistry, FamiliesAreListedByKind) {
   std::vector<std::string> kinds;
-  for (const PredictorFamily& f : predictor_families()) kinds.push_back(f.kind);
+  for (const predict::PredictorFamily& f : predict::predictor_families()) kinds.push_back(f.kind);
   EXPECT_EQ(kinds, (std::vector<std::string>{"fingertip-blob-svr", "hand-part-rdf"}));
-  EXPECT_THROW(register_predictor_family({"hand-part-rdf", "", "again", nullptr}), Error);
+  EXPECT_THROW(predict::register_predictor_family({"hand-part-rdf", "", "again", nullptr}), core::Error);
 }
 
 TEST(PredictorRegistry, UnknownKindNamesTheFileItsKindAndTheKnownKinds) {
   const fs::path p = fs::temp_directory_path() / "banana.h5";
   {
-    h5::AtomicFile file(p);
+    core::h5::AtomicFile file(p);
     H5::Group root = file.file().openGroup("/");
-    write_model_header(root, ModelFileHeader{"banana-net", 1, Provenance{"test"}, {}});
+    models::write_model_header(root, models::ModelFileHeader{"banana-net", 1, core::Provenance{"test"}, {}});
     file.commit();
   }
   EXPECT_EQ(family_error(p),
@@ -87,30 +87,30 @@ TEST(PredictorRegistry, NonModelFilesAreClearErrors) {
 }
 
 TEST(PredictorRegistry, FingertipsRunUntrainedTheForestNeedsItsModel) {
-  EXPECT_EQ(untrained_methods(), std::vector<std::string>{"fingertips"});
-  const PredictorFamily& tips = predictor_family_for_method("fingertips");
+  EXPECT_EQ(predict::untrained_methods(), std::vector<std::string>{"fingertips"});
+  const predict::PredictorFamily& tips = predict::predictor_family_for_method("fingertips");
   EXPECT_EQ(tips.kind, "fingertip-blob-svr");
-  const std::unique_ptr<Predictor> p = make(tips, "");
+  const std::unique_ptr<predict::Predictor> p = make(tips, "");
   EXPECT_EQ(p->config()["classifier_model"], "");
   EXPECT_TRUE(p->stateful());
   EXPECT_FALSE(make(tips, "", "--no-tracking")->stateful());
-  EXPECT_THROW(predictor_family_for_method("rdf"), Error);
-  EXPECT_THROW(make(predictor_family_for_method("fingertips"), "", "--settings /no/such.toml"), CLI::ValidationError);
-  const std::vector<PredictorFamily>& all = predictor_families();
-  const auto forest = std::find_if(all.begin(), all.end(), [](const PredictorFamily& f) { return f.kind == "hand-part-rdf"; });
+  EXPECT_THROW(predict::predictor_family_for_method("rdf"), core::Error);
+  EXPECT_THROW(make(predict::predictor_family_for_method("fingertips"), "", "--settings /no/such.toml"), CLI::ValidationError);
+  const std::vector<predict::PredictorFamily>& all = predict::predictor_families();
+  const auto forest = std::find_if(all.begin(), all.end(), [](const predict::PredictorFamily& f) { return f.kind == "hand-part-rdf"; });
   ASSERT_NE(forest, all.end());
   EXPECT_TRUE(forest->untrained_method.empty());
-  EXPECT_THROW(make(*forest, ""), Error);
+  EXPECT_THROW(make(*forest, ""), core::Error);
 }
 
 TEST(PredictorRegistry, ForestFlagsOutsideTheirRangesAreRefused) {
   const fs::path forest = fs::temp_directory_path() / "forest.h5";
   testing::write_toy_forest(forest);
-  const PredictorFamily& f = predictor_family_for_model(forest);
+  const predict::PredictorFamily& f = predict::predictor_family_for_model(forest);
   for (const char* bad : {"--filter-radius-mm 300", "--filter-depth-gate-mm 0", "--bandwidth-mm=-1", "--min-probability 2",
                           "--max-pixels=-5", "--segment-radius-mm=-1"})
     EXPECT_THROW(make(f, forest, bad), CLI::ValidationError) << bad;
-  const std::unique_ptr<Predictor> p = make(f, forest, "--filter-radius-mm 0 --segment-radius-mm 150 --max-pixels 100 --seed 5");
+  const std::unique_ptr<predict::Predictor> p = make(f, forest, "--filter-radius-mm 0 --segment-radius-mm 150 --max-pixels 100 --seed 5");
   EXPECT_EQ(p->config()["posterior_filter"]["radius_mm"], 0.0);
   EXPECT_EQ(p->config()["segment_radius_mm"], 150.0);
   EXPECT_EQ(p->config()["max_pixels"], 100);

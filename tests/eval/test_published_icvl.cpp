@@ -16,8 +16,8 @@ namespace {
 namespace fs = std::filesystem;
 const fs::path kIcvl = fs::path(HANDFORGE_SHARED_DATA) / "icvl";
 
-PoseSet icvl_file(const fs::path& p, bool ground_truth) {
-  return pose_set_from_uvd(read_uvd_file(p, 16), icvl_camera(), "icvl", p.stem().string(), ground_truth);
+datasets::PoseSet icvl_file(const fs::path& p, bool ground_truth) {
+  return datasets::pose_set_from_uvd(datasets::read_uvd_file(p, 16), datasets::icvl_camera(), "icvl", p.stem().string(), ground_truth);
 }
 
 double round3(double v) { return std::round(v * 1000.0) / 1000.0; }
@@ -26,13 +26,13 @@ class PublishedIcvl : public ::testing::Test {
  protected:
   void SetUp() override {
     if (!fs::exists(kIcvl / "test_seq_1.txt")) GTEST_SKIP() << "no shared ICVL data at " << kIcvl;
-    gt_ = concatenate({icvl_file(kIcvl / "test_seq_1.txt", true), icvl_file(kIcvl / "test_seq_2.txt", true)});
+    gt_ = datasets::concatenate({icvl_file(kIcvl / "test_seq_1.txt", true), icvl_file(kIcvl / "test_seq_2.txt", true)});
   }
   MethodEvaluation evaluate(const std::string& file, FrameRange frames) const {
-    const PoseSet pred = icvl_file(kIcvl / "results" / file, false);
-    return evaluate_method(file, file, select_frames(gt_, frames.begin, frames.end), frames, pred, {});
+    const datasets::PoseSet pred = icvl_file(kIcvl / "results" / file, false);
+    return evaluate_method(file, file, datasets::select_frames(gt_, frames.begin, frames.end), frames, pred, {});
   }
-  PoseSet gt_;
+  datasets::PoseSet gt_;
 };
 
 TEST_F(PublishedIcvl, GroundTruthHasBothSequences) {
@@ -67,7 +67,7 @@ TEST_F(PublishedIcvl, DeepPriorOnFirstSequence) {
 }
 
 TEST_F(PublishedIcvl, DeepPriorOverBothSequencesIsACountMismatch) {
-  EXPECT_THROW(evaluate("CVWW15_ICVL_Prior.txt", {0, 1596}), Error);
+  EXPECT_THROW(evaluate("CVWW15_ICVL_Prior.txt", {0, 1596}), core::Error);
 }
 
 }  // namespace

@@ -1,5 +1,5 @@
 // libFuzzer target: MAT-file reading through matio (and the NYU label reader on top) must turn any
-// bytes into arrays or one hf::Error. matio reads from a path, so each input goes through a file: an
+// bytes into arrays or one hf::core::Error. matio reads from a path, so each input goes through a file: an
 // in-memory one (memfd, read through /proc/self/fd) because truncating a disk file for every input
 // cost ~2 ms of ext4 block freeing, more than the reading itself.
 #include "datasets/core/error.hpp"
@@ -36,23 +36,23 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string path = input_file(data, size);
   if (path.empty()) return 0;
   try {
-    const hf::MatFile mat(path);
+    const hf::datasets::MatFile mat(path);
     for (const std::string& name : mat.variable_names()) {
       try {
         (void)mat.read_array(name);
-      } catch (const hf::Error&) {
+      } catch (const hf::core::Error&) {
       }
       try {
         (void)mat.read_strings(name);
-      } catch (const hf::Error&) {
+      } catch (const hf::core::Error&) {
       }
     }
-  } catch (const hf::Error&) {
+  } catch (const hf::core::Error&) {
   }
   try {
-    const hf::NyuLabels labels(path);
-    (void)labels.max_uvd_xyz_disagreement_mm(1, hf::nyu_camera());
-  } catch (const hf::Error&) {
+    const hf::datasets::NyuLabels labels(path);
+    (void)labels.max_uvd_xyz_disagreement_mm(1, hf::datasets::nyu_camera());
+  } catch (const hf::core::Error&) {
   }
   return 0;
 }

@@ -5,11 +5,11 @@
 
 #include <memory>
 
-namespace hf::test {
+namespace hf::labeling::test {
 
-inline std::shared_ptr<const HandKinematics> right_hand() {
-  static const auto k = std::make_shared<const HandKinematics>(std::make_shared<HandRig>(load_default_hand_rig()));
+inline std::shared_ptr<const hand::HandKinematics> right_hand() {
+  static const auto k = std::make_shared<const hand::HandKinematics>(std::make_shared<hand::HandRig>(hand::load_default_hand_rig()));
   return k;
 }
 
-}  // namespace hf::test
+}  // namespace hf::labeling::test

@@ -13,25 +13,25 @@
 
 #include <gtest/gtest.h>
 
-namespace hf {
+namespace hf::labeling {
 namespace {
 
 int digit_of(std::uint8_t part) { return part >= 1 && part <= 15 ? (part - 1) / 3 : -1; }
 
 // A fist seen palm-on: the thumb and the curled fingers lie in front of each other.
 TEST(PartLabeler, FrontFingerTakesThePixelUnlikeTheNearestBoneLabeller) {
-  const Camera cam = icvl_camera();
+  const datasets::Camera cam = datasets::icvl_camera();
   const auto& k = *test::right_hand();
   HandRenderer r(test::right_hand());
-  HandPose p = k.rest_pose();
+  hand::HandPose p = k.rest_pose();
   apply_hand_shape(k, gesture_shape("fist"), p);
   place_hand(k, facing_camera_rotation(k, cam), {0, 0, 300}, p);
   r.set_pose(p);
   const RenderedFrame truth = r.render(cam);
   const LabelResult rays = label_by_ray_casting(r, truth.depth, cam);
   std::vector<std::uint8_t> mask(truth.parts.labels.size());
-  for (std::size_t i = 0; i < mask.size(); ++i) mask[i] = truth.parts.labels[i] < kHandPartCount;
-  const PartLabelImage nearest = label_by_nearest_bone(bone_segments(r.rig(), r.joint_transforms()), truth.depth, cam, mask);
+  for (std::size_t i = 0; i < mask.size(); ++i) mask[i] = truth.parts.labels[i] < datasets::kHandPartCount;
+  const datasets::PartLabelImage nearest = label_by_nearest_bone(bone_segments(r.rig(), r.joint_transforms()), truth.depth, cam, mask);
   std::size_t hand = 0, ray_ok = 0, nearest_hidden_digit = 0;
   for (std::size_t i = 0; i < mask.size(); ++i) {
     if (!mask[i]) continue;
@@ -50,14 +50,14 @@ TEST(PartLabeler, FrontFingerTakesThePixelUnlikeTheNearestBoneLabeller) {
 }
 
 TEST(PartLabeler, ReportsDisagreementAndMissedHandPixels) {
-  const Camera cam = icvl_camera();
+  const datasets::Camera cam = datasets::icvl_camera();
   const auto& k = *test::right_hand();
   HandRenderer r(test::right_hand());
-  HandPose p = k.rest_pose();
+  hand::HandPose p = k.rest_pose();
   place_hand(k, facing_camera_rotation(k, cam), {0, 0, 350}, p);
   r.set_pose(p);
   RenderedFrame f = r.render(cam);
-  DepthImage measured = f.depth;
+  datasets::DepthImage measured = f.depth;
   int pushed = 0, added = 0;
   for (int v = 0; v < cam.height_px; ++v)
     for (int u = 0; u < cam.width_px; ++u) {
@@ -67,7 +67,7 @@ TEST(PartLabeler, ReportsDisagreementAndMissedHandPixels) {
       }
     }
   // A point 10 mm beside the index tip where the model has no surface: a missed hand pixel.
-  const Eigen::Vector3d tip = k.canonical_joints(p).xyz_mm.col(canonical::kIndexTip);
+  const Eigen::Vector3d tip = k.canonical_joints(p).xyz_mm.col(datasets::canonical::kIndexTip);
   // Walk up from the tip to the first pixel off the model (inside the image).
   for (int dv = -1; dv >= -40 && !added; --dv) {
     const Eigen::Vector3d uvd = cam.xyz_to_uvd(tip);
@@ -88,27 +88,27 @@ TEST(PartLabeler, ReportsDisagreementAndMissedHandPixels) {
 }
 
 TEST(HandIk, RecoversASampledPoseFromItsJoints) {
-  const Camera cam = icvl_camera();
+  const datasets::Camera cam = datasets::icvl_camera();
   const auto k = test::right_hand();
-  PoseSampler sampler(k, JointLimits::anatomical(), {}, cam);
-  const HandIk ik(k, JointLimits::anatomical());
+  PoseSampler sampler(k, hand::JointLimits::anatomical(), {}, cam);
+  const hand::HandIk ik(k, hand::JointLimits::anatomical());
   double worst_mean = 0;
   for (int i = 0; i < 10; ++i) {
-    FrameRandomStream rng(7, i);
-    const HandPose truth = sampler.sample(rng);
-    const HandIkResult fit = ik.fit(k->canonical_joints(truth));
+    core::FrameRandomStream rng(7, i);
+    const hand::HandPose truth = sampler.sample(rng);
+    const hand::HandIkResult fit = ik.fit(k->canonical_joints(truth));
     EXPECT_EQ(fit.valid_joints, 21);
     worst_mean = std::max(worst_mean, fit.mean_residual_mm);
-    EXPECT_TRUE(JointLimits::anatomical().contains(fit.pose));
+    EXPECT_TRUE(hand::JointLimits::anatomical().contains(fit.pose));
   }
   EXPECT_LT(worst_mean, 1.0);
 }
 
 TEST(HandIk, FewerThanThreePalmJointsIsAnError) {
-  const HandIk ik(test::right_hand(), JointLimits::anatomical());
-  JointPositions j = test::right_hand()->canonical_joints(test::right_hand()->rest_pose());
-  j.valid[canonical::kWrist] = j.valid[canonical::kIndexMcp] = j.valid[canonical::kMiddleMcp] = j.valid[canonical::kRingMcp] = 0;
-  EXPECT_THROW(ik.fit(j), Error);
+  const hand::HandIk ik(test::right_hand(), hand::JointLimits::anatomical());
+  datasets::JointPositions j = test::right_hand()->canonical_joints(test::right_hand()->rest_pose());
+  j.valid[datasets::canonical::kWrist] = j.valid[datasets::canonical::kIndexMcp] = j.valid[datasets::canonical::kMiddleMcp] = j.valid[datasets::canonical::kRingMcp] = 0;
+  EXPECT_THROW(ik.fit(j), core::Error);
 }
 
 // Noise-free synthetic ICVL frames with the IK that fits their joints (the round trips below).
@@ -122,10 +122,10 @@ struct NoiseFreeFrames {
     return s;
   }
   NoiseFreeFrames(std::size_t frames, std::uint64_t seed)
-      : gen(settings(frames, seed)), renderer(gen.make_renderer()), ik(gen.kinematics(), JointLimits::anatomical()) {}
+      : gen(settings(frames, seed)), renderer(gen.make_renderer()), ik(gen.kinematics(), hand::JointLimits::anatomical()) {}
   SyntheticFrameGenerator gen;
   std::unique_ptr<HandRenderer> renderer;
-  HandIk ik;
+  hand::HandIk ik;
 };
 
 // The acceptance round trip: synthesise, keep only the joints, fit by IK, relabel by ray casting.
@@ -134,22 +134,22 @@ TEST(RoundTrip, RelabellingSynthesisedJointsReproducesTheRenderersLabels) {
   const SyntheticFrameGenerator& gen = fx.gen;
   auto& renderer = fx.renderer;
   HandRenderer fit_renderer(gen.kinematics());
-  const HandIk& ik = fx.ik;
+  const hand::HandIk& ik = fx.ik;
   const SynthSettings& s = gen.settings();
   LabelAgreement total;
   double joint_error_sum = 0;
   int joints = 0;
   for (std::size_t i = 0; i < s.frames; ++i) {
     const SyntheticFrame f = gen.generate(i, *renderer);
-    const HandIkResult fit = ik.fit(f.frame.joints);
-    for (int c = 0; c < canonical::kCount; ++c) joint_error_sum += fit.residual_mm[c];
-    joints += canonical::kCount;
+    const hand::HandIkResult fit = ik.fit(f.frame.joints);
+    for (int c = 0; c < datasets::canonical::kCount; ++c) joint_error_sum += fit.residual_mm[c];
+    joints += datasets::canonical::kCount;
     fit_renderer.set_pose(fit.pose);
     const LabelResult l = label_by_ray_casting(fit_renderer, f.frame.depth, gen.camera());
     total += compare_labels(*f.frame.parts, l.parts);
     // Unlabelled pixels count against the agreement: compare over every rendered hand pixel.
     for (std::size_t k = 0; k < l.parts.labels.size(); ++k)
-      if (f.frame.parts->labels[k] < kLabelledPartCount && l.parts.labels[k] >= kLabelledPartCount) ++total.compared;
+      if (f.frame.parts->labels[k] < datasets::kLabelledPartCount && l.parts.labels[k] >= datasets::kLabelledPartCount) ++total.compared;
   }
   const double mean_joint_error = joint_error_sum / joints;
   EXPECT_LE(mean_joint_error, 3.0);
@@ -165,7 +165,7 @@ TEST(RoundTrip, DepthAlignmentSlidesAHandFittedTooNearBackOntoTheMeasuredSurface
   const SyntheticFrameGenerator& gen = fx.gen;
   auto& renderer = fx.renderer;
   HandRenderer fit_renderer(gen.kinematics());
-  const HandIk& ik = fx.ik;
+  const hand::HandIk& ik = fx.ik;
   const SynthSettings& s = gen.settings();
   RelabelSettings plain;
   plain.label.agreement_tolerance_mm = 10.0;  // the 15 mm offset then shows as disagreement
@@ -187,4 +187,4 @@ TEST(RoundTrip, DepthAlignmentSlidesAHandFittedTooNearBackOntoTheMeasuredSurface
 }
 
 }  // namespace
-}  // namespace hf
+}  // namespace hf::labeling

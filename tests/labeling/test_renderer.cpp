@@ -12,12 +12,12 @@
 #include <gtest/gtest.h>
 #include <limits>
 
-namespace hf {
+namespace hf::labeling {
 namespace {
 
-HandPose facing_pose(const char* gesture, double yaw_deg, double depth_mm, const Camera& cam) {
+hand::HandPose facing_pose(const char* gesture, double yaw_deg, double depth_mm, const datasets::Camera& cam) {
   const auto& k = *test::right_hand();
-  HandPose p = k.rest_pose();
+  hand::HandPose p = k.rest_pose();
   apply_hand_shape(k, gesture_shape(gesture), p);
   const Eigen::Matrix3d r =
       Eigen::AngleAxisd(yaw_deg * M_PI / 180, Eigen::Vector3d::UnitY()).toRotationMatrix() * facing_camera_rotation(k, cam);
@@ -46,9 +46,9 @@ double analytic_depth(const Eigen::Matrix3Xd& v, const Eigen::Matrix3Xi& tri, co
 }
 
 TEST(HandRenderer, DepthEqualsAnalyticRayMeshDistance) {
-  const Camera cam = icvl_camera();
+  const datasets::Camera cam = datasets::icvl_camera();
   HandRenderer r(test::right_hand());
-  const HandPose pose = facing_pose("pinch", 30, 320, cam);
+  const hand::HandPose pose = facing_pose("pinch", 30, 320, cam);
   r.set_pose(pose);
   const RenderedFrame f = r.render(cam, {PacketWidth::k16, true, true});
   Eigen::Matrix3Xd verts;
@@ -82,7 +82,7 @@ TEST(HandRenderer, DepthEqualsAnalyticRayMeshDistance) {
 }
 
 TEST(HandRenderer, MissesOutsideTheMeshAreBackgroundAndEveryWidthAgrees) {
-  const Camera cam = icvl_camera();
+  const datasets::Camera cam = datasets::icvl_camera();
   HandRenderer r(test::right_hand());
   r.set_pose(facing_pose("open", -20, 380, cam));
   const RenderedFrame full = r.render(cam, {PacketWidth::k1, false, true, false});
@@ -97,15 +97,15 @@ TEST(HandRenderer, MissesOutsideTheMeshAreBackgroundAndEveryWidthAgrees) {
   }
   std::size_t hand = 0;
   for (std::size_t k = 0; k < full.parts.labels.size(); ++k) {
-    ASSERT_EQ(full.parts.labels[k] == kBackgroundLabel, full.triangle_ids[k] < 0);
-    ASSERT_EQ(full.parts.labels[k] == kBackgroundLabel, full.depth.valid_mask()[k] == 0);
-    hand += full.parts.labels[k] < kHandPartCount;
+    ASSERT_EQ(full.parts.labels[k] == datasets::kBackgroundLabel, full.triangle_ids[k] < 0);
+    ASSERT_EQ(full.parts.labels[k] == datasets::kBackgroundLabel, full.depth.valid_mask()[k] == 0);
+    hand += full.parts.labels[k] < datasets::kHandPartCount;
   }
   EXPECT_GT(hand, 3000u);
 }
 
 TEST(HandRenderer, PosingRefitsTheSceneInsteadOfRebuildingIt) {
-  const Camera cam = icvl_camera();
+  const datasets::Camera cam = datasets::icvl_camera();
   HandRenderer r(test::right_hand());
   EXPECT_EQ(r.scene().build_count(), 1);
   r.set_pose(facing_pose("fist", 0, 300, cam));
@@ -122,13 +122,13 @@ TEST(HandRenderer, PosingRefitsTheSceneInsteadOfRebuildingIt) {
 // rotation and gesture the synthetic sets use, two cameras) the culled render equals casting every
 // pixel of the image, pixel for pixel, while casting far fewer rays than the block culling.
 TEST(HandRenderer, PixelCoverageCullingRendersExactlyWhatEveryPixelGives) {
-  for (const Camera& cam : {icvl_camera(), nyu_camera()}) {
+  for (const datasets::Camera& cam : {datasets::icvl_camera(), datasets::nyu_camera()}) {
     HandRenderer r(test::right_hand());
     PoseSamplerSettings ps;
-    const PoseSampler sampler(test::right_hand(), JointLimits::anatomical(), ps, cam);
+    const PoseSampler sampler(test::right_hand(), hand::JointLimits::anatomical(), ps, cam);
     std::size_t culled_rays = 0, block_rays = 0, hand_pixels = 0;
     for (std::uint64_t i = 0; i < 12; ++i) {
-      FrameRandomStream rng(77, i);
+      core::FrameRandomStream rng(77, i);
       r.set_pose(sampler.sample(rng));
       RenderSettings all;
       all.triangle_ids = true;
@@ -165,7 +165,7 @@ TEST(HandRenderer, PixelCoverageCullingRendersExactlyWhatEveryPixelGives) {
 }
 
 TEST(HandRenderer, CoveredPixelsHoldEveryHitAndNothingFarFromTheMesh) {
-  const Camera cam = icvl_camera();
+  const datasets::Camera cam = datasets::icvl_camera();
   HandRenderer r(test::right_hand());
   r.set_pose(facing_pose("open", 25, 300, cam));
   const PixelBox box = r.projected_box(cam, 1);
@@ -193,26 +193,26 @@ TEST(HandRenderer, CoveredPixelsHoldEveryHitAndNothingFarFromTheMesh) {
 }
 
 TEST(HandPlacement, FacingHandHasFingersUpAndPalmTowardsTheCamera) {
-  const Camera cam = icvl_camera();
+  const datasets::Camera cam = datasets::icvl_camera();
   const auto& k = *test::right_hand();
-  HandPose p = k.rest_pose();
+  hand::HandPose p = k.rest_pose();
   place_hand(k, facing_camera_rotation(k, cam), {0, 0, 400}, p);
-  const JointPositions j = k.canonical_joints(p);
-  const Eigen::Vector3d wrist = j.xyz_mm.col(canonical::kWrist), mid = j.xyz_mm.col(canonical::kMiddleMcp);
-  const Eigen::Vector3d palm = 0.5 * wrist + 0.125 * (j.xyz_mm.col(canonical::kIndexMcp) + mid +
-                                                      j.xyz_mm.col(canonical::kRingMcp) + j.xyz_mm.col(canonical::kPinkyMcp));
+  const datasets::JointPositions j = k.canonical_joints(p);
+  const Eigen::Vector3d wrist = j.xyz_mm.col(datasets::canonical::kWrist), mid = j.xyz_mm.col(datasets::canonical::kMiddleMcp);
+  const Eigen::Vector3d palm = 0.5 * wrist + 0.125 * (j.xyz_mm.col(datasets::canonical::kIndexMcp) + mid +
+                                                      j.xyz_mm.col(datasets::canonical::kRingMcp) + j.xyz_mm.col(datasets::canonical::kPinkyMcp));
   EXPECT_NEAR((palm - Eigen::Vector3d(0, 0, 400)).norm(), 0.0, 1e-9);
   EXPECT_LT((mid - wrist).normalized().y(), -0.95);  // fingers up in the image (y down)
-  const Eigen::Vector3d dorsal = (k.forward(p)[rig::kWrist].linear() * Eigen::Vector3d::UnitY()).normalized();
+  const Eigen::Vector3d dorsal = (k.forward(p)[hand::rig::kWrist].linear() * Eigen::Vector3d::UnitY()).normalized();
   EXPECT_GT(dorsal.z(), 0.9);  // the back of the hand faces away, the palm faces the camera
   // A right hand seen palm-on has its thumb on the image's right.
-  EXPECT_GT(j.xyz_mm(0, canonical::kThumbTip), j.xyz_mm(0, canonical::kPinkyTip));
+  EXPECT_GT(j.xyz_mm(0, datasets::canonical::kThumbTip), j.xyz_mm(0, datasets::canonical::kPinkyTip));
 }
 
 TEST(HandRenderer, RecycledNormalsEqualFreshOnes) {
   // A frame with a table plane (normals over most of the image), recycled, then a different pose:
   // the reused buffer must hold exactly what a fresh render writes, zeros included.
-  const Camera cam = icvl_camera();
+  const datasets::Camera cam = datasets::icvl_camera();
   HandRenderer r(test::right_hand()), fresh(test::right_hand());
   RenderSettings rs;
   rs.normals = true;
@@ -221,14 +221,14 @@ TEST(HandRenderer, RecycledNormalsEqualFreshOnes) {
   SceneSettings scene;
   scene.plane = "table";
   scene.distractor_count = 2;
-  FrameRandomStream rng(3, 1);
+  core::FrameRandomStream rng(3, 1);
   add_scene_geometry(scene, cam, r, rng, first);
   const PixelBox hand = first.region;
   EXPECT_GT(first.normals_box.area(), hand.area());  // the plane grew it
   r.recycle_normals(first);
   EXPECT_TRUE(first.normals.empty());
   for (const char* gesture : {"fist", "pinch"}) {
-    const HandPose pose = facing_pose(gesture, 25, 330, cam);
+    const hand::HandPose pose = facing_pose(gesture, 25, 330, cam);
     r.set_pose(pose);
     fresh.set_pose(pose);
     RenderedFrame again = r.render(cam, rs);
@@ -240,4 +240,4 @@ TEST(HandRenderer, RecycledNormalsEqualFreshOnes) {
 }
 
 }  // namespace
-}  // namespace hf
+}  // namespace hf::labeling

@@ -18,7 +18,7 @@
 #include <omp.h>
 #include <sstream>
 
-namespace hf {
+namespace hf::labeling {
 namespace {
 
 std::string slurp(const std::filesystem::path& p) {
@@ -59,7 +59,7 @@ TEST(Synthesis, SameSeedGivesIdenticalFilesOnOneAndTwoThreads) {
   EXPECT_TRUE(fa == fb) << "1-thread and 2-thread packs differ";
   EXPECT_FALSE(fa == fc) << "another seed gave the same pack";
 
-  const DatasetPack pack(a);
+  const datasets::DatasetPack pack(a);
   ASSERT_EQ(pack.size(), 20u);
   EXPECT_TRUE(pack.has_parts());
   EXPECT_EQ(pack.header().joint_layout, "canonical");
@@ -67,9 +67,9 @@ TEST(Synthesis, SameSeedGivesIdenticalFilesOnOneAndTwoThreads) {
   EXPECT_EQ(pack.header().provenance.seed, 5u);
   EXPECT_EQ(pack.header().provenance.config.at("scene").at("plane"), "table");
   // The stored pose reproduces the stored joints.
-  const Frame f = pack.load(3);
-  const HandPose pose = pose_from_params(pack.pose(3));
-  const JointPositions j = test::right_hand()->canonical_joints(pose);
+  const datasets::Frame f = pack.load(3);
+  const hand::HandPose pose = pose_from_params(pack.pose(3));
+  const datasets::JointPositions j = test::right_hand()->canonical_joints(pose);
   EXPECT_LT((j.xyz_mm - f.joints.xyz_mm).cwiseAbs().maxCoeff(), 0.01);  // float32 storage
   std::filesystem::remove(a);
   std::filesystem::remove(b);
@@ -83,11 +83,11 @@ TEST(Synthesis, FramesShowTheHandInsideTheImageWithinLimits) {
   auto r = gen.make_renderer();
   for (std::size_t i = 0; i < s.frames; ++i) {
     const SyntheticFrame f = gen.generate(i, *r);
-    EXPECT_TRUE(JointLimits::anatomical().contains(f.pose));
+    EXPECT_TRUE(hand::JointLimits::anatomical().contains(f.pose));
     std::size_t hand = 0;
-    for (std::uint8_t l : f.frame.parts->labels) hand += l < kHandPartCount;
+    for (std::uint8_t l : f.frame.parts->labels) hand += l < datasets::kHandPartCount;
     EXPECT_GT(hand, 300u) << f.frame.id;
-    const Eigen::Vector3d palm = gen.camera().xyz_to_uvd(Eigen::Vector3d(f.frame.joints.xyz_mm.col(canonical::kMiddleMcp)));
+    const Eigen::Vector3d palm = gen.camera().xyz_to_uvd(Eigen::Vector3d(f.frame.joints.xyz_mm.col(datasets::canonical::kMiddleMcp)));
     EXPECT_TRUE(gen.camera().contains(palm.x(), palm.y())) << f.frame.id;
     EXPECT_GE(palm.z(), 150);
     EXPECT_LE(palm.z(), 550);
@@ -95,14 +95,14 @@ TEST(Synthesis, FramesShowTheHandInsideTheImageWithinLimits) {
 }
 
 TEST(DepthNoise, NoiseIsBoundedDepthDependentAndQuantised) {
-  const Camera cam = icvl_camera();
-  DepthImage flat(cam.width_px, cam.height_px);
+  const datasets::Camera cam = datasets::icvl_camera();
+  datasets::DepthImage flat(cam.width_px, cam.height_px);
   for (int v = 60; v < 180; ++v)
     for (int u = 80; u < 240; ++u) flat.set(u, v, 400.0f);
   DepthNoiseSettings s = DepthNoiseSettings::preset("tof");
   s.dropout_probability = 0;
-  DepthImage noisy = flat;
-  FrameRandomStream rng(1, 0);
+  datasets::DepthImage noisy = flat;
+  core::FrameRandomStream rng(1, 0);
   apply_depth_noise(s, cam, rng, noisy, nullptr);
   double sum = 0, sum2 = 0;
   int n = 0, dropped = 0, edge = 0;
@@ -128,17 +128,17 @@ TEST(DepthNoise, NoiseIsBoundedDepthDependentAndQuantised) {
   EXPECT_NEAR(sum / n, 0.0, 0.1);
   EXPECT_NEAR(std::sqrt(sum2 / n), std::sqrt(sigma * sigma + 1.0 / 12), 0.15);
   // The "none" model leaves the image untouched.
-  DepthImage same = flat;
+  datasets::DepthImage same = flat;
   apply_depth_noise(DepthNoiseSettings::preset("none"), cam, rng, same, nullptr);
   EXPECT_TRUE(std::equal(same.depth_mm().begin(), same.depth_mm().end(), flat.depth_mm().begin()));
-  EXPECT_THROW(DepthNoiseSettings::preset("lidar"), Error);
+  EXPECT_THROW(DepthNoiseSettings::preset("lidar"), core::Error);
 }
 
 TEST(DepthNoise, GrazingDropoutFollowsTheAngleBetweenSurfaceAndViewRay) {
   // A plane through (0, 0, 500 mm) tilted 70 degrees about the camera's y axis: across the image the
   // angle between its normal and each pixel's view ray sweeps through the 78-degree limit. With
   // certain grazing dropout and every other effect off, exactly the pixels beyond the limit go.
-  const Camera cam = icvl_camera();
+  const datasets::Camera cam = datasets::icvl_camera();
   DepthNoiseSettings s = DepthNoiseSettings::preset("tof");
   s.dropout_probability = 0;
   s.edge_drop_probability = 0;
@@ -149,7 +149,7 @@ TEST(DepthNoise, GrazingDropoutFollowsTheAngleBetweenSurfaceAndViewRay) {
   const double tilt = 70.0 * std::numbers::pi / 180.0;
   const Eigen::Vector3d n(std::sin(tilt), 0.0, -std::cos(tilt));  // unit, towards the camera side
   const Eigen::Vector3d on_plane(0, 0, 500);
-  DepthImage plane(cam.width_px, cam.height_px);
+  datasets::DepthImage plane(cam.width_px, cam.height_px);
   std::vector<double> angle_deg(plane.size(), 0.0);
   for (int v = 0; v < cam.height_px; ++v)
     for (int u = 0; u < cam.width_px; ++u) {
@@ -160,8 +160,8 @@ TEST(DepthNoise, GrazingDropoutFollowsTheAngleBetweenSurfaceAndViewRay) {
       angle_deg[static_cast<std::size_t>(v) * cam.width_px + u] =
           std::acos(std::abs(n.dot(d.normalized()))) * 180.0 / std::numbers::pi;
     }
-  DepthImage noisy = plane;
-  FrameRandomStream rng(3, 2);
+  datasets::DepthImage noisy = plane;
+  core::FrameRandomStream rng(3, 2);
   apply_depth_noise(s, cam, rng, noisy, nullptr);
   int beyond = 0, within = 0, dropped_beyond = 0, dropped_within = 0;
   for (int v = 1; v + 1 < cam.height_px; ++v)
@@ -179,21 +179,21 @@ TEST(DepthNoise, GrazingDropoutFollowsTheAngleBetweenSurfaceAndViewRay) {
   EXPECT_EQ(dropped_beyond, beyond);
   EXPECT_EQ(dropped_within, 0);
   // The prepared model gives the free function's bytes and draws.
-  DepthImage by_model = plane;
-  FrameRandomStream rng_model(3, 2);
+  datasets::DepthImage by_model = plane;
+  core::FrameRandomStream rng_model(3, 2);
   const DepthNoiseModel prepared(s, cam);
   prepared.apply(rng_model, by_model, nullptr);
   EXPECT_TRUE(std::equal(noisy.depth_mm().begin(), noisy.depth_mm().end(), by_model.depth_mm().begin()));
   EXPECT_EQ(rng.next(), rng_model.next());
   // A wrong size is an error, not an out-of-bounds read.
-  DepthImage wrong(cam.width_px / 2, cam.height_px);
-  EXPECT_THROW(prepared.apply(rng_model, wrong, nullptr), Error);
+  datasets::DepthImage wrong(cam.width_px / 2, cam.height_px);
+  EXPECT_THROW(prepared.apply(rng_model, wrong, nullptr), core::Error);
 }
 
 TEST(FrameRandomStream, IntegerBernoulliMatchesTheDoubleComparison) {
   for (const double p : {0.0, 1e-9, 0.002, 0.25, 0.5, 0.7, 0.999999, 1.0}) {
-    FrameRandomStream a(11, 4), b(11, 4);
-    const std::uint64_t t = FrameRandomStream::threshold53(p);
+    core::FrameRandomStream a(11, 4), b(11, 4);
+    const std::uint64_t t = core::FrameRandomStream::threshold53(p);
     int hits = 0;
     for (int i = 0; i < 20000; ++i) {
       const bool x = a.bernoulli(p), y = b.bernoulli53(t);
@@ -210,16 +210,16 @@ TEST(IcvlExport, TheIcvlLoaderReadsTheExportedSetBack) {
   s.noise = DepthNoiseSettings::preset("none");
   const auto pack_path = temp_path("hf_icvl_src.h5");
   write_synthetic_pack(s, pack_path, "test");
-  const DatasetPack pack(pack_path);
+  const datasets::DatasetPack pack(pack_path);
   const auto root = temp_path("hf_icvl_export");
   EXPECT_EQ(write_icvl_dataset(pack, root), 5u);
-  DatasetOptions o;
+  datasets::DatasetOptions o;
   o.split = "train";
-  const OpenedDataset icvl = open_dataset("icvl", root, o);
+  const datasets::OpenedDataset icvl = datasets::open_dataset("icvl", root, o);
   ASSERT_EQ(icvl.source->size(), 5u);
-  const JointMapping& to_icvl = benchmark_joints("icvl").from_canonical;
+  const datasets::JointMapping& to_icvl = datasets::benchmark_joints("icvl").from_canonical;
   for (std::size_t i = 0; i < 5; ++i) {
-    const Frame a = pack.load(i), b = icvl.source->load(i);
+    const datasets::Frame a = pack.load(i), b = icvl.source->load(i);
     ASSERT_EQ(b.depth.width(), 320);
     for (int v = 0; v < 240; ++v)
       for (int u = 0; u < 320; ++u) {
@@ -228,7 +228,7 @@ TEST(IcvlExport, TheIcvlLoaderReadsTheExportedSetBack) {
           ASSERT_EQ(a.depth.depth_mm(u, v), b.depth.depth_mm(u, v));
         }
       }
-    const JointPositions expected = to_icvl.apply(a.joints);
+    const datasets::JointPositions expected = to_icvl.apply(a.joints);
     EXPECT_LT((expected.xyz_mm - b.joints.xyz_mm).cwiseAbs().maxCoeff(), 0.01);
   }
   std::filesystem::remove(pack_path);
@@ -236,4 +236,4 @@ TEST(IcvlExport, TheIcvlLoaderReadsTheExportedSetBack) {
 }
 
 }  // namespace
-}  // namespace hf
+}  // namespace hf::labeling

@@ -70,10 +70,10 @@ nlohmann::json accuracy_json(const eval::ConfusionMatrix& m) {
 nlohmann::json run_rdf_benchmark(const RdfBenchmarkSettings& b) {
   const forest::RdfSettings s = our_settings(b);
   s.validate("bench settings");
-  const DatasetPack train_pack(b.train_pack), test_pack(b.test_pack);
+  const datasets::DatasetPack train_pack(b.train_pack), test_pack(b.test_pack);
   const forest::PixelTrainingSet train = forest::build_pixel_training_set(train_pack, s.pixel_sampling(), b.seed);
   const forest::PixelTrainingSet test = forest::build_pixel_training_set(test_pack, s.pixel_sampling(), b.seed + 1);
-  if (train.sample_count() == 0 || test.sample_count() == 0) throw Error("bench: no labelled pixels in the packs");
+  if (train.sample_count() == 0 || test.sample_count() == 0) throw core::Error("bench: no labelled pixels in the packs");
   const int C = s.class_count();
   nlohmann::json r;
   r["settings"] = {{"train_pack", b.train_pack.string()}, {"test_pack", b.test_pack.string()}, {"trees", b.trees},
@@ -101,7 +101,7 @@ nlohmann::json run_rdf_benchmark(const RdfBenchmarkSettings& b) {
   r["ours_accuracy"] = accuracy_json(eval::score_pixel_samples(ours, test));
   r["ours_depth_reached"] = ours.trees.front().depth();
   const auto ours_path = b.scratch_dir / "hf_bench_ours.h5";
-  ours.provenance = Provenance{"hf-train bench", tool_version(), git_revision(), b.seed, r["settings"]};
+  ours.provenance = core::Provenance{"hf-train bench", core::tool_version(), core::git_revision(), b.seed, r["settings"]};
   forest::save_hand_part_forest(ours_path, ours);
   r["ours_model_file_bytes"] = std::filesystem::file_size(ours_path);
   {
@@ -114,7 +114,7 @@ nlohmann::json run_rdf_benchmark(const RdfBenchmarkSettings& b) {
 
   // --- OpenCV RTrees on a precomputed matrix of the same number of random features.
   std::vector<forest::DepthDifferenceFeature> features(b.features);
-  RandomStream rng = RandomStream::derive(b.seed, 0, StreamPurpose::kNodeCandidates, 1u << 30);
+  core::RandomStream rng = core::RandomStream::derive(b.seed, 0, core::StreamPurpose::kNodeCandidates, 1u << 30);
   for (auto& f : features) f = forest::draw_depth_difference_feature(rng, b.offset_radius_px_m, b.unary_fraction);
   t0 = Clock::now();
   const cv::Mat x_train = feature_matrix(train, features);

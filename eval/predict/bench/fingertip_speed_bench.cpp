@@ -8,7 +8,7 @@
 #include <ctime>
 #include <fmt/format.h>
 
-namespace hf::fingertip {
+namespace hf::predict {
 
 namespace {
 
@@ -29,13 +29,13 @@ double paper_frames_per_second(const std::string& configuration) {
   return 0;
 }
 
-std::vector<SpeedResult> run_speed_benchmark(const HandModelEstimator& estimator, const Camera& camera,
+std::vector<SpeedResult> run_speed_benchmark(const fingertip::HandModelEstimator& estimator, const datasets::Camera& camera,
                                              std::size_t frames_per_configuration, int repeats, std::uint64_t seed) {
   std::vector<SpeedResult> out;
-  FrameRandomStream rng(seed, 0);
-  for (const std::string& config : benchmark_configurations()) {
-    std::vector<DepthImage> scenes;
-    for (std::size_t i = 0; i < frames_per_configuration; ++i) scenes.push_back(make_benchmark_scene(camera, config, rng));
+  core::FrameRandomStream rng(seed, 0);
+  for (const std::string& config : labeling::benchmark_configurations()) {
+    std::vector<datasets::DepthImage> scenes;
+    for (std::size_t i = 0; i < frames_per_configuration; ++i) scenes.push_back(labeling::make_benchmark_scene(camera, config, rng));
     SpeedResult r;
     r.configuration = config;
     r.paper_fps = paper_frames_per_second(config);
@@ -43,8 +43,8 @@ std::vector<SpeedResult> run_speed_benchmark(const HandModelEstimator& estimator
     const auto start = std::chrono::steady_clock::now();
     const double cpu_start = thread_cpu_seconds();
     for (int k = 0; k < repeats; ++k)
-      for (const DepthImage& d : scenes) {
-        const HandModel m = estimator.estimate(d, camera);
+      for (const datasets::DepthImage& d : scenes) {
+        const fingertip::HandModel m = estimator.estimate(d, camera);
         found += m.found;
         tips += m.detected_fingertips;
       }
@@ -60,14 +60,14 @@ std::vector<SpeedResult> run_speed_benchmark(const HandModelEstimator& estimator
   return out;
 }
 
-nlohmann::json run_speed_benchmark_report(const HandModelEstimator& est, std::size_t frames, int repeats, std::uint64_t seed,
+nlohmann::json run_speed_benchmark_report(const fingertip::HandModelEstimator& est, std::size_t frames, int repeats, std::uint64_t seed,
                                           const nlohmann::json& config) {
-  const auto results = run_speed_benchmark(est, cvar_camera(), frames, repeats, seed);
+  const auto results = run_speed_benchmark(est, datasets::cvar_camera(), frames, repeats, seed);
   fmt::print("single thread, synthetic 320x240 scenes (CVAR camera); paper: Intel i5-9600K, single thread\n");
   fmt::print("fps: frames over wall time; fps (CPU): over the thread's CPU time (what a shared machine does not inflate)\n");
   fmt::print("{:<20} {:>8} {:>10} {:>12} {:>11} {:>10} {:>10}\n", "configuration", "frames", "fps", "fps (CPU)",
              "paper fps", "hand found", "tips/frame");
-  nlohmann::json j{{"provenance", Provenance{"hf-predict bench", tool_version(), git_revision(), seed, config}.to_json()},
+  nlohmann::json j{{"provenance", core::Provenance{"hf-predict bench", core::tool_version(), core::git_revision(), seed, config}.to_json()},
                    {"paper_hardware", "Intel i5-9600K, single thread, no GPU (Table 2)"}};
   for (const auto& r : results) {
     fmt::print("{:<20} {:>8} {:>10.1f} {:>12.1f} {:>11.0f} {:>9.1f}% {:>10.2f}\n", r.configuration, r.frames,
@@ -83,4 +83,4 @@ nlohmann::json run_speed_benchmark_report(const HandModelEstimator& est, std::si
   return j;
 }
 
-}  // namespace hf::fingertip
+}  // namespace hf::predict

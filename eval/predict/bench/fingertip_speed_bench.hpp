@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-namespace hf::fingertip {
+namespace hf::predict {
 
 struct SpeedResult {
   std::string configuration;
@@ -25,12 +25,12 @@ struct SpeedResult {
 
 double paper_frames_per_second(const std::string& configuration);
 
-std::vector<SpeedResult> run_speed_benchmark(const HandModelEstimator& estimator, const Camera& camera,
+std::vector<SpeedResult> run_speed_benchmark(const fingertip::HandModelEstimator& estimator, const datasets::Camera& camera,
                                              std::size_t frames_per_configuration, int repeats, std::uint64_t seed);
 
 // `hf-predict bench`: the three configurations on the CVAR camera; prints the table and returns the
 // same figures as JSON (with provenance; `config` is the effective configuration to record).
-nlohmann::json run_speed_benchmark_report(const HandModelEstimator& estimator, std::size_t frames_per_configuration,
+nlohmann::json run_speed_benchmark_report(const fingertip::HandModelEstimator& estimator, std::size_t frames_per_configuration,
                                           int repeats, std::uint64_t seed, const nlohmann::json& config);
 
-}  // namespace hf::fingertip
+}  // namespace hf::predict

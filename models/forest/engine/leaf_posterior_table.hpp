@@ -25,11 +25,11 @@ class LeafPosteriorTable {
   // From dense rows [leaves][class_count] (the trainer's output, the model file's dataset).
   LeafPosteriorTable(const std::vector<float>& dense, int class_count) : class_count_(class_count) {
     if (class_count < 1 || class_count > kMaxClasses)
-      throw Error("leaf posterior table: class count " + std::to_string(class_count) + " outside 1.." +
+      throw core::Error("leaf posterior table: class count " + std::to_string(class_count) + " outside 1.." +
                   std::to_string(kMaxClasses));
     const std::size_t C = static_cast<std::size_t>(class_count), L = dense.size() / C;
     if (L * C != dense.size())
-      throw Error("leaf posterior table: " + std::to_string(dense.size()) + " values are not rows of " + std::to_string(C));
+      throw core::Error("leaf posterior table: " + std::to_string(dense.size()) + " values are not rows of " + std::to_string(C));
     span_.reserve(L);
     std::unordered_map<std::string, std::uint32_t> seen;  // a row's entries as bytes -> its span
     std::string key;
@@ -44,7 +44,7 @@ class LeafPosteriorTable {
       const std::size_t count = key.size() / (1 + sizeof(float));
       const auto [it, fresh] = seen.try_emplace(key, static_cast<std::uint32_t>(class_.size() << kCountBits | count));
       if (fresh) {
-        if (class_.size() + count > kMaxEntries) throw Error("leaf posterior table: more than 2^26 distinct entries");
+        if (class_.size() + count > kMaxEntries) throw core::Error("leaf posterior table: more than 2^26 distinct entries");
         for (std::size_t k = 0; k < key.size(); k += 1 + sizeof(float)) {
           float p;
           std::memcpy(&p, key.data() + k + 1, sizeof p);

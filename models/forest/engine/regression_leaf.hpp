@@ -21,7 +21,7 @@ struct RegressionLeaf {
 // The leaf model of the samples of `s`; a leaf without samples has no mean.
 template <std::size_t D>
 RegressionLeaf<D> regression_leaf(const RegressionStatistics<D>& s) {
-  if (s.sample_count() == 0) throw Error("regression leaf: no samples reached the leaf");
+  if (s.sample_count() == 0) throw core::Error("regression leaf: no samples reached the leaf");
   RegressionLeaf<D> leaf;
   for (std::size_t d = 0; d < D; ++d) {
     leaf.mean[d] = static_cast<float>(s.mean(d));

@@ -60,7 +60,7 @@ ScoringSamples<typename C::Statistics> draw_scoring_samples(const C& ctx,
       out.statistics[si] = n.stats;
       continue;
     }
-    RandomStream rng = RandomStream::derive(settings.seed, tree_index, StreamPurpose::kNodeSubsample, n.id);
+    core::RandomStream rng = core::RandomStream::derive(settings.seed, tree_index, core::StreamPurpose::kNodeSubsample, n.id);
     std::uint32_t* dst = out.subsample.data() + subsample_at[si];
     std::uint32_t taken = 0;
     for (std::uint32_t i = 0; i < count && taken < m; ++i)

@@ -43,7 +43,7 @@ std::vector<std::vector<Candidate<typename C::Feature>>> draw_candidates(
 #pragma omp parallel for schedule(dynamic) if (splitting.size() * static_cast<std::size_t>(K * T) >= kParallelWork)
   for (int si = 0; si < static_cast<int>(splitting.size()); ++si) {
     const auto& n = frontier[splitting[si]];
-    RandomStream rng = RandomStream::derive(settings.seed, tree_index, StreamPurpose::kNodeCandidates, n.id);
+    core::RandomStream rng = core::RandomStream::derive(settings.seed, tree_index, core::StreamPurpose::kNodeCandidates, n.id);
     const std::uint32_t count = n.size();
     auto& cands = candidates[si];
     cands.resize(K);

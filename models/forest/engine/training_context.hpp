@@ -43,7 +43,7 @@ template <typename S>
 concept ExactlySubtractable = Statistics<S> && requires(S s, const S& o) { s.subtract(o); };
 
 template <typename C>
-concept TrainingContext = requires(const C& c, RandomStream& rng, const typename C::Feature& f,
+concept TrainingContext = requires(const C& c, core::RandomStream& rng, const typename C::Feature& f,
                                    typename C::Statistics& s, const typename C::Statistics& cs, std::uint32_t sample) {
   typename C::Feature;
   requires Statistics<typename C::Statistics>;

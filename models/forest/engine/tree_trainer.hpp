@@ -49,7 +49,7 @@ template <TrainingContext C>
 TrainedTree<typename C::Feature, typename C::Statistics> train_tree(const C& ctx, std::vector<std::uint32_t> samples,
                                                                     const TreeTrainerSettings& settings,
                                                                     std::uint64_t tree_index,
-                                                                    Progress* progress = nullptr) {
+                                                                    core::Progress* progress = nullptr) {
   using Stats = typename C::Statistics;
   using Open = detail::OpenNode<Stats>;
   TrainedTree<typename C::Feature, Stats> out;

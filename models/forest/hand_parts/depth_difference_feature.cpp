@@ -6,7 +6,7 @@
 namespace hf::forest {
 
 namespace {
-void draw_in_disc(RandomStream& rng, double radius, float& dx, float& dy) {
+void draw_in_disc(core::RandomStream& rng, double radius, float& dx, float& dy) {
   // r = R sqrt(U) makes the density uniform over the disc's area, not over its radius.
   const double r = radius * std::sqrt(rng.uniform());
   const double a = 2.0 * std::numbers::pi * rng.uniform();
@@ -15,7 +15,7 @@ void draw_in_disc(RandomStream& rng, double radius, float& dx, float& dy) {
 }
 }  // namespace
 
-DepthDifferenceFeature draw_depth_difference_feature(RandomStream& rng, double offset_radius_px_m,
+DepthDifferenceFeature draw_depth_difference_feature(core::RandomStream& rng, double offset_radius_px_m,
                                                      double unary_fraction) {
   DepthDifferenceFeature f;
   draw_in_disc(rng, offset_radius_px_m, f.u_dx_px_m, f.u_dy_px_m);

@@ -23,7 +23,7 @@ struct DepthDifferenceFeature {
 // relative to the pixel itself (how far a finger stands out of the palm), which a difference of
 // two displaced probes cannot express. No extra random draw when unary_fraction is 0, so the
 // feature stream of earlier models is unchanged.
-DepthDifferenceFeature draw_depth_difference_feature(RandomStream& rng, double offset_radius_px_m,
+DepthDifferenceFeature draw_depth_difference_feature(core::RandomStream& rng, double offset_radius_px_m,
                                                      double unary_fraction = 0.0);
 
 // Round-half-up without a libm call: the bias keeps the value positive for any offset that can

@@ -7,20 +7,20 @@
 
 namespace hf::forest {
 
-FrameLabelling label_frame(const HandPartForest& forest, const Frame& frame, const LabellingSettings& settings,
+FrameLabelling label_frame(const HandPartForest& forest, const datasets::Frame& frame, const LabellingSettings& settings,
                            std::uint64_t frame_index) {
   const std::vector<std::uint8_t> mask = segment_hand(frame, settings.segmentation);
   const ProbeImage image(frame.depth, mask, static_cast<std::uint16_t>(forest.settings.background_depth_mm));
   FrameLabelling out;
   out.width_px = frame.depth.width();
   out.class_count = forest.class_count();
-  out.image = PartLabelImage{frame.depth.width(), frame.depth.height(),
-                             std::vector<std::uint8_t>(frame.depth.size(), kBackgroundLabel)};
+  out.image = datasets::PartLabelImage{frame.depth.width(), frame.depth.height(),
+                             std::vector<std::uint8_t>(frame.depth.size(), datasets::kBackgroundLabel)};
   for (std::size_t p = 0; p < mask.size(); ++p)
-    if (mask[p]) out.pixel.push_back(static_cast<std::uint32_t>(p)), out.image.labels[p] = kUnlabelledLabel;
+    if (mask[p]) out.pixel.push_back(static_cast<std::uint32_t>(p)), out.image.labels[p] = datasets::kUnlabelledLabel;
   if (settings.max_pixels > 0 && out.pixel.size() > static_cast<std::size_t>(settings.max_pixels)) {
     // Partial Fisher-Yates: the first max_pixels entries become a uniform subset; kept in image order.
-    RandomStream rng = RandomStream::derive(settings.seed, 0, StreamPurpose::kInference, frame_index);
+    core::RandomStream rng = core::RandomStream::derive(settings.seed, 0, core::StreamPurpose::kInference, frame_index);
     for (std::size_t i = 0; i < static_cast<std::size_t>(settings.max_pixels); ++i)
       std::swap(out.pixel[i], out.pixel[i + rng.below(out.pixel.size() - i)]);
     out.pixel.resize(settings.max_pixels);

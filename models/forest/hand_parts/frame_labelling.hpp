@@ -29,10 +29,10 @@ struct FrameLabelling {
   std::vector<std::uint8_t> forest_label;  // argmax of Eq. (4) itself (= label when the filter is off)
   // Full-size label image: the argmax at classified pixels, background (17) off the hand and
   // unlabelled (255) at hand pixels left out of the subset.
-  PartLabelImage image;
+  datasets::PartLabelImage image;
 };
 
-FrameLabelling label_frame(const HandPartForest& forest, const Frame& frame, const LabellingSettings& settings,
+FrameLabelling label_frame(const HandPartForest& forest, const datasets::Frame& frame, const LabellingSettings& settings,
                            std::uint64_t frame_index);
 
 }  // namespace hf::forest

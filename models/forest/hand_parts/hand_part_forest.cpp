@@ -9,7 +9,7 @@ namespace hf::forest {
 namespace {
 void require_prepared(const HandPartForest& f) {
   if (!f.leaf_posterior.empty())
-    throw Error("hand-part forest: prepare_inference() was not called after the leaf rows were added");
+    throw core::Error("hand-part forest: prepare_inference() was not called after the leaf rows were added");
 }
 }  // namespace
 

@@ -31,7 +31,7 @@ struct HandPartForest {
   std::vector<float> leaf_posterior;
   std::vector<std::vector<LevelMetrics>> levels;  // per tree, per depth
   PartJointRegressor joints = PartJointRegressor::skeleton_prior();
-  Provenance provenance;
+  core::Provenance provenance;
   nlohmann::json training_data = nlohmann::json::object();
 
   int class_count() const { return settings.class_count(); }

@@ -20,15 +20,15 @@ template <typename T>
 void write_column(H5::Group& g, const std::string& name, const std::vector<T>& v, hsize_t row = 1) {
   std::vector<hsize_t> dims = {v.size() / row};
   if (row > 1) dims.push_back(row);
-  h5::write_dataset(g, name, dims, v.data(), chunk_of(v.size() / row, row));
+  core::h5::write_dataset(g, name, dims, v.data(), chunk_of(v.size() / row, row));
 }
 
 template <typename T>
 std::vector<T> read_column(const H5::Group& g, const std::string& name, std::size_t expected, const std::string& where) {
   std::vector<hsize_t> dims;
-  std::vector<T> v = h5::read_dataset<T>(g, name, &dims, where);
+  std::vector<T> v = core::h5::read_dataset<T>(g, name, &dims, where);
   if (v.size() != expected)
-    throw Error(fmt::format("{}: dataset '{}' holds {} values where {} were expected", where, name, v.size(), expected));
+    throw core::Error(fmt::format("{}: dataset '{}' holds {} values where {} were expected", where, name, v.size(), expected));
   return v;
 }
 }  // namespace
@@ -43,25 +43,25 @@ nlohmann::json training_metrics_json(const HandPartForest& forest) {
 }
 
 void save_hand_part_forest(const std::filesystem::path& path, const HandPartForest& forest) {
-  h5::AtomicFile file(path);
+  core::h5::AtomicFile file(path);
   try {
     H5::Group root = file.file().openGroup("/");
-    write_model_header(root, {kHandPartForestKind, kHandPartForestFormatVersion, forest.provenance, forest.training_data});
-    h5::write_attribute(root, "parameters", forest.settings.to_json().dump());
-    h5::write_attribute(root, "feature", std::string("depth_difference"));
+    models::write_model_header(root, {kHandPartForestKind, kHandPartForestFormatVersion, forest.provenance, forest.training_data});
+    core::h5::write_attribute(root, "parameters", forest.settings.to_json().dump());
+    core::h5::write_attribute(root, "feature", std::string("depth_difference"));
     nlohmann::json names = nlohmann::json::array();
-    for (int c = 0; c < forest.class_count(); ++c) names.push_back(std::string(part_name(static_cast<std::uint8_t>(c))));
-    h5::write_attribute(root, "class_names", names.dump());
-    h5::write_attribute(root, "training_metrics", training_metrics_json(forest).dump());
-    h5::write_attribute(root, "tree_count", static_cast<std::int64_t>(forest.trees.size()));
+    for (int c = 0; c < forest.class_count(); ++c) names.push_back(std::string(datasets::part_name(static_cast<std::uint8_t>(c))));
+    core::h5::write_attribute(root, "class_names", names.dump());
+    core::h5::write_attribute(root, "training_metrics", training_metrics_json(forest).dump());
+    core::h5::write_attribute(root, "tree_count", static_cast<std::int64_t>(forest.trees.size()));
 
     H5::Group trees = root.createGroup("trees");
     for (std::size_t t = 0; t < forest.trees.size(); ++t) {
       const auto& tree = forest.trees[t];
       H5::Group g = trees.createGroup(std::to_string(t));
-      h5::write_attribute(g, "root", static_cast<std::int64_t>(tree.root));
-      h5::write_attribute(g, "leaf_offset", static_cast<std::int64_t>(forest.leaf_offset[t]));
-      h5::write_attribute(g, "leaf_count", static_cast<std::int64_t>(tree.leaf_count));
+      core::h5::write_attribute(g, "root", static_cast<std::int64_t>(tree.root));
+      core::h5::write_attribute(g, "leaf_offset", static_cast<std::int64_t>(forest.leaf_offset[t]));
+      core::h5::write_attribute(g, "leaf_count", static_cast<std::int64_t>(tree.leaf_count));
       // The node records as the schema's columns.
       const std::size_t S = tree.split_count();
       std::vector<std::int32_t> left(S), right(S);
@@ -86,55 +86,55 @@ void save_hand_part_forest(const std::filesystem::path& path, const HandPartFore
     write_column(jr, "part_b", std::vector<std::int32_t>(r.part_b.begin(), r.part_b.end()));
     write_column(jr, "t", std::vector<double>(r.t.begin(), r.t.end()));
     write_column(jr, "zeta_mm", std::vector<double>(r.zeta_mm.begin(), r.zeta_mm.end()));
-    h5::write_attribute(jr, "fitted_frames", static_cast<std::int64_t>(r.fitted_frames));
+    core::h5::write_attribute(jr, "fitted_frames", static_cast<std::int64_t>(r.fitted_frames));
   } catch (const H5::Exception& e) {
-    throw Error(fmt::format("{}: cannot write model ({})", path.string(), e.getDetailMsg()));
+    throw core::Error(fmt::format("{}: cannot write model ({})", path.string(), e.getDetailMsg()));
   }
   file.commit();
 }
 
 HandPartForest load_hand_part_forest(const std::filesystem::path& path) {
   const std::string where = path.string();
-  H5::H5File file = h5::open_read(path);
+  H5::H5File file = core::h5::open_read(path);
   HandPartForest forest;
   try {
     H5::Group root = file.openGroup("/");
-    const ModelFileHeader header = read_model_header(root, path, kHandPartForestKind, {kHandPartForestFormatVersion});
+    const models::ModelFileHeader header = models::read_model_header(root, path, kHandPartForestKind, {kHandPartForestFormatVersion});
     forest.provenance = header.provenance;
     forest.training_data = header.training_data;
     try {
-      forest.settings = RdfSettings::from_json(nlohmann::json::parse(h5::read_string_attribute(root, "parameters", where)),
+      forest.settings = RdfSettings::from_json(nlohmann::json::parse(core::h5::read_string_attribute(root, "parameters", where)),
                                                where + ": attribute 'parameters'");
     } catch (const nlohmann::json::exception& e) {
-      throw Error(fmt::format("{}: attribute 'parameters' is not JSON ({})", where, e.what()));
+      throw core::Error(fmt::format("{}: attribute 'parameters' is not JSON ({})", where, e.what()));
     }
-    if (h5::read_string_attribute(root, "feature", where) != "depth_difference")
-      throw Error(fmt::format("{}: attribute 'feature' is not 'depth_difference'", where));
+    if (core::h5::read_string_attribute(root, "feature", where) != "depth_difference")
+      throw core::Error(fmt::format("{}: attribute 'feature' is not 'depth_difference'", where));
     const int C = forest.class_count();
-    const std::int64_t tree_count = h5::read_int_attribute(root, "tree_count", where);
-    if (tree_count < 1 || tree_count > 100000) throw Error(fmt::format("{}: attribute 'tree_count' is {}", where, tree_count));
+    const std::int64_t tree_count = core::h5::read_int_attribute(root, "tree_count", where);
+    if (tree_count < 1 || tree_count > 100000) throw core::Error(fmt::format("{}: attribute 'tree_count' is {}", where, tree_count));
     std::vector<hsize_t> dims;
-    forest.leaf_posterior = h5::read_dataset<float>(root, "leaf_posterior", &dims, where);
+    forest.leaf_posterior = core::h5::read_dataset<float>(root, "leaf_posterior", &dims, where);
     if (dims.size() != 2 || dims[1] != static_cast<hsize_t>(C))
-      throw Error(fmt::format("{}: dataset 'leaf_posterior' must be [leaves, {}]", where, C));
+      throw core::Error(fmt::format("{}: dataset 'leaf_posterior' must be [leaves, {}]", where, C));
     for (float p : forest.leaf_posterior)
-      if (!std::isfinite(p) || p < 0 || p > 1.0001f) throw Error(fmt::format("{}: dataset 'leaf_posterior' holds {}", where, p));
+      if (!std::isfinite(p) || p < 0 || p > 1.0001f) throw core::Error(fmt::format("{}: dataset 'leaf_posterior' holds {}", where, p));
     const std::int64_t total_leaves = static_cast<std::int64_t>(dims[0]);
-    if (!root.nameExists("trees")) throw Error(fmt::format("{}: missing group 'trees'", where));
+    if (!root.nameExists("trees")) throw core::Error(fmt::format("{}: missing group 'trees'", where));
     H5::Group trees = root.openGroup("trees");
     for (std::int64_t t = 0; t < tree_count; ++t) {
       const std::string name = std::to_string(t), tw = fmt::format("{}: tree {}", where, t);
-      if (!trees.nameExists(name)) throw Error(fmt::format("{}: missing group 'trees/{}'", where, name));
+      if (!trees.nameExists(name)) throw core::Error(fmt::format("{}: missing group 'trees/{}'", where, name));
       H5::Group g = trees.openGroup(name);
       TreeTable<DepthDifferenceFeature> tree;
-      tree.root = static_cast<NodeRef>(h5::read_int_attribute(g, "root", tw));
-      const std::int64_t offset = h5::read_int_attribute(g, "leaf_offset", tw);
-      tree.leaf_count = static_cast<std::int32_t>(h5::read_int_attribute(g, "leaf_count", tw));
+      tree.root = static_cast<NodeRef>(core::h5::read_int_attribute(g, "root", tw));
+      const std::int64_t offset = core::h5::read_int_attribute(g, "leaf_offset", tw);
+      tree.leaf_count = static_cast<std::int32_t>(core::h5::read_int_attribute(g, "leaf_count", tw));
       if (offset < 0 || tree.leaf_count < 1 || offset + tree.leaf_count > total_leaves)
-        throw Error(fmt::format("{}: leaves [{}, {}) outside the {} rows of 'leaf_posterior'", tw, offset,
+        throw core::Error(fmt::format("{}: leaves [{}, {}) outside the {} rows of 'leaf_posterior'", tw, offset,
                                 offset + tree.leaf_count, total_leaves));
       std::vector<hsize_t> kd;
-      tree.kind = h5::read_dataset<std::uint8_t>(g, "kind", &kd, tw);
+      tree.kind = core::h5::read_dataset<std::uint8_t>(g, "kind", &kd, tw);
       const std::size_t S = tree.kind.size();
       {  // the schema's columns, gathered into the node records (the columns are freed here)
         const auto left = read_column<std::int32_t>(g, "left", S, tw), right = read_column<std::int32_t>(g, "right", S, tw);
@@ -147,42 +147,42 @@ HandPartForest load_hand_part_forest(const std::filesystem::path& path) {
       // Children must point forward (breadth-first order), so traversal always terminates.
       auto check_ref = [&](NodeRef r, std::int64_t from, const char* field) {
         if (is_leaf(r) ? leaf_of_ref(r) >= tree.leaf_count : (r >= static_cast<NodeRef>(S) || r <= from))
-          throw Error(fmt::format("{}: '{}' of node {} is {}, out of range", tw, field, from, r));
+          throw core::Error(fmt::format("{}: '{}' of node {} is {}, out of range", tw, field, from, r));
       };
       check_ref(tree.root, -1, "root");
       for (std::size_t i = 0; i < S; ++i) {
         if (tree.kind[i] != static_cast<std::uint8_t>(NodeKind::kBinaryTest))
-          throw Error(fmt::format("{}: node {} has unknown kind {}", tw, i, tree.kind[i]));
+          throw core::Error(fmt::format("{}: node {} has unknown kind {}", tw, i, tree.kind[i]));
         check_ref(tree.nodes[i].child[0], static_cast<std::int64_t>(i), "left");
         check_ref(tree.nodes[i].child[1], static_cast<std::int64_t>(i), "right");
       }
       forest.leaf_offset.push_back(static_cast<std::int32_t>(offset));
       forest.trees.push_back(std::move(tree));
     }
-    if (!root.nameExists("joint_regressor")) throw Error(fmt::format("{}: missing group 'joint_regressor'", where));
+    if (!root.nameExists("joint_regressor")) throw core::Error(fmt::format("{}: missing group 'joint_regressor'", where));
     H5::Group jr = root.openGroup("joint_regressor");
     const std::string jw = where + ": joint_regressor";
     const auto a = read_column<std::int32_t>(jr, "part_a", 21, jw), b = read_column<std::int32_t>(jr, "part_b", 21, jw);
     const auto tt = read_column<double>(jr, "t", 21, jw), z = read_column<double>(jr, "zeta_mm", 21, jw);
     for (int j = 0; j < 21; ++j) {
-      if (a[j] < 0 || a[j] >= kLabelledPartCount || b[j] < 0 || b[j] >= kLabelledPartCount)
-        throw Error(fmt::format("{}: joint {} refers to part {} / {}", jw, j, a[j], b[j]));
+      if (a[j] < 0 || a[j] >= datasets::kLabelledPartCount || b[j] < 0 || b[j] >= datasets::kLabelledPartCount)
+        throw core::Error(fmt::format("{}: joint {} refers to part {} / {}", jw, j, a[j], b[j]));
       forest.joints.part_a[j] = a[j], forest.joints.part_b[j] = b[j], forest.joints.t[j] = tt[j], forest.joints.zeta_mm[j] = z[j];
     }
-    forest.joints.fitted_frames = static_cast<std::uint64_t>(h5::read_int_attribute(jr, "fitted_frames", jw));
-    const nlohmann::json metrics = nlohmann::json::parse(h5::read_string_attribute(root, "training_metrics", where));
+    forest.joints.fitted_frames = static_cast<std::uint64_t>(core::h5::read_int_attribute(jr, "fitted_frames", jw));
+    const nlohmann::json metrics = nlohmann::json::parse(core::h5::read_string_attribute(root, "training_metrics", where));
     forest.levels.assign(forest.trees.size(), {});
     for (const auto& m : metrics) {
       const std::size_t t = m.at("tree");
-      if (t >= forest.levels.size()) throw Error(fmt::format("{}: training_metrics names tree {}", where, t));
+      if (t >= forest.levels.size()) throw core::Error(fmt::format("{}: training_metrics names tree {}", where, t));
       forest.levels[t].push_back({m.at("depth"), m.at("nodes"), m.at("splits"), m.at("leaves"), m.at("samples"),
                                   m.at("mean_entropy_bits"), m.at("mean_gain_bits")});
     }
     forest.prepare_inference();
   } catch (const H5::Exception& e) {
-    throw Error(fmt::format("{}: cannot read model ({})", where, e.getDetailMsg()));
+    throw core::Error(fmt::format("{}: cannot read model ({})", where, e.getDetailMsg()));
   } catch (const nlohmann::json::exception& e) {
-    throw Error(fmt::format("{}: malformed JSON attribute ({})", where, e.what()));
+    throw core::Error(fmt::format("{}: malformed JSON attribute ({})", where, e.what()));
   }
   return forest;
 }

@@ -33,7 +33,7 @@ inline constexpr int kHandPartForestFormatVersion = 1;
 // Written atomically (temporary name, then rename). Same forest and provenance: same bytes.
 void save_hand_part_forest(const std::filesystem::path& path, const HandPartForest& forest);
 
-// Throws hf::Error naming the file and the field for a wrong magic, kind or version, a missing
+// Throws hf::core::Error naming the file and the field for a wrong magic, kind or version, a missing
 // object, or tables that do not fit together (child or leaf references out of range).
 HandPartForest load_hand_part_forest(const std::filesystem::path& path);
 

@@ -22,9 +22,9 @@ TreeTrainerSettings tree_trainer_settings(const RdfSettings& s) {
 }
 
 HandPartForest train_hand_part_forest(const PixelTrainingSet& set, const RdfSettings& settings,
-                                      RdfTrainingReport* report, Progress* progress) {
+                                      RdfTrainingReport* report, core::Progress* progress) {
   settings.validate("rdf settings");
-  if (set.sample_count() == 0) throw Error("rdf training: no labelled hand pixel in the training frames");
+  if (set.sample_count() == 0) throw core::Error("rdf training: no labelled hand pixel in the training frames");
   const int C = settings.class_count();
   const std::vector<std::uint64_t> counts = set.class_counts(C);
   const HandPartTrainingContext ctx(set, C, settings.offset_radius_px_m,
@@ -38,7 +38,7 @@ HandPartForest train_hand_part_forest(const PixelTrainingSet& set, const RdfSett
   forest.settings = settings;
   std::size_t peak = 0;
   for (int t = 0; t < settings.trees; ++t) {
-    RandomStream rng = RandomStream::derive(settings.seed, t, StreamPurpose::kBagging, 0);
+    core::RandomStream rng = core::RandomStream::derive(settings.seed, t, core::StreamPurpose::kBagging, 0);
     std::vector<std::uint32_t> samples;
     for (std::size_t k = 0; k < bag; ++k) {
       const std::size_t i = rng.below(n_images);

@@ -25,6 +25,6 @@ TreeTrainerSettings tree_trainer_settings(const RdfSettings& s);
 
 // `progress` (optional) is ticked once per tree level.
 HandPartForest train_hand_part_forest(const PixelTrainingSet& set, const RdfSettings& settings,
-                                      RdfTrainingReport* report = nullptr, Progress* progress = nullptr);
+                                      RdfTrainingReport* report = nullptr, core::Progress* progress = nullptr);
 
 }  // namespace hf::forest

@@ -20,7 +20,7 @@ class HandPartTrainingContext {
   HandPartTrainingContext(const PixelTrainingSet& set, int class_count, double offset_radius_px_m,
                           std::vector<double> class_weights, double unary_fraction = 0.0);
 
-  Feature draw_feature(RandomStream& rng) const {
+  Feature draw_feature(core::RandomStream& rng) const {
     return draw_depth_difference_feature(rng, radius_px_m_, unary_fraction_);
   }
   float response(const Feature& f, std::uint32_t s) const {

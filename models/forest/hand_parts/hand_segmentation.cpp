@@ -2,8 +2,8 @@
 
 namespace hf::forest {
 
-std::vector<std::uint8_t> segment_hand(const Frame& frame, const HandSegmentation& s) {
-  const DepthImage& d = frame.depth;
+std::vector<std::uint8_t> segment_hand(const datasets::Frame& frame, const HandSegmentation& s) {
+  const datasets::DepthImage& d = frame.depth;
   std::vector<std::uint8_t> mask(d.size(), 0);
   Eigen::Vector3d centre = Eigen::Vector3d::Zero();
   int n = 0;

@@ -17,6 +17,6 @@ struct HandSegmentation {
 
 // Row-major mask (1 = hand) of `frame`'s depth image. With radius_mm > 0 and no valid joint, the
 // mask is empty of hand pixels.
-std::vector<std::uint8_t> segment_hand(const Frame& frame, const HandSegmentation& s);
+std::vector<std::uint8_t> segment_hand(const datasets::Frame& frame, const HandSegmentation& s);
 
 }  // namespace hf::forest

@@ -9,22 +9,22 @@ namespace hf::forest {
 
 PartJointRegressor PartJointRegressor::skeleton_prior() {
   PartJointRegressor r;
-  const int palm = part_id(HandPart::kPalm), forearm = part_id(HandPart::kForearm);
-  r.part_a[canonical::kWrist] = palm, r.part_b[canonical::kWrist] = forearm, r.t[canonical::kWrist] = 0.5;
-  for (int d = 0; d < canonical::kFingerCount; ++d) {
-    const int p0 = part_id(digit_part(d, 0)), p1 = part_id(digit_part(d, 1)), p2 = part_id(digit_part(d, 2));
+  const int palm = datasets::part_id(datasets::HandPart::kPalm), forearm = datasets::part_id(datasets::HandPart::kForearm);
+  r.part_a[datasets::canonical::kWrist] = palm, r.part_b[datasets::canonical::kWrist] = forearm, r.t[datasets::canonical::kWrist] = 0.5;
+  for (int d = 0; d < datasets::canonical::kFingerCount; ++d) {
+    const int p0 = datasets::part_id(datasets::digit_part(d, 0)), p1 = datasets::part_id(datasets::digit_part(d, 1)), p2 = datasets::part_id(datasets::digit_part(d, 2));
     // level 0 (MCP; thumb CMC) lies before segment 0; levels 1, 2 between segments; tip beyond segment 2.
     const int a[4] = {p0, p0, p1, p2}, b[4] = {p1, p1, p2, p1};
     const double t[4] = {-0.5, 0.5, 0.5, -0.5};
     for (int l = 0; l < 4; ++l) {
-      const int j = canonical::finger_joint(d, l);
+      const int j = datasets::canonical::finger_joint(d, l);
       r.part_a[j] = a[l], r.part_b[j] = b[l], r.t[j] = t[l];
     }
   }
   return r;
 }
 
-void PartJointRegressor::fit(const std::vector<PartCentres>& centres, const std::vector<JointPositions>& joints) {
+void PartJointRegressor::fit(const std::vector<PartCentres>& centres, const std::vector<datasets::JointPositions>& joints) {
   std::uint64_t frames_used = 0;
   for (int j = 0; j < kJoints; ++j) {
     // Normal equations of min sum |j - m_a - t d - zeta e_z|^2 over (t, zeta).
@@ -49,11 +49,11 @@ void PartJointRegressor::fit(const std::vector<PartCentres>& centres, const std:
   fitted_frames = frames_used;
 }
 
-JointPositions PartJointRegressor::apply(const PartCentres& c) const {
-  JointPositions out(kJoints);
+datasets::JointPositions PartJointRegressor::apply(const PartCentres& c) const {
+  datasets::JointPositions out(kJoints);
   Eigen::Vector3d centre = Eigen::Vector3d::Zero();
   int parts = 0;
-  for (int p = 0; p < kLabelledPartCount; ++p)
+  for (int p = 0; p < datasets::kLabelledPartCount; ++p)
     if (c.valid[p]) centre += c.xyz_mm.col(p), ++parts;
   if (parts == 0) return out;
   centre /= parts;

@@ -17,8 +17,8 @@ namespace hf::forest {
 
 // One centre per labelled part (palm, 15 digit segments, forearm), xyz mm, with validity.
 struct PartCentres {
-  Eigen::Matrix<double, 3, kLabelledPartCount> xyz_mm = Eigen::Matrix<double, 3, kLabelledPartCount>::Zero();
-  std::array<std::uint8_t, kLabelledPartCount> valid{};
+  Eigen::Matrix<double, 3, datasets::kLabelledPartCount> xyz_mm = Eigen::Matrix<double, 3, datasets::kLabelledPartCount>::Zero();
+  std::array<std::uint8_t, datasets::kLabelledPartCount> valid{};
 };
 
 struct PartJointRegressor {
@@ -32,11 +32,11 @@ struct PartJointRegressor {
   static PartJointRegressor skeleton_prior();
   // Least-squares fit of (t_j, zeta_j) on frames where parts a, b and joint j are all valid;
   // joints with fewer than 3 such frames keep the prior.
-  void fit(const std::vector<PartCentres>& centres, const std::vector<JointPositions>& canonical_joints);
+  void fit(const std::vector<PartCentres>& centres, const std::vector<datasets::JointPositions>& canonical_joints);
   // Canonical joints. A missing part falls back to the other one (m + zeta e_z), two missing parts
   // to the centre of the parts found (a crude guess, but every joint gets a prediction for
   // scoring); with no part at all every joint is invalid.
-  JointPositions apply(const PartCentres& centres) const;
+  datasets::JointPositions apply(const PartCentres& centres) const;
 };
 
 }  // namespace hf::forest

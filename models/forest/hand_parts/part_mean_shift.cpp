@@ -40,7 +40,7 @@ std::pair<Eigen::Vector3d, double> ascend(const std::vector<WeightedPoint>& pts,
 }
 }  // namespace
 
-PartCentres part_modes(const FrameLabelling& labels, const Frame& frame, const MeanShiftSettings& settings) {
+PartCentres part_modes(const FrameLabelling& labels, const datasets::Frame& frame, const MeanShiftSettings& settings) {
   PartCentres out;
   const int C = labels.class_count;
   std::vector<Eigen::Vector3d> xyz(labels.pixel.size());
@@ -48,7 +48,7 @@ PartCentres part_modes(const FrameLabelling& labels, const Frame& frame, const M
     const int x = static_cast<int>(labels.pixel[i] % labels.width_px), y = static_cast<int>(labels.pixel[i] / labels.width_px);
     xyz[i] = frame.camera.uvd_to_xyz(Eigen::Vector3d(x, y, frame.depth.depth_mm(x, y)));
   }
-  for (int c = 0; c < std::min(C, kLabelledPartCount); ++c) {
+  for (int c = 0; c < std::min(C, datasets::kLabelledPartCount); ++c) {
     std::vector<WeightedPoint> pts;
     for (std::size_t i = 0; i < xyz.size(); ++i) {
       const double p = labels.posterior[i * C + c];

@@ -21,6 +21,6 @@ struct MeanShiftSettings {
 
 // Part centres of the 17 labelled parts (palm .. forearm); a part with no point above
 // min_probability is invalid.
-PartCentres part_modes(const FrameLabelling& labels, const Frame& frame, const MeanShiftSettings& settings);
+PartCentres part_modes(const FrameLabelling& labels, const datasets::Frame& frame, const MeanShiftSettings& settings);
 
 }  // namespace hf::forest

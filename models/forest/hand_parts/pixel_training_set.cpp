@@ -42,7 +42,7 @@ std::vector<std::size_t> stratified_quotas(const std::vector<std::vector<std::ui
 
 // Algorithm R over one class's pixels (raster order), `k` slots.
 std::vector<std::uint32_t> reservoir_sample(const std::vector<std::uint32_t>& pixels, std::size_t k,
-                                            RandomStream& rng) {
+                                            core::RandomStream& rng) {
   std::vector<std::uint32_t> slots(pixels.begin(), pixels.begin() + static_cast<std::ptrdiff_t>(std::min(k, pixels.size())));
   for (std::size_t j = slots.size(); j < pixels.size(); ++j) {
     const std::uint64_t slot = rng.below(j + 1);
@@ -58,7 +58,7 @@ struct FrameSamples {
   std::uint64_t hash = kFnvOffset;
   int width = 0;
   PartCentres centres;
-  JointPositions canonical;
+  datasets::JointPositions canonical;
 };
 }  // namespace
 
@@ -74,8 +74,8 @@ std::vector<std::uint64_t> PixelTrainingSet::class_counts(int class_count) const
   return c;
 }
 
-PixelTrainingSet build_pixel_training_set(const FrameSource& source, const PixelSampling& sampling,
-                                          std::uint64_t seed, Progress* progress) {
+PixelTrainingSet build_pixel_training_set(const datasets::FrameSource& source, const PixelSampling& sampling,
+                                          std::uint64_t seed, core::Progress* progress) {
   const std::size_t n = source.size();
   std::vector<FrameSamples> frames(n);
   std::exception_ptr failure;
@@ -83,9 +83,9 @@ PixelTrainingSet build_pixel_training_set(const FrameSource& source, const Pixel
 #pragma omp parallel for schedule(dynamic)
   for (std::size_t i = 0; i < n; ++i) {
     try {
-      const Frame f = source.load(i);
+      const datasets::Frame f = source.load(i);
       if (!f.parts)
-        throw Error(fmt::format("{}: frame {} ('{}') has no part labels; the per-pixel forest needs them",
+        throw core::Error(fmt::format("{}: frame {} ('{}') has no part labels; the per-pixel forest needs them",
                                 source.name(), i, f.id));
       const std::vector<std::uint8_t> mask = segment_hand(f, sampling.segmentation);
       FrameSamples& out = frames[i];
@@ -95,8 +95,8 @@ PixelTrainingSet build_pixel_training_set(const FrameSource& source, const Pixel
       out.hash = fnv1a(out.hash, depth.data(), depth.size_bytes());
       out.hash = fnv1a(out.hash, f.parts->labels.data(), f.parts->labels.size());
       const std::size_t capacity = static_cast<std::size_t>(std::max(0, sampling.pixels_per_image));
-      Eigen::Matrix<double, 3, kLabelledPartCount> sum = Eigen::Matrix<double, 3, kLabelledPartCount>::Zero();
-      std::array<std::uint64_t, kLabelledPartCount> count{};
+      Eigen::Matrix<double, 3, datasets::kLabelledPartCount> sum = Eigen::Matrix<double, 3, datasets::kLabelledPartCount>::Zero();
+      std::array<std::uint64_t, datasets::kLabelledPartCount> count{};
       // Eligible pixels in raster order: one list (uniform) or one per class (stratified).
       std::vector<std::vector<std::uint32_t>> eligible(sampling.class_stratified ? sampling.class_count : 1);
       for (int y = 0; y < f.depth.height(); ++y)
@@ -104,7 +104,7 @@ PixelTrainingSet build_pixel_training_set(const FrameSource& source, const Pixel
           const std::size_t p = static_cast<std::size_t>(y) * out.width + x;
           const std::uint8_t l = f.parts->labels[p];
           if (!mask[p] || l >= sampling.class_count) continue;
-          if (l < kLabelledPartCount) {
+          if (l < datasets::kLabelledPartCount) {
             sum.col(l) += f.camera.uvd_to_xyz(Eigen::Vector3d(x, y, f.depth.depth_mm(x, y)));
             ++count[l];
           }
@@ -114,15 +114,15 @@ PixelTrainingSet build_pixel_training_set(const FrameSource& source, const Pixel
           sampling.class_stratified ? stratified_quotas(eligible, capacity) : std::vector<std::size_t>{capacity};
       // Algorithm R per list: the j-th eligible pixel (j > slots) replaces a random slot with
       // probability slots / j.
-      RandomStream rng = RandomStream::derive(seed, 0, StreamPurpose::kPixelSampling, i);
+      core::RandomStream rng = core::RandomStream::derive(seed, 0, core::StreamPurpose::kPixelSampling, i);
       for (std::size_t c = 0; c < eligible.size(); ++c) {
         const std::vector<std::uint32_t> chosen = reservoir_sample(eligible[c], quota[c], rng);
         out.pixel.insert(out.pixel.end(), chosen.begin(), chosen.end());
         for (std::uint32_t p : chosen) out.label.push_back(f.parts->labels[p]);
       }
-      for (int p = 0; p < kLabelledPartCount; ++p)
+      for (int p = 0; p < datasets::kLabelledPartCount; ++p)
         if (count[p] > 0) out.centres.xyz_mm.col(p) = sum.col(p) / static_cast<double>(count[p]), out.centres.valid[p] = 1;
-      out.canonical = f.layout ? benchmark_joints(f.layout->name()).to_canonical.apply(f.joints) : JointPositions(21);
+      out.canonical = f.layout ? datasets::benchmark_joints(f.layout->name()).to_canonical.apply(f.joints) : datasets::JointPositions(21);
     } catch (...) {
       std::lock_guard lock(failure_mutex);
       if (!failure) failure = std::current_exception();

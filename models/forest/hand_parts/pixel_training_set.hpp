@@ -21,7 +21,7 @@ namespace hf::forest {
 
 struct PixelSampling {
   int pixels_per_image = 500;          // the paper's reference point: 10,000 (Shotton et al. 2,000)
-  int class_count = kLabelledPartCount;  // labels 0 .. class_count-1 are trained; 18 includes background
+  int class_count = datasets::kLabelledPartCount;  // labels 0 .. class_count-1 are trained; 18 includes background
   std::uint16_t background_depth_mm = 10000;
   bool class_stratified = false;       // per-class reservoirs with water-filled quotas
   HandSegmentation segmentation;
@@ -36,7 +36,7 @@ struct PixelTrainingSet {
   // Per image: the centroid of each part's labelled 3D points and the canonical joints, for
   // fitting the part-to-joint regressor.
   std::vector<PartCentres> part_centres;
-  std::vector<JointPositions> canonical_joints;
+  std::vector<datasets::JointPositions> canonical_joints;
   std::uint64_t content_fingerprint = 0;    // FNV-1a of the depth and labels read, for provenance
 
   std::size_t sample_count() const { return label.size(); }
@@ -46,8 +46,8 @@ struct PixelTrainingSet {
 };
 
 // Reads frames [0, source.size()) — each must carry part labels — and samples their pixels.
-// Throws hf::Error naming the source and frame when a frame has no labels.
-PixelTrainingSet build_pixel_training_set(const FrameSource& source, const PixelSampling& sampling,
-                                          std::uint64_t seed, Progress* progress = nullptr);
+// Throws hf::core::Error naming the source and frame when a frame has no labels.
+PixelTrainingSet build_pixel_training_set(const datasets::FrameSource& source, const PixelSampling& sampling,
+                                          std::uint64_t seed, core::Progress* progress = nullptr);
 
 }  // namespace hf::forest

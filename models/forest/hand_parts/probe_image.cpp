@@ -5,7 +5,7 @@
 
 namespace hf::forest {
 
-ProbeImage::ProbeImage(const DepthImage& depth, std::span<const std::uint8_t> mask, std::uint16_t background_depth_mm)
+ProbeImage::ProbeImage(const datasets::DepthImage& depth, std::span<const std::uint8_t> mask, std::uint16_t background_depth_mm)
     : background_mm_(background_depth_mm) {
   const int w = depth.width(), h = depth.height();
   auto keep = [&](int x, int y) {

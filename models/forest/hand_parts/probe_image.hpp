@@ -15,7 +15,7 @@ class ProbeImage {
  public:
   ProbeImage() = default;
   // Keeps the valid pixels of `depth` where `mask` (row-major, same size; empty = all) is non-zero.
-  ProbeImage(const DepthImage& depth, std::span<const std::uint8_t> mask, std::uint16_t background_depth_mm);
+  ProbeImage(const datasets::DepthImage& depth, std::span<const std::uint8_t> mask, std::uint16_t background_depth_mm);
 
   std::uint16_t background_mm() const { return background_mm_; }
   // Depth at full-image pixel (x, y); background outside the crop.

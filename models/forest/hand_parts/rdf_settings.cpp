@@ -12,7 +12,7 @@
 
 namespace hf::forest {
 
-int RdfSettings::class_count() const { return include_background ? kLabelledPartCount + 1 : kLabelledPartCount; }
+int RdfSettings::class_count() const { return include_background ? datasets::kLabelledPartCount + 1 : datasets::kLabelledPartCount; }
 
 PixelSampling RdfSettings::pixel_sampling() const {
   PixelSampling p;
@@ -26,7 +26,7 @@ PixelSampling RdfSettings::pixel_sampling() const {
 
 void RdfSettings::validate(const std::string& where) const {
   auto check = [&](bool ok, const char* key, const std::string& rule) {
-    if (!ok) throw Error(fmt::format("{}: setting '{}' must be {}", where, key, rule));
+    if (!ok) throw core::Error(fmt::format("{}: setting '{}' must be {}", where, key, rule));
   };
   check(trees >= 1 && trees <= 1000, "forest.trees", "in [1, 1000]");
   check(max_depth >= 0 && max_depth <= 40, "forest.max_depth", "in [0, 40]");
@@ -97,47 +97,47 @@ RdfSettings RdfSettings::from_json(const nlohmann::json& j, const std::string& w
       s.posterior_filter_depth_gate_mm = in.at("posterior_filter_depth_gate_mm");
     }
   } catch (const nlohmann::json::exception& e) {
-    throw Error(fmt::format("{}: settings are incomplete or mistyped ({})", where, e.what()));
+    throw core::Error(fmt::format("{}: settings are incomplete or mistyped ({})", where, e.what()));
   }
   s.validate(where);
   return s;
 }
 
 namespace {
-using Setter = TomlSetter;
+using Setter = core::TomlSetter;
 }  // namespace
 
 RdfSettings load_rdf_settings(const std::filesystem::path& toml_path) {
   RdfSettings s;
   const std::map<std::string, Setter> setters = {
-      {"seed", toml_into::integer(s.seed)},
-      {"forest.trees", toml_into::integer(s.trees)},
-      {"forest.max_depth", toml_into::integer(s.max_depth)},
-      {"forest.candidate_features", toml_into::integer(s.candidate_features)},
-      {"forest.candidate_thresholds", toml_into::integer(s.candidate_thresholds)},
-      {"forest.min_samples_to_split", toml_into::integer(s.min_samples_to_split)},
-      {"forest.min_samples_per_child", toml_into::integer(s.min_samples_per_child)},
-      {"forest.min_gain_bits", toml_into::real(s.min_gain_bits)},
-      {"forest.bag_fraction", toml_into::real(s.bag_fraction)},
-      {"forest.max_scoring_samples", toml_into::integer(s.max_scoring_samples)},
-      {"feature.offset_radius_px_m", toml_into::real(s.offset_radius_px_m)},
-      {"feature.background_depth_mm", toml_into::integer(s.background_depth_mm)},
-      {"feature.unary_fraction", toml_into::real(s.unary_fraction)},
-      {"pixels.pixels_per_image", toml_into::integer(s.pixels_per_image)},
-      {"pixels.include_background", toml_into::boolean(s.include_background)},
-      {"pixels.balance_classes", toml_into::boolean(s.balance_classes)},
-      {"pixels.class_stratified", toml_into::boolean(s.class_stratified)},
-      {"pixels.segment_radius_mm", toml_into::real(s.segment_radius_mm)},
-      {"inference.posterior_filter_radius_mm", toml_into::real(s.posterior_filter_radius_mm)},
-      {"inference.posterior_filter_depth_gate_mm", toml_into::real(s.posterior_filter_depth_gate_mm)},
+      {"seed", core::toml_into::integer(s.seed)},
+      {"forest.trees", core::toml_into::integer(s.trees)},
+      {"forest.max_depth", core::toml_into::integer(s.max_depth)},
+      {"forest.candidate_features", core::toml_into::integer(s.candidate_features)},
+      {"forest.candidate_thresholds", core::toml_into::integer(s.candidate_thresholds)},
+      {"forest.min_samples_to_split", core::toml_into::integer(s.min_samples_to_split)},
+      {"forest.min_samples_per_child", core::toml_into::integer(s.min_samples_per_child)},
+      {"forest.min_gain_bits", core::toml_into::real(s.min_gain_bits)},
+      {"forest.bag_fraction", core::toml_into::real(s.bag_fraction)},
+      {"forest.max_scoring_samples", core::toml_into::integer(s.max_scoring_samples)},
+      {"feature.offset_radius_px_m", core::toml_into::real(s.offset_radius_px_m)},
+      {"feature.background_depth_mm", core::toml_into::integer(s.background_depth_mm)},
+      {"feature.unary_fraction", core::toml_into::real(s.unary_fraction)},
+      {"pixels.pixels_per_image", core::toml_into::integer(s.pixels_per_image)},
+      {"pixels.include_background", core::toml_into::boolean(s.include_background)},
+      {"pixels.balance_classes", core::toml_into::boolean(s.balance_classes)},
+      {"pixels.class_stratified", core::toml_into::boolean(s.class_stratified)},
+      {"pixels.segment_radius_mm", core::toml_into::real(s.segment_radius_mm)},
+      {"inference.posterior_filter_radius_mm", core::toml_into::real(s.posterior_filter_radius_mm)},
+      {"inference.posterior_filter_depth_gate_mm", core::toml_into::real(s.posterior_filter_depth_gate_mm)},
   };
   toml::table root;
   try {
     root = toml::parse_file(toml_path.string());
   } catch (const toml::parse_error& e) {
-    throw Error(fmt::format("{}:{}: {}", toml_path.string(), e.source().begin.line, e.description()));
+    throw core::Error(fmt::format("{}:{}: {}", toml_path.string(), e.source().begin.line, e.description()));
   }
-  apply_toml_settings(root, toml_path.string(), setters);
+  core::apply_toml_settings(root, toml_path.string(), setters);
   s.validate(toml_path.string());
   return s;
 }

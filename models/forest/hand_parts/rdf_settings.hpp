@@ -66,14 +66,14 @@ struct RdfSettings {
   int class_count() const;  // 17 hand parts + forearm, 18 with background
   PixelSampling pixel_sampling() const;
   PosteriorFilter posterior_filter() const { return {posterior_filter_radius_mm, posterior_filter_depth_gate_mm}; }
-  // Throws hf::Error naming `where` and the first out-of-range setting.
+  // Throws hf::core::Error naming `where` and the first out-of-range setting.
   void validate(const std::string& where) const;
   nlohmann::json to_json() const;
   static RdfSettings from_json(const nlohmann::json& j, const std::string& where);
 };
 
 // Reads a TOML file over the defaults; unknown keys, wrong types and out-of-range values give an
-// hf::Error naming the file, the line and the key.
+// hf::core::Error naming the file, the line and the key.
 RdfSettings load_rdf_settings(const std::filesystem::path& toml_path);
 
 }  // namespace hf::forest

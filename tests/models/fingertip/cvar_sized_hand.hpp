@@ -5,8 +5,8 @@
 
 namespace hf::fingertip::test {
 
-inline SyntheticHandPose cvar_sized_open_hand() {
-  SyntheticHandPose p;
+inline labeling::SyntheticHandPose cvar_sized_open_hand() {
+  labeling::SyntheticHandPose p;
   p.palm_center_mm = {0, -30, 520};
   p.scale = 1.25;
   return p;

@@ -20,15 +20,15 @@ fs::path temp_path(const std::string& name) { return fs::temp_directory_path() /
 BlobClassifier small_classifier(std::uint64_t seed) {
   const HandModelEstimator est{EstimatorSettings{}};
   std::vector<LabelledFeature> samples;
-  add_synthetic_blobs(cvar_camera(), 40, 40, seed, est, samples);
-  return BlobClassifier::train(samples, SvrParameters{}, 48, 7.5, Provenance{"test", "", "", seed, {}});
+  train::add_synthetic_blobs(datasets::cvar_camera(), 40, 40, seed, est, samples);
+  return BlobClassifier::train(samples, SvrParameters{}, 48, 7.5, core::Provenance{"test", "", "", seed, {}});
 }
 
 TEST(BlobClassifier, RejectsUnseenNonHandBlobsAndKeepsUnseenHands) {
   const BlobClassifier clf = small_classifier(7);
   const HandModelEstimator est{EstimatorSettings{}};
   std::vector<LabelledFeature> held_out;
-  add_synthetic_blobs(cvar_camera(), 15, 40, 12345, est, held_out);  // another seed: unseen scenes
+  train::add_synthetic_blobs(datasets::cvar_camera(), 15, 40, 12345, est, held_out);  // another seed: unseen scenes
   int hands = 0, hands_kept = 0, others = 0, others_rejected = 0;
   for (const auto& x : held_out) {
     const bool kept = clf.confidence(x.feature) >= ClassifierSettings{}.confidence_threshold;
@@ -49,11 +49,11 @@ TEST(BlobClassifier, RejectsUnseenNonHandBlobsAndKeepsUnseenHands) {
 TEST(BlobClassifier, EstimatorWithTheClassifierRejectsAForearmAlone) {
   std::optional<BlobClassifier> clf = small_classifier(7);
   const HandModelEstimator with(EstimatorSettings{}, clf), without{EstimatorSettings{}};
-  DepthScene scene(cvar_camera());
+  labeling::DepthScene scene(datasets::cvar_camera());
   scene.add_capsule({10, -30, 480}, {0, 300, 390}, 30);  // forearm ending in a stump
-  const DepthImage depth = scene.render();
-  const HandModel a = without.estimate(depth, cvar_camera());
-  const HandModel b = with.estimate(depth, cvar_camera());
+  const datasets::DepthImage depth = scene.render();
+  const HandModel a = without.estimate(depth, datasets::cvar_camera());
+  const HandModel b = with.estimate(depth, datasets::cvar_camera());
   ASSERT_EQ(a.report.blobs_in_area_window, 1);  // stage 2 alone takes it
   EXPECT_FALSE(b.found);
   ASSERT_EQ(b.report.blob_confidences.size(), 1u);
@@ -68,9 +68,9 @@ TEST(BlobClassifier, ModelFileRoundTripGivesTheSameConfidences) {
   const BlobClassifier back = BlobClassifier::load(path);
   EXPECT_EQ(back.provenance().seed, 3u);
   EXPECT_EQ(back.hand_samples(), clf.hand_samples());
-  FrameRandomStream rng(5, 0);
+  core::FrameRandomStream rng(5, 0);
   const HandModelEstimator est{EstimatorSettings{}};
-  for (const auto& b : est.blob_features(make_synthetic_hand(cvar_camera(), random_hand_pose(rng)).scene.render(), cvar_camera()))
+  for (const auto& b : est.blob_features(labeling::make_synthetic_hand(datasets::cvar_camera(), labeling::random_hand_pose(rng)).scene.render(), datasets::cvar_camera()))
     EXPECT_DOUBLE_EQ(back.confidence(b.feature), clf.confidence(b.feature));
   fs::remove(path);
 }
@@ -88,12 +88,12 @@ TEST(BlobClassifier, SameSeedGivesTheSameModelBytes) {
 }
 
 TEST(BlobClassifier, ErrorsNameTheProblem) {
-  EXPECT_THROW(BlobClassifier::train({}, SvrParameters{}, 48, 7.5, {}), Error);
+  EXPECT_THROW(BlobClassifier::train({}, SvrParameters{}, 48, 7.5, {}), core::Error);
   std::vector<LabelledFeature> one_class{{std::vector<float>(48, 1.0f), true}, {std::vector<float>(48, 2.0f), true}};
   try {
     BlobClassifier::train(one_class, SvrParameters{}, 48, 7.5, {});
     FAIL();
-  } catch (const Error& e) {
+  } catch (const core::Error& e) {
     EXPECT_NE(std::string(e.what()).find("both classes"), std::string::npos);
   }
   const fs::path junk = temp_path("junk.h5");
@@ -101,7 +101,7 @@ TEST(BlobClassifier, ErrorsNameTheProblem) {
   try {
     BlobClassifier::load(junk);
     FAIL();
-  } catch (const Error& e) {
+  } catch (const core::Error& e) {
     EXPECT_NE(std::string(e.what()).find(junk.string()), std::string::npos);
   }
   fs::remove(junk);
@@ -125,17 +125,17 @@ TEST(Settings, UnknownKeysAndBadValuesAreErrorsNamingFileAndKey) {
   try {
     EstimatorSettings::from_toml_file(path);
     FAIL();
-  } catch (const Error& e) {
+  } catch (const core::Error& e) {
     const std::string m = e.what();
     EXPECT_NE(m.find(path.string()), std::string::npos);
     EXPECT_NE(m.find("fingertips.max_fingertip"), std::string::npos);
   }
   std::ofstream(path) << "[planes]\nnormal_method = \"ransac\"\n";
-  EXPECT_THROW(EstimatorSettings::from_toml_file(path), Error);
+  EXPECT_THROW(EstimatorSettings::from_toml_file(path), core::Error);
   std::ofstream(path) << "[blobs]\nmax_area_m2 = \"big\"\n";
-  EXPECT_THROW(EstimatorSettings::from_toml_file(path), Error);
+  EXPECT_THROW(EstimatorSettings::from_toml_file(path), core::Error);
   std::ofstream(path) << "[blobs\n";
-  EXPECT_THROW(EstimatorSettings::from_toml_file(path), Error);
+  EXPECT_THROW(EstimatorSettings::from_toml_file(path), core::Error);
   fs::remove(path);
 }
 
@@ -144,9 +144,9 @@ TEST(Settings, UnknownKeysAndBadValuesAreErrorsNamingFileAndKey) {
 TEST(Settings, PclIntegralNormalsAlsoFindTheWall) {
   EstimatorSettings s;
   s.planes.normal_method = "pcl_integral";
-  FrameRandomStream rng(4, 0);
-  const DepthImage d = make_benchmark_scene(cvar_camera(), "hand+clutter+plane", rng);
-  const HandModel m = HandModelEstimator(s).estimate(d, cvar_camera());
+  core::FrameRandomStream rng(4, 0);
+  const datasets::DepthImage d = labeling::make_benchmark_scene(datasets::cvar_camera(), "hand+clutter+plane", rng);
+  const HandModel m = HandModelEstimator(s).estimate(d, datasets::cvar_camera());
   EXPECT_GE(m.report.planes_removed, 1);
   EXPECT_GT(m.report.plane_pixels_removed, 20000u);
 }

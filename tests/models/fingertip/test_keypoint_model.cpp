@@ -16,20 +16,20 @@
 namespace hf::fingertip {
 namespace {
 
-SyntheticHandPose open_hand() { return test::cvar_sized_open_hand(); }
+labeling::SyntheticHandPose open_hand() { return test::cvar_sized_open_hand(); }
 
 // CVAR layout (MSRA order): tips 20 (thumb), 4, 8, 12, 16; each DIP is the joint before.
 const std::vector<int> kTips{20, 4, 8, 12, 16};
 const std::vector<int> kDips{19, 3, 7, 11, 15};
 
-Frame frame_of(const DepthScene& scene) {
-  Frame f;
+datasets::Frame frame_of(const labeling::DepthScene& scene) {
+  datasets::Frame f;
   f.id = "synthetic/000000";
   f.sequence = "synthetic";
   f.depth = scene.render();
   f.camera = scene.camera();
-  f.layout = &benchmark_joints("cvar").layout;
-  f.joints = JointPositions(21);
+  f.layout = &datasets::benchmark_joints("cvar").layout;
+  f.joints = datasets::JointPositions(21);
   return f;
 }
 
@@ -46,18 +46,18 @@ TEST(SurfaceDepth, MedianOfTheUsablePixelsInTheDisc) {
 }
 
 TEST(TipAnnotationStats, TipSphereCentreIsOneRadiusBehindTheSurfaceAndInsideTheSilhouette) {
-  const Camera cam = cvar_camera();
-  const SyntheticHand hand = make_synthetic_hand(cam, open_hand());
-  Frame f = frame_of(hand.scene);
+  const datasets::Camera cam = datasets::cvar_camera();
+  const labeling::SyntheticHand hand = labeling::make_synthetic_hand(cam, open_hand());
+  datasets::Frame f = frame_of(hand.scene);
   // The middle finger points straight up (roll 0): its tip joint at the tip sphere's centre, the
   // DIP 20 mm below it.
   const Eigen::Vector3d tip = hand.extended_tips_mm[2];
   f.joints.set(kTips[2], tip);
   f.joints.set(kDips[2], tip + Eigen::Vector3d(0, 20, 0));
   const HandModelEstimator est{EstimatorSettings{}};
-  const auto samples = measure_tip_annotations(f, kTips, kDips, {0, 0, 1, 0, 0}, est, TipAnnotationSettings{});
+  const auto samples = eval::measure_tip_annotations(f, kTips, kDips, {0, 0, 1, 0, 0}, est, eval::TipAnnotationSettings{});
   ASSERT_EQ(samples.size(), 1u);
-  const TipAnnotationSample& k = samples[0];
+  const eval::TipAnnotationSample& k = samples[0];
   EXPECT_EQ(k.finger, 2);
   EXPECT_EQ(k.folder, "synthetic");
   const double radius_mm = 8.5 * 1.25;  // the middle finger capsule of synthetic_hand at scale 1.25
@@ -69,48 +69,48 @@ TEST(TipAnnotationStats, TipSphereCentreIsOneRadiusBehindTheSurfaceAndInsideTheS
 }
 
 TEST(TipAnnotationStats, AFingerInFrontOfThePalmEndsAtADepthEdge) {
-  const Camera cam = cvar_camera();
-  SyntheticHand hand = make_synthetic_hand(cam, open_hand());
+  const datasets::Camera cam = datasets::cvar_camera();
+  labeling::SyntheticHand hand = labeling::make_synthetic_hand(cam, open_hand());
   // A finger 8 mm in radius over the palm, pointing down towards the wrist inside the palm's
   // silhouette: its base sinks into the palm (so the flood fill reaches it), its end is 20 mm in
   // front of the palm's surface (a depth step, not a silhouette, ends it).
   const Eigen::Vector3d top = hand.palm_center_mm + Eigen::Vector3d(0, -20, -2);
   const Eigen::Vector3d end = hand.palm_center_mm + Eigen::Vector3d(0, 15, -20);
   hand.scene.add_capsule(top, end, 8.0);
-  Frame f = frame_of(hand.scene);
+  datasets::Frame f = frame_of(hand.scene);
   f.joints.set(kTips[1], end);
   f.joints.set(kDips[1], top);
   const HandModelEstimator est{EstimatorSettings{}};
-  const auto samples = measure_tip_annotations(f, kTips, kDips, {0, 1, 0, 0, 0}, est, TipAnnotationSettings{});
+  const auto samples = eval::measure_tip_annotations(f, kTips, kDips, {0, 1, 0, 0, 0}, est, eval::TipAnnotationSettings{});
   ASSERT_EQ(samples.size(), 1u);
   EXPECT_TRUE(samples[0].has_inset);
   EXPECT_TRUE(samples[0].ends_at_depth_edge);
   EXPECT_NEAR(samples[0].inset_mm, 8.0, 3.0);
   EXPECT_NEAR(samples[0].depth_behind_surface_mm, 8.0, 1.5);
   // Invisible tips give no sample; bad joint lists are errors.
-  EXPECT_TRUE(measure_tip_annotations(f, kTips, kDips, {0, 0, 0, 0, 0}, est, TipAnnotationSettings{}).empty());
+  EXPECT_TRUE(eval::measure_tip_annotations(f, kTips, kDips, {0, 0, 0, 0, 0}, est, eval::TipAnnotationSettings{}).empty());
   const std::vector<int> two_tips{20, 4};
-  EXPECT_THROW(measure_tip_annotations(f, two_tips, kDips, {0, 1, 0, 0, 0}, est, TipAnnotationSettings{}), Error);
+  EXPECT_THROW(eval::measure_tip_annotations(f, two_tips, kDips, {0, 1, 0, 0, 0}, est, eval::TipAnnotationSettings{}), core::Error);
 }
 
 // One synthetic frame as a FrameSource.
-class OneFrame : public FrameSource {
+class OneFrame : public datasets::FrameSource {
  public:
-  explicit OneFrame(Frame f) : frame_(std::move(f)) {}
+  explicit OneFrame(datasets::Frame f) : frame_(std::move(f)) {}
   std::size_t size() const override { return 1; }
-  Frame load(std::size_t) const override { return frame_; }
-  const JointLayout& layout() const override { return *frame_.layout; }
-  Camera camera() const override { return frame_.camera; }
+  datasets::Frame load(std::size_t) const override { return frame_; }
+  const datasets::JointLayout& layout() const override { return *frame_.layout; }
+  datasets::Camera camera() const override { return frame_.camera; }
   std::string name() const override { return "synthetic"; }
 
  private:
-  Frame frame_;
+  datasets::Frame frame_;
 };
 
 TEST(FingertipEvaluation, CeilingUsesTheKeypointModelsFingerRadius) {
-  const Camera cam = cvar_camera();
-  const SyntheticHand hand = make_synthetic_hand(cam, open_hand());
-  Frame f = frame_of(hand.scene);
+  const datasets::Camera cam = datasets::cvar_camera();
+  const labeling::SyntheticHand hand = labeling::make_synthetic_hand(cam, open_hand());
+  datasets::Frame f = frame_of(hand.scene);
   // Annotations 8 mm further back along the ray than the tip spheres' centres: ~18.6 mm behind
   // the visible surface, so the bare surface is more than 15 mm off, the surface plus a 10 mm
   // finger radius ~8.6 mm.
@@ -122,7 +122,7 @@ TEST(FingertipEvaluation, CeilingUsesTheKeypointModelsFingerRadius) {
   const eval::FingertipFlags all{1, 1, 1, 1, 1};
   EstimatorSettings s;
   s.fingertips.finger_radius_mm = 10;
-  const auto r = evaluate_fingertips(source, kTips, [&](std::size_t, const Frame&) { return &all; },
+  const auto r = eval::evaluate_fingertips(source, kTips, [&](std::size_t, const datasets::Frame&) { return &all; },
                                      HandModelEstimator(s), false);
   ASSERT_EQ(r.folders.size(), 1u);
   const auto& a = r.folders[0];
@@ -141,15 +141,15 @@ TEST(FingertipEvaluation, CeilingUsesTheKeypointModelsFingerRadius) {
 TEST(Distribution, PercentilesInterpolateBetweenClosestRanks) {
   std::vector<double> v;
   for (int i = 100; i >= 0; --i) v.push_back(i);  // 0..100, unsorted
-  const Distribution d = Distribution::of(v);
+  const eval::Distribution d = eval::Distribution::of(v);
   EXPECT_EQ(d.count, 101u);
   EXPECT_DOUBLE_EQ(d.p10, 10);
   EXPECT_DOUBLE_EQ(d.p25, 25);
   EXPECT_DOUBLE_EQ(d.p50, 50);
   EXPECT_DOUBLE_EQ(d.p90, 90);
   EXPECT_DOUBLE_EQ(d.mean, 50);
-  EXPECT_EQ(Distribution::of({}).count, 0u);
-  EXPECT_EQ(Distribution::of({}).to_json()["count"], 0);
+  EXPECT_EQ(eval::Distribution::of({}).count, 0u);
+  EXPECT_EQ(eval::Distribution::of({}).to_json()["count"], 0);
 }
 
 }  // namespace

@@ -12,20 +12,20 @@
 namespace hf::fingertip {
 namespace {
 
-SyntheticHandPose open_hand() { return test::cvar_sized_open_hand(); }
+labeling::SyntheticHandPose open_hand() { return test::cvar_sized_open_hand(); }
 
-bool blob_contains(const HandBlob& b, const Camera& cam, const Eigen::Vector3d& xyz) {
+bool blob_contains(const HandBlob& b, const datasets::Camera& cam, const Eigen::Vector3d& xyz) {
   const Eigen::Vector3d uvd = cam.xyz_to_uvd(xyz);
   return b.mask.at<std::uint8_t>(static_cast<int>(uvd.y()), static_cast<int>(uvd.x())) != 0;
 }
 
 TEST(PlaneRemoval, WallBehindTheHandIsRemovedAndTheHandKept) {
-  const Camera cam = cvar_camera();
-  const SyntheticHandPose pose = open_hand();
-  DepthScene scene(cam);
+  const datasets::Camera cam = datasets::cvar_camera();
+  const labeling::SyntheticHandPose pose = open_hand();
+  labeling::DepthScene scene(cam);
   scene.add_plane({0, 0, pose.palm_center_mm.z() + 14 * pose.scale}, {0, 0, -1});  // the back of the hand touches it
-  const SyntheticHand hand = add_synthetic_hand(scene, pose);
-  const DepthImage depth = hand.scene.render();
+  const labeling::SyntheticHand hand = labeling::add_synthetic_hand(scene, pose);
+  const datasets::DepthImage depth = hand.scene.render();
   PixelCloud cloud(depth, cam);
   const PlaneRemovalResult r = remove_planes(cloud, cam, PlaneSettings{});
   ASSERT_EQ(r.planes.size(), 1u);
@@ -46,8 +46,8 @@ TEST(PlaneRemoval, WallBehindTheHandIsRemovedAndTheHandKept) {
 }
 
 TEST(PlaneRemoval, CurvedSurfacesAreNotPlanes) {
-  const Camera cam = cvar_camera();
-  DepthScene scene(cam);
+  const datasets::Camera cam = datasets::cvar_camera();
+  labeling::DepthScene scene(cam);
   scene.add_sphere({0, 0, 900}, 400);  // a large ball fills the view
   PixelCloud cloud(scene.render(), cam);
   const PlaneRemovalResult r = remove_planes(cloud, cam, PlaneSettings{});
@@ -56,11 +56,11 @@ TEST(PlaneRemoval, CurvedSurfacesAreNotPlanes) {
 }
 
 TEST(HandBlobs, HandTouchingAPlaneIsStillFound) {
-  const Camera cam = cvar_camera();
-  const SyntheticHandPose pose = open_hand();
-  DepthScene scene(cam);
+  const datasets::Camera cam = datasets::cvar_camera();
+  const labeling::SyntheticHandPose pose = open_hand();
+  labeling::DepthScene scene(cam);
   scene.add_plane({0, 0, pose.palm_center_mm.z() + 14 * pose.scale}, {0, 0, -1});
-  const SyntheticHand hand = add_synthetic_hand(scene, pose);
+  const labeling::SyntheticHand hand = labeling::add_synthetic_hand(scene, pose);
   PixelCloud cloud(hand.scene.render(), cam);
   remove_planes(cloud, cam, PlaneSettings{});
   const BlobSearchResult blobs = find_hand_blobs(cloud, cam, BlobSettings{});
@@ -75,11 +75,11 @@ TEST(HandBlobs, HandTouchingAPlaneIsStillFound) {
 TEST(HandBlobs, WithoutPlaneRemovalTheTouchingHandMergesIntoTheWall) {
   // The reason for stage 1: flood fill alone joins the hand to the wall it touches, and the joint
   // cluster is far outside the area window.
-  const Camera cam = cvar_camera();
-  const SyntheticHandPose pose = open_hand();
-  DepthScene scene(cam);
+  const datasets::Camera cam = datasets::cvar_camera();
+  const labeling::SyntheticHandPose pose = open_hand();
+  labeling::DepthScene scene(cam);
   scene.add_plane({0, 0, pose.palm_center_mm.z() + 14 * pose.scale}, {0, 0, -1});
-  PixelCloud cloud(add_synthetic_hand(scene, pose).scene.render(), cam);
+  PixelCloud cloud(labeling::add_synthetic_hand(scene, pose).scene.render(), cam);
   BlobSettings s;
   s.max_arm_length_mm = 0;  // no forearm cut, so the cluster keeps all it reached
   const BlobSearchResult blobs = find_hand_blobs(cloud, cam, s);
@@ -96,15 +96,15 @@ TEST(HandBlobs, AHandMergedWithASurfaceIsKeptAroundAFurtherFarEnd) {
   // the hand.
   for (const double side : {-1.0, 1.0}) {
     SCOPED_TRACE(side < 0 ? "desk left of the forearm" : "desk right of the forearm");
-    const Camera cam = cvar_camera();
-    const SyntheticHandPose pose = open_hand();
-    DepthScene scene(cam);
+    const datasets::Camera cam = datasets::cvar_camera();
+    const labeling::SyntheticHandPose pose = open_hand();
+    labeling::DepthScene scene(cam);
     const Eigen::Vector3d& c = pose.palm_center_mm;
     const double desk_z = c.z() + 300;
     const double near_x = c.x() + side * 170, far_x = c.x() + side * 700;
     scene.add_box({std::min(near_x, far_x), -1000, desk_z}, {std::max(near_x, far_x), 1000, desk_z + 50});
     scene.add_capsule(c + Eigen::Vector3d(0, 215, -27), Eigen::Vector3d(c.x() + side * 260, c.y() + 215, desk_z), 25);
-    const SyntheticHand hand = add_synthetic_hand(scene, pose);
+    const labeling::SyntheticHand hand = labeling::add_synthetic_hand(scene, pose);
     const PixelCloud cloud(hand.scene.render(), cam);
     auto hand_kept = [&](const BlobSearchResult& r) {
       for (const auto& b : r.kept)
@@ -126,25 +126,25 @@ TEST(HandBlobs, AHandMergedWithASurfaceIsKeptAroundAFurtherFarEnd) {
     EXPECT_LT((m.palm_center.xyz_mm - hand.palm_center_mm).norm(), 40.0);
   }
   // A cluster no larger than a hand and forearm gets one far end only.
-  const Camera cam = cvar_camera();
-  const SyntheticHandPose pose = open_hand();
-  DepthScene alone(cam);
-  const BlobSearchResult single = find_hand_blobs(PixelCloud(add_synthetic_hand(alone, pose).scene.render(), cam), cam,
+  const datasets::Camera cam = datasets::cvar_camera();
+  const labeling::SyntheticHandPose pose = open_hand();
+  labeling::DepthScene alone(cam);
+  const BlobSearchResult single = find_hand_blobs(PixelCloud(labeling::add_synthetic_hand(alone, pose).scene.render(), cam), cam,
                                                   BlobSettings{});
   ASSERT_EQ(single.kept.size() + single.rejected_area_m2.size(), 1u);
 }
 
 TEST(HandBlobs, BlobsAwayFromTheBottomEdgeAreIgnored) {
-  const Camera cam = cvar_camera();
-  DepthScene scene(cam);
+  const datasets::Camera cam = datasets::cvar_camera();
+  labeling::DepthScene scene(cam);
   scene.add_sphere({0, -40, 500}, 60);  // floating, does not reach the bottom rows
   PixelCloud cloud(scene.render(), cam);
   EXPECT_TRUE(find_hand_blobs(cloud, cam, BlobSettings{}).kept.empty());
 }
 
 TEST(PalmCenter, DiscCentreIsItsCentre) {
-  const Camera cam = cvar_camera();
-  DepthImage depth(cam.width_px, cam.height_px);
+  const datasets::Camera cam = datasets::cvar_camera();
+  datasets::DepthImage depth(cam.width_px, cam.height_px);
   HandBlob blob;
   blob.mask = cv::Mat::zeros(cam.height_px, cam.width_px, CV_8U);
   const cv::Point c(150, 110);
@@ -166,8 +166,8 @@ TEST(PalmCenter, DiscCentreIsItsCentre) {
 TEST(PalmCenter, NearerWiderForearmDoesNotWinOverThePalm) {
   // Metric radius: a forearm strip nearer the camera is wider in pixels than the palm disc, but
   // narrower in millimetres.
-  const Camera cam = cvar_camera();
-  DepthImage depth(cam.width_px, cam.height_px);
+  const datasets::Camera cam = datasets::cvar_camera();
+  datasets::DepthImage depth(cam.width_px, cam.height_px);
   HandBlob blob;
   blob.mask = cv::Mat::zeros(cam.height_px, cam.width_px, CV_8U);
   auto put = [&](int u, int v, float d) {
@@ -184,11 +184,11 @@ TEST(PalmCenter, NearerWiderForearmDoesNotWinOverThePalm) {
 }
 
 TEST(Fingertips, FiveExtendedFingersGiveFiveFingertipsWithinOneCentimetre) {
-  const Camera cam = cvar_camera();
+  const datasets::Camera cam = datasets::cvar_camera();
   for (double roll : {-15.0, 0.0, 15.0}) {
-    SyntheticHandPose pose = open_hand();
+    labeling::SyntheticHandPose pose = open_hand();
     pose.roll_deg = roll;
-    const SyntheticHand hand = make_synthetic_hand(cam, pose);
+    const labeling::SyntheticHand hand = labeling::make_synthetic_hand(cam, pose);
     EstimatorSettings s;
     s.fingertips.finger_radius_mm = 10;  // the synthetic truth is the tip sphere's centre, ~10 mm behind its surface
     const HandModel m = HandModelEstimator(s).estimate(hand.scene.render(), cam);
@@ -207,10 +207,10 @@ TEST(Fingertips, FiveExtendedFingersGiveFiveFingertipsWithinOneCentimetre) {
 }
 
 TEST(Fingertips, FoldedFingersAreNotReported) {
-  const Camera cam = cvar_camera();
-  SyntheticHandPose pose = open_hand();
+  const datasets::Camera cam = datasets::cvar_camera();
+  labeling::SyntheticHandPose pose = open_hand();
   pose.extended = {false, true, true, false, false};  // a V sign
-  const SyntheticHand hand = make_synthetic_hand(cam, pose);
+  const labeling::SyntheticHand hand = labeling::make_synthetic_hand(cam, pose);
   const EstimatorSettings s;
   const HandModel m = HandModelEstimator(s).estimate(hand.scene.render(), cam);
   ASSERT_TRUE(m.found);
@@ -223,8 +223,8 @@ TEST(Fingertips, FoldedFingersAreNotReported) {
 }
 
 TEST(Fingertips, WristPointsLieEitherSideOfTheArmNearTheSetDistance) {
-  const Camera cam = cvar_camera();
-  const SyntheticHand hand = make_synthetic_hand(cam, open_hand());
+  const datasets::Camera cam = datasets::cvar_camera();
+  const labeling::SyntheticHand hand = labeling::make_synthetic_hand(cam, open_hand());
   const EstimatorSettings s;
   const HandModel m = HandModelEstimator(s).estimate(hand.scene.render(), cam);
   ASSERT_TRUE(m.wrist[0].valid && m.wrist[1].valid);

@@ -15,8 +15,8 @@ namespace {
 
 // An analytic blob: `inside(u, v)` pixels at `depth(u, v)`, the arm entering from the bottom row.
 struct AnalyticBlob {
-  Camera cam = cvar_camera();
-  DepthImage depth{cam.width_px, cam.height_px};
+  datasets::Camera cam = datasets::cvar_camera();
+  datasets::DepthImage depth{cam.width_px, cam.height_px};
   HandBlob blob;
   template <typename Inside, typename Depth>
   AnalyticBlob(Inside inside, Depth depth_of) {

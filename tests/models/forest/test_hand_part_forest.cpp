@@ -45,12 +45,12 @@ struct ToyPacks {
 
 TEST(PixelTrainingSet, ReservoirSamplesLabelledHandPixels) {
   const ToyPacks packs;
-  const DatasetPack pack(packs.train);
+  const datasets::DatasetPack pack(packs.train);
   const RdfSettings s = toy_settings();
   const PixelTrainingSet a = build_pixel_training_set(pack, s.pixel_sampling(), s.seed);
   ASSERT_EQ(a.images.size(), 12u);
   for (std::size_t i = 0; i < 12; ++i) EXPECT_EQ(a.first_sample[i + 1] - a.first_sample[i], 300u);
-  const Frame f = pack.load(3);
+  const datasets::Frame f = pack.load(3);
   for (std::uint32_t k = a.first_sample[3]; k < a.first_sample[4]; ++k) {
     EXPECT_EQ(a.label[k], f.parts->at(a.x_px[k], a.y_px[k]));
     EXPECT_TRUE(f.depth.valid(a.x_px[k], a.y_px[k]));
@@ -69,7 +69,7 @@ TEST(PixelTrainingSet, ReservoirSamplesLabelledHandPixels) {
 }
 
 TEST(DepthDifferenceFeature, UnaryFractionZeroesTheSecondOffset) {
-  RandomStream a(7), b(7), c(7);
+  core::RandomStream a(7), b(7), c(7);
   int unary = 0;
   for (int i = 0; i < 200; ++i) {
     const DepthDifferenceFeature plain = draw_depth_difference_feature(a, 30.0);
@@ -82,7 +82,7 @@ TEST(DepthDifferenceFeature, UnaryFractionZeroesTheSecondOffset) {
   EXPECT_GT(unary, 70);
   EXPECT_LT(unary, 130);
   // F = I(x + u / I(x)) - I(x) on a step: the probe on the far side reads the step height.
-  DepthImage d(8, 1);
+  datasets::DepthImage d(8, 1);
   for (int x = 0; x < 8; ++x) d.set(x, 0, x < 4 ? 500.0f : 540.0f);
   const ProbeImage im(d, {}, 10000);
   DepthDifferenceFeature f;
@@ -96,12 +96,12 @@ TEST(DepthProbeBlock, VectorProbesEqualTheScalarFeatureBitForBit) {
   // far off it), blocks of 37 pixels (two full 16-lane steps and a scalar tail), features of every
   // radius including unary ones and offsets that land exactly on pixel boundaries.
   const ToyPacks packs;
-  const DatasetPack train(packs.train);
+  const datasets::DatasetPack train(packs.train);
   RdfSettings s = toy_settings();
   s.pixels_per_image = 40;
   const PixelTrainingSet set = build_pixel_training_set(train, s.pixel_sampling(), s.seed);
   ASSERT_GT(set.sample_count(), 200u);
-  RandomStream rng(3);
+  core::RandomStream rng(3);
   std::vector<DepthDifferenceFeature> features;
   for (int i = 0; i < 60; ++i) features.push_back(draw_depth_difference_feature(rng, i < 30 ? 8.0 : 200.0, 0.5));
   features.push_back({0.5f, -0.5f, 0.0f, 0.0f});
@@ -131,7 +131,7 @@ TEST(DepthProbeBlock, VectorProbesEqualTheScalarFeatureBitForBit) {
 
 TEST(HandPartForest, SubsampledSplitScoringLearnsTheToyPartsOnAnyThreadCount) {
   const ToyPacks packs;
-  const DatasetPack train(packs.train);
+  const datasets::DatasetPack train(packs.train);
   RdfSettings s = toy_settings();
   s.max_scoring_samples = 500;  // the root has 3,600 samples: the top levels score on subsets
   const PixelTrainingSet set = build_pixel_training_set(train, s.pixel_sampling(), s.seed);
@@ -151,7 +151,7 @@ TEST(HandPartForest, SubsampledSplitScoringLearnsTheToyPartsOnAnyThreadCount) {
 
 TEST(HandPartForest, LearnsToyPartsFromDepthDifferences) {
   const ToyPacks packs;
-  const DatasetPack train(packs.train), test(packs.test);
+  const datasets::DatasetPack train(packs.train), test(packs.test);
   const RdfSettings s = toy_settings();
   const PixelTrainingSet set = build_pixel_training_set(train, s.pixel_sampling(), s.seed);
   RdfTrainingReport report;
@@ -194,7 +194,7 @@ TEST(HandPartForest, LearnsToyPartsFromDepthDifferences) {
   // Held-out frames of another seed: every hand pixel labelled, nearly all right.
   eval::ConfusionMatrix m(forest.class_count());
   for (std::size_t i = 0; i < test.size(); ++i) {
-    const Frame f = test.load(i);
+    const datasets::Frame f = test.load(i);
     const FrameLabelling l = label_frame(forest, f, {}, i);
     EXPECT_EQ(l.pixel.size(), f.depth.valid_count());
     for (std::size_t k = 0; k < l.pixel.size(); ++k) m.add(f.parts->labels[l.pixel[k]], l.label[k]);
@@ -213,7 +213,7 @@ TEST(HandPartForest, LearnsToyPartsFromDepthDifferences) {
 // the mean shift weighs by) and `forest_label` stay Eq. (4) and its argmax, as with the filter off.
 TEST(HandPartForest, ThePosteriorFilterDecidesTheLabelsButLeavesEq4ToTheMeanShift) {
   const ToyPacks packs;
-  const DatasetPack train(packs.train), test(packs.test);
+  const datasets::DatasetPack train(packs.train), test(packs.test);
   RdfSettings s = toy_settings();
   s.max_depth = 6;  // a weak forest, so that the filter has labels to change
   const HandPartForest forest = train_hand_part_forest(build_pixel_training_set(train, s.pixel_sampling(), 3), s);
@@ -221,7 +221,7 @@ TEST(HandPartForest, ThePosteriorFilterDecidesTheLabelsButLeavesEq4ToTheMeanShif
   filtered.filter = {8.0, 15.0};
   std::size_t changed = 0;
   for (std::size_t i = 0; i < test.size(); ++i) {
-    const Frame f = test.load(i);
+    const datasets::Frame f = test.load(i);
     const FrameLabelling plain = label_frame(forest, f, {}, i), l = label_frame(forest, f, filtered, i);
     ASSERT_EQ(l.pixel, plain.pixel);
     EXPECT_EQ(l.posterior, plain.posterior);
@@ -234,7 +234,7 @@ TEST(HandPartForest, ThePosteriorFilterDecidesTheLabelsButLeavesEq4ToTheMeanShif
 
 TEST(HandPartForest, SameSeedSameForestOnAnyThreadCount) {
   const ToyPacks packs;
-  const DatasetPack train(packs.train);
+  const datasets::DatasetPack train(packs.train);
   RdfSettings s = toy_settings();
   s.max_depth = 14;
   s.balance_classes = false;
@@ -251,22 +251,22 @@ TEST(HandPartForest, SameSeedSameForestOnAnyThreadCount) {
 TEST(HandPartForest, FramesWithoutLabelsAreRejected) {
   const fs::path path = fs::temp_directory_path() / "hf_forest_nolabels.h5";
   {
-    const Camera cam = icvl_camera();
-    DatasetPackWriter w(path, PackHeader{cam, "icvl", {}, false, Provenance{"t"}});
-    Frame f;
+    const datasets::Camera cam = datasets::icvl_camera();
+    datasets::DatasetPackWriter w(path, datasets::PackHeader{cam, "icvl", {}, false, core::Provenance{"t"}});
+    datasets::Frame f;
     f.id = "x/0";
     f.camera = cam;
-    f.depth = DepthImage(cam.width_px, cam.height_px);
-    f.layout = &benchmark_joints("icvl").layout;
-    f.joints = JointPositions(16);
+    f.depth = datasets::DepthImage(cam.width_px, cam.height_px);
+    f.layout = &datasets::benchmark_joints("icvl").layout;
+    f.joints = datasets::JointPositions(16);
     w.append(f);
     w.commit();
   }
-  const DatasetPack pack(path);
+  const datasets::DatasetPack pack(path);
   try {
     build_pixel_training_set(pack, toy_settings().pixel_sampling(), 1);
     ADD_FAILURE() << "no error";
-  } catch (const Error& e) {
+  } catch (const core::Error& e) {
     EXPECT_NE(std::string(e.what()).find("no part labels"), std::string::npos) << e.what();
   }
   fs::remove(path);
@@ -274,7 +274,7 @@ TEST(HandPartForest, FramesWithoutLabelsAreRejected) {
 
 TEST(HandPartForest, BatchedPosteriorsEqualPixelByPixelForEveryBatchSize) {
   const ToyPacks packs;
-  const DatasetPack train(packs.train);
+  const datasets::DatasetPack train(packs.train);
   RdfSettings s = toy_settings();
   s.trees = 3;
   s.max_depth = 16;
@@ -289,7 +289,7 @@ TEST(HandPartForest, BatchedPosteriorsEqualPixelByPixelForEveryBatchSize) {
   assembled.leaf_posterior = forest.dense_leaf_posterior();
   EXPECT_EQ(assembled.leaf_count(), forest.leaf_count());
   std::vector<float> scratch(forest.class_count());
-  EXPECT_THROW(assembled.posterior(set.images[2], set.x_px[0], set.y_px[0], scratch.data()), Error);
+  EXPECT_THROW(assembled.posterior(set.images[2], set.x_px[0], set.y_px[0], scratch.data()), core::Error);
   assembled.prepare_inference();
   EXPECT_TRUE(assembled == forest);
   EXPECT_TRUE(assembled.leaf_posterior.empty());
@@ -350,7 +350,7 @@ TEST(HandPartForest, BatchedPosteriorsEqualPixelByPixelForEveryBatchSize) {
 TEST(HandPartForest, HandBuiltTreesGiveTheirRowsWithEitherWalk) {
   // Tree 0 is a single leaf (root < 0); tree 1 splits on the unary test I(x + 2 px) - I(x) < 20 mm:
   // on a 40 mm step the pixels left of it go right (the probe reads the step), the others left.
-  DepthImage d(24, 1);
+  datasets::DepthImage d(24, 1);
   for (int x = 0; x < 24; ++x) d.set(x, 0, x < 12 ? 500.0f : 540.0f);
   const ProbeImage im(d, {}, 10000);
   HandPartForest f;
@@ -408,9 +408,9 @@ TEST(LeafPosteriorTable, SparseRowsHoldTheDenseFloatsAndShareIdenticalRows) {
   for (int c = 0; c < 4; ++c) EXPECT_EQ(std::bit_cast<std::uint32_t>(sum[c]), std::bit_cast<std::uint32_t>(want[c]));
   EXPECT_LT(t.memory_bytes(), dense.size() * sizeof(float));
   EXPECT_TRUE(t == LeafPosteriorTable(back, 4));
-  EXPECT_THROW(LeafPosteriorTable(dense, 5), Error);  // 24 values are not rows of 5
-  EXPECT_THROW(LeafPosteriorTable(dense, 0), Error);
-  EXPECT_THROW(LeafPosteriorTable(std::vector<float>(33), 33), Error);
+  EXPECT_THROW(LeafPosteriorTable(dense, 5), core::Error);  // 24 values are not rows of 5
+  EXPECT_THROW(LeafPosteriorTable(dense, 0), core::Error);
+  EXPECT_THROW(LeafPosteriorTable(std::vector<float>(33), 33), core::Error);
 }
 
 }  // namespace hf::forest

@@ -21,9 +21,9 @@ HandPartForest toy_forest() {
   RdfSettings s;
   s.trees = 2, s.max_depth = 8, s.candidate_features = 20, s.pixels_per_image = 200, s.offset_radius_px_m = 20;
   s.seed = 77;
-  const DatasetPack pack(pack_path);
+  const datasets::DatasetPack pack(pack_path);
   HandPartForest f = train_hand_part_forest(build_pixel_training_set(pack, s.pixel_sampling(), s.seed), s);
-  f.provenance = Provenance{"test", "0.1.0", "abc", s.seed, s.to_json()};
+  f.provenance = core::Provenance{"test", "0.1.0", "abc", s.seed, s.to_json()};
   f.training_data = {{"frames", 6}};
   fs::remove(pack_path);
   return f;
@@ -37,7 +37,7 @@ std::string read_bytes(const fs::path& p) {
 std::string load_error(const fs::path& p) {
   try {
     load_hand_part_forest(p);
-  } catch (const Error& e) {
+  } catch (const core::Error& e) {
     return e.what();
   }
   return "";
@@ -49,7 +49,7 @@ void set_root_attribute(const fs::path& p, const std::string& name, T value) {
   H5::H5File f(p.string(), H5F_ACC_RDWR);
   H5::Group root = f.openGroup("/");
   root.removeAttr(name);
-  h5::write_attribute(root, name, value);
+  core::h5::write_attribute(root, name, value);
 }
 }  // namespace
 

@@ -10,12 +10,12 @@ namespace hf::forest {
 
 TEST(PartMeanShift, FindsTheDensestClusterOfEachPart) {
   // Part 0: a dense cluster at (10, 0, 400) and a sparse one at (80, 0, 400); part 2 absent.
-  Frame f;
-  f.camera = icvl_camera();
-  f.depth = DepthImage(320, 240);
+  datasets::Frame f;
+  f.camera = datasets::icvl_camera();
+  f.depth = datasets::DepthImage(320, 240);
   FrameLabelling l;
   l.width_px = 320, l.class_count = 17;
-  RandomStream rng(1);
+  core::RandomStream rng(1);
   auto add = [&](double x_mm, double y_mm, double z_mm, int part, double p) {
     const Eigen::Vector3d uvd = f.camera.xyz_to_uvd(Eigen::Vector3d(x_mm, y_mm, z_mm));
     const int u = static_cast<int>(std::lround(uvd.x())), v = static_cast<int>(std::lround(uvd.y()));
@@ -39,15 +39,15 @@ TEST(PartJointRegressor, FitRecoversLineParametersAndDepthPushBack) {
   // Joints generated exactly as m_a + t (m_b - m_a) + zeta e_z with t = 0.3, zeta = 8 mm.
   const PartJointRegressor prior = PartJointRegressor::skeleton_prior();
   std::vector<PartCentres> centres;
-  std::vector<JointPositions> joints;
-  RandomStream rng(3);
+  std::vector<datasets::JointPositions> joints;
+  core::RandomStream rng(3);
   for (int f = 0; f < 20; ++f) {
     PartCentres c;
     for (int p = 0; p < 17; ++p) {
       c.xyz_mm.col(p) = Eigen::Vector3d(rng.uniform(-80, 80), rng.uniform(-80, 80), rng.uniform(350, 450));
       c.valid[p] = 1;
     }
-    JointPositions j(21);
+    datasets::JointPositions j(21);
     for (int k = 0; k < 21; ++k)
       j.set(k, c.xyz_mm.col(prior.part_a[k]) + 0.3 * (c.xyz_mm.col(prior.part_b[k]) - c.xyz_mm.col(prior.part_a[k])) +
                    Eigen::Vector3d(0, 0, 8));
@@ -61,7 +61,7 @@ TEST(PartJointRegressor, FitRecoversLineParametersAndDepthPushBack) {
     EXPECT_NEAR(r.t[k], 0.3, 1e-9);
     EXPECT_NEAR(r.zeta_mm[k], 8.0, 1e-7);
   }
-  const JointPositions out = r.apply(centres[4]);
+  const datasets::JointPositions out = r.apply(centres[4]);
   EXPECT_EQ(out.valid_count(), 21);
   EXPECT_LT((out.xyz_mm - joints[4].xyz_mm).norm(), 1e-6);
   // Missing parts fall back; no parts at all give no joints.

@@ -27,8 +27,8 @@ PixelSampling stratified(int pixels_per_image) {
 }
 
 // Labelled, valid pixels of each class in frame i (the classes the sampler may draw from).
-std::vector<std::size_t> class_pixels(const DatasetPack& pack, std::size_t i) {
-  const Frame f = pack.load(i);
+std::vector<std::size_t> class_pixels(const datasets::DatasetPack& pack, std::size_t i) {
+  const datasets::Frame f = pack.load(i);
   std::vector<std::size_t> n(17, 0);
   for (int y = 0; y < f.depth.height(); ++y)
     for (int x = 0; x < f.depth.width(); ++x)
@@ -45,13 +45,13 @@ std::vector<std::size_t> drawn(const PixelTrainingSet& set, std::size_t i) {
 
 TEST(PixelTrainingSet, StratifiedSamplingGivesEachClassAnEqualShare) {
   const ToyPack toy;
-  const DatasetPack pack(toy.path);
+  const datasets::DatasetPack pack(toy.path);
   // The toy rectangles have 400-1,600 pixels each: 300 = 100 per class fits every class.
   const PixelTrainingSet set = build_pixel_training_set(pack, stratified(300), 4);
   for (std::size_t i = 0; i < set.images.size(); ++i) {
     const auto n = drawn(set, i);
     for (std::uint8_t c : testing::kToyLabels) EXPECT_EQ(n[c], 100u) << "frame " << i << " class " << int(c);
-    const Frame f = pack.load(i);
+    const datasets::Frame f = pack.load(i);
     for (std::uint32_t k = set.first_sample[i]; k < set.first_sample[i + 1]; ++k)
       EXPECT_EQ(set.label[k], f.parts->at(set.x_px[k], set.y_px[k]));
   }
@@ -59,7 +59,7 @@ TEST(PixelTrainingSet, StratifiedSamplingGivesEachClassAnEqualShare) {
 
 TEST(PixelTrainingSet, StratifiedQuotasWaterFillWhenAClassIsSmall) {
   const ToyPack toy;
-  const DatasetPack pack(toy.path);
+  const datasets::DatasetPack pack(toy.path);
   // 2,400 exceeds three times the smallest rectangle in most frames: a small class gives all its
   // pixels and the others share the rest equally (within one pixel), never more than they have.
   const int budget = 2400;
@@ -88,7 +88,7 @@ TEST(PixelTrainingSet, StratifiedQuotasWaterFillWhenAClassIsSmall) {
 
 TEST(PixelTrainingSet, StratifiedSamplingIsDeterministicAndDependsOnTheSeed) {
   const ToyPack toy;
-  const DatasetPack pack(toy.path);
+  const datasets::DatasetPack pack(toy.path);
   const PixelTrainingSet a = build_pixel_training_set(pack, stratified(300), 4);
   const PixelTrainingSet b = build_pixel_training_set(pack, stratified(300), 4);
   const PixelTrainingSet c = build_pixel_training_set(pack, stratified(300), 5);

@@ -18,7 +18,7 @@ fs::path write_toml(const std::string& text) {
 std::string error_of(const std::string& text) {
   try {
     load_rdf_settings(write_toml(text));
-  } catch (const Error& e) {
+  } catch (const core::Error& e) {
     return e.what();
   }
   return "";

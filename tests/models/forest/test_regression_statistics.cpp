@@ -50,7 +50,7 @@ struct StepContext {
   using Statistics = RegressionStatistics<2>;
   std::vector<float> x;
 
-  Feature draw_feature(RandomStream&) const { return {}; }
+  Feature draw_feature(core::RandomStream&) const { return {}; }
   float response(const Feature&, std::uint32_t s) const { return x[s]; }
   Statistics empty_statistics() const { return {}; }
   void accumulate(Statistics& st, std::uint32_t s) const { st.add(kPieceTarget[piece_of(x[s])]); }
@@ -70,7 +70,7 @@ struct SurfaceContext {
   std::vector<float> x, y;
   std::vector<std::array<float, 3>> target;
 
-  Feature draw_feature(RandomStream& rng) const {
+  Feature draw_feature(core::RandomStream& rng) const {
     const double t = rng.uniform(0, 6.283185307179586);
     return {static_cast<float>(std::cos(t)), static_cast<float>(std::sin(t))};
   }
@@ -84,7 +84,7 @@ static_assert(TrainingContext<SurfaceContext>);
 
 SurfaceContext surface_points(int n) {
   SurfaceContext c;
-  RandomStream rng(7);
+  core::RandomStream rng(7);
   for (int i = 0; i < n; ++i) {
     const float px = static_cast<float>(rng.uniform()), py = static_cast<float>(rng.uniform());
     c.x.push_back(px), c.y.push_back(py);
@@ -136,7 +136,7 @@ TEST(CovarianceTraceGain, ConstantChildrenGainTheParentsWholeTrace) {
 }
 
 TEST(CovarianceTraceGain, IsTheSumOfPerDimensionGainsAndTheChildMeansSpread) {
-  RandomStream rng(3);
+  core::RandomStream rng(3);
   for (int trial = 0; trial < 20; ++trial) {
     RegressionStatistics<3> left, right;
     std::array<RegressionStatistics<1>, 3> left_d, right_d;
@@ -177,7 +177,7 @@ TEST(RegressionLeaf, KnownSamplesGiveTheirMeanAndSpread) {
 }
 
 TEST(RegressionLeaf, LeafWithoutSamplesIsAnError) {
-  EXPECT_THROW(regression_leaf(RegressionStatistics<2>{}), Error);
+  EXPECT_THROW(regression_leaf(RegressionStatistics<2>{}), core::Error);
 }
 
 TEST(RegressionTreeTrainer, RecoversPiecewiseConstantTargets) {

@@ -28,7 +28,7 @@ struct PointContext {
   int classes = 2;
   bool axis_only = true;
 
-  Feature draw_feature(RandomStream& rng) const {
+  Feature draw_feature(core::RandomStream& rng) const {
     if (axis_only) return rng.below(2) ? Projection{1, 0} : Projection{0, 1};
     const double t = rng.uniform(0, 6.283185307179586);
     return {static_cast<float>(std::cos(t)), static_cast<float>(std::sin(t))};
@@ -47,7 +47,7 @@ PointContext grid_points(int n, auto label_of, int classes, bool axis_only) {
   PointContext c;
   c.classes = classes;
   c.axis_only = axis_only;
-  RandomStream rng(42);
+  core::RandomStream rng(42);
   for (int i = 0; i < n; ++i) {
     const float px = static_cast<float>(rng.uniform()), py = static_cast<float>(rng.uniform());
     c.x.push_back(px), c.y.push_back(py), c.label.push_back(label_of(px, py));
@@ -266,7 +266,7 @@ TEST(TreeTrainer, SubsampledScoringPartitionsAllSamplesDeterministically) {
 TEST(ThresholdBins, VectorBinsEqualTheDefinitionIncludingTies) {
   // Integer-valued responses and thresholds (as depth differences in mm are), so that many
   // responses equal a threshold exactly: bin = #{q : t_q <= r}.
-  RandomStream rng(17);
+  core::RandomStream rng(17);
   for (const std::size_t nt : {std::size_t{0}, std::size_t{1}, std::size_t{12}, std::size_t{33}}) {
     std::vector<float> t(nt);
     for (float& x : t) x = static_cast<float>(static_cast<int>(rng.below(41)) - 20);

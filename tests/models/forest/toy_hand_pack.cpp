@@ -7,20 +7,20 @@
 namespace hf::forest::testing {
 
 void write_toy_hand_pack(const std::filesystem::path& path, int frames, std::uint64_t seed) {
-  const Camera cam = icvl_camera();
-  PackHeader h{cam, "icvl", {}, true, Provenance{"toy_hand_pack", "test", "test", seed, {{"frames", frames}}}};
-  DatasetPackWriter w(path, h);
-  RandomStream rng(seed);
+  const datasets::Camera cam = datasets::icvl_camera();
+  datasets::PackHeader h{cam, "icvl", {}, true, core::Provenance{"toy_hand_pack", "test", "test", seed, {{"frames", frames}}}};
+  datasets::DatasetPackWriter w(path, h);
+  core::RandomStream rng(seed);
   for (int i = 0; i < frames; ++i) {
-    Frame f;
+    datasets::Frame f;
     f.id = "toy/" + std::to_string(i);
     f.sequence = "toy";
     f.camera = cam;
-    f.depth = DepthImage(cam.width_px, cam.height_px);
-    f.parts = PartLabelImage{cam.width_px, cam.height_px,
+    f.depth = datasets::DepthImage(cam.width_px, cam.height_px);
+    f.parts = datasets::PartLabelImage{cam.width_px, cam.height_px,
                              std::vector<std::uint8_t>(static_cast<std::size_t>(cam.width_px) * cam.height_px, 17)};
-    f.layout = &benchmark_joints("icvl").layout;
-    f.joints = JointPositions(16);
+    f.layout = &datasets::benchmark_joints("icvl").layout;
+    f.joints = datasets::JointPositions(16);
     const double depth_mm[3] = {420, 650, 900};
     for (int r = 0; r < 3; ++r) {
       const int w0 = 20 + static_cast<int>(rng.below(20)), h0 = 20 + static_cast<int>(rng.below(20));

@@ -6,7 +6,7 @@
 #include <gtest/gtest.h>
 #include <numbers>
 
-namespace hf {
+namespace hf::hand {
 
 const HandRig& right_rig();
 
@@ -22,9 +22,9 @@ TEST(HandKinematics, RestPoseReproducesBindJoints) {
   const RigTransforms w = kin().forward(kin().rest_pose());
   for (int j = 0; j < rig::kJointCount; ++j)
     EXPECT_LE((w[j].translation() - right_rig().bind_position_mm(j)).norm(), 1e-4) << right_rig().joints[j].name;
-  const JointPositions c = kin().canonical_joints(kin().rest_pose());
-  EXPECT_LE((c.xyz_mm.col(canonical::kIndexTip) - right_rig().bind_position_mm(rig::tip(1))).norm(), 1e-4);
-  EXPECT_LE((c.xyz_mm.col(canonical::kThumbMcp) - right_rig().bind_position_mm(rig::joint(0, 0))).norm(), 1e-4);
+  const datasets::JointPositions c = kin().canonical_joints(kin().rest_pose());
+  EXPECT_LE((c.xyz_mm.col(datasets::canonical::kIndexTip) - right_rig().bind_position_mm(rig::tip(1))).norm(), 1e-4);
+  EXPECT_LE((c.xyz_mm.col(datasets::canonical::kThumbMcp) - right_rig().bind_position_mm(rig::joint(0, 0))).norm(), 1e-4);
 }
 
 TEST(HandKinematics, RestPoseSkinningReproducesTheMesh) {
@@ -62,28 +62,28 @@ TEST(HandKinematics, FlexionCurlsTowardsThePalm) {
   HandPose p = kin().rest_pose();
   const int dof = articulation_dof_index("index_pip_flex");
   const Eigen::Vector3d dorsal = right_rig().joints[rig::joint(1, 2)].bind_world.linear().col(1);
-  const double before = kin().canonical_joints(p).xyz_mm.col(canonical::kIndexTip).dot(dorsal);
+  const double before = kin().canonical_joints(p).xyz_mm.col(datasets::canonical::kIndexTip).dot(dorsal);
   p.angles_rad[dof] += 40 * kDeg;
-  const JointPositions c = kin().canonical_joints(p);
-  EXPECT_LT(c.xyz_mm.col(canonical::kIndexTip).dot(dorsal), before - 5.0);
+  const datasets::JointPositions c = kin().canonical_joints(p);
+  EXPECT_LT(c.xyz_mm.col(datasets::canonical::kIndexTip).dot(dorsal), before - 5.0);
   // Bone lengths are preserved.
-  const JointPositions r = kin().canonical_joints(kin().rest_pose());
-  EXPECT_NEAR((c.xyz_mm.col(canonical::kIndexTip) - c.xyz_mm.col(canonical::kIndexDip)).norm(),
-              (r.xyz_mm.col(canonical::kIndexTip) - r.xyz_mm.col(canonical::kIndexDip)).norm(), 1e-9);
+  const datasets::JointPositions r = kin().canonical_joints(kin().rest_pose());
+  EXPECT_NEAR((c.xyz_mm.col(datasets::canonical::kIndexTip) - c.xyz_mm.col(datasets::canonical::kIndexDip)).norm(),
+              (r.xyz_mm.col(datasets::canonical::kIndexTip) - r.xyz_mm.col(datasets::canonical::kIndexDip)).norm(), 1e-9);
   // Joints before the PIP do not move.
-  EXPECT_NEAR((c.xyz_mm.col(canonical::kIndexMcp) - r.xyz_mm.col(canonical::kIndexMcp)).norm(), 0.0, 1e-9);
+  EXPECT_NEAR((c.xyz_mm.col(datasets::canonical::kIndexMcp) - r.xyz_mm.col(datasets::canonical::kIndexMcp)).norm(), 0.0, 1e-9);
 }
 
 TEST(HandKinematics, BoneScalesStretchBonesAndSkin) {
   HandPose p = kin().rest_pose();
   p.bone_length_scale[rig::tip(1)] = 1.5;  // the distal phalanx of the index
-  const JointPositions c = kin().canonical_joints(p);
-  const JointPositions r = kin().canonical_joints(kin().rest_pose());
-  const double len = (r.xyz_mm.col(canonical::kIndexTip) - r.xyz_mm.col(canonical::kIndexDip)).norm();
-  EXPECT_NEAR((c.xyz_mm.col(canonical::kIndexTip) - c.xyz_mm.col(canonical::kIndexDip)).norm(), 1.5 * len, 1e-9);
+  const datasets::JointPositions c = kin().canonical_joints(p);
+  const datasets::JointPositions r = kin().canonical_joints(kin().rest_pose());
+  const double len = (r.xyz_mm.col(datasets::canonical::kIndexTip) - r.xyz_mm.col(datasets::canonical::kIndexDip)).norm();
+  EXPECT_NEAR((c.xyz_mm.col(datasets::canonical::kIndexTip) - c.xyz_mm.col(datasets::canonical::kIndexDip)).norm(), 1.5 * len, 1e-9);
   p.global_scale = 0.8;
-  const JointPositions s = kin().canonical_joints(p);
-  EXPECT_NEAR((s.xyz_mm.col(canonical::kIndexTip) - s.xyz_mm.col(canonical::kIndexDip)).norm(), 0.8 * 1.5 * len, 1e-9);
+  const datasets::JointPositions s = kin().canonical_joints(p);
+  EXPECT_NEAR((s.xyz_mm.col(datasets::canonical::kIndexTip) - s.xyz_mm.col(datasets::canonical::kIndexDip)).norm(), 0.8 * 1.5 * len, 1e-9);
   Eigen::Matrix3Xd v;
   kin().skin(p, v, nullptr);
   EXPECT_LT(v.colwise().norm().maxCoeff(), 1e4);
@@ -116,4 +116,4 @@ TEST(HandPoseTest, VectorRoundTrip) {
   EXPECT_EQ(q.to_vector(), p.to_vector());
 }
 
-}  // namespace hf
+}  // namespace hf::hand

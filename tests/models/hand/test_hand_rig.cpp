@@ -8,7 +8,7 @@
 #include <fstream>
 #include <gtest/gtest.h>
 
-namespace hf {
+namespace hf::hand {
 
 namespace fs = std::filesystem;
 
@@ -56,10 +56,10 @@ TEST(HandRig, EveryPartHasTriangles) {
   const HandRig& rig = right_rig();
   std::array<int, 18> count{};
   for (std::uint8_t p : rig.mesh.triangle_part) ++count.at(p);
-  for (int p = 0; p < kLabelledPartCount; ++p) EXPECT_GT(count[p], 0) << part_name(static_cast<std::uint8_t>(p));
-  EXPECT_EQ(count[kBackgroundLabel], 0);
+  for (int p = 0; p < datasets::kLabelledPartCount; ++p) EXPECT_GT(count[p], 0) << datasets::part_name(static_cast<std::uint8_t>(p));
+  EXPECT_EQ(count[datasets::kBackgroundLabel], 0);
   for (int t = rig.hand_triangle_count; t < rig.mesh.triangle_count(); ++t)
-    ASSERT_EQ(rig.mesh.triangle_part[t], part_id(HandPart::kForearm));
+    ASSERT_EQ(rig.mesh.triangle_part[t], datasets::part_id(datasets::HandPart::kForearm));
 }
 
 TEST(HandRig, SkinWeightsAreNormalised) {
@@ -76,7 +76,7 @@ TEST(HandRig, MissingFileNamesIt) {
   try {
     load_hand_rig("/nonexistent/hand.glb");
     FAIL();
-  } catch (const Error& e) {
+  } catch (const core::Error& e) {
     const std::string msg = e.what();
     EXPECT_NE(msg.find("/nonexistent/hand.glb"), std::string::npos);
     EXPECT_EQ(msg.find('\n'), std::string::npos);
@@ -89,7 +89,7 @@ TEST(HandRig, CorruptFileNamesIt) {
   try {
     load_hand_rig(path);
     FAIL();
-  } catch (const Error& e) {
+  } catch (const core::Error& e) {
     const std::string msg = e.what();
     EXPECT_NE(msg.find(path.string()), std::string::npos);
     EXPECT_EQ(msg.find('\n'), std::string::npos);
@@ -104,7 +104,7 @@ TEST(HandRig, MissingDefaultAssetSaysRunSetup) {
   try {
     load_default_hand_rig();
     FAIL();
-  } catch (const Error& e) {
+  } catch (const core::Error& e) {
     EXPECT_NE(std::string(e.what()).find("scripts/setup"), std::string::npos);
     EXPECT_NE(std::string(e.what()).find("/nonexistent-asset-dir"), std::string::npos);
   }
@@ -116,8 +116,8 @@ TEST(CapsuleModel, SixteenBodiesWithPlausibleRadii) {
   const HandKinematics kin(std::make_shared<HandRig>(right_rig()));
   const CapsuleHandModel model = build_capsule_model(kin);
   for (const Capsule& c : model.capsules) {
-    EXPECT_GT(c.radius_a_mm, 3.0) << part_name(part_id(c.part));
-    EXPECT_LT(c.radius_a_mm, 22.0) << part_name(part_id(c.part));  // the thumb base holds the thenar muscle
+    EXPECT_GT(c.radius_a_mm, 3.0) << datasets::part_name(datasets::part_id(c.part));
+    EXPECT_LT(c.radius_a_mm, 22.0) << datasets::part_name(datasets::part_id(c.part));  // the thumb base holds the thenar muscle
     EXPECT_GT(c.b_local_mm.norm(), 10.0);
   }
   // Distal segments are thinner than proximal ones along the index finger.
@@ -127,4 +127,4 @@ TEST(CapsuleModel, SixteenBodiesWithPlausibleRadii) {
   EXPECT_NEAR((posed[3].a_mm - right_rig().bind_position_mm(rig::joint(1, 1))).norm(), 0.0, 1e-9);
 }
 
-}  // namespace hf
+}  // namespace hf::hand

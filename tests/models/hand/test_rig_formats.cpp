@@ -9,7 +9,7 @@
 #include <filesystem>
 #include <gtest/gtest.h>
 
-namespace hf {
+namespace hf::hand {
 
 const HandRig& right_rig();
 
@@ -33,4 +33,4 @@ TEST(RigFormats, ColladaExportLoadsToTheSameSkeleton) {
   std::filesystem::remove(dae);
 }
 
-}  // namespace hf
+}  // namespace hf::hand

@@ -56,7 +56,7 @@ function(handforge_target_options target)
   if(HANDFORGE_WERROR)
     target_compile_options(${target} PRIVATE -Werror)
   endif()
-  target_include_directories(${target} PUBLIC ${PROJECT_SOURCE_DIR})
+  target_include_directories(${target} PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 endfunction()
 
 # hf-<name> executables: thin wrappers, all landing in build/bin.
@@ -75,3 +75,5 @@ add_subdirectory(train)
 add_subdirectory(eval)
 add_subdirectory(scripts)
 add_subdirectory(tests)
+
+include(cmake/handforge_install.cmake)

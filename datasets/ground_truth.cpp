@@ -95,8 +95,29 @@ GroundTruth load_ground_truth(const GroundTruthSpec& spec) {
       gt.sources.push_back(path.string());
     }
   }
+  for (const PoseSet& part : parts) gt.part_frame_counts.push_back(part.size());
   gt.poses = concatenate(parts);
   return gt;
+}
+
+std::optional<DepthImage> ground_truth_depth(const GroundTruthSpec& spec, const GroundTruth& gt, std::size_t index) {
+  if (gt.part_frame_counts.size() != spec.paths.size())
+    throw core::Error(fmt::format("ground truth of {} paths read from {} parts", spec.paths.size(), gt.part_frame_counts.size()));
+  for (std::size_t k = 0; k < spec.paths.size(); ++k) {
+    if (index >= gt.part_frame_counts[k]) {
+      index -= gt.part_frame_counts[k];
+      continue;
+    }
+    const fs::path& path = spec.paths[k];
+    if (fs::is_directory(path)) {
+      DatasetOptions options;
+      options.split = spec.split;
+      return open_dataset(spec.dataset, path, options).source->load(index).depth;
+    }
+    if (is_hdf5_file(path)) return open_dataset("pack", path).source->load(index).depth;
+    return std::nullopt;
+  }
+  throw core::Error(fmt::format("ground truth frame {} is past the last of {} frames", index, gt.poses.size()));
 }
 
 }  // namespace hf::datasets

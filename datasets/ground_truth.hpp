@@ -10,6 +10,7 @@
 #include "datasets/pose_set.hpp"
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -26,11 +27,18 @@ struct GroundTruth {
   Camera camera;
   std::vector<std::string> sources;  // the label files or loaders read, in order
   std::vector<std::string> notes;    // the loaders' notes, one line each
+  std::vector<std::size_t> part_frame_counts;  // frames of each path of the spec, in order
 };
 
 // Throws hf::core::Error for an unknown dataset, one without a label joint set, a missing path and
 // whatever the loader or the label file reader reports.
 GroundTruth load_ground_truth(const GroundTruthSpec& spec);
+
+// The depth image of frame `index` (counted over the spec's paths in order, as `gt` holds them),
+// for people to look at beside its joints: read from a dataset pack or a dataset root with its
+// images; nullopt for a community-format label file, which has no depth. Throws what the loader
+// throws for a frame it cannot read.
+std::optional<DepthImage> ground_truth_depth(const GroundTruthSpec& spec, const GroundTruth& gt, std::size_t index);
 
 // Every frame's joints of a source (no depth kept), mapped to `joint_set` when the source's
 // layout differs (NYU's 36 -> the 14 evaluation joints by selection; others through canonical).

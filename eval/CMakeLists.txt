@@ -23,11 +23,14 @@ add_library(hf_eval
   gnuplot_plots.cpp
   html_report.cpp
   eval_outputs.cpp
+  worst_frames.cpp
+  frame_overlay.cpp
+  worst_frame_figures.cpp
   confusion_matrix.cpp)
 handforge_target_options(hf_eval)
 target_link_libraries(hf_eval
   PUBLIC hf_datasets hf_loaders Eigen3::Eigen fmt::fmt nlohmann_json::nlohmann_json
-  PRIVATE hf_hdf5 PkgConfig::TOMLPP)
+  PRIVATE hf_hdf5 PkgConfig::TOMLPP opencv_core opencv_imgproc opencv_imgcodecs)
 
 # Scores that run a model family's own code: the forest on scattered pixels, the AR estimator's
 # fingertips per CVAR folder with the stage that lost each missed tip, and where annotated tips sit.

@@ -32,6 +32,7 @@ nlohmann::json EvalConfig::to_json() const {
   j["visibility"] = nlohmann::json::array();
   for (const auto& p : visibility) j["visibility"].push_back(p.string());
   j["plots"] = plots;
+  j["worst_frames"] = worst_frames;
   j["html"] = html;
   return j;
 }
@@ -77,6 +78,7 @@ EvalConfig read_eval_config(const fs::path& path) {
       {"fingertip_radius_mm", real(c.fingertip_radius_mm)},
       {"visibility", string_or_strings(visibility)},
       {"plots", boolean(c.plots)},
+      {"worst_frames", integer(c.worst_frames, 0, kMaxWorstFrames)},
       {"html", boolean(c.html)},
       {"thresholds.min_mm", real(c.thresholds.min_mm)},
       {"thresholds.max_mm", real(c.thresholds.max_mm)},

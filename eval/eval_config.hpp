@@ -12,6 +12,8 @@
 
 namespace hf::eval {
 
+inline constexpr int kMaxWorstFrames = 100;
+
 struct EvalConfig {
   std::string dataset = "icvl";               // benchmark preset: camera, joint set, label files
   std::vector<std::filesystem::path> gt;      // label files, dataset roots or dataset packs
@@ -24,6 +26,7 @@ struct EvalConfig {
   double fingertip_radius_mm = 15.0;
   std::vector<std::filesystem::path> visibility;  // visible_fingertips.txt files (CVAR)
   bool plots = true;
+  int worst_frames = 6;                       // per method, drawn for the figures and the report; 0..kMaxWorstFrames
   bool html = true;
 
   nlohmann::json to_json() const;

@@ -61,6 +61,7 @@ EvalRun run_evaluation(const EvalConfig& config) {
     const datasets::PoseSet pred = load_method_predictions(spec, run.gt.camera, label_joint_set, run.gt.poses.joint_set);
     run.methods.push_back(
         evaluate_predictions(spec, pred, run.gt, config, config.visibility.empty() ? nullptr : &visibility));
+    run.predictions.push_back(pred);
   }
   return run;
 }

@@ -15,6 +15,7 @@ struct EvalRun {
   EvalConfig config;
   datasets::GroundTruth gt;
   std::vector<MethodEvaluation> methods;  // in the order of config.methods
+  std::vector<datasets::PoseSet> predictions;  // per method: its evaluated frames, in the ground truth's joint set
 };
 
 // Throws hf::core::Error for unreadable or malformed inputs and for a method whose frame count differs

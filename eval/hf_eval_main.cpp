@@ -42,6 +42,7 @@ int main(int argc, char** argv) {
   std::vector<std::string> gt, preds, pred_sets, visibility;
   std::optional<double> t_min, t_max, t_step, radius;
   bool no_plots = false, no_html = false;
+  std::optional<int> worst;
   app.add_option("--config", config_path, "TOML file with every setting (see eval/eval_example.toml); flags override it");
   app.add_option("--dataset", dataset, "dataset with community-format labels: icvl, nyu, cvar, dexter1 (its camera and label joint set: datasets/dataset_registry.hpp)");
   app.add_option("--gt", gt, "ground truth: community-format label file, dataset root or dataset pack (repeatable, joined in order)");
@@ -58,6 +59,8 @@ int main(int argc, char** argv) {
   app.add_option("--visibility", visibility, "visible_fingertips.txt of a CVAR folder: enables fingertip detection accuracy (repeatable)");
   app.add_option("--fingertip-radius-mm", radius, "a visible tip is detected when predicted within this distance (default 15)");
   app.add_flag("--no-plots", no_plots, "skip the gnuplot figures");
+  app.add_option("--worst-frames", worst, fmt::format("per method, draw this many worst frames (by max joint error) with the figures, 0..{} (default 6)", hf::eval::kMaxWorstFrames))
+      ->check(CLI::Range(0, hf::eval::kMaxWorstFrames));
   app.add_flag("--no-html", no_html, "skip report.html");
   app.add_option("--json", json_path, "also write the summary figures as JSON to this file");
 
@@ -127,6 +130,7 @@ int main(int argc, char** argv) {
     if (!visibility.empty()) c.visibility.assign(visibility.begin(), visibility.end());
     if (radius) c.fingertip_radius_mm = *radius;
     if (no_plots) c.plots = false;
+    if (worst) c.worst_frames = *worst;
     if (no_html) c.html = false;
     if (c.out.empty()) throw hf::core::Error("no output folder: give --out DIR (or out = \"DIR\" in the config)");
 

@@ -1,7 +1,7 @@
 handforge_test(hf_eval_tests
   SOURCES test_metrics.cpp test_method_spec.cpp test_fingertips.cpp test_prediction_file.cpp
           test_method_evaluation.cpp test_eval_run.cpp test_published_icvl.cpp test_confusion_matrix.cpp test_cvar_fingertips.cpp
-          test_predictor_registry.cpp test_prediction_run.cpp predict_fixtures.cpp ../models/forest/toy_hand_pack.cpp
+          test_predictor_registry.cpp test_prediction_run.cpp test_worst_frames.cpp predict_fixtures.cpp ../models/forest/toy_hand_pack.cpp
   LIBS hf_eval hf_eval_models hf_predict hf_loaders hf_hdf5 CLI11::CLI11)
 
 add_test(NAME eval.fingertips_predict_eval

@@ -6,6 +6,7 @@
 //   --data PACK... or --root DIR [--dataset NAME]: the frames (prediction_input.hpp).
 //   bench: single-thread frames per second of the AR-glasses estimator in the paper's three
 //     configurations (Table 2).
+#include "datasets/benchmark_layouts.hpp"
 #include "datasets/core/atomic_write.hpp"
 
 #include "datasets/core/error.hpp"
@@ -66,7 +67,12 @@ int main(int argc, char** argv) {
   app.add_option("--root", root, "dataset root read by its loader (or the pack file with --dataset pack)")->check(CLI::ExistingPath);
   app.add_option("--folders", folders, "with --root: sequences/folders to read (e.g. P1 P3; default all)");
   app.add_option("--out", outputs.predictions, "HDF5 predictions for hf-eval (joints in the data's joint layout)");
-  app.add_option("--text", outputs.text, "also write the joints as community-format text (J x u v d per line)");
+  app.add_option("--text", outputs.text,
+                 "also write the joints as community-format text: one frame per line, bare numbers, J x (u v d)");
+  app.add_option("--text-joint-set", outputs.text_joint_set,
+                 "joint set of the --text file (default: the data's), e.g. icvl for a canonical synthetic pack")
+      ->check(CLI::IsMember(hf::datasets::benchmark_joint_set_names()));
+  app.add_option("--text-frame-names", outputs.text_frame_names, "also write the --text file's frame names, one per line");
   app.add_option("--labels", outputs.labels,
                  "families that label pixels: also write the labels as a dataset pack (depth, predicted parts, joints)");
   app.add_option("--json", json_path, "also write the figures as JSON to this file");

@@ -1,10 +1,12 @@
 #include "eval/predict/prediction_run.hpp"
 
 #include "datasets/benchmark_layouts.hpp"
+#include "datasets/core/atomic_write.hpp"
 #include "datasets/core/error.hpp"
 #include "datasets/core/progress.hpp"
 #include "datasets/dataset_pack.hpp"
 #include "datasets/community_format.hpp"
+#include "datasets/ground_truth.hpp"
 #include "eval/prediction_file.hpp"
 
 #include <chrono>
@@ -60,6 +62,9 @@ PredictionSummary run_prediction(Predictor& predictor, const PredictionInput& in
   // in parallel otherwise, each frame into its own slot), total the figures and scores in frame
   // order, then write the predictions, the text, the label pack, and let the predictor finish.
   if (outputs.predictions.empty()) throw core::Error("hf-predict needs --out");
+  if (outputs.text.empty() && !(outputs.text_joint_set.empty() && outputs.text_frame_names.empty()))
+    throw core::Error("--text-joint-set and --text-frame-names describe the --text file: give --text too");
+  if (!outputs.text_joint_set.empty()) datasets::benchmark_joints(outputs.text_joint_set);  // an unknown name fails here
   const int classes = predictor.part_class_count();
   if (!outputs.labels.empty() && classes == 0)
     throw core::Error(fmt::format("--labels: {} gives no per-pixel part labels", predictor.method()));
@@ -165,17 +170,25 @@ PredictionSummary run_prediction(Predictor& predictor, const PredictionInput& in
   eval::write_predictions(outputs.predictions, pred);
 
   if (!outputs.text.empty()) {
+    const datasets::PoseSet text_poses =
+        outputs.text_joint_set.empty() ? pred.poses : datasets::to_joint_set(pred.poses, outputs.text_joint_set);
+    const int TJ = text_poses.joint_count;
     datasets::UvdTable t;
-    t.joint_count = J;
-    t.frame_names = pred.poses.frame_ids;
-    t.uvd.assign(n * 3 * J, std::numeric_limits<double>::quiet_NaN());
+    t.joint_count = TJ;
+    t.frame_names.assign(n, "");  // bare numbers: the names go to their own file
+    t.uvd.assign(n * 3 * TJ, std::numeric_limits<double>::quiet_NaN());
     for (std::size_t i = 0; i < n; ++i)
-      for (int j = 0; j < J; ++j)
-        if (pred.poses.is_valid(i, j)) {
-          const Eigen::Vector3d uvd = pred.camera.xyz_to_uvd(Eigen::Vector3d(pred.poses.joint(i, j)));
-          for (int a = 0; a < 3; ++a) t.uvd[(i * J + j) * 3 + a] = uvd(a);
+      for (int j = 0; j < TJ; ++j)
+        if (text_poses.is_valid(i, j)) {
+          const Eigen::Vector3d uvd = pred.camera.xyz_to_uvd(Eigen::Vector3d(text_poses.joint(i, j)));
+          for (int a = 0; a < 3; ++a) t.uvd[(i * TJ + j) * 3 + a] = uvd(a);
         }
     datasets::write_uvd_file(outputs.text, t);
+  }
+  if (!outputs.text_frame_names.empty()) {
+    std::string names;
+    for (const std::string& id : pred.poses.frame_ids) names += id + "\n";
+    core::write_file_atomically(outputs.text_frame_names, names);
   }
   if (keep_labels) {
     datasets::DatasetPackWriter w(outputs.labels, datasets::PackHeader{data.camera(), layout.name(), {}, true, prov});

@@ -7,6 +7,7 @@
 #include "datasets/dataset_pack.hpp"
 #include "datasets/hand_parts.hpp"
 #include "datasets/community_format.hpp"
+#include "datasets/ground_truth.hpp"
 #include "eval/predict/predictor_registry.hpp"
 #include "eval/prediction_file.hpp"
 #include "predict_fixtures.hpp"
@@ -19,6 +20,7 @@
 #include <gtest/gtest.h>
 #include <iterator>
 #include <omp.h>
+#include <sstream>
 
 namespace hf::eval {
 namespace {
@@ -67,7 +69,11 @@ std::string read_bytes(const fs::path& p) {
 
 predict::PredictionOutputs outputs_in(const fs::path& dir, bool labels) {
   fs::create_directories(dir);
-  return {dir / "pred.h5", dir / "pred.txt", labels ? dir / "labels.h5" : fs::path()};
+  predict::PredictionOutputs out;
+  out.predictions = dir / "pred.h5";
+  out.text = dir / "pred.txt";
+  if (labels) out.labels = dir / "labels.h5";
+  return out;
 }
 
 std::unique_ptr<predict::Predictor> forest_predictor(const fs::path& model, const std::string& flags) {
@@ -229,6 +235,53 @@ TEST(PredictionRun, ForestRoundTripThroughPredictionsTextAndLabelPack) {
     }
   }
   EXPECT_EQ(right, diagonal);
+}
+
+// The shape the community's evaluation scripts read (np.loadtxt of a results file): one frame per
+// line, nothing but 3 x J numbers, in the asked joint set; the names beside it in their own file.
+TEST(PredictionRun, TextIsTheCommunityShapeInTheAskedJointSet) {
+  const fs::path model = fs::temp_directory_path() / "forest.h5", pack = fs::temp_directory_path() / "toy.h5";
+  testing::write_toy_forest(model);
+  forest::testing::write_toy_hand_pack(pack, 3, 5);
+  const std::unique_ptr<predict::Predictor> p = forest_predictor(model, "");
+  predict::PredictionOutputs out = outputs_in(fs::temp_directory_path() / "community", false);
+  out.text_joint_set = "canonical";
+  out.text_frame_names = out.text.string() + ".names";
+  predict::run_prediction(*p, predict::open_pack_input({pack}), out);
+  std::istringstream lines(read_bytes(out.text));
+  std::string line;
+  int frames = 0, finite = 0;
+  while (std::getline(lines, line)) {
+    std::istringstream fields(line);
+    std::string field;
+    int count = 0;
+    while (fields >> field) {
+      std::size_t used = 0;
+      const double v = std::stod(field, &used);  // "nan" parses too; a name would throw
+      EXPECT_EQ(used, field.size()) << field;
+      finite += std::isfinite(v);
+      ++count;
+    }
+    EXPECT_EQ(count, 21 * 3) << "line " << frames + 1;
+    ++frames;
+  }
+  EXPECT_EQ(frames, 3);
+  EXPECT_GT(finite, 0);
+  EXPECT_EQ(read_bytes(out.text_frame_names), "toy/0\ntoy/1\ntoy/2\n");
+  // Read back by the community reader as the canonical joint set, the joints are the HDF5 file's.
+  const PredictionFile pred = read_predictions(out.predictions);
+  const datasets::PoseSet canonical = datasets::to_joint_set(pred.poses, "canonical");
+  const datasets::UvdTable text = datasets::read_uvd_file(out.text, 21);
+  for (int j = 0; j < 21; ++j) {
+    EXPECT_EQ(canonical.is_valid(1, j), std::isfinite(text.frame(1)[3 * j])) << j;
+    if (!canonical.is_valid(1, j)) continue;
+    const Eigen::Vector3d xyz = pred.camera.uvd_to_xyz(Eigen::Vector3d(Eigen::Map<const Eigen::Vector3d>(text.frame(1) + 3 * j)));
+    EXPECT_NEAR((xyz - canonical.joint(1, j)).norm(), 0.0, 1e-3) << j;
+  }
+  predict::PredictionOutputs orphan = outputs_in(fs::temp_directory_path() / "orphan", false);
+  orphan.text.clear();
+  orphan.text_joint_set = "icvl";
+  EXPECT_THROW(predict::run_prediction(*p, predict::open_pack_input({pack}), orphan), core::Error);
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 #include "datasets/core/error.hpp"
 #include "eval/evaluation_csv.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -178,16 +179,23 @@ std::vector<fs::path> write_plots(const EvalRun& run, const fs::path& dir, const
   if (!gnuplot_available())
     throw core::Error("gnuplot is not on PATH: install it (Debian: gnuplot-nox) or turn plots off (--no-plots)");
   const bool cairo = gnuplot_has_pngcairo();
+  // A figure without one finite value (a method that predicts only fingertips has an infinite error
+  // on every frame) is left out: gnuplot refuses an empty plot, and the report says why the joints failed.
+  const auto finite = [](const std::vector<double>& v) { return std::any_of(v.begin(), v.end(), [](double e) { return std::isfinite(e); }); };
+  bool any_joint_mean = false;
+  for (const MethodEvaluation& m : run.methods)
+    for (const ErrorStatistics& st : m.per_joint) any_joint_mean |= st.count > 0 && std::isfinite(st.mean_mm);
   std::vector<std::pair<std::string, std::string>> plots = {
-      {"per_joint_error", per_joint_plot(run)},
       {"max_error_success",
        success_plot(run, &MethodEvaluation::max_error_success, "Fraction of frames with max error ≤ D")},
       {"mean_error_success",
        success_plot(run, &MethodEvaluation::mean_error_success, "Fraction of frames with mean error ≤ D")},
       {"joint_success", success_plot(run, &MethodEvaluation::joint_success, "Fraction of joints with error ≤ D")},
   };
+  if (any_joint_mean) plots.insert(plots.begin(), {"per_joint_error", per_joint_plot(run)});
   for (const MethodEvaluation& m : run.methods)
-    plots.emplace_back(fmt::format("per_frame_error_{}", file_name_part(m.name)), per_frame_plot(m));
+    if (finite(m.frame_mean_error_mm))
+      plots.emplace_back(fmt::format("per_frame_error_{}", file_name_part(m.name)), per_frame_plot(m));
 
   std::vector<fs::path> written;
   for (const auto& [name, body] : plots) {

@@ -130,7 +130,9 @@ std::string html_report(const json& s, const fs::path& dir) {
                      escape(name.get<std::string>()), escape(w.value("depth", "")));
     if (w.value("frames_with_failed_joints", 0) > 0)
       h += fmt::format(" {} frames with a missing joint prediction are not ranked.", w.value("frames_with_failed_joints", 0));
-    h += "</p>\n<table><tr><th>rank</th><th>frame</th><th>id</th><th>max error (mm)</th><th>worst joint</th><th>mean error (mm)</th></tr>\n";
+    h += "</p>\n";
+    if (w["frames"].empty()) continue;
+    h += "<table><tr><th>rank</th><th>frame</th><th>id</th><th>max error (mm)</th><th>worst joint</th><th>mean error (mm)</th></tr>\n";
     std::string images;
     for (const auto& f : w["frames"]) {
       h += fmt::format("<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n", f.value("rank", 0),

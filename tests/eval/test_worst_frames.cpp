@@ -3,6 +3,7 @@
 #include "datasets/community_format.hpp"
 #include "eval/eval_outputs.hpp"
 #include "eval/eval_run.hpp"
+#include "eval/gnuplot_plots.hpp"
 #include "eval/worst_frames.hpp"
 
 #include <cmath>
@@ -89,6 +90,41 @@ TEST(WorstFrames, DrawnIntoTheSummaryAndTheReport) {
   EXPECT_NE(html.find("<td>thumb_tip</td>"), std::string::npos);
   EXPECT_EQ(html.find("<h2>Figures</h2>"), std::string::npos);  // no empty heading without plots
   EXPECT_NE(html.find("icvl ground truth, icvl joints"), std::string::npos);
+}
+
+// A method without one finite joint error (every joint missing, as for a fingertip-only method on
+// a full joint set) still gets its report: the figures gnuplot cannot draw are left out, not fatal.
+TEST(WorstFrames, AMethodWithEveryJointMissingStillGetsItsReport) {
+  if (!gnuplot_available()) GTEST_SKIP() << "gnuplot is not installed";
+  const fs::path dir = fs::temp_directory_path() / "hf_all_missing";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  datasets::UvdTable g, p;
+  g.joint_count = p.joint_count = 16;
+  for (int f = 0; f < 2; ++f) {
+    g.frame_names.push_back(fmt::format("test_seq_1/image_000{}.png", f));
+    p.frame_names.push_back("");
+    for (int j = 0; j < 16; ++j) {
+      g.uvd.insert(g.uvd.end(), {100.0 + j, 80.0, 400.0});
+      p.uvd.insert(p.uvd.end(), {std::nan(""), std::nan(""), std::nan("")});
+    }
+  }
+  g.source_lines = p.source_lines = {1, 2};
+  datasets::write_uvd_file(dir / "labels.txt", g);
+  datasets::write_uvd_file(dir / "pred.txt", p);
+  EvalConfig c;
+  c.dataset = "icvl";
+  c.gt = {dir / "labels.txt"};
+  c.methods = {MethodSpec{"none", dir / "pred.txt", std::nullopt, ""}};
+  c.out = dir / "out";
+  const core::Provenance prov{"hf-eval", "0.1.0", "test", 0, c.to_json()};
+  const EvalOutputs out = write_evaluation_outputs(run_evaluation(c), prov, c.out);
+  EXPECT_TRUE(fs::exists(c.out / "max_error_success.png"));
+  EXPECT_FALSE(fs::exists(c.out / "per_frame_error_none.png"));
+  EXPECT_FALSE(fs::exists(c.out / "per_joint_error.png"));
+  EXPECT_EQ(out.summary["methods"]["none"]["worst_frames"]["frames_with_failed_joints"], 2);
+  const std::string html = bytes(c.out / "report.html");
+  EXPECT_NE(html.find("32 joint predictions are missing"), std::string::npos);
 }
 
 }  // namespace

@@ -1,0 +1,1 @@
+handforge_test(hf_segmentation_tests SOURCES test_hand_region.cpp LIBS hf_segmentation)

@@ -1,7 +1,10 @@
 // The per-pixel hand-part forest as a Predictor (model kind "hand-part-rdf", from hf-train rdf):
 // label every hand pixel of a frame (or a random subset), through the model's depth-gated posterior
 // filter when it has one, and turn the labels into joints by per-part mean shift and the model's
-// part-to-joint regressor. Stateless: frames run in parallel.
+// part-to-joint regressor. The probes are rescaled from the model's training camera to each frame's
+// (models/forest/hand_parts/probe_ratios.hpp); the effective configuration reports the training
+// camera and the ratios of every frame camera it met. Stateless: frames run in parallel; the only
+// shared state is that record of cameras, under a mutex, which no prediction reads.
 #include "eval/predict/predictor_registry.hpp"
 
 #include "datasets/benchmark_layouts.hpp"
@@ -11,7 +14,10 @@
 #include "models/forest/hand_parts/part_mean_shift.hpp"
 
 #include <CLI/CLI.hpp>
+#include <map>
+#include <mutex>
 #include <optional>
+#include <tuple>
 
 namespace hf::predict {
 
@@ -34,6 +40,7 @@ class HandPartForestPredictor final : public Predictor {
               {"min_probability", mean_shift_.min_probability},
               {"seeds", mean_shift_.seeds},
               {"max_iterations", mean_shift_.max_iterations}}},
+            {"probe_rescaling", probe_rescaling()},
             {"model_provenance", model_.provenance.to_json()}};
   }
   std::uint64_t seed() const override { return labelling_.seed; }
@@ -43,6 +50,10 @@ class HandPartForestPredictor final : public Predictor {
   bool stateful() const override { return false; }
 
   FramePrediction predict(const datasets::Frame& frame, std::size_t frame_index) override {
+    {
+      std::lock_guard lock(cameras_mutex_);
+      ++frames_per_camera_[{frame.camera.name, frame.camera.fx_px, frame.camera.fy_px}];
+    }
     forest::FrameLabelling l = forest::label_frame(model_, frame, labelling_, frame_index);
     FramePrediction p;
     p.joints = model_.joints.apply(forest::part_modes(l, frame, mean_shift_));
@@ -52,10 +63,30 @@ class HandPartForestPredictor final : public Predictor {
   }
 
  private:
+  // {"training_camera": name and focal lengths, or null for a format-version-1 model (probes not
+  // rescaled), "frame_cameras": [{camera, fx_px, fy_px, ratio_x, ratio_y, frames}] in name order}.
+  nlohmann::json probe_rescaling() const {
+    nlohmann::json r;
+    const auto& t = model_.training_camera;
+    r["training_camera"] = t ? nlohmann::json{{"camera", t->name}, {"fx_px", t->fx_px}, {"fy_px", t->fy_px}} : nlohmann::json();
+    r["frame_cameras"] = nlohmann::json::array();
+    std::lock_guard lock(cameras_mutex_);
+    for (const auto& [key, frames] : frames_per_camera_) {
+      datasets::Camera c;
+      std::tie(c.name, c.fx_px, c.fy_px) = key;
+      const forest::ProbeRatios ratio = model_.probe_ratios_for(c);
+      r["frame_cameras"].push_back(
+          {{"camera", c.name}, {"fx_px", c.fx_px}, {"fy_px", c.fy_px}, {"ratio_x", ratio.x}, {"ratio_y", ratio.y}, {"frames", frames}});
+    }
+    return r;
+  }
+
   std::filesystem::path model_path_;
   forest::HandPartForest model_;
   forest::LabellingSettings labelling_;
   forest::MeanShiftSettings mean_shift_;
+  mutable std::mutex cameras_mutex_;
+  std::map<std::tuple<std::string, double, double>, std::uint64_t> frames_per_camera_;  // (name, fx, fy) -> frames
 };
 
 class HandPartForestFactory final : public PredictorFactory {

@@ -5,6 +5,7 @@ add_library(hf_forest
   depth_difference_feature.cpp
   depth_probe_block.cpp
   lockstep_tree_walk.cpp
+  probe_ratios.cpp
   probe_image.cpp
   hand_segmentation.cpp
   pixel_training_set.cpp

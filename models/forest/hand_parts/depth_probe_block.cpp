@@ -13,7 +13,8 @@
 namespace hf::forest {
 
 void DepthProbeBlock::resize(std::size_t n) {
-  crop.resize(n), cx.resize(n), cy.resize(n), width.resize(n), height.resize(n), scale.resize(n), depth_mm.resize(n);
+  crop.resize(n), cx.resize(n), cy.resize(n), width.resize(n), height.resize(n), scale_x.resize(n), scale_y.resize(n);
+  depth_mm.resize(n);
 }
 
 void DepthProbeBlock::set(std::size_t i, const ProbeImage& image, int x, int y) { set(i, image, x, y, image.at(x, y)); }
@@ -23,19 +24,20 @@ void DepthProbeBlock::set(std::size_t i, const ProbeImage& image, int x, int y, 
   crop[i] = image.crop_data();
   cx[i] = x - image.crop_x0(), cy[i] = y - image.crop_y0();
   width[i] = image.crop_width(), height[i] = image.crop_height();
-  scale[i] = 1000.0f / static_cast<float>(d);  // the expression of depth_difference_mm
   depth_mm[i] = static_cast<float>(d);
+  const ProbeScale s = probe_scale(depth_mm[i], image.ratios());  // the expression of depth_difference_mm
+  scale_x[i] = s.x, scale_y[i] = s.y;
 }
 
 std::size_t DepthProbeBlock::memory_bytes() const {
   return crop.capacity() * sizeof(void*) + (cx.capacity() + cy.capacity() + width.capacity() + height.capacity()) * 4 +
-         (scale.capacity() + depth_mm.capacity()) * 4;
+         (scale_x.capacity() + scale_y.capacity() + depth_mm.capacity()) * 4;
 }
 
 namespace {
 // ProbeImage::at on the block's crop at offset (dx, dy) px·m from pixel i.
 inline float probe(const DepthProbeBlock& b, std::size_t i, float dx, float dy) {
-  const int px = b.cx[i] + round_offset_px(dx * b.scale[i]), py = b.cy[i] + round_offset_px(dy * b.scale[i]);
+  const int px = b.cx[i] + round_offset_px(dx * b.scale_x[i]), py = b.cy[i] + round_offset_px(dy * b.scale_y[i]);
   const bool inside = static_cast<unsigned>(px) < static_cast<unsigned>(b.width[i]) &&
                       static_cast<unsigned>(py) < static_cast<unsigned>(b.height[i]);
   return static_cast<float>(inside ? b.crop[i][static_cast<std::size_t>(py) * b.width[i] + px] : b.background_mm);
@@ -58,7 +60,7 @@ void portable_range(const DepthDifferenceFeature& f, const DepthProbeBlock& b, s
 // masked gathers of 32 bits at crop + 2 (py width + px), of which the low 16 bits are the depth
 // (ProbeImage keeps one element past its crop, so the upper half is always readable).
 struct Lanes16 {
-  __m512 scale;
+  __m512 scale_x, scale_y;
   __m512i cx, cy, w, h, crop_lo, crop_hi;
 };
 
@@ -66,8 +68,8 @@ __attribute__((target("avx512f"), always_inline)) inline __m512 probe16(const La
                                                                         __m256i background) {
   const __m512 bias = _mm512_set1_ps(65536.5f);
   const __m512i unbias = _mm512_set1_epi32(65536);
-  const __m512i ox = _mm512_sub_epi32(_mm512_cvttps_epi32(_mm512_add_ps(_mm512_mul_ps(_mm512_set1_ps(dx), l.scale), bias)), unbias);
-  const __m512i oy = _mm512_sub_epi32(_mm512_cvttps_epi32(_mm512_add_ps(_mm512_mul_ps(_mm512_set1_ps(dy), l.scale), bias)), unbias);
+  const __m512i ox = _mm512_sub_epi32(_mm512_cvttps_epi32(_mm512_add_ps(_mm512_mul_ps(_mm512_set1_ps(dx), l.scale_x), bias)), unbias);
+  const __m512i oy = _mm512_sub_epi32(_mm512_cvttps_epi32(_mm512_add_ps(_mm512_mul_ps(_mm512_set1_ps(dy), l.scale_y), bias)), unbias);
   const __m512i px = _mm512_add_epi32(l.cx, ox), py = _mm512_add_epi32(l.cy, oy);
   const __mmask16 inside = _mm512_cmplt_epu32_mask(px, l.w) & _mm512_cmplt_epu32_mask(py, l.h);
   const __m512i index = _mm512_add_epi32(_mm512_mullo_epi32(py, l.w), px);
@@ -88,7 +90,7 @@ __attribute__((target("avx512f"))) void avx512_range(const DepthDifferenceFeatur
   const bool unary = f.v_dx_px_m == 0.0f && f.v_dy_px_m == 0.0f;
   for (std::size_t i = 0; i < n; i += 16) {
     Lanes16 l;
-    l.scale = _mm512_loadu_ps(b.scale.data() + i);
+    l.scale_x = _mm512_loadu_ps(b.scale_x.data() + i), l.scale_y = _mm512_loadu_ps(b.scale_y.data() + i);
     l.cx = _mm512_loadu_si512(b.cx.data() + i), l.cy = _mm512_loadu_si512(b.cy.data() + i);
     l.w = _mm512_loadu_si512(b.width.data() + i), l.h = _mm512_loadu_si512(b.height.data() + i);
     l.crop_lo = _mm512_loadu_si512(b.crop.data() + i), l.crop_hi = _mm512_loadu_si512(b.crop.data() + i + 8);

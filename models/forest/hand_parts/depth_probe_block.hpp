@@ -3,7 +3,7 @@
 // in one loop: the trainer's inner loop (tree_trainer.hpp, BlockResponses) loads a block of a
 // node's samples once and then evaluates every candidate feature on it. Structure of arrays, one
 // entry per pixel: its image crop, its position in crop coordinates, the crop's size, the offset
-// scale 1000 / I(x) and the depth I(x). With AVX-512 (checked at run time) sixteen pixels are
+// scale per axis (probe_scale: 1000 / I(x) times the image's probe ratios) and the depth I(x). With AVX-512 (checked at run time) sixteen pixels are
 // probed at once with gathers; the result is the same bit for bit as the portable loop, which is
 // depth_difference_at_scale_mm on the pixel's ProbeImage (a test compares them).
 #include "models/forest/hand_parts/depth_difference_feature.hpp"
@@ -18,11 +18,11 @@ struct DepthProbeBlock {
   std::vector<const std::uint16_t*> crop;  // ProbeImage::crop_data(); one readable element past the end
   std::vector<std::int32_t> cx, cy;        // pixel in crop coordinates
   std::vector<std::int32_t> width, height; // crop size
-  std::vector<float> scale;                // 1000 / I(x), as depth_difference_mm computes it
+  std::vector<float> scale_x, scale_y;     // probe_scale(I(x), ratios), as depth_difference_mm computes it
   std::vector<float> depth_mm;             // I(x)
   std::uint16_t background_mm = 10000;
 
-  std::size_t size() const { return scale.size(); }
+  std::size_t size() const { return depth_mm.size(); }
   void clear() { resize(0); }
   void resize(std::size_t n);
   // Entry i (< size()) becomes foreground pixel (x, y) of `image`.

@@ -10,7 +10,8 @@ namespace hf::forest {
 FrameLabelling label_frame(const HandPartForest& forest, const datasets::Frame& frame, const LabellingSettings& settings,
                            std::uint64_t frame_index) {
   const std::vector<std::uint8_t> mask = segment_hand(frame, settings.segmentation);
-  const ProbeImage image(frame.depth, mask, static_cast<std::uint16_t>(forest.settings.background_depth_mm));
+  const ProbeImage image(frame.depth, mask, static_cast<std::uint16_t>(forest.settings.background_depth_mm),
+                         forest.probe_ratios_for(frame.camera));
   FrameLabelling out;
   out.width_px = frame.depth.width();
   out.class_count = forest.class_count();

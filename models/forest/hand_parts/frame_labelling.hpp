@@ -2,7 +2,8 @@
 // Inference of the per-pixel classifier on one frame: every pixel of the segmented hand, or a
 // random subset of `max_pixels` of them (the guided-optimisation paper classifies 1,000 points),
 // gets the averaged tree posterior (Eq. 4) and the argmax (Eq. 5), taken when the filter is on
-// over the depth-gated filter of those posteriors across the hand (posterior_filter.hpp).
+// over the depth-gated filter of those posteriors across the hand (posterior_filter.hpp). The
+// probes are rescaled from the forest's training camera to the frame's (probe_ratios.hpp).
 #include "datasets/frame.hpp"
 #include "models/forest/hand_parts/hand_part_forest.hpp"
 #include "models/forest/hand_parts/hand_segmentation.hpp"

@@ -39,7 +39,7 @@ void pooled_walk(const TreeTable<DepthDifferenceFeature>& tree, const ProbeImage
   struct Walk {
     NodeRef node;
     int x, y;
-    float scale;  // 1000 / I(x), once per pixel, as HandPartForest::leaf_at
+    ProbeScale scale;  // once per pixel, as HandPartForest::leaf_at
     std::size_t pixel;
   };
   constexpr std::size_t kSlots = 16;  // hf-train bench, 1,000 points: 16 walks 0.70x pixel by pixel, 8 walks 0.80x
@@ -48,7 +48,7 @@ void pooled_walk(const TreeTable<DepthDifferenceFeature>& tree, const ProbeImage
   auto start = [&](Walk& w) {
     w.pixel = next++;
     w.x = x_px[w.pixel], w.y = y_px[w.pixel];
-    w.scale = 1000.0f / static_cast<float>(image.at(w.x, w.y));
+    w.scale = probe_scale(static_cast<float>(image.at(w.x, w.y)), image.ratios());
     w.node = root;
   };
   while (active < kSlots && next < count) start(pool[active++]);

@@ -5,6 +5,7 @@
 // one node table per tree (tree_table.hpp), which every walk reads, and the sparse leaf table
 // (leaf_posterior_table.hpp): about 29 bytes per split node and 4 per leaf plus 5 per distinct
 // (class, probability) entry, near the size of the deflated model file.
+#include "datasets/camera.hpp"
 #include "datasets/core/provenance.hpp"
 #include "models/forest/engine/leaf_posterior_table.hpp"
 #include "models/forest/engine/tree_table.hpp"
@@ -16,6 +17,7 @@
 
 #include <cstdint>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <vector>
 
 namespace hf::forest {
@@ -33,8 +35,15 @@ struct HandPartForest {
   PartJointRegressor joints = PartJointRegressor::skeleton_prior();
   core::Provenance provenance;
   nlohmann::json training_data = nlohmann::json::object();
+  // The camera whose pixel·metres the probe offsets are in (the training set's); unset for a
+  // model file of format version 1, whose probes are never rescaled.
+  std::optional<datasets::Camera> training_camera;
 
   int class_count() const { return settings.class_count(); }
+  // The probe ratios of a frame of `camera` (probe_ratios.hpp); 1 without a training camera.
+  ProbeRatios probe_ratios_for(const datasets::Camera& camera) const {
+    return training_camera ? probe_ratios(camera, *training_camera) : ProbeRatios{};
+  }
   std::size_t leaf_count() const {
     return leaf_posterior.empty() ? leaves.leaf_count() : leaf_posterior.size() / static_cast<std::size_t>(class_count());
   }
@@ -51,9 +60,9 @@ struct HandPartForest {
 
   // The shared-table leaf that tree t reaches at foreground pixel (x, y) of `image`.
   std::int32_t leaf_at(std::size_t tree, const ProbeImage& image, int x, int y) const {
-    // The offset scale 1000 / I(x) of Eq. (1), once per pixel instead of once per node (the
-    // same float expression as depth_difference_mm, so the same leaves).
-    const float scale = 1000.0f / static_cast<float>(image.at(x, y));
+    // The offset scale of Eq. (1) with the image's probe ratios, once per pixel instead of once
+    // per node (the same float expression as depth_difference_mm, so the same leaves).
+    const ProbeScale scale = probe_scale(static_cast<float>(image.at(x, y)), image.ratios());
     const SplitNode<DepthDifferenceFeature>* nodes = trees[tree].nodes.data();
     NodeRef n = trees[tree].root;
     while (n >= 0) {

@@ -1,11 +1,13 @@
 #include "models/forest/hand_parts/hand_part_forest_file.hpp"
 
+#include "datasets/camera_hdf5.hpp"
 #include "datasets/core/error.hpp"
 #include "datasets/core/hdf5_file.hpp"
 #include "datasets/hand_parts.hpp"
 #include "models/model_file.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <fmt/format.h>
 
 namespace hf::forest {
@@ -43,6 +45,10 @@ nlohmann::json training_metrics_json(const HandPartForest& forest) {
 }
 
 void save_hand_part_forest(const std::filesystem::path& path, const HandPartForest& forest) {
+  if (!forest.training_camera)
+    throw core::Error(fmt::format("{}: the forest has no training camera (format version {} records one)", path.string(),
+                                  kHandPartForestFormatVersion));
+  check_training_camera(*forest.training_camera, path.string());
   core::h5::AtomicFile file(path);
   try {
     H5::Group root = file.file().openGroup("/");
@@ -87,6 +93,8 @@ void save_hand_part_forest(const std::filesystem::path& path, const HandPartFore
     write_column(jr, "t", std::vector<double>(r.t.begin(), r.t.end()));
     write_column(jr, "zeta_mm", std::vector<double>(r.zeta_mm.begin(), r.zeta_mm.end()));
     core::h5::write_attribute(jr, "fitted_frames", static_cast<std::int64_t>(r.fitted_frames));
+    H5::Group camera = root.createGroup("training_camera");
+    datasets::h5::write_camera(camera, *forest.training_camera);
   } catch (const H5::Exception& e) {
     throw core::Error(fmt::format("{}: cannot write model ({})", path.string(), e.getDetailMsg()));
   }
@@ -99,7 +107,7 @@ HandPartForest load_hand_part_forest(const std::filesystem::path& path) {
   HandPartForest forest;
   try {
     H5::Group root = file.openGroup("/");
-    const models::ModelFileHeader header = models::read_model_header(root, path, kHandPartForestKind, {kHandPartForestFormatVersion});
+    const models::ModelFileHeader header = models::read_model_header(root, path, kHandPartForestKind, {1, kHandPartForestFormatVersion});
     forest.provenance = header.provenance;
     forest.training_data = header.training_data;
     try {
@@ -177,6 +185,14 @@ HandPartForest load_hand_part_forest(const std::filesystem::path& path) {
       if (t >= forest.levels.size()) throw core::Error(fmt::format("{}: training_metrics names tree {}", where, t));
       forest.levels[t].push_back({m.at("depth"), m.at("nodes"), m.at("splits"), m.at("leaves"), m.at("samples"),
                                   m.at("mean_entropy_bits"), m.at("mean_gain_bits")});
+    }
+    if (header.format_version >= 2) {
+      if (!root.nameExists("training_camera")) throw core::Error(fmt::format("{}: missing group 'training_camera'", where));
+      const std::string cw = where + ": training_camera";
+      forest.training_camera = datasets::h5::read_camera(root.openGroup("training_camera"), cw);
+      check_training_camera(*forest.training_camera, where);
+    } else {
+      fmt::print(stderr, "warning: {} has no training camera (format version 1); probes are not rescaled\n", where);
     }
     forest.prepare_inference();
   } catch (const H5::Exception& e) {

@@ -25,6 +25,7 @@ HandPartForest train_hand_part_forest(const PixelTrainingSet& set, const RdfSett
                                       RdfTrainingReport* report, core::Progress* progress) {
   settings.validate("rdf settings");
   if (set.sample_count() == 0) throw core::Error("rdf training: no labelled hand pixel in the training frames");
+  check_training_camera(set.training_camera, "rdf training");
   const int C = settings.class_count();
   const std::vector<std::uint64_t> counts = set.class_counts(C);
   const HandPartTrainingContext ctx(set, C, settings.offset_radius_px_m,
@@ -36,6 +37,7 @@ HandPartForest train_hand_part_forest(const PixelTrainingSet& set, const RdfSett
 
   HandPartForest forest;
   forest.settings = settings;
+  forest.training_camera = set.training_camera;
   std::size_t peak = 0;
   for (int t = 0; t < settings.trees; ++t) {
     core::RandomStream rng = core::RandomStream::derive(settings.seed, t, core::StreamPurpose::kBagging, 0);

@@ -3,7 +3,8 @@
 // count, drawn with replacement from the stream (seed, tree)), all their sampled pixels, one
 // engine run (tree_trainer.hpp), and leaves turned into class posteriors — class-weighted when
 // pixels.balance_classes, so that P(c | leaf) is the posterior under a uniform class prior.
-// Finally the part-to-joint regressor is fitted on the training frames' part centres.
+// Finally the part-to-joint regressor is fitted on the training frames' part centres. The forest
+// records the training set's camera, the one its probe offsets are pixel·metres of.
 #include "datasets/core/progress.hpp"
 #include "models/forest/hand_parts/hand_part_forest.hpp"
 #include "models/forest/hand_parts/pixel_training_set.hpp"

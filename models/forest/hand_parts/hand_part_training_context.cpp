@@ -13,8 +13,10 @@ HandPartTrainingContext::HandPartTrainingContext(const PixelTrainingSet& set, in
   offset_scale_.resize(set.sample_count());
   depth_mm_.resize(set.sample_count());
   for (std::size_t s = 0; s < set.sample_count(); ++s) {
-    depth_mm_[s] = set.images[set.image_of[s]].at(set.x_px[s], set.y_px[s]);
-    offset_scale_[s] = 1000.0f / static_cast<float>(depth_mm_[s]);
+    const ProbeImage& image = set.images[set.image_of[s]];
+    depth_mm_[s] = image.at(set.x_px[s], set.y_px[s]);
+    // Per frame: each image's own ratios against the training camera (pixel_training_set.hpp).
+    offset_scale_[s] = probe_scale(static_cast<float>(depth_mm_[s]), image.ratios());
   }
 }
 

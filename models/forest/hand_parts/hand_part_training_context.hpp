@@ -53,7 +53,7 @@ class HandPartTrainingContext {
   double unary_fraction_;
   std::vector<double> weights_;  // empty: unweighted
   ClassEntropy entropy_;
-  std::vector<float> offset_scale_;         // 1000 / I(x) per sample, computed once
+  std::vector<ProbeScale> offset_scale_;    // probe_scale(I(x), the image's ratios) per sample, computed once
   std::vector<std::uint16_t> depth_mm_;     // I(x) per sample
 };
 

@@ -41,17 +41,18 @@ bool lockstep_walk_available() { return cpu_has_avx512f(); }
 namespace {
 struct Lanes {
   std::int32_t node[16], pixel[16], cx[16], cy[16];
-  float scale[16];
+  float scale_x[16], scale_y[16];
 };
 
-__attribute__((target("avx512f"), always_inline)) inline __m512i probe_depth(__m512 dx, __m512 dy, __m512 scale,
+__attribute__((target("avx512f"), always_inline)) inline __m512i probe_depth(__m512 dx, __m512 dy, __m512 scale_x,
+                                                                            __m512 scale_y,
                                                                             __m512i cx, __m512i cy, __m512i w,
                                                                             __m512i h, const std::uint16_t* crop,
                                                                             __mmask16 active, __m512i background) {
   const __m512 bias = _mm512_set1_ps(65536.5f);
   const __m512i unbias = _mm512_set1_epi32(65536);
-  const __m512i px = _mm512_add_epi32(cx, _mm512_sub_epi32(_mm512_cvttps_epi32(_mm512_add_ps(_mm512_mul_ps(dx, scale), bias)), unbias));
-  const __m512i py = _mm512_add_epi32(cy, _mm512_sub_epi32(_mm512_cvttps_epi32(_mm512_add_ps(_mm512_mul_ps(dy, scale), bias)), unbias));
+  const __m512i px = _mm512_add_epi32(cx, _mm512_sub_epi32(_mm512_cvttps_epi32(_mm512_add_ps(_mm512_mul_ps(dx, scale_x), bias)), unbias));
+  const __m512i py = _mm512_add_epi32(cy, _mm512_sub_epi32(_mm512_cvttps_epi32(_mm512_add_ps(_mm512_mul_ps(dy, scale_y), bias)), unbias));
   const __mmask16 inside = active & _mm512_cmplt_epu32_mask(px, w) & _mm512_cmplt_epu32_mask(py, h);
   const __m512i index = _mm512_add_epi32(_mm512_mullo_epi32(py, w), px);
   // 32 bits at crop + 2 index: the low half is the depth (ProbeImage keeps one element past its crop).
@@ -73,13 +74,14 @@ __attribute__((target("avx512f"))) void lockstep_walk(const TreeTable<DepthDiffe
   Lanes lanes;
   std::size_t next = 0;
   __mmask16 active = 0;
-  // Lane l takes the next pixel, starting at the root: the offset scale 1000 / I(x) as
+  // Lane l takes the next pixel, starting at the root: the offset scale per axis as
   // HandPartForest::leaf_at computes it.
   auto start = [&](int l) {
     const std::size_t i = next++;
     lanes.pixel[l] = static_cast<std::int32_t>(i);
     lanes.cx[l] = x_px[i] - image.crop_x0(), lanes.cy[l] = y_px[i] - image.crop_y0();
-    lanes.scale[l] = 1000.0f / static_cast<float>(image.at(x_px[i], y_px[i]));
+    const ProbeScale s = probe_scale(static_cast<float>(image.at(x_px[i], y_px[i])), image.ratios());
+    lanes.scale_x[l] = s.x, lanes.scale_y[l] = s.y;
     lanes.node[l] = tree.root;
     active |= static_cast<__mmask16>(1u << l);
   };
@@ -91,7 +93,7 @@ __attribute__((target("avx512f"))) void lockstep_walk(const TreeTable<DepthDiffe
   const std::int32_t* child_words = reinterpret_cast<const std::int32_t*>(tree.nodes.data()) + kChild;
   while (active) {
     const __m512i cx = _mm512_loadu_si512(lanes.cx), cy = _mm512_loadu_si512(lanes.cy);
-    const __m512 scale = _mm512_loadu_ps(lanes.scale);
+    const __m512 scale_x = _mm512_loadu_ps(lanes.scale_x), scale_y = _mm512_loadu_ps(lanes.scale_y);
     const __m512 zero = _mm512_setzero_ps();
     const __m512i record = _mm512_sub_epi32(_mm512_slli_epi32(node, 3), node);  // node * 7
     const __m512 udx = _mm512_mask_i32gather_ps(zero, active, record, words + kUdx, 4);
@@ -99,8 +101,8 @@ __attribute__((target("avx512f"))) void lockstep_walk(const TreeTable<DepthDiffe
     const __m512 vdx = _mm512_mask_i32gather_ps(zero, active, record, words + kVdx, 4);
     const __m512 vdy = _mm512_mask_i32gather_ps(zero, active, record, words + kVdy, 4);
     const __m512 t = _mm512_mask_i32gather_ps(zero, active, record, words + kThreshold, 4);
-    const __m512i a = probe_depth(udx, udy, scale, cx, cy, w, h, crop, active, background);
-    const __m512i b = probe_depth(vdx, vdy, scale, cx, cy, w, h, crop, active, background);
+    const __m512i a = probe_depth(udx, udy, scale_x, scale_y, cx, cy, w, h, crop, active, background);
+    const __m512i b = probe_depth(vdx, vdy, scale_x, scale_y, cx, cy, w, h, crop, active, background);
     const __m512 response = _mm512_sub_ps(_mm512_cvtepi32_ps(a), _mm512_cvtepi32_ps(b));
     // child[1] (right) unless response < threshold, as SplitNode::next.
     const __mmask16 right = static_cast<__mmask16>(~_mm512_cmp_ps_mask(response, t, _CMP_LT_OQ));

@@ -77,6 +77,7 @@ std::vector<std::uint64_t> PixelTrainingSet::class_counts(int class_count) const
 PixelTrainingSet build_pixel_training_set(const datasets::FrameSource& source, const PixelSampling& sampling,
                                           std::uint64_t seed, core::Progress* progress) {
   const std::size_t n = source.size();
+  const datasets::Camera training_camera = source.camera();
   std::vector<FrameSamples> frames(n);
   std::exception_ptr failure;
   std::mutex failure_mutex;
@@ -90,7 +91,7 @@ PixelTrainingSet build_pixel_training_set(const datasets::FrameSource& source, c
       const std::vector<std::uint8_t> mask = segment_hand(f, sampling.segmentation);
       FrameSamples& out = frames[i];
       out.width = f.depth.width();
-      out.image = ProbeImage(f.depth, mask, sampling.background_depth_mm);
+      out.image = ProbeImage(f.depth, mask, sampling.background_depth_mm, probe_ratios(f.camera, training_camera));
       const auto depth = f.depth.depth_mm();
       out.hash = fnv1a(out.hash, depth.data(), depth.size_bytes());
       out.hash = fnv1a(out.hash, f.parts->labels.data(), f.parts->labels.size());
@@ -132,6 +133,7 @@ PixelTrainingSet build_pixel_training_set(const datasets::FrameSource& source, c
   if (failure) std::rethrow_exception(failure);
 
   PixelTrainingSet set;
+  set.training_camera = training_camera;
   set.content_fingerprint = kFnvOffset;
   set.first_sample.push_back(0);
   for (std::size_t i = 0; i < n; ++i) {

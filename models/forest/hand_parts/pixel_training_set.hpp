@@ -7,6 +7,10 @@
 // to the others) and each class has its own reservoir: uniform sampling spends most samples on the
 // forearm and few on each finger segment, so the small distal parts run out of samples
 // (min_samples_to_split) long before their nodes are pure (figures in train/docs/accuracy.md).
+// Frames may come from several cameras: the training camera is the source's (a pack list's: its
+// first pack's), and every frame's probe image carries the ratios of its own camera against it
+// (probe_ratios.hpp), so the offsets the forest learns are pixel·metres of the training camera
+// whichever camera each frame came from.
 #include "datasets/core/progress.hpp"
 #include "datasets/frame.hpp"
 #include "datasets/hand_parts.hpp"
@@ -28,7 +32,8 @@ struct PixelSampling {
 };
 
 struct PixelTrainingSet {
-  std::vector<ProbeImage> images;
+  datasets::Camera training_camera;         // FrameSource::camera(); what the model file records
+  std::vector<ProbeImage> images;           // each with its frame's probe ratios against training_camera
   std::vector<std::uint32_t> first_sample;  // samples of image i: [first_sample[i], first_sample[i+1])
   std::vector<std::uint32_t> image_of;      // per sample
   std::vector<std::uint16_t> x_px, y_px;

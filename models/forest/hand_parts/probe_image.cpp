@@ -5,8 +5,9 @@
 
 namespace hf::forest {
 
-ProbeImage::ProbeImage(const datasets::DepthImage& depth, std::span<const std::uint8_t> mask, std::uint16_t background_depth_mm)
-    : background_mm_(background_depth_mm) {
+ProbeImage::ProbeImage(const datasets::DepthImage& depth, std::span<const std::uint8_t> mask, std::uint16_t background_depth_mm,
+                       ProbeRatios ratios)
+    : background_mm_(background_depth_mm), ratios_(ratios) {
   const int w = depth.width(), h = depth.height();
   auto keep = [&](int x, int y) {
     return depth.valid(x, y) && (mask.empty() || mask[static_cast<std::size_t>(y) * w + x] != 0);

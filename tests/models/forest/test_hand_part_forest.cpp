@@ -84,7 +84,7 @@ TEST(DepthDifferenceFeature, UnaryFractionZeroesTheSecondOffset) {
   // F = I(x + u / I(x)) - I(x) on a step: the probe on the far side reads the step height.
   datasets::DepthImage d(8, 1);
   for (int x = 0; x < 8; ++x) d.set(x, 0, x < 4 ? 500.0f : 540.0f);
-  const ProbeImage im(d, {}, 10000);
+  const ProbeImage im(d, {}, 10000, ProbeRatios{});
   DepthDifferenceFeature f;
   f.u_dx_px_m = 1.0f;  // 2 px at 0.5 m
   EXPECT_FLOAT_EQ(depth_difference_mm(f, im, 2, 0, 500.0f), 40.0f);
@@ -352,7 +352,7 @@ TEST(HandPartForest, HandBuiltTreesGiveTheirRowsWithEitherWalk) {
   // on a 40 mm step the pixels left of it go right (the probe reads the step), the others left.
   datasets::DepthImage d(24, 1);
   for (int x = 0; x < 24; ++x) d.set(x, 0, x < 12 ? 500.0f : 540.0f);
-  const ProbeImage im(d, {}, 10000);
+  const ProbeImage im(d, {}, 10000, ProbeRatios{});
   HandPartForest f;
   const int C = f.class_count();
   TreeTable<DepthDifferenceFeature> single, split;

@@ -7,6 +7,7 @@
 #include "toy_hand_pack.hpp"
 
 #include <fstream>
+#include <limits>
 #include <gtest/gtest.h>
 #include <iterator>
 
@@ -43,17 +44,28 @@ std::string load_error(const fs::path& p) {
   return "";
 }
 
-// Rewrites one root attribute of an existing model file.
+// Rewrites one attribute of a group of an existing model file.
+template <typename T>
+void set_attribute(const fs::path& p, const std::string& group, const std::string& name, T value) {
+  H5::H5File f(p.string(), H5F_ACC_RDWR);
+  H5::Group g = f.openGroup(group);
+  g.removeAttr(name);
+  core::h5::write_attribute(g, name, value);
+}
 template <typename T>
 void set_root_attribute(const fs::path& p, const std::string& name, T value) {
+  set_attribute(p, "/", name, value);
+}
+
+// The file as format version 1 wrote it: no /training_camera.
+void make_version_1(const fs::path& p) {
+  set_root_attribute(p, "format_version", std::int64_t{1});
   H5::H5File f(p.string(), H5F_ACC_RDWR);
-  H5::Group root = f.openGroup("/");
-  root.removeAttr(name);
-  core::h5::write_attribute(root, name, value);
+  f.unlink("training_camera");
 }
 }  // namespace
 
-TEST(HandPartForestFile, RoundTripVersion1) {
+TEST(HandPartForestFile, RoundTripKeepsEveryTableAndTheTrainingCamera) {
   const HandPartForest f = toy_forest();
   const fs::path p = fs::temp_directory_path() / "hf_forest_rt.h5";
   save_hand_part_forest(p, f);
@@ -64,6 +76,8 @@ TEST(HandPartForestFile, RoundTripVersion1) {
   EXPECT_EQ(g.provenance.seed, 77u);
   EXPECT_EQ(g.provenance.git_revision, "abc");
   EXPECT_EQ(g.training_data["frames"], 6);
+  ASSERT_TRUE(g.training_camera.has_value());
+  EXPECT_EQ(*g.training_camera, datasets::icvl_camera());  // every field, the name and y_up too
   ASSERT_EQ(g.levels.size(), f.levels.size());
   EXPECT_EQ(g.levels[0].size(), f.levels[0].size());
   EXPECT_DOUBLE_EQ(g.levels[0][0].mean_impurity, f.levels[0][0].mean_impurity);
@@ -124,6 +138,68 @@ TEST(HandPartForestFile, CorruptFilesAreClearErrors) {
   bad.trees[0].nodes[1].child[0] = 0;
   save_hand_part_forest(p, bad);
   EXPECT_NE(load_error(p).find("'left' of node 1 is 0, out of range"), std::string::npos) << load_error(p);
+  fs::remove(p);
+}
+
+TEST(HandPartForestFile, AHostileTrainingCameraIsAnErrorNamingFileAndField) {
+  const HandPartForest f = toy_forest();
+  const fs::path p = fs::temp_directory_path() / "hf_forest_camera.h5";
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  for (const auto& [field, value] : std::vector<std::pair<std::string, double>>{
+           {"camera_fx_px", 0.0}, {"camera_fx_px", nan}, {"camera_fy_px", -240.96}, {"camera_fy_px", 1.0 / 0.0}, {"camera_cx_px", nan}}) {
+    save_hand_part_forest(p, f);
+    set_attribute(p, "/training_camera", field, value);
+    const std::string e = load_error(p);
+    EXPECT_NE(e.find(p.string()), std::string::npos) << e;
+    EXPECT_NE(e.find("'" + field + "'"), std::string::npos) << e;
+  }
+  for (const auto& [field, value] : std::vector<std::pair<std::string, std::int64_t>>{{"camera_width_px", 0}, {"camera_height_px", -1}}) {
+    save_hand_part_forest(p, f);
+    set_attribute(p, "/training_camera", field, value);
+    const std::string e = load_error(p);
+    EXPECT_NE(e.find(p.string()), std::string::npos) << e;
+    EXPECT_NE(e.find("'" + field + "'"), std::string::npos) << e;
+  }
+  save_hand_part_forest(p, f);
+  {
+    H5::H5File h(p.string(), H5F_ACC_RDWR);
+    h.openGroup("/training_camera").removeAttr("camera_fy_px");
+  }
+  EXPECT_NE(load_error(p).find("camera_fy_px"), std::string::npos) << load_error(p);
+  save_hand_part_forest(p, f);
+  {
+    H5::H5File h(p.string(), H5F_ACC_RDWR);
+    h.unlink("training_camera");
+  }
+  EXPECT_NE(load_error(p).find("missing group 'training_camera'"), std::string::npos) << load_error(p);
+  // Nor is such a camera written, or a forest without one.
+  HandPartForest bad = f;
+  bad.training_camera->fx_px = -1;
+  try {
+    save_hand_part_forest(p, bad);
+    ADD_FAILURE() << "saved";
+  } catch (const core::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("'camera_fx_px'"), std::string::npos) << e.what();
+  }
+  bad.training_camera.reset();
+  EXPECT_THROW(save_hand_part_forest(p, bad), core::Error);
+  fs::remove(p);
+}
+
+TEST(HandPartForestFile, AVersion1FileLoadsWithOneWarningAndItsProbesAreNotRescaled) {
+  const HandPartForest f = toy_forest();
+  const fs::path p = fs::temp_directory_path() / "hf_forest_v1.h5";
+  save_hand_part_forest(p, f);
+  make_version_1(p);
+  ::testing::internal::CaptureStderr();
+  const HandPartForest g = load_hand_part_forest(p);
+  EXPECT_EQ(::testing::internal::GetCapturedStderr(),
+            "warning: " + p.string() + " has no training camera (format version 1); probes are not rescaled\n");
+  EXPECT_FALSE(g.training_camera.has_value());
+  EXPECT_TRUE(g == f);
+  // On any camera a version-1 forest probes as before the ratios: 1000 / I(x) alone.
+  EXPECT_EQ(g.probe_ratios_for(datasets::nyu_camera()), ProbeRatios{});
+  EXPECT_EQ(f.probe_ratios_for(datasets::nyu_camera()), probe_ratios(datasets::nyu_camera(), datasets::icvl_camera()));
   fs::remove(p);
 }
 

@@ -3,3 +3,7 @@ handforge_test(hf_forest_tests
           test_rdf_settings.cpp test_joint_proposals.cpp test_pixel_training_set.cpp test_posterior_filter.cpp test_probe_rescaling.cpp
           toy_hand_pack.cpp
   LIBS hf_forest hf_eval_models)
+# Renders with Embree and the rig asset (labeling/): the forest on two cameras, issue 13's acceptance.
+handforge_test(hf_forest_camera_tests
+  SOURCES test_camera_independence.cpp
+  LIBS hf_forest hf_labeling hf_eval_models)

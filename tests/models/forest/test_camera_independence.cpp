@@ -3,7 +3,7 @@
 // the demo forest scored 80.3 % on ICVL (fx 241 px) and 41.5 % on Kinect v2 (fx 365 px). The second
 // camera is Kinect v2, not NYU: the synthesis places a hand on a y-up camera (NYU's) with its
 // lateral axis flipped (labeling/hand_placement.cpp, facing_camera_rotation), so the NYU renders of
-// a seed are not the ICVL renders' poses (models/forest/hand_parts/README.md).
+// a seed do not show the ICVL renders' poses (models/forest/hand_parts/README.md).
 #include "datasets/benchmark_layouts.hpp"
 #include "eval/confusion_matrix.hpp"
 #include "labeling/synthetic_frames.hpp"

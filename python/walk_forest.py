@@ -37,7 +37,11 @@ def main():
     if a.labels:
         reference = read_pack(a.labels)
         config = json.loads(reference["file"].attrs["config"])
-        settings.update(segment_radius_mm=config["segment_radius_mm"], max_pixels=config["max_pixels"],
+        segmentation = config["segmentation"]
+        if segmentation["strategy"] not in ("all-valid", "joint-radius"):
+            sys.exit(f"walk_forest.py: {a.labels} was made with --segmentation {segmentation['strategy']}, "
+                     "which this example does not reproduce (all-valid and joint-radius only)")
+        settings.update(segment_radius_mm=segmentation.get("radius_mm", 0.0), max_pixels=config["max_pixels"],
                         filter_radius_mm=config["posterior_filter"]["radius_mm"],
                         filter_gate_mm=config["posterior_filter"]["depth_gate_mm"])
     if settings["max_pixels"] > 0:

@@ -12,6 +12,7 @@
 #include "models/forest/hand_parts/frame_labelling.hpp"
 #include "models/forest/hand_parts/hand_part_forest_file.hpp"
 #include "models/forest/hand_parts/part_mean_shift.hpp"
+#include "models/segmentation/hand_region.hpp"
 
 #include <CLI/CLI.hpp>
 #include <map>
@@ -22,6 +23,17 @@
 namespace hf::predict {
 
 namespace {
+nlohmann::json segmentation_json(const segmentation::HandRegionSettings& s) {
+  nlohmann::json j{{"strategy", segmentation::to_string(s.strategy)}};
+  if (s.strategy == segmentation::HandRegionStrategy::kAllValid) return j;
+  j["radius_mm"] = s.radius_mm;
+  if (s.strategy == segmentation::HandRegionStrategy::kJointRadius) return j;
+  j["depth_step_mm"] = s.depth_step_mm;
+  j["depth_extent_mm"] = s.depth_extent_mm;
+  j["min_component_px"] = s.min_component_px;
+  if (s.strategy == segmentation::HandRegionStrategy::kBottomEdge) j["bottom_rows"] = s.bottom_rows;
+  return j;
+}
 
 class HandPartForestPredictor final : public Predictor {
  public:
@@ -32,7 +44,7 @@ class HandPartForestPredictor final : public Predictor {
   std::string method() const override { return forest::kHandPartForestKind; }
   nlohmann::json config() const override {
     return {{"model", model_path_.string()},
-            {"segment_radius_mm", labelling_.segmentation.radius_mm},
+            {"segmentation", segmentation_json(labelling_.segmentation)},
             {"max_pixels", labelling_.max_pixels},
             {"posterior_filter", {{"radius_mm", labelling_.filter.radius_mm}, {"depth_gate_mm", labelling_.filter.depth_gate_mm}}},
             {"mean_shift",
@@ -95,8 +107,15 @@ class HandPartForestFactory final : public PredictorFactory {
     flags.add_option("--max-pixels", labelling_.max_pixels, "classify a random subset of this many hand pixels per frame (0 = all)")
         ->check(CLI::Range(0, 100'000'000));
     flags.add_option("--seed", labelling_.seed, "seed of the pixel subset");
+    flags.add_option("--segmentation", segmentation_,
+                     "which pixels are the hand (models/segmentation/hand_region.hpp): all-valid, joint-radius (reads the "
+                     "ground truth), nearest-component, bottom-edge (egocentric); default: the model's (joint-radius when it "
+                     "has a segment radius, else all-valid)")
+        ->check(CLI::IsMember(segmentation::hand_region_strategy_names()));
     flags.add_option("--segment-radius-mm", segment_radius_mm_,
-                     "hand = valid pixels within this radius of the joints' centre, 0 = every valid pixel (default: the model's)")
+                     "the segmentation's radius: around the joints' centre (joint-radius; 0 = every valid pixel, as "
+                     "all-valid), the nearest point (nearest-component) or the far end (bottom-edge); default: the "
+                     "model's for joint-radius, 250 for the others")
         ->check(CLI::Range(0.0, 2000.0));
     flags.add_option("--filter-radius-mm", filter_radius_mm_,
                      "radius of the depth-gated posterior filter before the argmax, 0 = off (default: the model's)")
@@ -114,7 +133,7 @@ class HandPartForestFactory final : public PredictorFactory {
     if (model.empty()) throw core::Error("the hand-part forest needs its model file (--model, from hf-train rdf)");
     forest::HandPartForest forest = forest::load_hand_part_forest(model);
     forest::LabellingSettings labelling = labelling_;
-    labelling.segmentation.radius_mm = segment_radius_mm_.value_or(forest.settings.segment_radius_mm);
+    labelling.segmentation = segmentation_settings(forest.settings.segment_radius_mm);
     labelling.filter = forest.settings.posterior_filter();
     if (filter_radius_mm_) labelling.filter.radius_mm = *filter_radius_mm_;
     if (filter_depth_gate_mm_) labelling.filter.depth_gate_mm = *filter_depth_gate_mm_;
@@ -122,7 +141,24 @@ class HandPartForestFactory final : public PredictorFactory {
   }
 
  private:
+  // The model's own crop (joint-radius at its radius, or all-valid) unless --segmentation picks another.
+  segmentation::HandRegionSettings segmentation_settings(double model_radius_mm) const {
+    segmentation::HandRegionSettings s;
+    const double radius = segment_radius_mm_.value_or(segmentation_.empty() ? model_radius_mm : 250.0);
+    s.strategy = segmentation_.empty() ? (radius > 0 ? segmentation::HandRegionStrategy::kJointRadius
+                                                     : segmentation::HandRegionStrategy::kAllValid)
+                                       : segmentation::hand_region_strategy(segmentation_);
+    if (s.strategy == segmentation::HandRegionStrategy::kJointRadius && radius == 0)
+      s.strategy = segmentation::HandRegionStrategy::kAllValid;  // radius 0: every valid pixel, as before
+    if (s.strategy != segmentation::HandRegionStrategy::kAllValid) {
+      s.radius_mm = radius;
+      s.check("--segmentation");
+    }
+    return s;
+  }
+
   forest::LabellingSettings labelling_;
+  std::string segmentation_;
   std::optional<double> segment_radius_mm_, filter_radius_mm_, filter_depth_gate_mm_;
   forest::MeanShiftSettings mean_shift_;
 };

@@ -5,9 +5,11 @@
 #include "datasets/core/error.hpp"
 #include "datasets/core/progress.hpp"
 #include "datasets/dataset_pack.hpp"
+#include "datasets/hand_parts.hpp"
 #include "datasets/community_format.hpp"
 #include "datasets/ground_truth.hpp"
 #include "eval/prediction_file.hpp"
+#include "models/segmentation/hand_region.hpp"
 
 #include <chrono>
 #include <exception>
@@ -28,6 +30,7 @@ struct FrameResult {
   std::uint64_t classified_pixels = 0;
   bool has_truth = false, filtered = false;
   std::optional<eval::ConfusionMatrix> confusion, before_filter;
+  segmentation::RegionScore region;  // the family's hand pixels against the data's (scored frames)
   std::optional<datasets::PartLabelImage> labels;  // only when writing the label pack
   nlohmann::json record;
 };
@@ -48,6 +51,14 @@ void check_part_labels(const FramePartLabels& p, const datasets::Frame& f, const
 // labels before the family's filter when it ran one).
 void score(const FramePartLabels& p, const datasets::PartLabelImage& truth, int classes, FrameResult& r) {
   r.has_truth = true;
+  // The segmentation on its own: every pixel the family took for hand (classified, or left out of a
+  // subset) against the data's hand pixels (labelled parts and hand pixels left unlabelled).
+  std::vector<std::uint8_t> kept(truth.labels.size()), hand(truth.labels.size());
+  for (std::size_t px = 0; px < truth.labels.size(); ++px) {
+    kept[px] = p.image.labels[px] != datasets::kBackgroundLabel;
+    hand[px] = truth.labels[px] != datasets::kBackgroundLabel;
+  }
+  r.region = segmentation::score_region(kept, hand);
   r.confusion.emplace(classes);
   for (const std::uint32_t px : p.pixel) r.confusion->add(truth.labels[px], p.image.labels[px]);
   if (!p.before_filter) return;
@@ -141,7 +152,7 @@ PredictionSummary run_prediction(Predictor& predictor, const PredictionInput& in
     s.classified_pixels += r.classified_pixels;
     s.scored = s.scored || r.has_truth;
     s.filtered = s.filtered || r.filtered;
-    if (r.confusion) s.confusion.merge(*r.confusion);
+    if (r.confusion) s.confusion.merge(*r.confusion), s.segmentation.merge(r.region);
     if (r.before_filter) s.before_filter.merge(*r.before_filter);
   }
 

@@ -24,6 +24,11 @@ nlohmann::json PredictionSummary::to_json() const {
   j["classified_pixels"] = classified_pixels;
   j["scored_against_pack_labels"] = scored;
   if (scored) {
+    j["segmentation"] = {{"recall", segmentation.recall()},
+                         {"precision", segmentation.precision()},
+                         {"kept_pixels", segmentation.kept},
+                         {"hand_pixels", segmentation.hand},
+                         {"kept_hand_pixels", segmentation.kept_hand}};
     j["per_pixel"] = confusion.to_json();
     if (filtered) j["per_pixel_before_filter"] = before_filter.to_json();
   }
@@ -40,6 +45,9 @@ std::string PredictionSummary::table() const {
   if (part_classes == 0) return o;
   figure("classified_pixels", classified_pixels);
   if (!scored) return o + "no part labels in the data: per-pixel accuracy not scored\n";
+  o += fmt::format("  segmentation: {:.1f}% of the data's {} hand pixels kept, {:.1f}% of the {} kept are hand\n",
+                   100 * segmentation.recall(), segmentation.hand, 100 * segmentation.precision(), segmentation.kept);
+  o += "  accuracy: over the classified pixels that carry a part label in the data\n";
   if (filtered) o += "the 'unfiltered' column: the labels before the family's filter of them\n";
   o += fmt::format("\n  {:<12} {:>10} {:>10}{}\n", "part", "pixels", "accuracy",
                    filtered ? fmt::format(" {:>10}", "unfiltered") : "");

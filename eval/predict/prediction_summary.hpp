@@ -3,6 +3,7 @@
 // for a family that labels pixels the per-pixel scores against the data's part labels (the labels
 // written and, when the family filters them, the labels before its filter).
 #include "eval/confusion_matrix.hpp"
+#include "models/segmentation/hand_region.hpp"
 
 #include <cstdint>
 #include <map>
@@ -22,9 +23,10 @@ struct PredictionSummary {
   bool scored = false;                            // some frame carried part labels
   bool filtered = false;                          // the family reported labels before a filter
   eval::ConfusionMatrix confusion{0}, before_filter{0};  // both of part_classes classes
+  segmentation::RegionScore segmentation;         // the hand pixels taken against the data's, scored frames
 
   // {method, frames, seconds, frames_per_second, joint_layout, config, <each figure>, and with part
-  //  labels classified_pixels, scored_against_pack_labels, per_pixel, per_pixel_before_filter}
+  //  labels classified_pixels, scored_against_pack_labels, segmentation, per_pixel, per_pixel_before_filter}
   nlohmann::json to_json() const;
   std::string table() const;
 };

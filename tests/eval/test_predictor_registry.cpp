@@ -108,11 +108,14 @@ TEST(PredictorRegistry, ForestFlagsOutsideTheirRangesAreRefused) {
   testing::write_toy_forest(forest);
   const predict::PredictorFamily& f = predict::predictor_family_for_model(forest);
   for (const char* bad : {"--filter-radius-mm 300", "--filter-depth-gate-mm 0", "--bandwidth-mm=-1", "--min-probability 2",
-                          "--max-pixels=-5", "--segment-radius-mm=-1"})
+                          "--max-pixels=-5", "--segment-radius-mm=-1", "--segmentation nearest"})
     EXPECT_THROW(make(f, forest, bad), CLI::ValidationError) << bad;
   const std::unique_ptr<predict::Predictor> p = make(f, forest, "--filter-radius-mm 0 --segment-radius-mm 150 --max-pixels 100 --seed 5");
   EXPECT_EQ(p->config()["posterior_filter"]["radius_mm"], 0.0);
-  EXPECT_EQ(p->config()["segment_radius_mm"], 150.0);
+  EXPECT_EQ(p->config()["segmentation"], (nlohmann::json{{"strategy", "joint-radius"}, {"radius_mm", 150.0}}));
+  // Without ground truth: the nearest surface, at the default radius unless one is given.
+  EXPECT_EQ(make(f, forest, "--segmentation nearest-component")->config()["segmentation"]["radius_mm"], 250.0);
+  EXPECT_EQ(make(f, forest, "--segmentation bottom-edge --segment-radius-mm 180")->config()["segmentation"]["strategy"], "bottom-edge");
   EXPECT_EQ(p->config()["max_pixels"], 100);
   EXPECT_EQ(p->seed(), 5u);
 }

@@ -7,7 +7,6 @@ add_library(hf_forest
   lockstep_tree_walk.cpp
   probe_ratios.cpp
   probe_image.cpp
-  hand_segmentation.cpp
   pixel_training_set.cpp
   rdf_settings.cpp
   hand_part_training_context.cpp
@@ -21,5 +20,5 @@ add_library(hf_forest
 handforge_target_options(hf_forest)
 # The vector probes must round each product as the scalar reference does: no contraction into FMA.
 set_source_files_properties(depth_probe_block.cpp lockstep_tree_walk.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
-target_link_libraries(hf_forest PUBLIC hf_forest_engine hf_model_file hf_datasets Eigen3::Eigen OpenMP::OpenMP_CXX
+target_link_libraries(hf_forest PUBLIC hf_forest_engine hf_model_file hf_segmentation hf_datasets Eigen3::Eigen OpenMP::OpenMP_CXX
                       PRIVATE PkgConfig::TOMLPP)

@@ -9,7 +9,7 @@ namespace hf::forest {
 
 FrameLabelling label_frame(const HandPartForest& forest, const datasets::Frame& frame, const LabellingSettings& settings,
                            std::uint64_t frame_index) {
-  const std::vector<std::uint8_t> mask = segment_hand(frame, settings.segmentation);
+  const std::vector<std::uint8_t> mask = segmentation::hand_region(frame, settings.segmentation);
   const ProbeImage image(frame.depth, mask, static_cast<std::uint16_t>(forest.settings.background_depth_mm),
                          forest.probe_ratios_for(frame.camera));
   FrameLabelling out;

@@ -6,9 +6,9 @@
 // probes are rescaled from the forest's training camera to the frame's (probe_ratios.hpp).
 #include "datasets/frame.hpp"
 #include "models/forest/hand_parts/hand_part_forest.hpp"
-#include "models/forest/hand_parts/hand_segmentation.hpp"
 #include "models/forest/hand_parts/pixel_training_set.hpp"
 #include "models/forest/hand_parts/posterior_filter.hpp"
+#include "models/segmentation/hand_region.hpp"
 
 #include <cstdint>
 #include <vector>
@@ -16,7 +16,7 @@
 namespace hf::forest {
 
 struct LabellingSettings {
-  HandSegmentation segmentation;
+  segmentation::HandRegionSettings segmentation;  // models/segmentation/hand_region.hpp
   int max_pixels = 0;      // 0: every hand pixel
   std::uint64_t seed = 0;  // subset choice, per frame from (seed, frame index)
   PosteriorFilter filter;  // off by default; hf-predict takes the model's inference settings

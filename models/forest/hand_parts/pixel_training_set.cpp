@@ -88,7 +88,7 @@ PixelTrainingSet build_pixel_training_set(const datasets::FrameSource& source, c
       if (!f.parts)
         throw core::Error(fmt::format("{}: frame {} ('{}') has no part labels; the per-pixel forest needs them",
                                 source.name(), i, f.id));
-      const std::vector<std::uint8_t> mask = segment_hand(f, sampling.segmentation);
+      const std::vector<std::uint8_t> mask = segmentation::hand_region(f, sampling.segmentation);
       FrameSamples& out = frames[i];
       out.width = f.depth.width();
       out.image = ProbeImage(f.depth, mask, sampling.background_depth_mm, probe_ratios(f.camera, training_camera));

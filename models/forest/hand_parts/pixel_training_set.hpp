@@ -14,9 +14,9 @@
 #include "datasets/core/progress.hpp"
 #include "datasets/frame.hpp"
 #include "datasets/hand_parts.hpp"
-#include "models/forest/hand_parts/hand_segmentation.hpp"
 #include "models/forest/hand_parts/part_joint_regressor.hpp"
 #include "models/forest/hand_parts/probe_image.hpp"
+#include "models/segmentation/hand_region.hpp"
 
 #include <cstdint>
 #include <vector>
@@ -28,7 +28,7 @@ struct PixelSampling {
   int class_count = datasets::kLabelledPartCount;  // labels 0 .. class_count-1 are trained; 18 includes background
   std::uint16_t background_depth_mm = 10000;
   bool class_stratified = false;       // per-class reservoirs with water-filled quotas
-  HandSegmentation segmentation;
+  segmentation::HandRegionSettings segmentation;  // all-valid, or joint-radius for real frames (training reads the ground truth anyway)
 };
 
 struct PixelTrainingSet {

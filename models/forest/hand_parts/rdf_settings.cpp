@@ -20,7 +20,10 @@ PixelSampling RdfSettings::pixel_sampling() const {
   p.class_count = class_count();
   p.background_depth_mm = static_cast<std::uint16_t>(background_depth_mm);
   p.class_stratified = class_stratified;
-  p.segmentation.radius_mm = segment_radius_mm;
+  if (segment_radius_mm > 0) {
+    p.segmentation.strategy = segmentation::HandRegionStrategy::kJointRadius;
+    p.segmentation.radius_mm = segment_radius_mm;
+  }
   return p;
 }
 

@@ -215,7 +215,7 @@ TEST(PixelTrainingSet, AFrameOnAnotherCameraContributesProbesAtItsRatio) {
   ctx.load_block(samples.data(), samples.size(), block);
   std::vector<float> responses(samples.size());
   const datasets::Frame f1 = pack.load(1);
-  const ProbeImage training_camera_image(f1.depth, segment_hand(f1, s.pixel_sampling().segmentation), 10000, ProbeRatios{});
+  const ProbeImage training_camera_image(f1.depth, segmentation::hand_region(f1, s.pixel_sampling().segmentation), 10000, ProbeRatios{});
   std::size_t differs = 0;
   for (int k = 0; k < 30; ++k) {
     const DepthDifferenceFeature g = draw_depth_difference_feature(rng, s.offset_radius_px_m, 0.5);

@@ -1,3 +1,4 @@
 add_subdirectory(hand)
 add_subdirectory(forest)
 add_subdirectory(fingertip)
+add_subdirectory(runtime)

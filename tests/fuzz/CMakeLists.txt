@@ -55,3 +55,6 @@ hf_fuzzer(icvl_labels SOURCES ${src}/icvl_labels.cpp ${src}/label_text.cpp LIBS 
 hf_fuzzer(cvar_labels SOURCES ${src}/cvar_labels.cpp ${src}/label_text.cpp LIBS -lfmt)
 hf_fuzzer(dexter1_labels SOURCES ${src}/dexter1_labels.cpp ${src}/label_text.cpp LIBS -lfmt)
 hf_fuzzer(mat_file SOURCES ${src}/mat_file.cpp ${src}/mat_file_check.cpp ${src}/mat_file_bytes.cpp ${src}/nyu_labels.cpp ${src}/camera.cpp LIBS -lmatio -lz -lfmt)
+# The runtime reader's loader, seeded with the hand-built exported model (its bytes are checked
+# against the exporter by RuntimeExport.TheFuzzSeedIsTheHandBuiltExportOfThisFormat).
+hf_fuzzer(runtime_loader)

@@ -73,4 +73,10 @@ TEST_F(ExportedToyModel, RefusesToWriteOverTheModelFile) {
   EXPECT_EQ(read_bytes(m.model), before);
 }
 
+TEST(RuntimeExport, TheFuzzSeedIsTheHandBuiltExportOfThisFormat) {
+  // The loader's fuzz target starts from this file; a format change must regenerate it:
+  // build/bin/hfrt_write_toy_files DIR, then copy DIR/hand_built.hfrt into the corpus folder.
+  EXPECT_EQ(read_bytes(fs::path(HF_RUNTIME_SEED_CORPUS) / "hand_built.hfrt"), testing::hand_built_runtime_bytes());
+}
+
 }  // namespace hf::runtime

@@ -2,6 +2,7 @@
 // model's kind (labels and joints) and forest::label_frame (the Eq. 4 posteriors), from the same
 // HDF5 model the runtime file was exported from.
 #include "datasets/dataset_pack.hpp"
+#include "datasets/dataset_registry.hpp"
 #include "eval/predict/predictor_registry.hpp"
 #include "models/forest/hand_parts/frame_labelling.hpp"
 #include "models/forest/hand_parts/hand_part_forest_file.hpp"
@@ -46,18 +47,18 @@ struct Comparison {
   double max_joint_error_mm = 0;
 };
 
-// Compares every frame of `pack` labelled by the toolchain and by the runtime; `prepare` may edit
-// a frame first (joints for the segmentation radius, another camera).
+// Compares the first `max_frames` frames of `frames` labelled by the toolchain and by the runtime;
+// `prepare` may edit a frame first (joints for the segmentation radius, another camera).
 template <typename Prepare>
-Comparison compare_on_pack(const fs::path& model, const fs::path& runtime_file, const fs::path& pack,
-                           const ForestExportSettings& settings, const std::vector<std::string>& predict_flags, Prepare&& prepare) {
+Comparison compare_on_frames(const fs::path& model, const fs::path& runtime_file, const datasets::FrameSource& frames,
+                             std::size_t max_frames, const ForestExportSettings& settings,
+                             const std::vector<std::string>& predict_flags, Prepare&& prepare) {
   const auto predictor = toolchain_predictor(model, predict_flags);
   const forest::HandPartForest forest = forest::load_hand_part_forest(model);
   const forest::LabellingSettings labelling = effective_labelling(forest, settings);
   const hfrt::Model runtime = hfrt::Model::from_file(runtime_file.string());
-  const datasets::DatasetPack frames(pack);
   Comparison out;
-  for (std::size_t i = 0; i < frames.size(); ++i) {
+  for (std::size_t i = 0; i < std::min(max_frames, frames.size()); ++i) {
     datasets::Frame f = frames.load(i);
     prepare(f);
     SCOPED_TRACE("frame " + std::to_string(i));
@@ -95,7 +96,7 @@ struct RuntimeToyModel : ::testing::Test {
 
 TEST_F(RuntimeToyModel, LabelsPosteriorsAndJointsEqualHfPredictOnTheTrainingCamera) {
   const testing::ToyRuntimeModel m = testing::write_toy_runtime_model(dir);
-  const Comparison c = compare_on_pack(m.model, m.runtime, m.pack, {}, {}, [](datasets::Frame&) {});
+  const Comparison c = compare_on_frames(m.model, m.runtime, datasets::DatasetPack(m.pack), 4, {}, {}, [](datasets::Frame&) {});
   EXPECT_EQ(c.frames, 4u);
   EXPECT_GT(c.hand_pixels, 4u * 3 * 400);
   EXPECT_GT(c.valid_joints, 0u);
@@ -117,7 +118,7 @@ TEST_F(RuntimeToyModel, PosteriorFilterAndSegmentationRadiusTravelInTheFile) {
           f.joints.set(0, p), f.joints.set(1, p + Eigen::Vector3d(30, -20, 40));
         }
   };
-  const Comparison c = compare_on_pack(m.model, m.runtime, m.pack, s,
+  const Comparison c = compare_on_frames(m.model, m.runtime, datasets::DatasetPack(m.pack), 4, s,
                                        {"--filter-radius-mm", "8", "--filter-depth-gate-mm", "12", "--segment-radius-mm", "150",
                                         "--bandwidth-mm", "25", "--min-probability", "0.3"},
                                        add_joints);
@@ -149,10 +150,29 @@ TEST_F(RuntimeToyModel, AnotherCameraRescalesTheProbesAsTheToolchain) {
                     "its training camera (branch camera, issue 9)";
   EXPECT_TRUE(hfrt::Model::from_file(m.runtime.string()).training_camera().present);
   // The toy frames seen through a longer lens: same depths, focal lengths 1.3x and 0.9x.
-  const Comparison c = compare_on_pack(m.model, m.runtime, m.pack, {}, {}, [](datasets::Frame& f) {
+  const Comparison c = compare_on_frames(m.model, m.runtime, datasets::DatasetPack(m.pack), 4, {}, {}, [](datasets::Frame& f) {
     f.camera.fx_px *= 1.3, f.camera.fy_px *= 0.9;
   });
   EXPECT_EQ(c.frames, 4u);
+  EXPECT_LT(c.max_joint_error_mm, 1e-4);
+}
+
+TEST_F(RuntimeToyModel, RealCvarFramesWithFilterAndRadiusEqualHfPredict) {
+  const fs::path cvar = fs::path(HANDFORGE_SHARED_DATA) / "cvar";
+  if (!fs::exists(cvar / "P1")) GTEST_SKIP() << "no shared CVAR data";
+  // The toy forest on real frames: clutter, sensor holes and whole-millimetre depths exercise
+  // every stage's arithmetic, whatever the forest's accuracy there.
+  ForestExportSettings s;
+  s.filter_radius_mm = 10, s.segment_radius_mm = 150;
+  const testing::ToyRuntimeModel m = testing::write_toy_runtime_model(dir, s);
+  datasets::DatasetOptions options;
+  options.sequences = {"P1"};
+  const datasets::OpenedDataset data = datasets::open_dataset("cvar", cvar, options);
+  const Comparison c = compare_on_frames(m.model, m.runtime, *data.source, 6, s,
+                                         {"--filter-radius-mm", "10", "--segment-radius-mm", "150"}, [](datasets::Frame&) {});
+  EXPECT_EQ(c.frames, 6u);
+  EXPECT_GT(c.hand_pixels, 6u * 500);
+  EXPECT_GT(c.valid_joints, 0u);
   EXPECT_LT(c.max_joint_error_mm, 1e-4);
 }
 

@@ -522,26 +522,63 @@ class Model {
         return static_cast<float>(background);
       return static_cast<float>(probe[static_cast<std::size_t>(y) * width + x]);
     };
-    const float inv = 1.0f / static_cast<float>(trees_.size());
+    // Per pixel: its position and the offset scales of Eq. (1), 1000 / I(x) times the camera ratio.
+    struct Probe {
+      int x, y;
+      float sx, sy;
+    };
+    std::vector<Probe> probes(pixel.size());
     for (std::size_t i = 0; i < pixel.size(); ++i) {
       const int x = static_cast<int>(pixel[i] % static_cast<std::uint32_t>(width)), y = static_cast<int>(pixel[i] / static_cast<std::uint32_t>(width));
-      // Eq. (1)'s offset scale 1000 / I(x), times the camera ratio.
       const float scale = 1000.0f / at(x, y);
-      const float sx = scale * ratio_x, sy = scale * ratio_y;
-      float* o = out.data() + i * C;
+      probes[i] = {x, y, scale * ratio_x, scale * ratio_y};
+    }
+    // Each tree walks a batch of pixels with kSlots walks in flight at once, so that their cache
+    // misses overlap (as the toolchain's pooled walk); then each pixel adds the row of the leaf it
+    // reached, tree after tree, so the sums run in the toolchain's order.
+    constexpr std::size_t kBatch = 256, kSlots = 16;
+    std::int32_t reached[kBatch];
+    const float inv = 1.0f / static_cast<float>(trees_.size());
+    for (std::size_t b0 = 0; b0 < pixel.size(); b0 += kBatch) {
+      const std::size_t n = std::min(kBatch, pixel.size() - b0);
       for (const detail::Tree& tree : trees_) {
         const detail::Node* nodes = nodes_.data() + tree.node_begin;
-        std::int32_t n = tree.root;
-        while (n >= 0) {
-          const detail::Node& s = nodes[n];
-          const float a = at(x + detail::round_offset_px(s.u_dx * sx), y + detail::round_offset_px(s.u_dy * sy));
-          const float b = at(x + detail::round_offset_px(s.v_dx * sx), y + detail::round_offset_px(s.v_dy * sy));
-          n = s.child[(a - b) < s.threshold_mm ? 0 : 1];
+        if (tree.root < 0) {
+          std::fill(reached, reached + n, tree.root);
+        } else {
+          struct Walk {
+            std::int32_t node;
+            std::size_t i;
+          };
+          Walk pool[kSlots];
+          std::size_t active = 0, next = 0;
+          while (active < kSlots && next < n) pool[active++] = {tree.root, next++};
+          while (active > 0)
+            for (std::size_t k = 0; k < active;) {
+              Walk& w = pool[k];
+              const Probe& p = probes[b0 + w.i];
+              const detail::Node& s = nodes[w.node];
+              const float a = at(p.x + detail::round_offset_px(s.u_dx * p.sx), p.y + detail::round_offset_px(s.u_dy * p.sy));
+              const float b = at(p.x + detail::round_offset_px(s.v_dx * p.sx), p.y + detail::round_offset_px(s.v_dy * p.sy));
+              w.node = s.child[(a - b) < s.threshold_mm ? 0 : 1];
+              if (w.node >= 0) {
+                ++k;
+                continue;
+              }
+              reached[w.i] = w.node;  // a leaf: the slot takes the next pixel, or the last walk
+              if (next < n)
+                w = {tree.root, next++}, ++k;
+              else
+                w = pool[--active];
+            }
         }
-        const detail::LeafSpan& leaf = leaves_[tree.leaf_offset + static_cast<std::uint32_t>(-1 - n)];
-        for (std::uint32_t k = leaf.first; k < leaf.first + leaf.count; ++k) o[class_[k]] += probability_[k];
+        for (std::size_t i = 0; i < n; ++i) {
+          const detail::LeafSpan& leaf = leaves_[tree.leaf_offset + static_cast<std::uint32_t>(-1 - reached[i])];
+          float* o = out.data() + (b0 + i) * C;
+          for (std::uint32_t k = leaf.first; k < leaf.first + leaf.count; ++k) o[class_[k]] += probability_[k];
+        }
       }
-      for (std::size_t c = 0; c < C; ++c) o[c] *= inv;
+      for (std::size_t i = b0 * C; i < (b0 + n) * C; ++i) out[i] *= inv;
     }
   }
 

@@ -2,7 +2,8 @@
 // hf-export bench: what the runtime file costs and gains against the HDF5 model and the toolchain,
 // measured on this machine. Order: export the model to a temporary runtime file, time loading each
 // (best of the repeats), then label the same frames on one thread with the toolchain's predictor
-// (as hf-predict runs it) and with the runtime reader, best pass of the repeats, and report the
+// (as hf-predict runs it) and with the runtime reader, first once to count the frames whose labels
+// agree and the largest joint difference, then timed, best pass of the repeats; report the
 // load average beside the times.
 #include <filesystem>
 #include <string>

@@ -34,8 +34,14 @@
 #include <numeric>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
+
+#if defined(__x86_64__) && defined(__GNUC__)
+#include <immintrin.h>  // the compiler's own intrinsics; the AVX-512 walk is chosen at run time
+#define HFRT_AVX512_WALK 1
+#endif
 
 namespace hfrt {
 
@@ -215,6 +221,108 @@ struct LeafSpan {
   std::uint32_t first = 0, count = 0;
 };
 
+// A hand pixel as the walks read it: its position and the offset scales of Eq. (1).
+struct WalkPixel {
+  std::int32_t x, y;
+  float sx, sy;
+};
+
+#ifdef HFRT_AVX512_WALK
+static_assert(sizeof(Node) == 28 && std::is_standard_layout<Node>::value, "node records are gathered 4 bytes at a time");
+
+inline bool avx512_available() {
+  static const bool available = __builtin_cpu_supports("avx512f");
+  return available;
+}
+
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic push
+// GCC 12 reports the deliberately undefined pass-through operand inside its own AVX-512 headers
+// (_mm512_undefined_*) as maybe-uninitialized when they are inlined.
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
+// The depths at (x + round_offset_px(dx sx), y + round_offset_px(dy sy)) of sixteen lanes: the
+// scalar arithmetic lane by lane (multiply, add the bias, truncate, remove the bias); off-image
+// lanes read the background. A gather reads 32 bits at image + 2 index, of which the low half is
+// the depth (the probe image holds one element past its end).
+__attribute__((target("avx512f"), always_inline)) inline __m512i probe16(__m512 dx, __m512 dy, __m512 sx, __m512 sy, __m512i x,
+                                                                         __m512i y, __m512i w, __m512i h, const std::uint16_t* image,
+                                                                         __mmask16 active, __m512i background) {
+  // The product and the sum with explicit round-to-nearest: opaque to the compiler, which cannot
+  // contract them into one fused multiply-add (AVX-512F has FMA) as it may plain vector operations.
+  constexpr int kNearest = _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC;
+  const __m512 bias = _mm512_set1_ps(65536.5f);
+  const __m512i unbias = _mm512_set1_epi32(65536);
+  const __m512 ox = _mm512_add_round_ps(_mm512_mul_round_ps(dx, sx, kNearest), bias, kNearest);
+  const __m512 oy = _mm512_add_round_ps(_mm512_mul_round_ps(dy, sy, kNearest), bias, kNearest);
+  const __m512i px = _mm512_add_epi32(x, _mm512_sub_epi32(_mm512_cvttps_epi32(ox), unbias));
+  const __m512i py = _mm512_add_epi32(y, _mm512_sub_epi32(_mm512_cvttps_epi32(oy), unbias));
+  const __mmask16 inside = active & _mm512_cmplt_epu32_mask(px, w) & _mm512_cmplt_epu32_mask(py, h);
+  const __m512i index = _mm512_add_epi32(_mm512_mullo_epi32(py, w), px);
+  const __m512i v = _mm512_mask_i32gather_epi32(background, inside, index, image, 2);
+  return _mm512_and_si512(v, _mm512_set1_epi32(0xffff));
+}
+
+// leaf[i] = the leaf reference (< 0) that pixel i reaches in the tree of `nodes` from `root` (>= 0):
+// sixteen walks in lockstep, each step gathering the lanes' node records (record index node * 7 +
+// field) and their two probes; a lane that reaches a leaf takes the next pixel. The leaves are
+// the scalar walk's: the same float operations, each rounded on its own (probe16).
+__attribute__((target("avx512f"))) inline void lockstep_walk(const Node* nodes, std::int32_t root, const std::uint16_t* image,
+                                                             int width, int height, std::uint16_t background_mm,
+                                                             const WalkPixel* pixel, std::size_t count, std::int32_t* leaf) {
+  std::int32_t lane_node[16], lane_pixel[16], lane_x[16], lane_y[16];
+  float lane_sx[16], lane_sy[16];
+  std::size_t next = 0;
+  __mmask16 active = 0;
+  for (int l = 0; l < 16; ++l) lane_node[l] = 0, lane_pixel[l] = 0, lane_x[l] = 0, lane_y[l] = 0, lane_sx[l] = 0, lane_sy[l] = 0;
+  for (int l = 0; l < 16 && next < count; ++l) {
+    const WalkPixel& p = pixel[next];
+    lane_pixel[l] = static_cast<std::int32_t>(next++), lane_x[l] = p.x, lane_y[l] = p.y, lane_sx[l] = p.sx, lane_sy[l] = p.sy;
+    lane_node[l] = root;
+    active = static_cast<__mmask16>(active | (1u << l));
+  }
+  const __m512i w = _mm512_set1_epi32(width), h = _mm512_set1_epi32(height), background = _mm512_set1_epi32(background_mm);
+  const float* words = reinterpret_cast<const float*>(nodes);
+  const std::int32_t* child_words = reinterpret_cast<const std::int32_t*>(nodes) + 5;
+  __m512i node = _mm512_loadu_si512(lane_node);
+  while (active) {
+    const __m512i x = _mm512_loadu_si512(lane_x), y = _mm512_loadu_si512(lane_y);
+    const __m512 sx = _mm512_loadu_ps(lane_sx), sy = _mm512_loadu_ps(lane_sy);
+    const __m512 zero = _mm512_setzero_ps();
+    const __m512i record = _mm512_sub_epi32(_mm512_slli_epi32(node, 3), node);  // node * 7
+    const __m512 udx = _mm512_mask_i32gather_ps(zero, active, record, words + 0, 4);
+    const __m512 udy = _mm512_mask_i32gather_ps(zero, active, record, words + 1, 4);
+    const __m512 vdx = _mm512_mask_i32gather_ps(zero, active, record, words + 2, 4);
+    const __m512 vdy = _mm512_mask_i32gather_ps(zero, active, record, words + 3, 4);
+    const __m512 t = _mm512_mask_i32gather_ps(zero, active, record, words + 4, 4);
+    const __m512i a = probe16(udx, udy, sx, sy, x, y, w, h, image, active, background);
+    const __m512i b = probe16(vdx, vdy, sx, sy, x, y, w, h, image, active, background);
+    const __m512 response = _mm512_sub_ps(_mm512_cvtepi32_ps(a), _mm512_cvtepi32_ps(b));
+    const __mmask16 right = static_cast<__mmask16>(~_mm512_cmp_ps_mask(response, t, _CMP_LT_OQ));
+    const __m512i slot = _mm512_mask_add_epi32(record, right, record, _mm512_set1_epi32(1));
+    node = _mm512_mask_i32gather_epi32(node, active, slot, child_words, 4);
+    const __mmask16 done = static_cast<__mmask16>(active & _mm512_cmplt_epi32_mask(node, _mm512_setzero_si512()));
+    if (!done) continue;
+    _mm512_storeu_si512(lane_node, node);
+    for (unsigned m = done; m; m &= m - 1) {
+      const int l = __builtin_ctz(m);
+      leaf[lane_pixel[l]] = lane_node[l];
+      active = static_cast<__mmask16>(active & ~(1u << l));
+      if (next < count) {
+        const WalkPixel& p = pixel[next];
+        lane_pixel[l] = static_cast<std::int32_t>(next++), lane_x[l] = p.x, lane_y[l] = p.y, lane_sx[l] = p.sx, lane_sy[l] = p.sy;
+        lane_node[l] = root;
+        active = static_cast<__mmask16>(active | (1u << l));
+      }
+    }
+    node = _mm512_loadu_si512(lane_node);
+  }
+}
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic pop
+#endif
+#endif
+
 }  // namespace detail
 
 class Model {
@@ -257,6 +365,10 @@ class Model {
   // The provenance of the export and of the model, JSON text (docs/runtime_format.md).
   const std::string& provenance_json() const { return provenance_; }
 
+  // Whether label() walks the trees with AVX-512 when the CPU has it (the default); both walks
+  // reach the same leaves, the scalar one runs on any CPU.
+  void set_vector_walk(bool enabled) { vector_walk_ = enabled; }
+
   // Labels a depth image of `width` x `height` pixels, row-major, in millimetres: 0 is an invalid
   // pixel (uint16), or any value that is not finite and > 0 (float). `hand_centre_mm` (x, y, z in
   // the frame's camera) is needed when the model segments the hand by radius
@@ -271,6 +383,7 @@ class Model {
   }
 
  private:
+  bool vector_walk_ = true;
   int class_count_ = 0;
   std::uint32_t background_mm_ = 10000;
   TrainingCamera camera_;
@@ -500,7 +613,8 @@ class Model {
   // Stage 2 (probe_image.cpp), over the whole image instead of the hand's bounding box: the same
   // reads, as the toolchain's crop holds background around the hand too.
   std::vector<std::uint16_t> probe_image(const std::vector<float>& depth_mm, const std::vector<std::uint32_t>& pixel, std::size_t N) const {
-    std::vector<std::uint16_t> probe(N, static_cast<std::uint16_t>(background_mm_));
+    // One element past the image, so that a 32-bit gather of the last pixel stays inside.
+    std::vector<std::uint16_t> probe(N + 1, static_cast<std::uint16_t>(background_mm_));
     const float max_mm = static_cast<float>(background_mm_) - 1.0f;
     for (std::uint32_t p : pixel)
       probe[p] = static_cast<std::uint16_t>(std::clamp(std::lround(depth_mm[p]), 1l, static_cast<long>(max_mm)));
@@ -523,21 +637,21 @@ class Model {
       return static_cast<float>(probe[static_cast<std::size_t>(y) * width + x]);
     };
     // Per pixel: its position and the offset scales of Eq. (1), 1000 / I(x) times the camera ratio.
-    struct Probe {
-      int x, y;
-      float sx, sy;
-    };
-    std::vector<Probe> probes(pixel.size());
+    std::vector<detail::WalkPixel> probes(pixel.size());
     for (std::size_t i = 0; i < pixel.size(); ++i) {
       const int x = static_cast<int>(pixel[i] % static_cast<std::uint32_t>(width)), y = static_cast<int>(pixel[i] / static_cast<std::uint32_t>(width));
       const float scale = 1000.0f / at(x, y);
       probes[i] = {x, y, scale * ratio_x, scale * ratio_y};
     }
-    // Each tree walks a batch of pixels with kSlots walks in flight at once, so that their cache
-    // misses overlap (as the toolchain's pooled walk); then each pixel adds the row of the leaf it
+    // Each tree walks a batch of pixels first (sixteen in AVX-512 lockstep when the CPU has it and
+    // the gather indices fit in 32 bits, otherwise sixteen scalar walks in flight so that their
+    // cache misses overlap, as the toolchain's walks); then each pixel adds the row of the leaf it
     // reached, tree after tree, so the sums run in the toolchain's order.
     constexpr std::size_t kBatch = 256, kSlots = 16;
     std::int32_t reached[kBatch];
+#ifdef HFRT_AVX512_WALK
+    const bool lockstep = vector_walk_ && detail::avx512_available() && probe.size() < (std::size_t{1} << 31);
+#endif
     const float inv = 1.0f / static_cast<float>(trees_.size());
     for (std::size_t b0 = 0; b0 < pixel.size(); b0 += kBatch) {
       const std::size_t n = std::min(kBatch, pixel.size() - b0);
@@ -545,6 +659,10 @@ class Model {
         const detail::Node* nodes = nodes_.data() + tree.node_begin;
         if (tree.root < 0) {
           std::fill(reached, reached + n, tree.root);
+#ifdef HFRT_AVX512_WALK
+        } else if (lockstep && tree.split_count < 0x7fffffffu / 7) {
+          detail::lockstep_walk(nodes, tree.root, probe.data(), width, height, background, probes.data() + b0, n, reached);
+#endif
         } else {
           struct Walk {
             std::int32_t node;
@@ -556,7 +674,7 @@ class Model {
           while (active > 0)
             for (std::size_t k = 0; k < active;) {
               Walk& w = pool[k];
-              const Probe& p = probes[b0 + w.i];
+              const detail::WalkPixel& p = probes[b0 + w.i];
               const detail::Node& s = nodes[w.node];
               const float a = at(p.x + detail::round_offset_px(s.u_dx * p.sx), p.y + detail::round_offset_px(s.u_dy * p.sy));
               const float b = at(p.x + detail::round_offset_px(s.v_dx * p.sx), p.y + detail::round_offset_px(s.v_dy * p.sy));

@@ -57,6 +57,8 @@ Comparison compare_on_frames(const fs::path& model, const fs::path& runtime_file
   const forest::HandPartForest forest = forest::load_hand_part_forest(model);
   const forest::LabellingSettings labelling = effective_labelling(forest, settings);
   const hfrt::Model runtime = hfrt::Model::from_file(runtime_file.string());
+  hfrt::Model scalar_runtime = runtime;
+  scalar_runtime.set_vector_walk(false);
   Comparison out;
   for (std::size_t i = 0; i < std::min(max_frames, frames.size()); ++i) {
     datasets::Frame f = frames.load(i);
@@ -68,6 +70,10 @@ Comparison compare_on_frames(const fs::path& model, const fs::path& runtime_file
     const hfrt::Labelling got = runtime.label(f.depth.depth_mm().data(), f.depth.width(), f.depth.height(), intrinsics(f.camera),
                                               centre ? centre->data() : nullptr);
     EXPECT_EQ(got.pixel, expected.parts->pixel);
+    // The scalar walk (any CPU) reaches the leaves the AVX-512 walk reaches.
+    const hfrt::Labelling scalar = scalar_runtime.label(f.depth.depth_mm().data(), f.depth.width(), f.depth.height(),
+                                                        intrinsics(f.camera), centre ? centre->data() : nullptr);
+    EXPECT_EQ(scalar.posterior, got.posterior);
     EXPECT_EQ(got.labels, expected.parts->image.labels);  // bit for bit
     EXPECT_EQ(got.posterior.size(), eq4.posterior.size());
     if (got.posterior.size() == eq4.posterior.size()) {

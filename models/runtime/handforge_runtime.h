@@ -21,7 +21,8 @@ typedef enum hfrt_status {
   HFRT_ERROR_FORMAT = 2,        /* not a runtime model, or its tables do not fit together */
   HFRT_ERROR_VERSION = 3,       /* a format version or model kind this reader does not know */
   HFRT_ERROR_ARGUMENT = 4,      /* a bad argument (null pointer, image size, intrinsics, hand centre) */
-  HFRT_ERROR_OUT_OF_MEMORY = 5
+  HFRT_ERROR_OUT_OF_MEMORY = 5,
+  HFRT_ERROR_INTERNAL = 6       /* any other C++ exception inside the reader (a bug: please report it) */
 } hfrt_status;
 
 typedef struct hfrt_model hfrt_model;

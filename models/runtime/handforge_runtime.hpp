@@ -231,7 +231,7 @@ struct WalkPixel {
 static_assert(sizeof(Node) == 28 && std::is_standard_layout<Node>::value, "node records are gathered 4 bytes at a time");
 
 inline bool avx512_available() {
-  static const bool available = __builtin_cpu_supports("avx512f");
+  static const bool available = (__builtin_cpu_init(), __builtin_cpu_supports("avx512f"));
   return available;
 }
 

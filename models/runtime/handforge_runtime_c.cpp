@@ -33,6 +33,8 @@ hfrt_status guarded(char* message, std::size_t message_size, Body&& body) {
     return report(static_cast<hfrt_status>(e.status()), e.what(), message, message_size);
   } catch (const std::bad_alloc&) {
     return report(HFRT_ERROR_OUT_OF_MEMORY, "out of memory", message, message_size);
+  } catch (const std::exception& e) {
+    return report(HFRT_ERROR_INTERNAL, e.what(), message, message_size);
   }
 }
 
@@ -58,6 +60,7 @@ const char* hfrt_status_name(hfrt_status status) {
     case HFRT_ERROR_VERSION: return "version";
     case HFRT_ERROR_ARGUMENT: return "argument";
     case HFRT_ERROR_OUT_OF_MEMORY: return "out of memory";
+    case HFRT_ERROR_INTERNAL: return "internal";
   }
   return "unknown";
 }

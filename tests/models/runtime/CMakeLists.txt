@@ -43,3 +43,13 @@ if(TARGET hfrt_print_parts)
   set_tests_properties(runtime.example_prints_parts_and_joints PROPERTIES FIXTURES_REQUIRED runtime_toy_files
                        PASS_REGULAR_EXPRESSION "hand pixels of 320 x 240.*joint 20: ")
 endif()
+
+# The C API from a C99 program that links hfrt alone (and the C++ and maths runtimes it needs).
+add_executable(hfrt_from_c runtime_from_c.c)
+set_target_properties(hfrt_from_c PROPERTIES C_STANDARD 99 C_STANDARD_REQUIRED ON C_EXTENSIONS OFF LINKER_LANGUAGE CXX)
+target_compile_options(hfrt_from_c PRIVATE -Wall -Wextra -Werror -pedantic)
+target_link_libraries(hfrt_from_c PRIVATE hfrt m)
+add_test(NAME runtime.c_api_from_c
+         COMMAND hfrt_from_c ${HF_RUNTIME_TOY_DIR}/toy_rdf.hfrt ${HF_RUNTIME_TOY_DIR}/toy_frame.u16 320 240)
+set_tests_properties(runtime.c_api_from_c PROPERTIES FIXTURES_REQUIRED runtime_toy_files
+                     PASS_REGULAR_EXPRESSION "from C: [1-9][0-9]* hand pixels, 21 joints, 17 classes.*junk: format: runtime model")

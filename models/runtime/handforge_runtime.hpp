@@ -3,7 +3,8 @@
 // labels depth images with it, predicting what `hf-predict --model` predicts with the model it was
 // exported from: the same per-pixel part labels and posteriors bit for bit, the same joints.
 //
-// Single header, C++17, the standard library only: copy this file into any program. The C API
+// Single header, C++17, the standard library only (and on x86-64 with GCC or Clang the compiler's
+// own <immintrin.h>, for the AVX-512 walk chosen at run time): copy this file into any program. The C API
 // over it is handforge_runtime.h (implemented in handforge_runtime_c.cpp, which includes nothing
 // else either). Errors are hfrt::Error exceptions carrying a Status and a one-line message; a
 // hostile or truncated file is an Error, never an out-of-bounds read.

@@ -21,7 +21,7 @@ std::string settings_section(const forest::HandPartForest& f, const forest::Labe
   w.u32(static_cast<std::uint32_t>(m.seeds));
   w.u32(static_cast<std::uint32_t>(m.max_iterations));
   w.u32(0);
-  w.f64(l.segmentation.radius_mm);
+  w.f64(l.segmentation.strategy == segmentation::HandRegionStrategy::kJointRadius ? l.segmentation.radius_mm : 0.0);
   w.f64(l.filter.radius_mm);
   w.f64(l.filter.depth_gate_mm);
   w.f64(m.bandwidth_mm);
@@ -95,7 +95,14 @@ nlohmann::json camera_json(const std::optional<datasets::Camera>& c) {
 
 forest::LabellingSettings effective_labelling(const forest::HandPartForest& forest, const ForestExportSettings& settings) {
   forest::LabellingSettings l;
-  l.segmentation.radius_mm = settings.segment_radius_mm.value_or(forest.settings.segment_radius_mm);
+  // The runtime knows two crops: every valid pixel (radius 0) and the radius around a given hand centre
+  // (hf-predict's joint-radius, the centre there being the annotated joints'); the component
+  // strategies of models/segmentation are not exported.
+  const double radius = settings.segment_radius_mm.value_or(forest.settings.segment_radius_mm);
+  if (radius > 0) {
+    l.segmentation.strategy = segmentation::HandRegionStrategy::kJointRadius;
+    l.segmentation.radius_mm = radius;
+  }
   l.filter = forest.settings.posterior_filter();
   if (settings.filter_radius_mm) l.filter.radius_mm = *settings.filter_radius_mm;
   if (settings.filter_depth_gate_mm) l.filter.depth_gate_mm = *settings.filter_depth_gate_mm;
@@ -133,7 +140,8 @@ void export_hand_part_forest(const std::filesystem::path& model, const std::file
         {"provenance", forest.provenance.to_json()}, {"training_data", forest.training_data}}},
       {"training_camera", camera_json(camera)},
       {"labelling",
-       {{"segment_radius_mm", labelling.segmentation.radius_mm},
+       {{"segment_radius_mm",
+         labelling.segmentation.strategy == segmentation::HandRegionStrategy::kJointRadius ? labelling.segmentation.radius_mm : 0.0},
         {"posterior_filter", {{"radius_mm", labelling.filter.radius_mm}, {"depth_gate_mm", labelling.filter.depth_gate_mm}}},
         {"mean_shift",
          {{"bandwidth_mm", settings.mean_shift.bandwidth_mm}, {"min_probability", settings.mean_shift.min_probability},

@@ -181,6 +181,7 @@ TEST(RuntimeCApi, ErrorsAreCodesWithMessages) {
 TEST(RuntimeReader, ARadiusModelNeedsAHandCentre) {
   forest::HandPartForest f = testing::hand_built_forest();
   forest::LabellingSettings l = effective_labelling(f, {});
+  l.segmentation.strategy = segmentation::HandRegionStrategy::kJointRadius;
   l.segmentation.radius_mm = 100;
   const std::string b = hand_part_forest_runtime_bytes(f, l, forest::MeanShiftSettings{}, std::nullopt, "{}");
   const hfrt::Model m = hfrt::Model::from_memory(b.data(), b.size());

@@ -1,5 +1,6 @@
 #include "datasets/dataset_check.hpp"
 
+#include "datasets/core/parallel_failures.hpp"
 #include <algorithm>
 #include <cmath>
 #include <fmt/format.h>
@@ -55,11 +56,13 @@ FrameResult check_frame(const FrameSource& source, std::size_t index) {
 DatasetCheckReport check_dataset(const FrameSource& source, core::Progress* progress) {
   const std::size_t n = source.size();
   std::vector<FrameResult> results(n);
+  core::ParallelFailures failures;  // a frame's own failure is in its result; this is for anything else
 #pragma omp parallel for schedule(dynamic, 16)
   for (std::ptrdiff_t i = 0; i < static_cast<std::ptrdiff_t>(n); ++i) {
-    results[i] = check_frame(source, static_cast<std::size_t>(i));
+    failures.run(static_cast<std::size_t>(i), [&] { results[i] = check_frame(source, static_cast<std::size_t>(i)); });
     if (progress) progress->tick();
   }
+  failures.rethrow();
   DatasetCheckReport report;
   report.dataset = source.name();
   report.frames = n;

@@ -4,6 +4,7 @@
 #include "datasets/camera_hdf5.hpp"
 #include "datasets/core/error.hpp"
 #include "datasets/core/hdf5_file.hpp"
+#include "datasets/core/parallel_failures.hpp"
 
 #include <cstring>
 #include <fmt/format.h>
@@ -16,7 +17,14 @@ namespace {
 // The serial HDF5 library is not thread-safe: every call into it from a pack goes through this.
 std::mutex& hdf5_mutex() {
   static std::mutex m;
+  core::h5::quiet_this_thread();  // packs are read from OpenMP threads
   return m;
+}
+
+// A failed HDF5 call while writing (a full disk, most often) as one line naming the output.
+[[noreturn]] void write_failed(const std::filesystem::path& out, const H5::Exception& e, bool& failed) {
+  failed = true;
+  throw core::Error(fmt::format("{}: cannot write the pack ({})", out.string(), core::h5::failure_cause(e)));
 }
 
 constexpr int kDeflateLevel = 4;
@@ -204,7 +212,7 @@ struct DatasetPackWriter::Impl {
   RowAppender depth, parts, xyz, uvd, valid, canon_xyz, canon_valid, pose;
   std::string ids, sequences;
   std::size_t count = 0;
-  bool committed = false;
+  bool failed = false;  // an HDF5 write failed
   Impl(const std::filesystem::path& p, PackHeader h) : header(std::move(h)), file(p) {}
 };
 
@@ -215,6 +223,7 @@ DatasetPackWriter::DatasetPackWriter(const std::filesystem::path& path, PackHead
   m.joints = &benchmark_joints(m.header.joint_layout);
   const Camera& c = m.header.camera;
   if (c.width_px <= 0 || c.height_px <= 0) throw core::Error(fmt::format("{}: camera has no image size", path.string()));
+  try {
   H5::Group root = m.file.file().openGroup("/");
   const hsize_t h = c.height_px, w = c.width_px, j = m.joints->layout.size();
   m.depth = RowAppender(root, "depth_mm", H5::PredType::NATIVE_UINT16, {h, w}, true);
@@ -228,10 +237,18 @@ DatasetPackWriter::DatasetPackWriter(const std::filesystem::path& path, PackHead
     m.pose = RowAppender(root, "pose", H5::PredType::NATIVE_FLOAT, {m.header.pose_param_names.size()}, false);
     core::h5::write_attribute(m.pose.dataset(), "names", nlohmann::json(m.header.pose_param_names).dump());
   }
+  } catch (const H5::Exception& e) {
+    write_failed(path, e, m.failed);
+  }
 }
 
 DatasetPackWriter::~DatasetPackWriter() {
   std::lock_guard lock(hdf5_mutex());
+  // After a failed write nothing of the file may be closed (see AtomicFile::abandon).
+  if (impl_ && impl_->failed) {
+    impl_->file.abandon();
+    static_cast<void>(impl_.release());
+  }
   impl_.reset();
 }
 
@@ -283,6 +300,7 @@ EncodedFrame encode_frame(const PackHeader& header, const BenchmarkJoints& joint
 void DatasetPackWriter::write(EncodedFrame& e) {
   Impl& m = *impl_;
   std::lock_guard lock(hdf5_mutex());
+  try {
   m.depth.append_chunk(e.depth_chunk);
   if (m.header.with_parts) m.parts.append_chunk(e.parts_chunk);
   m.xyz.append(e.xyz.data());
@@ -291,6 +309,9 @@ void DatasetPackWriter::write(EncodedFrame& e) {
   m.canon_xyz.append(e.cxyz.data());
   m.canon_valid.append(e.canon_valid.data());
   if (!e.pose.empty()) m.pose.append(e.pose.data());
+  } catch (const H5::Exception& x) {
+    write_failed(m.file.path(), x, m.failed);
+  }
   m.ids += (m.count ? "\n" : "") + e.id;
   m.sequences += (m.count ? "\n" : "") + e.sequence;
   ++m.count;
@@ -307,25 +328,22 @@ void DatasetPackWriter::append_batch(std::span<const Frame* const> frames,
   if (!pose_params.empty() && pose_params.size() != frames.size())
     throw core::Error(fmt::format("{}: {} pose vectors for {} frames", m.file.path().string(), pose_params.size(), frames.size()));
   std::vector<EncodedFrame> encoded(frames.size());
-  std::exception_ptr error;
+  core::ParallelFailures failures;
   const std::string where = m.file.path().string();
 #pragma omp parallel for schedule(dynamic, 1)
-  for (std::size_t i = 0; i < frames.size(); ++i) {
-    try {
+  for (std::size_t i = 0; i < frames.size(); ++i)
+    failures.run(i, [&] {
       encoded[i] = encode_frame(m.header, *m.joints, where, *frames[i],
                                 pose_params.empty() ? std::span<const double>{} : std::span<const double>(pose_params[i]));
-    } catch (...) {
-#pragma omp critical(hf_pack_encode_error)
-      if (!error) error = std::current_exception();
-    }
-  }
-  if (error) std::rethrow_exception(error);
+    });
+  failures.rethrow();
   for (EncodedFrame& e : encoded) write(e);
 }
 
 void DatasetPackWriter::commit() {
   std::lock_guard lock(hdf5_mutex());
   Impl& m = *impl_;
+  try {
   H5::Group root = m.file.file().openGroup("/");
   write_joined(root, "frame_id", m.ids);
   write_joined(root, "sequence", m.sequences);
@@ -337,7 +355,15 @@ void DatasetPackWriter::commit() {
   core::h5::write_attribute(root, "frame_count", static_cast<std::int64_t>(m.count));
   core::h5::write_provenance(root, m.header.provenance);
   root.close();
-  m.file.commit();
+  } catch (const H5::Exception& e) {
+    write_failed(m.file.path(), e, m.failed);
+  }
+  try {
+    m.file.commit();
+  } catch (...) {
+    m.failed = true;
+    throw;
+  }
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -1,7 +1,10 @@
 // hf-data: convert any dataset to the HDF5 pack, inspect a pack, check a dataset, time pack reads.
 #include "datasets/core/atomic_write.hpp"
 
+#include "datasets/core/parallel_failures.hpp"
 #include "datasets/core/error.hpp"
+#include "datasets/core/output_paths.hpp"
+#include "datasets/core/tool_init.hpp"
 #include "datasets/core/progress.hpp"
 #include "datasets/dataset_check.hpp"
 #include "datasets/dataset_config.hpp"
@@ -88,6 +91,8 @@ nlohmann::json camera_json(const hf::datasets::Camera& c) {
 int run_convert(const DatasetFlags& flags, const std::string& out, const hf::datasets::PackConversionOptions& options,
                 const std::string& json_path) {
   const hf::datasets::DatasetConfig c = flags.resolve();
+  hf::core::check_outputs_distinct({{"--root", c.root}, {"--config", flags.config}},
+                                   {.files = {{"--out", out}, {"--json", json_path}}});
   const hf::datasets::OpenedDataset d = open(c);
   nlohmann::json config = d.config;
   config["limit"] = options.limit;
@@ -110,6 +115,7 @@ int run_convert(const DatasetFlags& flags, const std::string& out, const hf::dat
 }
 
 int run_info(const std::string& path, std::size_t stride, const std::string& json_path) {
+  hf::core::check_outputs_distinct({{"path", path}}, {.files = {{"--json", json_path}}});
   const hf::datasets::DatasetPack pack(path);
   const hf::datasets::PackHeader& h = pack.header();
   const hf::datasets::DepthStatistics s = hf::datasets::depth_statistics(pack, stride);
@@ -144,6 +150,7 @@ int run_info(const std::string& path, std::size_t stride, const std::string& jso
 
 int run_check(const DatasetFlags& flags, const std::string& json_path) {
   const hf::datasets::DatasetConfig c = flags.resolve();
+  hf::core::check_outputs_distinct({{"--root", c.root}, {"--config", flags.config}}, {.files = {{"--json", json_path}}});
   const hf::datasets::OpenedDataset d = open(c);
   hf::core::Progress progress("hf-data check", d.source->size());
   const hf::datasets::DatasetCheckReport r = hf::datasets::check_dataset(*d.source, &progress);
@@ -171,6 +178,7 @@ int run_check(const DatasetFlags& flags, const std::string& json_path) {
 }
 
 int run_bench(const std::string& path, int passes, const std::string& json_path) {
+  hf::core::check_outputs_distinct({{"path", path}}, {.files = {{"--json", json_path}}});
   const hf::datasets::DatasetPack pack(path);
   const std::size_t n = pack.size();
   std::size_t bytes_per_frame = static_cast<std::size_t>(pack.camera().width_px) * pack.camera().height_px * 2;
@@ -178,8 +186,11 @@ int run_bench(const std::string& path, int passes, const std::string& json_path)
     const auto t0 = std::chrono::steady_clock::now();
     std::size_t checksum = 0;
     if (parallel) {
+      hf::core::ParallelFailures failures;
 #pragma omp parallel for schedule(dynamic, 32) reduction(+ : checksum)
-      for (std::ptrdiff_t i = 0; i < static_cast<std::ptrdiff_t>(n); ++i) checksum += pack.load(i).depth.valid_count();
+      for (std::ptrdiff_t i = 0; i < static_cast<std::ptrdiff_t>(n); ++i)
+        failures.run(static_cast<std::size_t>(i), [&] { checksum += pack.load(i).depth.valid_count(); });
+      failures.rethrow();
     } else {
       for (std::size_t i = 0; i < n; ++i) checksum += pack.load(i).depth.valid_count();
     }
@@ -214,6 +225,7 @@ int run_bench(const std::string& path, int passes, const std::string& json_path)
 }  // namespace
 
 int main(int argc, char** argv) {
+  hf::core::init_tool();
   CLI::App app{"hf-data: read the benchmark datasets on their own layouts, convert them to the HDF5 pack, inspect "
                "packs and check datasets"};
   app.require_subcommand(1);

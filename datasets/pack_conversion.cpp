@@ -1,5 +1,6 @@
 #include "datasets/pack_conversion.hpp"
 
+#include "datasets/core/parallel_failures.hpp"
 #include "datasets/core/error.hpp"
 #include "datasets/dataset_pack.hpp"
 
@@ -33,25 +34,21 @@ PackConversionReport convert_to_pack(const FrameSource& source, const std::files
 
   PackConversionReport report;
   std::vector<std::optional<Frame>> frames(batch);
-  std::vector<std::string> errors(batch);
   for (std::size_t begin = 0; begin < total; begin += batch) {
     const std::size_t n = std::min(batch, total - begin);
+    core::ParallelFailures failures;
 #pragma omp parallel for schedule(dynamic)
     for (std::ptrdiff_t k = 0; k < static_cast<std::ptrdiff_t>(n); ++k) {
       const std::size_t i = begin + static_cast<std::size_t>(k);
-      try {
+      failures.run(static_cast<std::size_t>(k), [&] {
         Frame f = source.load(i % distinct);
         if (i >= distinct) f.id += fmt::format("#{}", i / distinct);
         frames[k] = std::move(f);
-        errors[k].clear();
-      } catch (const std::exception& e) {
-        frames[k].reset();
-        errors[k] = e.what();
-      }
+      });
     }
+    failures.rethrow();
     std::vector<const Frame*> ready;
     for (std::size_t k = 0; k < n; ++k) {
-      if (!frames[k]) throw core::Error(errors[k]);
       ready.push_back(&*frames[k]);
       report.frames_with_parts += frames[k]->parts.has_value() ? 1 : 0;
     }

@@ -3,6 +3,7 @@
 #include "datasets/benchmark_layouts.hpp"
 #include "datasets/core/atomic_write.hpp"
 #include "datasets/core/error.hpp"
+#include "datasets/core/output_paths.hpp"
 #include "datasets/core/progress.hpp"
 #include "datasets/core/provenance.hpp"
 #include "datasets/cvar_loader.hpp"
@@ -203,6 +204,11 @@ FingertipCommands::FingertipCommands(CLI::App& app) : options_(std::make_unique<
 FingertipCommands::~FingertipCommands() = default;
 
 bool FingertipCommands::run() const {
+  const Common& c = options_->common;
+  const std::vector<core::PathFlag> inputs = {{"--config", c.config_path}, {"--model", c.model_path}, {"--cvar", c.cvar_root}};
+  if (fingertips_->parsed())
+    core::check_outputs_distinct(inputs, {.files = {{"--json", c.json_path}, {"--predictions", options_->predictions}}});
+  if (tip_stats_->parsed()) core::check_outputs_distinct(inputs, {.files = {{"--json", c.json_path}}});
   if (fingertips_->parsed()) return run_eval(options_->common, options_->predictions), true;
   if (tip_stats_->parsed()) return run_tip_stats(options_->common, options_->tip_stats), true;
   return false;

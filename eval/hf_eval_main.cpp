@@ -4,6 +4,8 @@
 #include "datasets/core/atomic_write.hpp"
 
 #include "datasets/core/error.hpp"
+#include "datasets/core/output_paths.hpp"
+#include "datasets/core/tool_init.hpp"
 #include "datasets/core/provenance.hpp"
 #include "eval/bench/eval_bench.hpp"
 #include "eval/eval_config.hpp"
@@ -33,6 +35,7 @@ std::vector<std::string> split_commas(const std::string& s) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  hf::core::init_tool();
   CLI::App app{"hf-eval: per-joint 3D error, success curves (max / mean / per-joint), per-frame and per-sequence "
                "figures and fingertip accuracy for one or more methods; writes summary.json, CSV, PNG/SVG plots and "
                "an HTML report. Subcommands: report, bench, and the AR-glasses estimator's CVAR evaluation "
@@ -84,6 +87,7 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (*bench) {
+      hf::core::check_outputs_distinct({}, {.files = {{"--json", bench_json}}});
       const auto r = hf::eval::run_eval_benchmark(bopt);
       fmt::print("{:<10} {:>7} {:>8} {:>8} {:>12} {:>14}\n", "frames", "joints", "methods", "repeats", "best s",
                  "median s");
@@ -129,6 +133,11 @@ int main(int argc, char** argv) {
     if (no_plots) c.plots = false;
     if (no_html) c.html = false;
     if (c.out.empty()) throw hf::core::Error("no output folder: give --out DIR (or out = \"DIR\" in the config)");
+    std::vector<hf::core::PathFlag> inputs = {{"--config", config_path}};
+    for (const auto& g : c.gt) inputs.push_back({"--gt", g});
+    for (const auto& m : c.methods) inputs.push_back({"--pred " + m.name, m.file});
+    for (const auto& v : c.visibility) inputs.push_back({"--visibility", v});
+    hf::core::check_outputs_distinct(inputs, {.files = {{"--json", json_path}}, .folders = {{"--out", c.out}}});
 
     const hf::eval::EvalRun run = hf::eval::run_evaluation(c);
     for (const std::string& note : run.gt.notes) fmt::print("note: {}\n", note);

@@ -46,6 +46,7 @@ void write_predictions(const std::filesystem::path& path, const PredictionFile& 
   const datasets::PoseSet& p = pf.poses;
   check_layout(p, path.string());
   core::h5::AtomicFile file(path);
+  try {
   H5::Group root = file.file().openGroup("/");
   core::h5::write_attribute(root, "format", std::string(kPredictionsFormat));
   core::h5::write_attribute(root, "format_version", std::int64_t{kPredictionsFormatVersion});
@@ -63,6 +64,9 @@ void write_predictions(const std::filesystem::path& path, const PredictionFile& 
   core::h5::write_dataset(root, "joints_valid", {n, j}, p.valid.data(), n && j ? chunk2 : std::vector<hsize_t>{});
   write_joined(root, "frame_id", p.frame_ids);
   write_joined(root, "sequence", p.sequences);
+  } catch (const H5::Exception& e) {
+    throw core::Error(fmt::format("{}: cannot write the predictions ({})", path.string(), core::h5::failure_cause(e)));
+  }
   file.commit();
 }
 

@@ -3,6 +3,8 @@
 
 #include "datasets/benchmark_layouts.hpp"
 #include "datasets/core/error.hpp"
+#include "datasets/core/output_paths.hpp"
+#include "datasets/core/tool_init.hpp"
 #include "datasets/core/progress.hpp"
 #include "datasets/dataset_pack.hpp"
 #include "datasets/dataset_registry.hpp"
@@ -150,6 +152,7 @@ int run_relabel(const std::string& dataset, const std::string& root, const std::
 }  // namespace
 
 int main(int argc, char** argv) {
+  hf::core::init_tool();
   CLI::App app{"hf-label: Embree ray-cast labelling and synthetic depth data for hand pose estimation"};
   app.require_subcommand(1);
   int threads = 0;
@@ -228,6 +231,16 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   try {
     if (threads > 0) omp_set_num_threads(threads);
+    if (*synth)
+      hf::core::check_outputs_distinct({{"--config", s_config}},
+                                       {.files = {{"--out", s_out}, {"--json", s_json}}, .replaced_folders = {{"--icvl-out", s_icvl}}});
+    if (*relabel)
+      hf::core::check_outputs_distinct({{"--root", r_root}},
+                                       {.files = {{"--out", r_out}, {"--json", r_json}}, .folders = {{"--overlays", r_overlays}}});
+    if (*compare) hf::core::check_outputs_distinct({{"--root", r_root}}, {.files = {{"--json", r_json}}});
+    if (*overlay) hf::core::check_outputs_distinct({{"--pack", o_pack}, {"--root", o_root}}, {.folders = {{"--out-dir", o_dir}}});
+    if (*icvl) hf::core::check_outputs_distinct({{"--pack", e_pack}}, {.replaced_folders = {{"--out", e_out}}});
+    if (*bench) hf::core::check_outputs_distinct({{"--cvar-root", b_cvar}}, {.files = {{"--json", b_json}}});
     rs.ik.fit_bone_scales = !no_bone_scales;
     rs.ik.joint_weight[hf::datasets::canonical::kWrist] = wrist_weight;
     if (*synth) return run_synth(s_config, s_camera, s_frames, s_seed, s_out, s_icvl, s_json);

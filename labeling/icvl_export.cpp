@@ -3,6 +3,7 @@
 #include "datasets/benchmark_layouts.hpp"
 #include "datasets/core/atomic_write.hpp"
 #include "datasets/core/error.hpp"
+#include "datasets/core/output_paths.hpp"
 #include "datasets/dataset_registry.hpp"
 
 #include <fmt/format.h>
@@ -12,11 +13,23 @@ namespace hf::labeling {
 
 std::size_t write_icvl_dataset(const datasets::FrameSource& source, const std::filesystem::path& root,
                                const IcvlExportSettings& s, core::Progress* progress) {
+  const std::filesystem::path sequence = core::checked_relative_name("sequence", s.sequence);
   std::filesystem::path tmp = root;
   tmp += ".tmp";
   std::error_code ec;
+  if (std::filesystem::exists(root, ec) && !std::filesystem::is_directory(root, ec))
+    throw core::Error(fmt::format("{}: exists and is not a folder (it is never replaced by one)", root.string()));
   std::filesystem::remove_all(tmp, ec);
-  const std::filesystem::path depth_dir = tmp / "Training" / "Depth" / s.sequence;
+  // A failure on the way leaves neither the half-written folder nor a changed output.
+  struct RemoveOnFailure {
+    const std::filesystem::path& tmp;
+    bool done = false;
+    ~RemoveOnFailure() {
+      std::error_code e;
+      if (!done) std::filesystem::remove_all(tmp, e);
+    }
+  } cleanup{tmp};
+  const std::filesystem::path depth_dir = tmp / "Training" / "Depth" / sequence;
   std::filesystem::create_directories(depth_dir, ec);
   if (ec) throw core::Error(fmt::format("{}: cannot create ({})", depth_dir.string(), ec.message()));
   const datasets::JointMapping& to_icvl = datasets::benchmark_joints("icvl").from_canonical;
@@ -43,6 +56,7 @@ std::size_t write_icvl_dataset(const datasets::FrameSource& source, const std::f
   std::filesystem::remove_all(root, ec);
   std::filesystem::rename(tmp, root, ec);
   if (ec) throw core::Error(fmt::format("{}: cannot rename from {} ({})", root.string(), tmp.string(), ec.message()));
+  cleanup.done = true;
   return source.size();
 }
 

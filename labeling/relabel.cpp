@@ -2,6 +2,7 @@
 
 #include "datasets/benchmark_layouts.hpp"
 #include "datasets/core/error.hpp"
+#include "datasets/core/parallel_failures.hpp"
 #include "datasets/dataset_registry.hpp"
 #include "labeling/bone_segments.hpp"
 
@@ -137,18 +138,15 @@ RelabelSummary relabel_source(const datasets::FrameSource& source, std::shared_p
   std::vector<FrameRelabel> batch(kBatch);
   for (std::size_t first = 0; first < n; first += kBatch) {
     const std::size_t count = std::min(kBatch, n - first);
-    std::exception_ptr error;
+    core::ParallelFailures failures;
 #pragma omp parallel for schedule(dynamic, 1)
     for (std::size_t i = 0; i < count; ++i) {
-      try {
+      failures.run(i, [&] {
         batch[i] = relabel_frame(source.load(first + i), *renderers[static_cast<std::size_t>(omp_get_thread_num())], ik, s);
-      } catch (...) {
-#pragma omp critical(hf_relabel_error)
-        if (!error) error = std::current_exception();
-      }
+      });
       if (progress) progress->tick();
     }
-    if (error) std::rethrow_exception(error);
+    failures.rethrow();
     for (std::size_t i = 0; i < count; ++i) {
       FrameRelabel& f = batch[i];
       ++sum.frames;

@@ -2,6 +2,7 @@
 
 #include "datasets/benchmark_layouts.hpp"
 #include "datasets/core/error.hpp"
+#include "datasets/core/parallel_failures.hpp"
 #include "datasets/core/random_stream.hpp"
 #include "datasets/dataset_pack.hpp"
 #include "labeling/pose_params.hpp"
@@ -88,19 +89,14 @@ void SyntheticFrameGenerator::generate_all(const std::function<void(SyntheticFra
   std::vector<SyntheticFrame> frames(batch);
   for (std::size_t first = 0; first < n; first += batch) {
     const std::size_t count = std::min(batch, n - first);
-    std::exception_ptr error;
+    core::ParallelFailures failures;
 #pragma omp parallel for schedule(dynamic, 1)
     for (std::size_t i = 0; i < count; ++i) {
-      try {
-        // The thread number picks scratch only (a renderer); the frame's content depends on its index.
-        frames[i] = generate(first + i, *renderers[static_cast<std::size_t>(omp_get_thread_num())]);
-      } catch (...) {
-#pragma omp critical(hf_synth_error)
-        if (!error) error = std::current_exception();
-      }
+      // The thread number picks scratch only (a renderer); the frame's content depends on its index.
+      failures.run(i, [&] { frames[i] = generate(first + i, *renderers[static_cast<std::size_t>(omp_get_thread_num())]); });
       if (progress) progress->tick();
     }
-    if (error) std::rethrow_exception(error);
+    failures.rethrow();
     for (std::size_t i = 0; i < count; ++i) sink(std::move(frames[i]));
   }
 }

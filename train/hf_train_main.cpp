@@ -4,6 +4,8 @@
 #include "datasets/core/atomic_write.hpp"
 
 #include "datasets/core/error.hpp"
+#include "datasets/core/output_paths.hpp"
+#include "datasets/core/tool_init.hpp"
 #include "models/forest/hand_parts/rdf_settings.hpp"
 #include "train/bench/rdf_bench.hpp"
 #include "train/rdf_training_run.hpp"
@@ -14,6 +16,7 @@
 #include <optional>
 
 int main(int argc, char** argv) {
+  hf::core::init_tool();
   CLI::App app{"hf-train: grow a model, one subcommand per model family (rdf from dataset packs of hf-label synth or "
                "hf-data convert; svm from CVAR folders and synthetic scenes); bench compares our forest with RTrees"};
   app.require_subcommand(1);
@@ -65,6 +68,9 @@ int main(int argc, char** argv) {
 
   try {
     if (rdf->parsed()) {
+      std::vector<hf::core::PathFlag> inputs = {{"--config", config}};
+      for (const auto& d : job.data) inputs.push_back({"--data", d});
+      hf::core::check_outputs_distinct(inputs, {.files = {{"--out", job.out}, {"--json", json_path}}});
       job.settings = config.empty() ? hf::forest::RdfSettings{} : hf::forest::load_rdf_settings(config);
       job.config_file = config;
       if (seed) job.settings.seed = *seed;
@@ -79,6 +85,8 @@ int main(int argc, char** argv) {
       fmt::print("wrote {}\n", job.out.string());
       if (!json_path.empty()) hf::core::write_file_atomically(json_path, s.to_json().dump(2) + "\n");
     } else if (svm->parsed()) {
+      hf::core::check_outputs_distinct({{"--cvar", svm_cvar}, {"--settings", svm_settings}},
+                                       {.files = {{"--out", svm_job.out}, {"--json", svm_json}}});
       if (!svm_job.folders.empty() && svm_cvar.empty()) throw hf::core::Error("--folders needs --cvar");
       svm_job.cvar_root = svm_cvar;
       if (!svm_settings.empty()) svm_job.settings = hf::fingertip::EstimatorSettings::from_toml_file(svm_settings);
@@ -87,6 +95,7 @@ int main(int argc, char** argv) {
       fmt::print("{}wrote {}\n", s.table(), svm_job.out.string());
       if (!svm_json.empty()) hf::core::write_file_atomically(svm_json, s.to_json().dump(2) + "\n");
     } else if (bench->parsed()) {
+      hf::core::check_outputs_distinct({{"--train", b.train_pack}, {"--test", b.test_pack}}, {.files = {{"--json", bench_json}}});
       const nlohmann::json r = hf::train::run_rdf_benchmark(b);
       fmt::print("{}", hf::train::rdf_benchmark_table(r));
       if (!bench_json.empty()) hf::core::write_file_atomically(bench_json, r.dump(2) + "\n");

@@ -14,6 +14,9 @@ add_library(hf_core
   progress.cpp
   hdf5_file.cpp
   atomic_write.cpp
+  output_paths.cpp
+  live_temporaries.cpp
+  tool_init.cpp
   ${HF_VERSION_CPP})
 add_dependencies(hf_core hf_build_info)
 handforge_target_options(hf_core)

@@ -2,17 +2,62 @@
 
 #include "datasets/core/error.hpp"
 
+#include <atomic>
+#include <cctype>
+#include <cstdio>
+#include <cstdlib>
 #include <fmt/format.h>
 #include <system_error>
 
 namespace hf::core::h5 {
 
 namespace {
-struct QuietHdf5 {
-  QuietHdf5() { H5::Exception::dontPrint(); }
-};
-const QuietHdf5 quiet_hdf5;
+thread_local std::string last_cause;
 
+// The innermost entry comes first when walking upward; a system call's failure carries
+// "error message = '...'" (the strerror text of its errno), the most useful part to show.
+herr_t keep_innermost(unsigned n, const H5E_error2_t* entry, void*) {
+  if (n != 0) return 0;
+  const std::string desc = entry->desc ? entry->desc : "";
+  const std::string key = "error message = '";
+  const std::size_t at = desc.find(key);
+  if (at != std::string::npos) {
+    const std::size_t end = desc.find('\'', at + key.size());
+    last_cause = desc.substr(at + key.size(), end == std::string::npos ? std::string::npos : end - at - key.size());
+  } else {
+    char minor[256] = {0};
+    H5Eget_msg(entry->min_num, nullptr, minor, sizeof(minor));
+    last_cause = minor[0] ? std::string(minor) : desc;
+  }
+  return 0;
+}
+
+herr_t record_failure(hid_t stack, void*) {
+  H5Ewalk2(stack, H5E_WALK_UPWARD, keep_innermost, nullptr);
+  return 0;
+}
+}  // namespace
+
+void quiet_this_thread() {
+  thread_local bool quiet = false;
+  if (quiet) return;
+  H5Eset_auto2(H5E_DEFAULT, record_failure, nullptr);
+  quiet = true;
+}
+
+namespace {
+// Library code that opens files without open_read() still runs quiet on the main thread.
+const bool main_thread_quiet = (quiet_this_thread(), true);
+}  // namespace
+
+std::string failure_cause(const H5::Exception& e) {
+  std::string cause = last_cause.empty() ? e.getDetailMsg() : last_cause;
+  if (!cause.empty()) cause[0] = static_cast<char>(std::tolower(static_cast<unsigned char>(cause[0])));
+  last_cause.clear();
+  return cause;
+}
+
+namespace {
 template <typename T> H5::PredType type_of();
 template <> H5::PredType type_of<std::uint8_t>() { return H5::PredType::NATIVE_UINT8; }
 template <> H5::PredType type_of<std::uint16_t>() { return H5::PredType::NATIVE_UINT16; }
@@ -23,34 +68,57 @@ template <> H5::PredType type_of<float>() { return H5::PredType::NATIVE_FLOAT; }
 template <> H5::PredType type_of<double>() { return H5::PredType::NATIVE_DOUBLE; }
 }  // namespace
 
-AtomicFile::AtomicFile(std::filesystem::path path) : path_(std::move(path)), tmp_(path_) {
-  tmp_ += ".tmp";
+AtomicFile::AtomicFile(std::filesystem::path path)
+    : path_(std::move(path)), tmp_(std::filesystem::path(path_) += ".tmp"), live_(tmp_) {
+  quiet_this_thread();
   try {
     // Groups created by the library carry no timestamps either (see write_dataset).
     H5::FileCreatPropList fcpl;
     H5Pset_obj_track_times(fcpl.getId(), false);
-    file_ = H5::H5File(tmp_.string(), H5F_ACC_TRUNC, fcpl);
+    file_ = std::make_unique<H5::H5File>(tmp_.string(), H5F_ACC_TRUNC, fcpl);
   } catch (const H5::Exception& e) {
-    throw Error(fmt::format("{}: cannot create HDF5 file ({})", tmp_.string(), e.getDetailMsg()));
+    throw Error(fmt::format("{}: cannot create HDF5 file ({})", tmp_.string(), failure_cause(e)));
   }
 }
 
+namespace {
+std::atomic<bool> abandoned{false};
+
+extern "C" void exit_before_hdf5_teardown() {
+  if (!abandoned.load()) return;
+  std::fflush(nullptr);
+  std::_Exit(1);
+}
+}  // namespace
+
+void end_without_hdf5_teardown_after_abandon() { std::atexit(exit_before_hdf5_teardown); }
+
 AtomicFile::~AtomicFile() {
-  if (committed_) return;
+  if (committed_ || !file_) return;
   try {
-    file_.close();
+    file_->close();
   } catch (...) {
+    abandon();
   }
   std::error_code ec;
   std::filesystem::remove(tmp_, ec);
 }
 
+void AtomicFile::abandon() noexcept {
+  std::error_code ec;
+  std::filesystem::remove(tmp_, ec);
+  if (!file_) return;
+  static_cast<void>(file_.release());  // deliberately not destroyed: its destructor would close it
+  abandoned = true;
+}
+
 void AtomicFile::commit() {
   try {
-    file_.flush(H5F_SCOPE_GLOBAL);
-    file_.close();
+    file_->flush(H5F_SCOPE_GLOBAL);
+    file_->close();
   } catch (const H5::Exception& e) {
-    throw Error(fmt::format("{}: cannot finish HDF5 file ({})", tmp_.string(), e.getDetailMsg()));
+    abandon();
+    throw Error(fmt::format("{}: cannot write ({})", path_.string(), failure_cause(e)));
   }
   std::error_code ec;
   std::filesystem::rename(tmp_, path_, ec);
@@ -59,12 +127,14 @@ void AtomicFile::commit() {
 }
 
 H5::H5File open_read(const std::filesystem::path& path) {
+  quiet_this_thread();
   if (!std::filesystem::exists(path)) throw Error(fmt::format("{}: no such file", path.string()));
+  if (std::filesystem::is_directory(path)) throw Error(fmt::format("{}: is a folder, not an HDF5 file", path.string()));
   try {
     if (!H5::H5File::isHdf5(path.string())) throw Error(fmt::format("{}: not an HDF5 file", path.string()));
     return H5::H5File(path.string(), H5F_ACC_RDONLY);
   } catch (const H5::Exception& e) {
-    throw Error(fmt::format("{}: cannot open HDF5 file ({})", path.string(), e.getDetailMsg()));
+    throw Error(fmt::format("{}: cannot open HDF5 file ({})", path.string(), failure_cause(e)));
   }
 }
 

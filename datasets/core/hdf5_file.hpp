@@ -2,11 +2,13 @@
 // Small helpers over the HDF5 C++ API shared by dataset packs and model files: atomic creation
 // (write to a temporary name, rename on commit), string and scalar attributes, and chunked,
 // compressed datasets. Errors become hf::core::Error naming the file and the object.
+#include "datasets/core/live_temporaries.hpp"
 #include "datasets/core/provenance.hpp"
 
 #include <H5Cpp.h>
 #include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -20,15 +22,34 @@ class AtomicFile {
   ~AtomicFile();
   AtomicFile(const AtomicFile&) = delete;
   AtomicFile& operator=(const AtomicFile&) = delete;
-  H5::H5File& file() { return file_; }
+  H5::H5File& file() { return *file_; }
   const std::filesystem::path& path() const { return path_; }
   void commit();
+  // After a failed write: removes the temporary file and lets go of the HDF5 file without
+  // closing it. HDF5 1.10 cannot close a file whose writing failed: H5Fclose fails half way,
+  // and any later close (a destructor's, or the library's own at exit) crashes or loops.
+  // The process then ends without the library's teardown (see end_without_hdf5_teardown).
+  void abandon() noexcept;
 
  private:
   std::filesystem::path path_, tmp_;
-  H5::H5File file_;
+  LiveTemporary live_;
+  // Held by pointer so that a failed close is never retried: after H5Fclose fails the library has
+  // half torn the file down, and a second close (the H5File destructor's) crashes in H5F__close.
+  std::unique_ptr<H5::H5File> file_;
   bool committed_ = false;
 };
+
+// HDF5 prints its own diagnostic stack on every failed call unless told not to, and in a
+// thread-safe build that setting belongs to each thread. quiet_this_thread() silences it on the
+// calling thread (once; cheap to call again) and keeps the innermost cause of the last failure
+// instead, so that failure_cause() can name it: "No space left on device" rather than "H5Dwrite failed".
+void quiet_this_thread();
+std::string failure_cause(const H5::Exception& e);
+
+// Installed by core::init_tool(): when a file was abandoned, the process exits (status 1, the
+// tools' failure status) once its output is flushed, before HDF5's own teardown runs.
+void end_without_hdf5_teardown_after_abandon();
 
 // Opens an existing file read-only; a missing or non-HDF5 file gives a one-line hf::core::Error.
 H5::H5File open_read(const std::filesystem::path& path);

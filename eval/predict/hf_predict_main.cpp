@@ -9,6 +9,8 @@
 #include "datasets/core/atomic_write.hpp"
 
 #include "datasets/core/error.hpp"
+#include "datasets/core/output_paths.hpp"
+#include "datasets/core/tool_init.hpp"
 #include "eval/predict/bench/fingertip_speed_bench.hpp"
 #include "eval/predict/prediction_run.hpp"
 #include "eval/predict/predictor_registry.hpp"
@@ -45,6 +47,7 @@ const hf::predict::PredictorFactory& factory_of(const std::vector<FamilyFlags>& 
 }  // namespace
 
 int main(int argc, char** argv) {
+  hf::core::init_tool();
   // Order: every family adds its flags, the command line is parsed, the model file's kind (or
   // --method) picks the family, its predictor is made, the frames are opened, the driver runs.
   CLI::App app{"hf-predict: run a model over a dataset (--model FILE: the file's kind picks the predictor; --method "
@@ -91,6 +94,8 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   try {
     if (bench->parsed()) {
+      hf::core::check_outputs_distinct({{"--settings", bench_settings}, {"--svm-model", bench_model}},
+                                       {.files = {{"--json", bench_json}}});
       std::optional<hf::fingertip::BlobClassifier> clf;
       if (!bench_model.empty()) clf = hf::fingertip::BlobClassifier::load(bench_model);
       const hf::fingertip::HandModelEstimator est(
@@ -103,6 +108,10 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (outputs.predictions.empty()) throw hf::core::Error("--out is required");
+    std::vector<hf::core::PathFlag> inputs = {{"--model", model}, {"--root", root}};
+    for (const auto& p : packs) inputs.push_back({"--data", p});
+    hf::core::check_outputs_distinct(inputs, {.files = {{"--out", outputs.predictions}, {"--text", outputs.text},
+                                                        {"--labels", outputs.labels}, {"--json", json_path}}});
     if (model.empty() == method.empty())
       throw hf::core::Error(fmt::format("give either --model FILE (a trained model) or --method NAME (runs untrained; known: {})",
                                   fmt::join(hf::predict::untrained_methods(), ", ")));

@@ -2,6 +2,7 @@
 
 #include "datasets/benchmark_layouts.hpp"
 #include "datasets/core/error.hpp"
+#include "datasets/core/parallel_failures.hpp"
 #include "datasets/core/progress.hpp"
 #include "datasets/dataset_pack.hpp"
 #include "datasets/community_format.hpp"
@@ -105,21 +106,13 @@ PredictionSummary run_prediction(Predictor& predictor, const PredictionInput& in
         progress.tick();
       }
     } else {
-      // The failure of the first failing frame, so that the error is the same on any thread count.
-      std::exception_ptr failure;
-      std::size_t failed_frame = n;
-      std::mutex failure_mutex;
+      core::ParallelFailures failures;
 #pragma omp parallel for schedule(dynamic)
       for (std::size_t i = 0; i < n; ++i) {
-        try {
-          predict_frame(data.load(i), i);
-        } catch (...) {
-          std::lock_guard lock(failure_mutex);
-          if (i < failed_frame) failure = std::current_exception(), failed_frame = i;
-        }
+        failures.run(i, [&] { predict_frame(data.load(i), i); });
         progress.tick();
       }
-      if (failure) std::rethrow_exception(failure);
+      failures.rethrow();
     }
     progress.finish();
   }

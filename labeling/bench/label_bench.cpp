@@ -1,5 +1,6 @@
 #include "labeling/bench/label_bench.hpp"
 
+#include "datasets/core/parallel_failures.hpp"
 #include "labeling/hand_gestures.hpp"
 #include "labeling/hand_placement.hpp"
 #include "labeling/relabel.hpp"
@@ -33,17 +34,20 @@ nlohmann::json measure_synthetic(const SyntheticFrameGenerator& gen, const Label
   std::size_t rays = 0, hand_pixels = 0;
   double cpu = 0;
   const auto t0 = std::chrono::steady_clock::now();
+  core::ParallelFailures failures;
 #pragma omp parallel reduction(+ : rays, hand_pixels, cpu)
   {
     const double c0 = thread_cpu_seconds();
 #pragma omp for schedule(dynamic, 8) nowait
-    for (std::size_t i = 0; i < s.synth_frames; ++i) {
-      const SyntheticFrame f = gen.generate(i, *renderers[static_cast<std::size_t>(omp_get_thread_num())]);
-      rays += f.rays_cast;
-      for (std::uint8_t l : f.frame.parts->labels) hand_pixels += l < datasets::kLabelledPartCount;
-    }
+    for (std::size_t i = 0; i < s.synth_frames; ++i)
+      failures.run(i, [&] {
+        const SyntheticFrame f = gen.generate(i, *renderers[static_cast<std::size_t>(omp_get_thread_num())]);
+        rays += f.rays_cast;
+        for (std::uint8_t l : f.frame.parts->labels) hand_pixels += l < datasets::kLabelledPartCount;
+      });
     cpu += thread_cpu_seconds() - c0;
   }
+  failures.rethrow();
   const double t = seconds_since(t0);
   // Where one frame's time goes, measured on one thread (as inside generate_all, where each
   // thread renders its own frames serially) over the first frames, in thread CPU time: the whole

@@ -64,6 +64,7 @@ void BlobClassifier::save(const std::filesystem::path& path) const {
   fs << "}";
   const std::string text = fs.releaseAndGetString();
   core::h5::AtomicFile out(path);
+  try {
   H5::Group root = out.file().openGroup("/");
   models::write_model_header(root, models::ModelFileHeader{kBlobClassifierKind, kFormatVersion, provenance_,
                                            {{"hand_blobs", hand_samples_}, {"non_hand_blobs", non_hand_samples_},
@@ -74,6 +75,9 @@ void BlobClassifier::save(const std::filesystem::path& path) const {
   core::h5::write_attribute(root, "non_hand_samples", static_cast<std::int64_t>(non_hand_samples_));
   const std::vector<std::uint8_t> bytes(text.begin(), text.end());
   core::h5::write_dataset(root, "opencv_svm", {bytes.size()}, bytes.data());
+  } catch (const H5::Exception& e) {
+    throw core::Error(fmt::format("{}: cannot write the model ({})", path.string(), core::h5::failure_cause(e)));
+  }
   out.commit();
 }
 

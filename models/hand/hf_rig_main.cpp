@@ -2,6 +2,8 @@
 #include "datasets/core/atomic_write.hpp"
 
 #include "datasets/core/error.hpp"
+#include "datasets/core/output_paths.hpp"
+#include "datasets/core/tool_init.hpp"
 #include "datasets/core/provenance.hpp"
 #include "models/hand/capsule_body.hpp"
 #include "models/hand/hand_kinematics.hpp"
@@ -14,6 +16,7 @@
 #include <numbers>
 
 int main(int argc, char** argv) {
+  hf::core::init_tool();
   CLI::App app{"hf-rig: load the rigged hand, report its skeleton, parts and capsule bodies, and check that the "
                "rest pose reproduces the asset (forward kinematics and skinning)"};
   std::string asset, side = "right", json_path;
@@ -22,6 +25,7 @@ int main(int argc, char** argv) {
   app.add_option("--json", json_path, "also write the figures as JSON to this file");
   CLI11_PARSE(app, argc, argv);
   try {
+    hf::core::check_outputs_distinct({{"--asset", asset}}, {.files = {{"--json", json_path}}});
     const hf::hand::Handedness hand = side == "left" ? hf::hand::Handedness::kLeft : hf::hand::Handedness::kRight;
     auto rig = std::make_shared<hf::hand::HandRig>(asset.empty() ? hf::hand::load_default_hand_rig(hand) : hf::hand::load_hand_rig(asset));
     const hf::hand::HandKinematics kin(rig);

@@ -39,3 +39,8 @@ foreach(case_file IN LISTS case_files)
     set_tests_properties("${test_name}" PROPERTIES FIXTURES_REQUIRED hostile SKIP_RETURN_CODE 77 TIMEOUT 180)
   endforeach()
 endforeach()
+
+# Disk full: the writing tools on a 64 kB tmpfs (root only; skipped with a message otherwise).
+add_test(NAME hostile.disk_full
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/disk_full.sh ${CMAKE_BINARY_DIR}/bin ${HOSTILE_FIXTURES} ${HANDFORGE_SHARED_DATA})
+set_tests_properties(hostile.disk_full PROPERTIES FIXTURES_REQUIRED hostile SKIP_RETURN_CODE 77 TIMEOUT 300)

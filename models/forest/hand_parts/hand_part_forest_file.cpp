@@ -88,7 +88,7 @@ void save_hand_part_forest(const std::filesystem::path& path, const HandPartFore
     write_column(jr, "zeta_mm", std::vector<double>(r.zeta_mm.begin(), r.zeta_mm.end()));
     core::h5::write_attribute(jr, "fitted_frames", static_cast<std::int64_t>(r.fitted_frames));
   } catch (const H5::Exception& e) {
-    throw core::Error(fmt::format("{}: cannot write model ({})", path.string(), e.getDetailMsg()));
+    throw core::Error(fmt::format("{}: cannot write model ({})", path.string(), core::h5::failure_cause(e)));
   }
   file.commit();
 }

@@ -2,6 +2,7 @@
 
 #include "datasets/benchmark_layouts.hpp"
 #include "datasets/core/error.hpp"
+#include "datasets/core/parallel_failures.hpp"
 #include "datasets/core/random_stream.hpp"
 #include "datasets/hand_parts.hpp"
 
@@ -78,11 +79,10 @@ PixelTrainingSet build_pixel_training_set(const datasets::FrameSource& source, c
                                           std::uint64_t seed, core::Progress* progress) {
   const std::size_t n = source.size();
   std::vector<FrameSamples> frames(n);
-  std::exception_ptr failure;
-  std::mutex failure_mutex;
+  core::ParallelFailures failures;
 #pragma omp parallel for schedule(dynamic)
   for (std::size_t i = 0; i < n; ++i) {
-    try {
+    failures.run(i, [&] {
       const datasets::Frame f = source.load(i);
       if (!f.parts)
         throw core::Error(fmt::format("{}: frame {} ('{}') has no part labels; the per-pixel forest needs them",
@@ -123,13 +123,10 @@ PixelTrainingSet build_pixel_training_set(const datasets::FrameSource& source, c
       for (int p = 0; p < datasets::kLabelledPartCount; ++p)
         if (count[p] > 0) out.centres.xyz_mm.col(p) = sum.col(p) / static_cast<double>(count[p]), out.centres.valid[p] = 1;
       out.canonical = f.layout ? datasets::benchmark_joints(f.layout->name()).to_canonical.apply(f.joints) : datasets::JointPositions(21);
-    } catch (...) {
-      std::lock_guard lock(failure_mutex);
-      if (!failure) failure = std::current_exception();
-    }
+    });
     if (progress) progress->tick();
   }
-  if (failure) std::rethrow_exception(failure);
+  failures.rethrow();
 
   PixelTrainingSet set;
   set.content_fingerprint = kFnvOffset;

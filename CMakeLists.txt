@@ -16,6 +16,11 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 set(HANDFORGE_ASSET_DIR "$ENV{HOME}/.cache/handforge/assets/webxr-input-profiles-assets-1.0.20"
     CACHE PATH "Folder holding generic-hand/{left,right}.glb (filled by scripts/setup)")
 option(HANDFORGE_WERROR "Treat warnings in handforge's own targets as errors" ON)
+option(HANDFORGE_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer (scripts/test --sanitize)" OFF)
+if(HANDFORGE_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 # ---- the seven chosen dependencies, all from Debian's packages -------------------------------
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)

@@ -8,11 +8,14 @@
 #include <cstring>
 #include <fmt/format.h>
 #include <fstream>
+#include <system_error>
 #include <sstream>
 
 namespace hf::datasets {
 
 std::string read_text_file(const std::filesystem::path& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw core::Error(fmt::format("{}: is a folder, not a file", path.string()));
   std::ifstream in(path, std::ios::binary);
   if (!in) throw core::Error(fmt::format("{}: cannot open ({})", path.string(), std::strerror(errno)));
   std::ostringstream buffer;
@@ -28,6 +31,7 @@ bool is_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' |
 std::vector<TextLine> tokenize_lines(std::string_view text, bool comma_separates, bool keep_blank) {
   std::vector<TextLine> lines;
   std::size_t line_number = 0, pos = 0;
+  if (text.starts_with("\xEF\xBB\xBF")) pos = 3;  // a UTF-8 byte-order mark is not part of the first field
   while (pos < text.size()) {
     std::size_t end = text.find('\n', pos);
     if (end == std::string_view::npos) end = text.size();

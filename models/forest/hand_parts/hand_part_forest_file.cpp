@@ -96,7 +96,7 @@ void save_hand_part_forest(const std::filesystem::path& path, const HandPartFore
     H5::Group camera = root.createGroup("training_camera");
     datasets::h5::write_camera(camera, *forest.training_camera);
   } catch (const H5::Exception& e) {
-    throw core::Error(fmt::format("{}: cannot write model ({})", path.string(), e.getDetailMsg()));
+    throw core::Error(fmt::format("{}: cannot write model ({})", path.string(), core::h5::failure_cause(e)));
   }
   file.commit();
 }

@@ -5,6 +5,7 @@ add_subdirectory(core)
 
 add_library(hf_datasets
   camera.cpp
+  physical_limits.cpp
   depth_image.cpp
   depth_cloud.cpp
   joint_layout.cpp

@@ -5,6 +5,7 @@
 // in the .cpp files that parse settings (they link toml++).
 #include "datasets/core/error.hpp"
 
+#include <cmath>
 #include <fmt/format.h>
 #include <functional>
 #include <limits>
@@ -58,11 +59,19 @@ inline TomlSetter boolean(bool& out) {
     out = *n.value<bool>();
   };
 }
-inline TomlSetter real(double& out) {
-  return [&out](const toml::node& n, const std::string& at) {
+// A finite number in [lo, hi] (or (lo, hi] when `lo_open`): TOML's nan and inf never pass.
+inline TomlSetter real(double& out, double lo, double hi, bool lo_open = false) {
+  return [&out, lo, hi, lo_open](const toml::node& n, const std::string& at) {
     if (!n.is_number()) wrong_type(at, "a number");
-    out = *n.value<double>();
+    const double v = *n.value<double>();
+    if (!std::isfinite(v) || v > hi || v < lo || (lo_open && v == lo))
+      throw Error(fmt::format("{} must be in {}{}, {}], not {}", at, lo_open ? "(" : "[", lo, hi, v));
+    out = v;
   };
+}
+// Any finite number (range checks that mean something are the settings' own).
+inline TomlSetter real(double& out) {
+  return real(out, -std::numeric_limits<double>::max(), std::numeric_limits<double>::max());
 }
 template <typename Int>
 TomlSetter integer(Int& out, long long lo, long long hi) {

@@ -2,6 +2,7 @@
 
 #include "datasets/core/atomic_write.hpp"
 #include "datasets/core/error.hpp"
+#include "datasets/physical_limits.hpp"
 
 #include <charconv>
 #include <fmt/format.h>
@@ -39,6 +40,7 @@ UvdTable read_uvd_file(const std::filesystem::path& path, int joint_count) {
   if (!in) throw core::Error(fmt::format("{}: cannot open", path.string()));
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   UvdTable table;
+  table.source = path.string();
   table.joint_count = joint_count;
   const std::size_t values = 3 * static_cast<std::size_t>(joint_count);
   std::vector<std::string_view> tokens;
@@ -80,6 +82,11 @@ UvdTable read_uvd_file(const std::filesystem::path& path, int joint_count) {
                                 tokens[t]));
       table.uvd.push_back(v);
     }
+    const double* uvd = table.uvd.data() + table.uvd.size() - values;
+    for (int j = 0; j < joint_count; ++j) {
+      const Eigen::Vector3d p(uvd[3 * j], uvd[3 * j + 1], uvd[3 * j + 2]);
+      if (p.allFinite()) check_joint_uvd(p, fmt::format("{}:{}", path.string(), line_no), fmt::format("joint {}", j));
+    }
     table.frame_names.push_back(std::move(name));
     table.source_lines.push_back(line_no);
   }
@@ -119,8 +126,12 @@ PoseSet pose_set_from_uvd(const UvdTable& table, const Camera& camera, const std
     const double* uvd = table.frame(f);
     for (int j = 0; j < table.joint_count; ++j) {
       const Eigen::Vector3d p(uvd[3 * j], uvd[3 * j + 1], uvd[3 * j + 2]);
-      const bool ok = p.allFinite() && (!depth_must_be_positive || p.z() > 0);
-      if (!ok) continue;
+      if (!p.allFinite()) continue;
+      if (p.z() <= 0) {
+        if (depth_must_be_positive) continue;
+        throw core::Error(fmt::format("{}:{}: joint {} d is {} mm; a predicted depth must be in (0, {}] mm (nan for no prediction)",
+                                      table.source, f < table.source_lines.size() ? table.source_lines[f] : 0, j, p.z(), kMaxDepthMm));
+      }
       Eigen::Map<Eigen::Vector3d>(out.xyz_mm.data() + (f * table.joint_count + j) * 3) = camera.uvd_to_xyz(p);
       out.valid[f * table.joint_count + j] = 1;
     }

@@ -16,6 +16,7 @@
 namespace hf::datasets {
 
 struct UvdTable {
+  std::string source;  // the file it was read from, for errors that name it
   int joint_count = 0;
   std::vector<std::string> frame_names;  // one per frame; empty strings when the file has none
   std::vector<double> uvd;               // frame-major: [frame][joint][u, v, d]
@@ -25,7 +26,8 @@ struct UvdTable {
 };
 
 // Reads a community-format file with `joint_count` joints per line. Throws hf::core::Error naming the
-// file and the line for a wrong value count, a token that is not a number, or a header mismatch.
+// file and the line for a wrong value count, a token that is not a number, a header mismatch, or a
+// joint outside the physical limits (physical_limits.hpp; "nan" is a missing joint, not an error).
 UvdTable read_uvd_file(const std::filesystem::path& path, int joint_count);
 
 // Writes the same format (frame names first when present, "%.6g"-style shortest round-trip
@@ -37,7 +39,9 @@ void write_uvd_file(const std::filesystem::path& path, const UvdTable& table);
 std::string sequence_of_frame_name(const std::string& frame_name, const std::string& fallback);
 
 // uvd -> xyz through `camera`. A joint is invalid when any value is not finite; for ground truth
-// (`depth_must_be_positive`) also when d <= 0, since no pixel reading lies at or behind the camera.
+// (`depth_must_be_positive`) also when d <= 0 (the all-zero rows of missing joints). A prediction
+// with finite d <= 0 is an error naming the file, line and joint: no joint lies at or behind the
+// camera, and "nan" is how the format says "no prediction".
 PoseSet pose_set_from_uvd(const UvdTable& table, const Camera& camera, const std::string& joint_set,
                           const std::string& fallback_sequence, bool depth_must_be_positive);
 

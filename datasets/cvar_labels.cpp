@@ -2,6 +2,7 @@
 
 #include "datasets/core/error.hpp"
 #include "datasets/label_text.hpp"
+#include "datasets/physical_limits.hpp"
 
 #include <fmt/format.h>
 
@@ -58,6 +59,10 @@ std::vector<CvarJointLabel> parse_cvar_joints(std::string_view text, std::string
     label.line_number = line.line_number;
     for (std::size_t k = 0; k + 1 < expected; ++k)
       label.uvd[k] = parse_number(line.tokens[k + 1], file, line.line_number, fmt::format("joint {} {}", k / 3, "uvz"[k % 3]));
+    // A z <= 0 marks a missing joint; anything else must be a place a sensor could see.
+    for (int j = 0; j < kCvarJointCount; ++j)
+      check_joint_uvd({label.uvd[3 * j], label.uvd[3 * j + 1], label.uvd[3 * j + 2]},
+                      fmt::format("{}:{}: frame {}", file, line.line_number, label.image_name), fmt::format("joint {}", j));
     out.push_back(std::move(label));
   }
   return out;

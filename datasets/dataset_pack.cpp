@@ -4,6 +4,7 @@
 #include "datasets/camera_hdf5.hpp"
 #include "datasets/core/error.hpp"
 #include "datasets/core/hdf5_file.hpp"
+#include "datasets/physical_limits.hpp"
 
 #include <cstring>
 #include <fmt/format.h>
@@ -441,6 +442,14 @@ DatasetPack::DatasetPack(const std::filesystem::path& path) : impl_(std::make_un
                               dims[2], m.count, c.width_px, c.height_px));
     m.ids = read_joined(root, "frame_id", m.count, where);
     m.sequences = read_joined(root, "sequence", m.count, where);
+    // Every joint marked valid must be a place a sensor could see (physical_limits.hpp).
+    for (std::size_t f = 0; f < m.count; ++f)
+      for (std::size_t j = 0; j < nj; ++j)
+        if (m.valid[f * nj + j]) {
+          const float* p = m.xyz.data() + (f * nj + j) * 3;
+          check_joint_xyz(Eigen::Vector3d(p[0], p[1], p[2]), fmt::format("{}: frame {} '{}'", where, f, m.ids[f]),
+                          fmt::format("joints_xyz_mm of {}", m.joints->layout.joint_name(static_cast<int>(j))));
+        }
   } catch (const H5::Exception& e) {
     throw core::Error(fmt::format("{}: malformed dataset pack ({})", where, e.getDetailMsg()));
   } catch (const nlohmann::json::exception& e) {

@@ -10,7 +10,7 @@ namespace hf::datasets {
 
 DepthImage read_depth_png(const std::filesystem::path& path, const DepthEncoding& e) {
   RawImage16 raw = e.packing == DepthPacking::kNyuRgb ? read_png_nyu_depth(path) : read_png_gray16(path);
-  if (e.crop_extra_columns && e.width_px > 0 && raw.width_px > e.width_px && raw.height_px == e.height_px) {
+  if (e.crop_extra_columns && e.width_px > 0 && raw.width_px == e.width_px + 1 && raw.height_px == e.height_px) {
     std::vector<std::uint16_t> cropped(static_cast<std::size_t>(e.width_px) * raw.height_px);
     for (int v = 0; v < raw.height_px; ++v)
       std::copy_n(&raw.pixels[static_cast<std::size_t>(v) * raw.width_px], e.width_px,

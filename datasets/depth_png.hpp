@@ -21,7 +21,8 @@ struct DepthEncoding {
   std::vector<std::uint16_t> invalid_raw;    // sentinels meaning no reading (0 is always invalid)
   double max_valid_mm = std::numeric_limits<double>::infinity();  // depths at or beyond are background
   int width_px = 0, height_px = 0;           // expected size (0 = any)
-  // Images one column wider than expected (CVAR P1, P3: an all-zero 321st column) are cropped.
+  // Images exactly one column wider than expected (CVAR P1, P3: an all-zero 321st column) are cropped;
+  // any other size is an error.
   bool crop_extra_columns = false;
 };
 

@@ -4,6 +4,7 @@
 #include "datasets/core/error.hpp"
 #include "datasets/dataset_registry.hpp"
 
+#include <algorithm>
 #include <fmt/format.h>
 #include <set>
 
@@ -56,6 +57,13 @@ EvalRun run_evaluation(const EvalConfig& config) {
   run.gt = datasets::load_ground_truth({config.dataset, config.gt, config.split});
   FingertipVisibility visibility;
   for (const auto& p : config.visibility) read_fingertip_visibility(p, visibility);
+  // Visibility that names none of the ground truth's frames would score "0 of 0 tips": an error.
+  if (!config.visibility.empty()) {
+    const auto& ids = run.gt.poses.frame_ids;
+    if (std::none_of(ids.begin(), ids.end(), [&](const std::string& id) { return visibility.find(id) != nullptr; }))
+      throw core::Error(fmt::format("--visibility {}: covers none of the {} ground-truth frames (frame ids like '{}')",
+                                    config.visibility.front().string(), ids.size(), ids.empty() ? "" : ids.front()));
+  }
   const std::string& label_joint_set = datasets::dataset_entry(config.dataset).label_joint_set;
   for (const MethodSpec& spec : config.methods) {
     const datasets::PoseSet pred = load_method_predictions(spec, run.gt.camera, label_joint_set, run.gt.poses.joint_set);

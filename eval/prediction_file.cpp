@@ -4,6 +4,7 @@
 #include "datasets/camera_hdf5.hpp"
 #include "datasets/core/error.hpp"
 #include "datasets/core/hdf5_file.hpp"
+#include "datasets/physical_limits.hpp"
 
 #include <fmt/format.h>
 
@@ -100,6 +101,15 @@ PredictionFile read_predictions(const std::filesystem::path& path) {
   p.frame_ids = read_joined(root, "frame_id", n, where);
   p.sequences = read_joined(root, "sequence", n, where);
   check_layout(p, where);
+  // A joint marked valid is scored: it must be a place a sensor could see (physical_limits.hpp).
+  const auto& names = datasets::benchmark_joints(p.joint_set).layout;
+  const std::size_t nj = static_cast<std::size_t>(p.joint_count);
+  for (std::size_t f = 0; f < n; ++f)
+    for (std::size_t j = 0; j < nj; ++j)
+      if (p.valid[f * nj + j])
+        datasets::check_joint_xyz(Eigen::Map<const Eigen::Vector3d>(p.xyz_mm.data() + (f * nj + j) * 3),
+                                  fmt::format("{}: frame {} '{}'", where, f, p.frame_ids[f]),
+                                  fmt::format("joints_xyz_mm of {}", names.joint_name(static_cast<int>(j))));
   return pf;
 }
 

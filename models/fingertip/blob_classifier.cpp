@@ -5,6 +5,8 @@
 #include "models/model_file.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <fmt/format.h>
 #include <opencv2/core/persistence.hpp>
 
@@ -12,6 +14,8 @@ namespace hf::fingertip {
 
 namespace {
 constexpr int kFormatVersion = 1;
+// Rays of the contour feature: one per degree is far finer than any blob outline resolves.
+constexpr std::int64_t kMaxRayCount = 360;
 }  // namespace
 
 BlobClassifier BlobClassifier::train(const std::vector<LabelledFeature>& samples, const SvrParameters& params,
@@ -83,10 +87,22 @@ BlobClassifier BlobClassifier::load(const std::filesystem::path& path) {
   const std::string where = path.string();
   const models::ModelFileHeader header = models::read_model_header(root, path, kBlobClassifierKind, {kFormatVersion});
   BlobClassifier c;
-  c.ray_count_ = static_cast<int>(core::h5::read_int_attribute(root, "ray_count", where));
+  // The ray feature's geometry: at least one ray, a step that turns by a finite angle within a circle.
+  const std::int64_t rays = core::h5::read_int_attribute(root, "ray_count", where);
+  if (rays < 1 || rays > kMaxRayCount)
+    throw core::Error(fmt::format("{}: attribute ray_count is {}, outside [1, {}]", where, rays, kMaxRayCount));
+  c.ray_count_ = static_cast<int>(rays);
   c.ray_step_deg_ = core::h5::read_double_attribute(root, "ray_step_deg", where);
-  c.hand_samples_ = static_cast<int>(core::h5::read_int_attribute(root, "hand_samples", where));
-  c.non_hand_samples_ = static_cast<int>(core::h5::read_int_attribute(root, "non_hand_samples", where));
+  if (!(c.ray_step_deg_ > 0 && c.ray_step_deg_ <= 360))
+    throw core::Error(fmt::format("{}: attribute ray_step_deg is {}, outside (0, 360]", where, c.ray_step_deg_));
+  const auto count = [&](const char* name) {
+    const std::int64_t v = core::h5::read_int_attribute(root, name, where);
+    if (v < 0 || v > std::numeric_limits<int>::max())
+      throw core::Error(fmt::format("{}: attribute {} is {}, outside [0, {}]", where, name, v, std::numeric_limits<int>::max()));
+    return static_cast<int>(v);
+  };
+  c.hand_samples_ = count("hand_samples");
+  c.non_hand_samples_ = count("non_hand_samples");
   c.provenance_ = header.provenance;
   const auto bytes = core::h5::read_dataset<std::uint8_t>(root, "opencv_svm", nullptr, where);
   try {
@@ -96,6 +112,11 @@ BlobClassifier BlobClassifier::load(const std::filesystem::path& path) {
   }
   if (!c.svm_ || c.svm_->empty() || c.svm_->getVarCount() != c.ray_count_)
     throw core::Error(fmt::format("{}: dataset opencv_svm does not hold a trained SVM of {} inputs", where, c.ray_count_));
+  // A NaN or infinite support vector, weight or offset makes every confidence NaN: refuse the model.
+  cv::Mat alpha, index;
+  const double rho = c.svm_->getDecisionFunction(0, alpha, index);
+  if (!cv::checkRange(c.svm_->getSupportVectors()) || !cv::checkRange(alpha) || !std::isfinite(rho))
+    throw core::Error(fmt::format("{}: dataset opencv_svm holds a support vector, weight or offset that is not finite", where));
   return c;
 }
 

@@ -102,9 +102,27 @@ TEST(CommunityFormat, LiftsThroughTheCameraWithSequencesFromNames) {
   EXPECT_FALSE(gt.is_valid(0, 1));
   EXPECT_FALSE(gt.is_valid(1, 0));  // ground truth: no reading lies at or behind the camera
   EXPECT_FALSE(gt.is_valid(1, 1));
+  // A prediction at or behind the camera is not "a joint at the camera": it is an error ("nan" is the
+  // format's "no prediction").
+  t.source = "pred.txt";
+  try {
+    pose_set_from_uvd(t, c, "two", "fallback", false);
+    ADD_FAILURE() << "a predicted depth of 0 was accepted";
+  } catch (const core::Error& e) {
+    EXPECT_STREQ(e.what(), "pred.txt:2: joint 0 d is 0 mm; a predicted depth must be in (0, 10000] mm (nan for no prediction)");
+  }
+  t.uvd = {160, 120, 400, std::nan(""), 1, 2, 160, 120, 300, 150, 110, 350};
   const PoseSet pred = pose_set_from_uvd(t, c, "two", "fallback", false);
-  EXPECT_TRUE(pred.is_valid(1, 0));  // a prediction may be anywhere finite
+  EXPECT_TRUE(pred.is_valid(1, 0));
   EXPECT_FALSE(pred.is_valid(0, 1));
+}
+
+TEST(CommunityFormat, JointsBeyondTheSensorsReachNameFileLineAndJoint) {
+  EXPECT_EQ(error_of(write_text("far.txt", "1 2 300 4 5 1e300\n"), 2),
+            (fs::temp_directory_path() / "hf_datasets_far.txt").string() + ":1: joint 1 d is 1e+300, outside at most 10000 mm");
+  EXPECT_EQ(error_of(write_text("wide.txt", "img.png 1e30 2 300\n"), 1),
+            (fs::temp_directory_path() / "hf_datasets_wide.txt").string() + ":1: joint 0 u is 1e+30, outside [-32768, 32768] px");
+  EXPECT_EQ(read_uvd_file(write_text("missing.txt", "nan nan nan 1 2 300\n"), 2).size(), 1u);  // nan: no joint, not an error
 }
 
 }  // namespace

@@ -125,6 +125,16 @@ TEST(CvarLabels, RealJointFilesMatchTheirHeaders) {
   EXPECT_EQ(z[0].second[0].joint_b, 13);
 }
 
+TEST(CvarLabels, JointsBeyondTheSensorsReachNameFileLineFrameAndJoint) {
+  std::string line = "./CVAR/P1/000000_depth.png";
+  for (int j = 0; j < kCvarJointCount - 1; ++j) line += " 160 120 300";
+  EXPECT_EQ(parse_cvar_joints("1\n" + line + " 0 0 0\n", "joint.txt", "P1").size(), 1u);  // zeros: a missing joint
+  EXPECT_EQ(error_of([&] { parse_cvar_joints("1\n" + line + " 160 120 1e300\n", "joint.txt", "P1"); }),
+            "joint.txt:2: frame 000000_depth.png: joint 20 d is 1e+300, outside at most 10000 mm");
+  EXPECT_EQ(error_of([&] { parse_cvar_joints("1\n" + line + " 1e30 120 300\n", "joint.txt", "P1"); }),
+            "joint.txt:2: frame 000000_depth.png: joint 20 u is 1e+30, outside [-32768, 32768] px");
+}
+
 TEST(CvarLabels, FingertipVisibilityInFileOrderWithNamesAndLines) {
   const auto v = parse_cvar_fingertip_visibility("000000_depth.png 1 0 1 1 0\n\n./CVAR/P2/000001_depth.png 0 0 0 0 1\n",
                                                  "v.txt", "P2");

@@ -111,6 +111,20 @@ TEST(Png, RealNyuDepthFrameDecodes) {
             std::string::npos);
 }
 
+TEST(Png, OnlyOneExtraColumnIsCroppedAnyOtherSizeIsAnError) {
+  test::TempDir dir("png_crop");
+  write_png_gray16(dir / "one.png", RawImage16{5, 2, {1, 2, 3, 4, 0, 5, 6, 7, 8, 0}});
+  write_png_gray16(dir / "twice.png", RawImage16{8, 2, std::vector<std::uint16_t>(16, 7)});
+  DepthEncoding e;
+  e.width_px = 4;
+  e.height_px = 2;
+  e.crop_extra_columns = true;
+  const DepthImage d = read_depth_png(dir / "one.png", e);  // CVAR P1, P3: an all-zero last column
+  EXPECT_EQ(d.width(), 4);
+  EXPECT_EQ(d.depth_mm(3, 1), 8.0f);
+  EXPECT_EQ(error_of([&] { read_depth_png(dir / "twice.png", e); }), (dir / "twice.png").string() + ": depth image is 8x2, expected 4x2");
+}
+
 TEST(Png, Gray16RoundTripAndBadFiles) {
   test::TempDir dir("png");
   RawImage16 img{5, 3, {0, 1, 2, 3, 4, 500, 600, 700, 800, 900, 32001, 65535, 12, 13, 14}};

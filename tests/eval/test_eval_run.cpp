@@ -117,6 +117,38 @@ TEST(EvalRun, MalformedPredictionLineNamesFileAndLine) {
   }
 }
 
+TEST(EvalRun, VisibilityThatCoversNoGroundTruthFrameIsAnError) {
+  const Fixture fx;
+  fs::create_directories(fx.dir / "P1");
+  std::ofstream(fx.dir / "P1" / "visible_fingertips.txt") << "000000_depth.png 1 1 1 1 1\n";
+  EvalConfig c = fx.config();
+  c.visibility = {fx.dir / "P1" / "visible_fingertips.txt"};
+  try {
+    run_evaluation(c);
+    FAIL() << "accuracy from 0 tips was reported";
+  } catch (const core::Error& e) {
+    EXPECT_STREQ(e.what(), fmt::format("--visibility {}: covers none of the 4 ground-truth frames (frame ids like '{}')",
+                                       c.visibility[0].string(), Fixture::fmt_name(0)).c_str());
+  }
+}
+
+TEST(EvalConfig, OutOfRangeNumbersNameTheKeyAndTheRange) {
+  const Fixture fx;
+  const auto error = [&](const std::string& text) {
+    std::ofstream(fx.dir / "range.toml") << text;
+    try {
+      read_eval_config(fx.dir / "range.toml");
+    } catch (const core::Error& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  const std::string at = (fx.dir / "range.toml").string() + ":1: setting ";
+  EXPECT_EQ(error("fingertip_radius_mm = -1.0\n"), at + "'fingertip_radius_mm' must be in (0, 200], not -1");
+  EXPECT_EQ(error("[thresholds]\nstep_mm = nan\n"), (fx.dir / "range.toml").string() + ":2: setting 'thresholds.step_mm' must be in (0, 1000], not nan");
+  EXPECT_EQ(error("[thresholds]\nmax_mm = 1e9\n"), (fx.dir / "range.toml").string() + ":2: setting 'thresholds.max_mm' must be in [0, 1000], not 1000000000");
+}
+
 TEST(EvalRun, OutputsAreCompleteAndReproducible) {
   const Fixture fx;
   EvalConfig c = fx.config();

@@ -10,6 +10,7 @@
 #include <fstream>
 #include <gtest/gtest.h>
 #include <iterator>
+#include <limits>
 
 namespace hf::eval {
 namespace {
@@ -64,6 +65,33 @@ TEST(PredictionFile, SameInputSameBytes) {
   write_predictions(a, sample());
   write_predictions(b, sample());
   EXPECT_EQ(bytes(a), bytes(b));
+}
+
+TEST(PredictionFile, ImpossibleJointsAndCamerasNameFrameAndField) {
+  const fs::path p = fs::temp_directory_path() / "hf_eval_pred_values.h5";
+  const auto error = [&](const PredictionFile& pf) {
+    write_predictions(p, pf);
+    try {
+      read_predictions(p);
+    } catch (const core::Error& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  PredictionFile pf = sample();
+  pf.poses.xyz_mm[3 * 17] = std::numeric_limits<double>::quiet_NaN();  // frame 1, joint 1: valid
+  EXPECT_EQ(error(pf), p.string() + ": frame 1 'test_seq_1/image_0001.png': joints_xyz_mm of " +
+                           datasets::benchmark_joints("icvl").layout.joint_name(1) + " x is nan, outside [-10000, 10000] mm");
+  pf = sample();
+  pf.poses.xyz_mm[3 * 17 + 2] = 0;  // a joint at the camera
+  EXPECT_NE(error(pf).find("z is 0, outside (0, 10000] mm"), std::string::npos);
+  pf = sample();
+  pf.poses.valid[17] = 0;  // the same value on a joint marked missing is not read
+  pf.poses.xyz_mm[3 * 17] = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(error(pf), "");
+  pf = sample();
+  pf.camera.fx_px = 0;
+  EXPECT_EQ(error(pf), p.string() + ": camera_fx_px is 0, outside (0, 100000] px");
 }
 
 TEST(PredictionFile, WrongJointCountAndForeignFilesAreErrors) {

@@ -1,11 +1,13 @@
 // The blob SVR, its model file, the settings file and the tracker.
 #include "datasets/core/error.hpp"
+#include "datasets/core/hdf5_file.hpp"
 
 #include "labeling/fingertip_scenes/synthetic_hand.hpp"
 #include "models/fingertip/fingertip_tracker.hpp"
 #include "models/fingertip/hand_model_estimator.hpp"
 #include "train/blob_training_set.hpp"
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <gtest/gtest.h>
@@ -105,6 +107,58 @@ TEST(BlobClassifier, ErrorsNameTheProblem) {
     EXPECT_NE(std::string(e.what()).find(junk.string()), std::string::npos);
   }
   fs::remove(junk);
+}
+
+TEST(BlobClassifier, ModelFileWithImpossibleRayGeometryIsRefused) {
+  const fs::path path = temp_path("svr_rays.h5"), bad = temp_path("svr_rays_bad.h5");
+  small_classifier(4).save(path);
+  const auto error_with = [&](const char* name, double value) {
+    fs::copy_file(path, bad, fs::copy_options::overwrite_existing);
+    {
+      H5::H5File f(bad.string(), H5F_ACC_RDWR);
+      H5::Group root = f.openGroup("/");
+      root.removeAttr(name);
+      core::h5::write_attribute(root, name, value);
+    }
+    try {
+      BlobClassifier::load(bad);
+    } catch (const core::Error& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_EQ(error_with("ray_step_deg", std::nan("")), bad.string() + ": attribute ray_step_deg is nan, outside (0, 360]");
+  EXPECT_EQ(error_with("ray_step_deg", -7.5), bad.string() + ": attribute ray_step_deg is -7.5, outside (0, 360]");
+  fs::remove(path);
+  fs::remove(bad);
+}
+
+TEST(Settings, EveryNumberHasTheRangeItsUnitStates) {
+  const fs::path path = temp_path("range.toml");
+  const auto error = [&](const std::string& text) {
+    std::ofstream(path) << text;
+    try {
+      EstimatorSettings::from_toml_file(path);
+    } catch (const core::Error& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  const std::string at = path.string() + ":2: setting ";
+  EXPECT_EQ(error("[fingertips]\nfinger_radius_mm = -4.0\n"), at + "'fingertips.finger_radius_mm' must be in [0, 10000], not -4");
+  EXPECT_EQ(error("[classifier]\nconfidence_threshold = 1.5\n"), at + "'classifier.confidence_threshold' must be in [0, 1], not 1.5");
+  EXPECT_EQ(error("[blobs]\nmax_depth_mm = nan\n"), at + "'blobs.max_depth_mm' must be in [0, 10000], not nan");
+  EXPECT_EQ(error("[tracker]\nmax_missed_frames = -1\n"), at + "'tracker.max_missed_frames' must be in [0, 1000000], not -1");
+  // A model file's JSON goes through the same ranges.
+  nlohmann::json j = EstimatorSettings{}.to_json();
+  j["planes"]["max_depth_jump_mm"] = -1.0;
+  try {
+    EstimatorSettings::from_json(j, "m.h5");
+    FAIL() << "a negative depth jump was accepted";
+  } catch (const core::Error& e) {
+    EXPECT_STREQ(e.what(), "m.h5: setting 'planes.max_depth_jump_mm' must be in [0, 10000], not -1");
+  }
+  fs::remove(path);
 }
 
 TEST(Settings, TomlOverridesAndJsonRoundTrip) {

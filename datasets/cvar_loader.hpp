@@ -23,6 +23,9 @@
 
 namespace hf::datasets {
 
+// Folds of the cross-validation: every fold keeps frames to test on up to a thousand folds.
+inline constexpr int kMaxCvarFoldCount = 1000;
+
 struct CvarOptions {
   std::vector<std::string> folders;  // empty: every P1..P7 that exists
   std::string split = "all";         // "all", "train", "test"

@@ -2,6 +2,7 @@
 
 #include "datasets/core/error.hpp"
 #include "datasets/label_text.hpp"
+#include "datasets/physical_limits.hpp"
 
 #include <fmt/format.h>
 #include <functional>
@@ -31,28 +32,28 @@ DatasetConfig parse_dataset_config(std::string_view text, const std::string& fil
       {"sequences", core::toml_into::strings(o.sequences)},
       {"labels_only", core::toml_into::boolean(o.labels_only)},
       {"camera", core::toml_into::string(preset_name)},
-      {"camera_intrinsics.fx_px", core::toml_into::real(intrinsics.fx_px)},
-      {"camera_intrinsics.fy_px", core::toml_into::real(intrinsics.fy_px)},
-      {"camera_intrinsics.cx_px", core::toml_into::real(intrinsics.cx_px)},
-      {"camera_intrinsics.cy_px", core::toml_into::real(intrinsics.cy_px)},
-      {"camera_intrinsics.width_px", core::toml_into::integer(intrinsics.width_px, 1, 1 << 15)},
-      {"camera_intrinsics.height_px", core::toml_into::integer(intrinsics.height_px, 1, 1 << 15)},
+      {"camera_intrinsics.fx_px", core::toml_into::real(intrinsics.fx_px, 0, kMaxFocalPx, true)},
+      {"camera_intrinsics.fy_px", core::toml_into::real(intrinsics.fy_px, 0, kMaxFocalPx, true)},
+      {"camera_intrinsics.cx_px", core::toml_into::real(intrinsics.cx_px, 0, kMaxImageSidePx)},
+      {"camera_intrinsics.cy_px", core::toml_into::real(intrinsics.cy_px, 0, kMaxImageSidePx)},
+      {"camera_intrinsics.width_px", core::toml_into::integer(intrinsics.width_px, 1, kMaxImageSidePx)},
+      {"camera_intrinsics.height_px", core::toml_into::integer(intrinsics.height_px, 1, kMaxImageSidePx)},
       {"camera_intrinsics.y_up", core::toml_into::boolean(intrinsics.y_up)},
       {"icvl.skip_malformed_lines", core::toml_into::boolean(o.icvl.skip_malformed_lines)},
       {"nyu.kinect", core::toml_into::integer(o.nyu.kinect, 1, 3)},
       {"nyu.joint_set", core::toml_into::string(o.nyu.joint_set)},
       {"nyu.joint_source", core::toml_into::string(o.nyu.joint_source)},
-      {"nyu.max_label_disagreement_mm", core::toml_into::real(o.nyu.max_label_disagreement_mm)},
-      {"cvar.fold", core::toml_into::integer(o.cvar.fold, 0, 1000)},
-      {"cvar.fold_count", core::toml_into::integer(o.cvar.fold_count, 2, 1000)},
+      {"nyu.max_label_disagreement_mm", core::toml_into::real(o.nyu.max_label_disagreement_mm, 0, 1000)},
+      {"cvar.fold", core::toml_into::integer(o.cvar.fold, 0, kMaxCvarFoldCount - 1)},
+      {"cvar.fold_count", core::toml_into::integer(o.cvar.fold_count, 2, kMaxCvarFoldCount)},
       {"dexter1.mirror_x", core::toml_into::boolean(o.dexter1.mirror_x)},
-      {"dexter1.background_mm", core::toml_into::real(o.dexter1.background_mm)},
+      {"dexter1.background_mm", core::toml_into::real(o.dexter1.background_mm, 0, kMaxDepthMm, true)},
       {"image_sequence.name", core::toml_into::string(seq.name)},
       {"image_sequence.depth_pattern", core::toml_into::string(seq.depth_pattern)},
       {"image_sequence.labels_pattern", core::toml_into::string(seq.labels_pattern)},
       {"image_sequence.labels_required", core::toml_into::boolean(seq.labels_required)},
-      {"image_sequence.depth_scale_mm", core::toml_into::real(seq.depth_scale_mm)},
-      {"image_sequence.max_valid_mm", core::toml_into::real(seq.max_valid_mm)},
+      {"image_sequence.depth_scale_mm", core::toml_into::real(seq.depth_scale_mm, 0, 10, true)},
+      {"image_sequence.max_valid_mm", core::toml_into::real(seq.max_valid_mm, 0, 1e9, true)},
       {"image_sequence.joints_file", core::toml_into::string(seq.joints_file)},
       {"image_sequence.joint_layout", core::toml_into::string(seq.joint_layout)},
       {"image_sequence.joints_uvd", core::toml_into::boolean(seq.joints_uvd)},
@@ -101,6 +102,7 @@ DatasetConfig parse_dataset_config(std::string_view text, const std::string& fil
   if (has_intrinsics) {
     if (intrinsics.fx_px <= 0 || intrinsics.fy_px <= 0 || intrinsics.width_px <= 0 || intrinsics.height_px <= 0)
       throw core::Error(fmt::format("{}: [camera_intrinsics] needs positive fx_px, fy_px, width_px and height_px", file));
+    check_camera(intrinsics, file + ": [camera_intrinsics]");
     intrinsics.name = "custom";
     o.camera = intrinsics;
   }

@@ -1,6 +1,9 @@
 // hf-data: convert any dataset to the HDF5 pack, inspect a pack, check a dataset, time pack reads.
 #include "datasets/core/atomic_write.hpp"
 
+#include "datasets/core/cli_checks.hpp"
+#include "datasets/core/setting_limits.hpp"
+
 #include "datasets/core/error.hpp"
 #include "datasets/core/progress.hpp"
 #include "datasets/dataset_check.hpp"
@@ -43,7 +46,8 @@ struct DatasetFlags {
                    "(2441-8252); cvar: reference");
     app.add_option("--sequence", sequences, "restrict to these sequences (cvar folders P1..P7, dexter1 sequences, mshd)");
     kinect_opt = app.add_option("--kinect", kinect, "nyu: sensor 1 (frontal, default), 2 or 3")->check(CLI::Range(1, 3));
-    fold_opt = app.add_option("--fold", fold, "cvar: fold 0..4 of the 5-fold cross-validation (with --split train|test)");
+    fold_opt = app.add_option("--fold", fold, "cvar: fold 0..4 of the 5-fold cross-validation (with --split train|test)")
+                   ->check(hf::core::cli::in_range(0, hf::datasets::kMaxCvarFoldCount - 1));
     app.add_option("--joint-set", joint_set, "nyu: nyu (36 joints) | nyu14 (the evaluation subset)");
     app.add_option("--joint-source", joint_source, "nyu: xyz (joint_xyz) | uvd (joint_uvd through the camera)");
     app.add_option("--camera", camera, "replace the dataset camera by a preset: icvl, nyu, cvar, dexter1, kinect2");
@@ -217,6 +221,7 @@ int main(int argc, char** argv) {
   CLI::App app{"hf-data: read the benchmark datasets on their own layouts, convert them to the HDF5 pack, inspect "
                "packs and check datasets"};
   app.require_subcommand(1);
+  app.failure_message(hf::core::cli::one_line_failure);
   std::string json_path;
 
   DatasetFlags convert_flags;
@@ -225,16 +230,20 @@ int main(int argc, char** argv) {
   CLI::App* convert = app.add_subcommand("convert", "any dataset -> the HDF5 pack (atomic: written to <out>.tmp, renamed)");
   convert_flags.add_to(*convert);
   convert->add_option("--out", out, "output pack (.h5)")->required();
-  convert->add_option("--limit", conv.limit, "convert only the first N frames");
-  convert->add_option("--cycle-to", conv.cycle_to, "benchmarking: repeat the frames until N are written");
-  convert->add_option("--batch", conv.batch_frames, "frames decoded in parallel per batch (memory bound)");
+  convert->add_option("--limit", conv.limit, "convert only the first N frames (0 = all)")
+      ->check(hf::core::cli::in_range(std::size_t{0}, hf::core::kMaxFrames));
+  convert->add_option("--cycle-to", conv.cycle_to, "benchmarking: repeat the frames until N are written (0 = off)")
+      ->check(hf::core::cli::in_range(std::size_t{0}, hf::core::kMaxFrames));
+  convert->add_option("--batch", conv.batch_frames, "frames decoded in parallel per batch (memory bound)")
+      ->check(hf::core::cli::in_range(std::size_t{1}, hf::datasets::kMaxBatchFrames));
   convert->add_option("--json", json_path, "also write the figures as JSON to this file");
 
   std::string info_path;
   std::size_t stride = 1;
   CLI::App* info = app.add_subcommand("info", "frames, camera, joint layout, depth statistics and provenance of a pack");
   info->add_option("path", info_path, "pack (.h5)")->required();
-  info->add_option("--stride", stride, "depth statistics over every N-th frame")->check(CLI::PositiveNumber);
+  info->add_option("--stride", stride, "depth statistics over every N-th frame")
+      ->check(hf::core::cli::in_range(std::size_t{1}, hf::core::kMaxFrames));
   info->add_option("--json", json_path, "also write the figures as JSON to this file");
 
   DatasetFlags check_flags;

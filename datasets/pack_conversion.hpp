@@ -12,6 +12,9 @@
 
 namespace hf::datasets {
 
+// Frames decoded at once: a batch of 4096 VGA frames with labels is about 4 GB, the most a batch may hold.
+inline constexpr std::size_t kMaxBatchFrames = 4096;
+
 struct PackConversionOptions {
   std::size_t batch_frames = 64;
   std::size_t limit = 0;     // convert only the first `limit` frames (0 = all)

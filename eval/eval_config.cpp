@@ -74,13 +74,13 @@ EvalConfig read_eval_config(const fs::path& path) {
       {"out", [&](const toml::node& n, const std::string& at) { string(out)(n, at); has_out = true; }},
       {"frames", [&](const toml::node& n, const std::string& at) { string(frames)(n, at); has_frames = true; }},
       {"joints", string_or_strings(c.joints)},
-      {"fingertip_radius_mm", real(c.fingertip_radius_mm)},
+      {"fingertip_radius_mm", real(c.fingertip_radius_mm, 0, kMaxFingertipRadiusMm, true)},
       {"visibility", string_or_strings(visibility)},
       {"plots", boolean(c.plots)},
       {"html", boolean(c.html)},
-      {"thresholds.min_mm", real(c.thresholds.min_mm)},
-      {"thresholds.max_mm", real(c.thresholds.max_mm)},
-      {"thresholds.step_mm", real(c.thresholds.step_mm)},
+      {"thresholds.min_mm", real(c.thresholds.min_mm, 0, kMaxThresholdMm)},
+      {"thresholds.max_mm", real(c.thresholds.max_mm, 0, kMaxThresholdMm)},
+      {"thresholds.step_mm", real(c.thresholds.step_mm, 0, kMaxThresholdMm, true)},
       {"method",
        [&](const toml::node& n, const std::string& at) {
          const toml::array* a = n.as_array();

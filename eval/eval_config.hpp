@@ -12,6 +12,10 @@
 
 namespace hf::eval {
 
+// A visible fingertip counts as detected within this radius, (0, 200] mm: beyond, the circle holds
+// the whole hand and detection means nothing.
+inline constexpr double kMaxFingertipRadiusMm = 200.0;
+
 struct EvalConfig {
   std::string dataset = "icvl";               // benchmark preset: camera, joint set, label files
   std::vector<std::filesystem::path> gt;      // label files, dataset roots or dataset packs

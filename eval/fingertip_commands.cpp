@@ -2,6 +2,7 @@
 
 #include "datasets/benchmark_layouts.hpp"
 #include "datasets/core/atomic_write.hpp"
+#include "datasets/core/cli_checks.hpp"
 #include "datasets/core/error.hpp"
 #include "datasets/core/progress.hpp"
 #include "datasets/core/provenance.hpp"
@@ -196,8 +197,9 @@ FingertipCommands::FingertipCommands(CLI::App& app) : options_(std::make_unique<
   tip_stats_ = app.add_subcommand("tip-stats", "AR-glasses estimator: where the annotated CVAR tips sit relative to the depth image");
   add_common(tip_stats_, o.common);
   tip_stats_->add_option("--depth-edge-mm", o.tip_stats.depth_edge_mm, "depth step that ends a finger seen against the palm")
-      ->check(CLI::PositiveNumber);
-  tip_stats_->add_option("--max-walk-mm", o.tip_stats.max_walk_mm, "longest walk to the finger's end")->check(CLI::PositiveNumber);
+      ->check(core::cli::in_range(0.0, 1000.0, true));
+  tip_stats_->add_option("--max-walk-mm", o.tip_stats.max_walk_mm, "longest walk to the finger's end")
+      ->check(core::cli::in_range(0.0, 1000.0, true));
 }
 
 FingertipCommands::~FingertipCommands() = default;

@@ -3,6 +3,9 @@
 // `hf-eval fingertips` / `hf-eval tip-stats` evaluate the AR-glasses estimator per CVAR folder.
 #include "datasets/core/atomic_write.hpp"
 
+#include "datasets/core/cli_checks.hpp"
+#include "datasets/core/setting_limits.hpp"
+
 #include "datasets/core/error.hpp"
 #include "datasets/core/provenance.hpp"
 #include "eval/bench/eval_bench.hpp"
@@ -38,6 +41,8 @@ int main(int argc, char** argv) {
                "an HTML report. Subcommands: report, bench, and the AR-glasses estimator's CVAR evaluation "
                "(fingertips, tip-stats)"};
   app.require_subcommand(0, 1);
+  app.failure_message(hf::core::cli::one_line_failure);
+  namespace cli = hf::core::cli;
   std::string config_path, dataset, split, out, frames, joints, json_path;
   std::vector<std::string> gt, preds, pred_sets, visibility;
   std::optional<double> t_min, t_max, t_step, radius;
@@ -52,11 +57,14 @@ int main(int argc, char** argv) {
   app.add_option("--out", out, "output folder");
   app.add_option("--frames", frames, "BEGIN:END ground-truth frames for methods without their own range (0-based, END exclusive)");
   app.add_option("--joints", joints, "comma-separated joint names to evaluate ('fingertips' = the five tips); default all");
-  app.add_option("--threshold-min-mm", t_min, "first success-curve threshold (default 0)");
-  app.add_option("--threshold-max-mm", t_max, "last success-curve threshold (default 80)");
-  app.add_option("--threshold-step-mm", t_step, "threshold step (default 1)");
+  app.add_option("--threshold-min-mm", t_min, "first success-curve threshold (default 0)")
+      ->check(cli::in_range(0.0, hf::eval::kMaxThresholdMm));
+  app.add_option("--threshold-max-mm", t_max, "last success-curve threshold (default 80)")
+      ->check(cli::in_range(0.0, hf::eval::kMaxThresholdMm));
+  app.add_option("--threshold-step-mm", t_step, "threshold step (default 1)")->check(cli::in_range(0.0, hf::eval::kMaxThresholdMm, true));
   app.add_option("--visibility", visibility, "visible_fingertips.txt of a CVAR folder: enables fingertip detection accuracy (repeatable)");
-  app.add_option("--fingertip-radius-mm", radius, "a visible tip is detected when predicted within this distance (default 15)");
+  app.add_option("--fingertip-radius-mm", radius, "a visible tip is detected when predicted within this distance (default 15)")
+      ->check(cli::in_range(0.0, hf::eval::kMaxFingertipRadiusMm, true));
   app.add_flag("--no-plots", no_plots, "skip the gnuplot figures");
   app.add_flag("--no-html", no_html, "skip report.html");
   app.add_option("--json", json_path, "also write the summary figures as JSON to this file");
@@ -68,10 +76,10 @@ int main(int argc, char** argv) {
   CLI::App* bench = app.add_subcommand("bench", "time the evaluation of 8,252 frames x 14 joints x 5 methods (every curve)");
   hf::eval::EvalBenchmarkOptions bopt;
   std::string bench_json;
-  bench->add_option("--frames", bopt.frames, "frames per method");
-  bench->add_option("--methods", bopt.methods, "methods");
-  bench->add_option("--repeats", bopt.repeats, "timed repeats (best and median are reported)");
-  bench->add_option("--seed", bopt.seed, "seed of the synthetic poses");
+  bench->add_option("--frames", bopt.frames, "frames per method")->check(cli::in_range(std::size_t{1}, hf::core::kMaxFrames));
+  bench->add_option("--methods", bopt.methods, "methods")->check(cli::in_range(1, 100));
+  bench->add_option("--repeats", bopt.repeats, "timed repeats (best and median are reported)")->check(cli::in_range(1, 1000));
+  bench->add_option("--seed", bopt.seed, "seed of the synthetic poses")->check(cli::in_range(std::uint64_t{0}, hf::core::kMaxSeed));
   bench->add_option("--json", bench_json, "also write the timings as JSON to this file");
   const hf::eval::FingertipCommands fingertip_commands(app);
   CLI11_PARSE(app, argc, argv);

@@ -8,9 +8,10 @@
 namespace hf::eval {
 
 void ThresholdRange::check(std::string_view where) const {
-  if (!(step_mm > 0) || !std::isfinite(min_mm) || !std::isfinite(max_mm) || max_mm < min_mm || min_mm < 0)
-    throw core::Error(fmt::format("{}: thresholds need 0 <= min_mm <= max_mm and step_mm > 0 (got {}, {}, {})", where,
-                            min_mm, max_mm, step_mm));
+  if (!(step_mm > 0 && step_mm <= kMaxThresholdMm) || !std::isfinite(min_mm) || !std::isfinite(max_mm) || max_mm < min_mm ||
+      min_mm < 0 || max_mm > kMaxThresholdMm)
+    throw core::Error(fmt::format("{}: thresholds need 0 <= min_mm <= max_mm <= {} and step_mm in (0, {}] (got {}, {}, {})",
+                                  where, kMaxThresholdMm, kMaxThresholdMm, min_mm, max_mm, step_mm));
   if ((max_mm - min_mm) / step_mm > 1e6)
     throw core::Error(fmt::format("{}: more than a million thresholds ({} to {} in steps of {} mm)", where, min_mm, max_mm,
                             step_mm));

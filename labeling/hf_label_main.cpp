@@ -1,6 +1,9 @@
 // hf-label: synthetic datasets, relabelling of annotated frames, overlays, ICVL export, benchmark.
 #include "datasets/core/atomic_write.hpp"
 
+#include "datasets/core/cli_checks.hpp"
+#include "datasets/core/setting_limits.hpp"
+
 #include "datasets/benchmark_layouts.hpp"
 #include "datasets/core/error.hpp"
 #include "datasets/core/progress.hpp"
@@ -32,6 +35,7 @@ std::vector<std::size_t> parse_frame_list(const std::string& text) {
   while (std::getline(ss, item, ',')) {
     try {
       std::size_t used = 0;
+      if (item.empty() || item.front() < '0' || item.front() > '9') throw std::invalid_argument(item);  // stoul wraps "-1"
       const unsigned long v = std::stoul(item, &used);
       if (used != item.size()) throw std::invalid_argument(item);
       out.push_back(v);
@@ -152,8 +156,10 @@ int run_relabel(const std::string& dataset, const std::string& root, const std::
 int main(int argc, char** argv) {
   CLI::App app{"hf-label: Embree ray-cast labelling and synthetic depth data for hand pose estimation"};
   app.require_subcommand(1);
+  app.failure_message(hf::core::cli::one_line_failure);
   int threads = 0;
-  app.add_option("--threads", threads, "OpenMP threads (default: all cores; outputs do not depend on it)");
+  app.add_option("--threads", threads, "OpenMP threads (default: all cores; outputs do not depend on it)")
+      ->check(hf::core::cli::in_range(1, hf::core::kMaxThreads));
 
   auto* synth = app.add_subcommand("synth", "render a synthetic dataset pack (depth, part labels, joints, pose)");
   std::string s_config, s_camera, s_out, s_icvl, s_json;
@@ -161,8 +167,10 @@ int main(int argc, char** argv) {
   std::optional<std::uint64_t> s_seed;
   synth->add_option("--config", s_config, "TOML file with every sampler, noise and scene setting (flags override it)");
   synth->add_option("--camera", s_camera, "camera preset: icvl, nyu, cvar, dexter1, kinect2 (default icvl)");
-  synth->add_option("--frames", s_frames, "number of frames (default 1000)");
-  synth->add_option("--seed", s_seed, "random seed (default 1); the same seed gives the same bytes");
+  synth->add_option("--frames", s_frames, "number of frames (default 1000)")
+      ->check(hf::core::cli::in_range(std::size_t{1}, hf::core::kMaxFrames));
+  synth->add_option("--seed", s_seed, "random seed (default 1); the same seed gives the same bytes")
+      ->check(hf::core::cli::in_range(std::uint64_t{0}, hf::core::kMaxSeed));
   synth->add_option("--out", s_out, "output HDF5 pack")->required();
   synth->add_option("--icvl-out", s_icvl, "also write the set in ICVL's on-disk format into this folder");
   synth->add_option("--json", s_json, "also write the figures as JSON");
@@ -180,25 +188,33 @@ int main(int argc, char** argv) {
     c->add_option("--dataset", r_dataset, "dataset name (icvl, nyu, dexter1, cvar, mshd, pack; default cvar)");
     c->add_option("--root", r_root, "dataset root folder (or pack file)")->required();
     c->add_option("--sequences", r_sequences, "only these sequences / folders (e.g. P1 P3)");
-    c->add_option("--max-frames", rs.max_frames, "relabel at most this many frames (0 = all)");
-    c->add_option("--tolerance-mm", rs.label.agreement_tolerance_mm, "hit-to-measurement distance counted as agreement (default 20)");
-    c->add_option("--hand-region-mm", rs.label.hand_region_mm, "distance from the skeleton within which a missed pixel is a hand pixel (default 30)");
+    c->add_option("--max-frames", rs.max_frames, "relabel at most this many frames (0 = all)")
+        ->check(hf::core::cli::in_range(std::size_t{0}, hf::core::kMaxFrames));
+    c->add_option("--tolerance-mm", rs.label.agreement_tolerance_mm, "hit-to-measurement distance counted as agreement (default 20)")
+        ->check(hf::core::cli::in_range(0.0, 1000.0, true));
+    c->add_option("--hand-region-mm", rs.label.hand_region_mm, "distance from the skeleton within which a missed pixel is a hand pixel (default 30)")
+        ->check(hf::core::cli::in_range(0.0, 1000.0, true));
     c->add_option("--side", r_side, "which rigged hand to fit: left or right (default right)")
         ->check(CLI::IsMember({"left", "right"}));
-    c->add_option("--wrist-weight", wrist_weight, "IK weight of the wrist joint (default 1; below 0.5 it is left out of the palm alignment)");
+    c->add_option("--wrist-weight", wrist_weight, "IK weight of the wrist joint (default 1; below 0.5 it is left out of the palm alignment)")
+        ->check(hf::core::cli::in_range(0.0, 100.0));
     c->add_option("--surface-offset-mm", rs.surface_to_joint_depth_mm,
-                  "move annotated joints this far back along their viewing rays before fitting (skin-surface annotations; default 0)");
+                  "move annotated joints this far back along their viewing rays before fitting (skin-surface annotations; default 0)")
+        ->check(hf::core::cli::in_range(0.0, 100.0));
     c->add_option("--align-depth", rs.depth_alignment_iterations,
                   "after IK, slide the hand along its viewing ray to the measured depth this many times (median "
-                  "depth difference; default 0)");
+                  "depth difference; default 0)")
+        ->check(hf::core::cli::in_range(0, 100));
     c->add_option("--align-window-mm", rs.depth_alignment_window_mm,
-                  "depth differences beyond this are left out of the alignment's median (default 40)");
+                  "depth differences beyond this are left out of the alignment's median (default 40)")
+        ->check(hf::core::cli::in_range(0.0, 1000.0, true));
     c->add_flag("--no-bone-scales", no_bone_scales, "fit only the global scale, not per-bone lengths");
     c->add_option("--json", r_json, "also write the figures as JSON");
   }
   relabel->add_option("--out", r_out, "output HDF5 pack with the part labels and fitted poses");
   relabel->add_option("--overlays", r_overlays, "write overlay PNGs of every --overlay-every'th frame into this folder");
-  relabel->add_option("--overlay-every", r_every, "overlay spacing in frames (default 50)");
+  relabel->add_option("--overlay-every", r_every, "overlay spacing in frames (default 50)")
+      ->check(hf::core::cli::in_range(std::size_t{1}, hf::core::kMaxFrames));
 
   auto* overlay = app.add_subcommand("overlay", "PNG images of depth with part colours and joints, for people to look at");
   std::string o_pack, o_dataset, o_root, o_dir, o_frames = "0,1,2,3";
@@ -207,7 +223,7 @@ int main(int argc, char** argv) {
   overlay->add_option("--dataset", o_dataset, "or a dataset by name (with --root)");
   overlay->add_option("--root", o_root, "dataset root");
   overlay->add_option("--frames", o_frames, "comma-separated frame indices (default 0,1,2,3)");
-  overlay->add_option("--scale", o_scale, "enlargement factor (default 2)");
+  overlay->add_option("--scale", o_scale, "enlargement factor (default 2)")->check(hf::core::cli::in_range(1, 16));
   overlay->add_option("--out-dir", o_dir, "folder for the PNGs")->required();
 
   auto* icvl = app.add_subcommand("export-icvl", "write a pack in ICVL's on-disk format (16-bit PNGs + labels.txt)");
@@ -219,10 +235,12 @@ int main(int argc, char** argv) {
   auto* bench = app.add_subcommand("bench", "measure ray, synthesis and relabelling throughput");
   hf::labeling::LabelBenchSettings bs;
   std::string b_cvar = std::string(HANDFORGE_DEFAULT_SHARED_DATA) + "/cvar", b_json, b_camera = "icvl";
-  bench->add_option("--frames", bs.synth_frames, "synthetic frames to time (default 4000)");
+  bench->add_option("--frames", bs.synth_frames, "synthetic frames to time (default 4000)")
+      ->check(hf::core::cli::in_range(std::size_t{1}, hf::core::kMaxFrames));
   bench->add_option("--camera", b_camera, "camera preset for the synthetic frames (default icvl, 320x240)");
   bench->add_option("--cvar-root", b_cvar, "CVAR root for the relabel figure ('' to skip)");
-  bench->add_option("--relabel-frames", bs.relabel_frames, "CVAR frames to relabel (default 200)");
+  bench->add_option("--relabel-frames", bs.relabel_frames, "CVAR frames to relabel (default 200; 0 skips)")
+      ->check(hf::core::cli::in_range(std::size_t{0}, hf::core::kMaxFrames));
   bench->add_option("--json", b_json, "also write the figures as JSON");
 
   CLI11_PARSE(app, argc, argv);
@@ -238,10 +256,11 @@ int main(int argc, char** argv) {
       if (!o_pack.empty()) src = std::make_unique<hf::datasets::DatasetPack>(o_pack);
       else if (!o_dataset.empty()) src = hf::datasets::open_dataset(o_dataset, o_root).source;
       else throw hf::core::Error("overlay: give --pack FILE or --dataset NAME --root DIR");
+      const std::vector<std::size_t> frame_list = parse_frame_list(o_frames);  // before anything is written
       std::filesystem::create_directories(o_dir);
       hf::labeling::OverlaySettings os;
       os.upscale = o_scale;
-      for (std::size_t i : parse_frame_list(o_frames)) {
+      for (std::size_t i : frame_list) {
         if (i >= src->size()) throw hf::core::Error(fmt::format("overlay: frame {} is beyond the {} frames of {}", i, src->size(), src->name()));
         const hf::datasets::Frame f = src->load(i);
         std::string name = f.id.empty() ? fmt::format("frame_{:06d}", i) : f.id;

@@ -8,6 +8,9 @@
 //     configurations (Table 2).
 #include "datasets/core/atomic_write.hpp"
 
+#include "datasets/core/cli_checks.hpp"
+#include "datasets/core/setting_limits.hpp"
+
 #include "datasets/core/error.hpp"
 #include "eval/predict/bench/fingertip_speed_bench.hpp"
 #include "eval/predict/prediction_run.hpp"
@@ -57,6 +60,7 @@ int main(int argc, char** argv) {
   std::vector<std::string> folders;
   hf::predict::PredictionOutputs outputs;
   app.require_subcommand(0, 1);
+  app.failure_message(hf::core::cli::one_line_failure);
   app.add_option("--model", model, "model file from hf-train; its kind picks the predictor")->check(CLI::ExistingFile);
   app.add_option("--method", method, "run a family without a model file: fingertips (the AR-glasses estimator)")
       ->check(CLI::IsMember(hf::predict::untrained_methods()));
@@ -84,9 +88,10 @@ int main(int argc, char** argv) {
   std::uint64_t bench_seed = 1;
   bench->add_option("--settings", bench_settings, "estimator settings TOML (default: the built-in defaults)");
   bench->add_option("--svm-model", bench_model, "blob classifier from hf-train svm (default: none)");
-  bench->add_option("--frames", bench_frames, "synthetic scenes per configuration")->check(CLI::Range(std::size_t{1}, std::size_t{100000}));
-  bench->add_option("--repeats", bench_repeats, "passes over the scenes")->check(CLI::Range(1, 1000));
-  bench->add_option("--seed", bench_seed, "seed of the synthetic scenes");
+  bench->add_option("--frames", bench_frames, "synthetic scenes per configuration")
+      ->check(hf::core::cli::in_range(std::size_t{1}, std::size_t{100000}));
+  bench->add_option("--repeats", bench_repeats, "passes over the scenes")->check(hf::core::cli::in_range(1, 1000));
+  bench->add_option("--seed", bench_seed, "seed of the synthetic scenes")->check(hf::core::cli::in_range(std::uint64_t{0}, hf::core::kMaxSeed));
   bench->add_option("--json", bench_json, "also write the figures as JSON to this file");
   CLI11_PARSE(app, argc, argv);
   try {

@@ -1,12 +1,14 @@
 #include "models/fingertip/fingertip_settings.hpp"
 
 #include "datasets/core/error.hpp"
+#include "datasets/physical_limits.hpp"
 
 #include "datasets/core/toml_settings.hpp"
 
 #include <fmt/format.h>
 #include <limits>
 #include <map>
+#include <string_view>
 #include <toml++/toml.h>
 
 namespace hf::fingertip {
@@ -79,8 +81,36 @@ void visit(EstimatorSettings& s, F&& f) {
   f("tracker", "max_missed_frames", k.max_missed_frames);
 }
 
+struct SettingRange {
+  double lo, hi;
+};
+
+// Every number of the estimator is a length, an angle, an area, a pixel count, a share or a count,
+// none of them negative; the unit in the key's name bounds it: lengths within the sensor's depth
+// range, angles within a turn, areas within 100 m^2 (a wall at 10 m), pixels within an image side,
+// shares and cosines within [0, 1], ratios and counts within what one frame can hold.
+SettingRange range_of(std::string_view key) {
+  const auto ends = [&](std::string_view suffix) { return key.ends_with(suffix); };
+  if (ends("_mm")) return {0, datasets::kMaxDepthMm};
+  if (ends("_deg")) return {0, 360};
+  if (ends("_m2")) return {0, 100};
+  if (ends("_px")) return {0, datasets::kMaxImageSidePx};
+  if (ends("_min") || ends("_fraction") || ends("_threshold")) return {0, 1};
+  if (key == "ray_count") return {1, 360};
+  return {0, 1e6};  // ratios and counts
+}
+
 // The checks every source of settings (a TOML file, a model file's JSON) passes through.
 void validate(const EstimatorSettings& s, const std::string& where) {
+  EstimatorSettings copy = s;
+  visit(copy, [&](const char* table, const char* key, auto& value) {
+    using T = std::decay_t<decltype(value)>;
+    if constexpr (std::is_same_v<T, int> || std::is_same_v<T, double>) {
+      const SettingRange r = range_of(key);
+      if (!(value >= r.lo && value <= r.hi))
+        throw core::Error(fmt::format("{}: setting '{}.{}' must be in [{}, {}], not {}", where, table, key, r.lo, r.hi, value));
+    }
+  });
   if (s.planes.normal_method != "cross" && s.planes.normal_method != "pcl_integral")
     throw core::Error(fmt::format("{}: planes.normal_method must be \"cross\" or \"pcl_integral\", not \"{}\"", where,
                             s.planes.normal_method));
@@ -164,8 +194,9 @@ EstimatorSettings EstimatorSettings::from_toml_file(const std::filesystem::path&
     const std::string name = fmt::format("{}.{}", table, key);
     if constexpr (std::is_same_v<T, bool>) setters[name] = core::toml_into::boolean(value);
     else if constexpr (std::is_same_v<T, std::string>) setters[name] = core::toml_into::string(value);
-    else if constexpr (std::is_same_v<T, int>) setters[name] = core::toml_into::integer(value, std::numeric_limits<int>::min(), std::numeric_limits<int>::max());
-    else setters[name] = core::toml_into::real(value);
+    else if constexpr (std::is_same_v<T, int>)
+      setters[name] = core::toml_into::integer(value, static_cast<long long>(range_of(key).lo), static_cast<long long>(range_of(key).hi));
+    else setters[name] = core::toml_into::real(value, range_of(key).lo, range_of(key).hi);
   });
   core::apply_toml_settings(t, path.string(), setters);
   validate(s, path.string());

@@ -1,6 +1,8 @@
 // hf-rig: inspect the rigged hand and check its rest pose.
 #include "datasets/core/atomic_write.hpp"
 
+#include "datasets/core/cli_checks.hpp"
+
 #include "datasets/core/error.hpp"
 #include "datasets/core/provenance.hpp"
 #include "models/hand/capsule_body.hpp"
@@ -16,6 +18,7 @@
 int main(int argc, char** argv) {
   CLI::App app{"hf-rig: load the rigged hand, report its skeleton, parts and capsule bodies, and check that the "
                "rest pose reproduces the asset (forward kinematics and skinning)"};
+  app.failure_message(hf::core::cli::one_line_failure);
   std::string asset, side = "right", json_path;
   app.add_option("--asset", asset, "rigged hand mesh (glTF/GLB, FBX, Collada); default: the bundled WebXR hand");
   app.add_option("--side", side, "which bundled hand, left or right")->check(CLI::IsMember({"left", "right"}));

@@ -1,6 +1,7 @@
 #include "models/forest/hand_parts/rdf_settings.hpp"
 
 #include "datasets/core/error.hpp"
+#include "datasets/core/setting_limits.hpp"
 #include "datasets/hand_parts.hpp"
 
 #include <fmt/format.h>
@@ -28,23 +29,30 @@ void RdfSettings::validate(const std::string& where) const {
   auto check = [&](bool ok, const char* key, const std::string& rule) {
     if (!ok) throw core::Error(fmt::format("{}: setting '{}' must be {}", where, key, rule));
   };
-  check(trees >= 1 && trees <= 1000, "forest.trees", "in [1, 1000]");
-  check(max_depth >= 0 && max_depth <= 40, "forest.max_depth", "in [0, 40]");
-  check(candidate_features >= 1, "forest.candidate_features", ">= 1");
-  check(candidate_thresholds >= 1 && candidate_thresholds <= 1000, "forest.candidate_thresholds", "in [1, 1000]");
-  check(min_samples_to_split >= 2, "forest.min_samples_to_split", ">= 2");
-  check(min_samples_per_child >= 1, "forest.min_samples_per_child", ">= 1");
-  check(min_gain_bits >= 0, "forest.min_gain_bits", ">= 0");
+  auto check_int = [&](int v, const char* key, RdfIntRange r) {
+    check(v >= r.lo && v <= r.hi, key, fmt::format("in [{}, {}]", r.lo, r.hi));
+  };
+  using namespace rdf_range;
+  check_int(trees, "forest.trees", kTrees);
+  check_int(max_depth, "forest.max_depth", kMaxDepth);
+  check_int(candidate_features, "forest.candidate_features", kCandidateFeatures);
+  check_int(candidate_thresholds, "forest.candidate_thresholds", kCandidateThresholds);
+  check_int(min_samples_to_split, "forest.min_samples_to_split", kMinSamplesToSplit);
+  check_int(min_samples_per_child, "forest.min_samples_per_child", kMinSamplesPerChild);
+  // NaN fails every comparison below, so each check also refuses it.
+  check(min_gain_bits >= 0 && min_gain_bits <= 100, "forest.min_gain_bits", "in [0, 100]");
   check(bag_fraction > 0 && bag_fraction <= 10, "forest.bag_fraction", "in (0, 10]");
-  check(max_scoring_samples >= 0, "forest.max_scoring_samples", ">= 0 (0: all samples)");
+  check_int(max_scoring_samples, "forest.max_scoring_samples", kMaxScoringSamples);
   check(offset_radius_px_m > 0 && offset_radius_px_m <= 1000, "feature.offset_radius_px_m", "in (0, 1000]");
   check(unary_fraction >= 0 && unary_fraction <= 1, "feature.unary_fraction", "in [0, 1]");
-  check(background_depth_mm >= 1000 && background_depth_mm <= 65535, "feature.background_depth_mm", "in [1000, 65535]");
-  check(pixels_per_image >= 1, "pixels.pixels_per_image", ">= 1");
-  check(segment_radius_mm >= 0, "pixels.segment_radius_mm", ">= 0");
+  check_int(background_depth_mm, "feature.background_depth_mm", kBackgroundDepthMm);
+  check_int(pixels_per_image, "pixels.pixels_per_image", kPixelsPerImage);
+  check(segment_radius_mm >= 0 && segment_radius_mm <= 1000, "pixels.segment_radius_mm", "in [0, 1000] (0: all)");
   check(posterior_filter_radius_mm >= 0 && posterior_filter_radius_mm <= 200, "inference.posterior_filter_radius_mm",
         "in [0, 200] (0: off)");
-  check(posterior_filter_depth_gate_mm > 0, "inference.posterior_filter_depth_gate_mm", "> 0");
+  check(posterior_filter_depth_gate_mm > 0 && posterior_filter_depth_gate_mm <= 1000, "inference.posterior_filter_depth_gate_mm",
+        "in (0, 1000]");
+  check(seed <= core::kMaxSeed, "seed", fmt::format("in [0, {}]", core::kMaxSeed));
 }
 
 nlohmann::json RdfSettings::to_json() const {
@@ -110,26 +118,26 @@ using Setter = core::TomlSetter;
 RdfSettings load_rdf_settings(const std::filesystem::path& toml_path) {
   RdfSettings s;
   const std::map<std::string, Setter> setters = {
-      {"seed", core::toml_into::integer(s.seed)},
-      {"forest.trees", core::toml_into::integer(s.trees)},
-      {"forest.max_depth", core::toml_into::integer(s.max_depth)},
-      {"forest.candidate_features", core::toml_into::integer(s.candidate_features)},
-      {"forest.candidate_thresholds", core::toml_into::integer(s.candidate_thresholds)},
-      {"forest.min_samples_to_split", core::toml_into::integer(s.min_samples_to_split)},
-      {"forest.min_samples_per_child", core::toml_into::integer(s.min_samples_per_child)},
-      {"forest.min_gain_bits", core::toml_into::real(s.min_gain_bits)},
-      {"forest.bag_fraction", core::toml_into::real(s.bag_fraction)},
-      {"forest.max_scoring_samples", core::toml_into::integer(s.max_scoring_samples)},
-      {"feature.offset_radius_px_m", core::toml_into::real(s.offset_radius_px_m)},
-      {"feature.background_depth_mm", core::toml_into::integer(s.background_depth_mm)},
-      {"feature.unary_fraction", core::toml_into::real(s.unary_fraction)},
-      {"pixels.pixels_per_image", core::toml_into::integer(s.pixels_per_image)},
+      {"seed", core::toml_into::integer(s.seed, 0, static_cast<long long>(core::kMaxSeed))},
+      {"forest.trees", core::toml_into::integer(s.trees, rdf_range::kTrees.lo, rdf_range::kTrees.hi)},
+      {"forest.max_depth", core::toml_into::integer(s.max_depth, rdf_range::kMaxDepth.lo, rdf_range::kMaxDepth.hi)},
+      {"forest.candidate_features", core::toml_into::integer(s.candidate_features, rdf_range::kCandidateFeatures.lo, rdf_range::kCandidateFeatures.hi)},
+      {"forest.candidate_thresholds", core::toml_into::integer(s.candidate_thresholds, rdf_range::kCandidateThresholds.lo, rdf_range::kCandidateThresholds.hi)},
+      {"forest.min_samples_to_split", core::toml_into::integer(s.min_samples_to_split, rdf_range::kMinSamplesToSplit.lo, rdf_range::kMinSamplesToSplit.hi)},
+      {"forest.min_samples_per_child", core::toml_into::integer(s.min_samples_per_child, rdf_range::kMinSamplesPerChild.lo, rdf_range::kMinSamplesPerChild.hi)},
+      {"forest.min_gain_bits", core::toml_into::real(s.min_gain_bits, 0, 100)},
+      {"forest.bag_fraction", core::toml_into::real(s.bag_fraction, 0, 10, true)},
+      {"forest.max_scoring_samples", core::toml_into::integer(s.max_scoring_samples, rdf_range::kMaxScoringSamples.lo, rdf_range::kMaxScoringSamples.hi)},
+      {"feature.offset_radius_px_m", core::toml_into::real(s.offset_radius_px_m, 0, 1000, true)},
+      {"feature.background_depth_mm", core::toml_into::integer(s.background_depth_mm, rdf_range::kBackgroundDepthMm.lo, rdf_range::kBackgroundDepthMm.hi)},
+      {"feature.unary_fraction", core::toml_into::real(s.unary_fraction, 0, 1)},
+      {"pixels.pixels_per_image", core::toml_into::integer(s.pixels_per_image, rdf_range::kPixelsPerImage.lo, rdf_range::kPixelsPerImage.hi)},
       {"pixels.include_background", core::toml_into::boolean(s.include_background)},
       {"pixels.balance_classes", core::toml_into::boolean(s.balance_classes)},
       {"pixels.class_stratified", core::toml_into::boolean(s.class_stratified)},
-      {"pixels.segment_radius_mm", core::toml_into::real(s.segment_radius_mm)},
-      {"inference.posterior_filter_radius_mm", core::toml_into::real(s.posterior_filter_radius_mm)},
-      {"inference.posterior_filter_depth_gate_mm", core::toml_into::real(s.posterior_filter_depth_gate_mm)},
+      {"pixels.segment_radius_mm", core::toml_into::real(s.segment_radius_mm, 0, 1000)},
+      {"inference.posterior_filter_radius_mm", core::toml_into::real(s.posterior_filter_radius_mm, 0, 200)},
+      {"inference.posterior_filter_depth_gate_mm", core::toml_into::real(s.posterior_filter_depth_gate_mm, 0, 1000, true)},
   };
   toml::table root;
   try {

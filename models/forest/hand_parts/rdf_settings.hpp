@@ -41,6 +41,25 @@
 
 namespace hf::forest {
 
+// The valid range of each whole-number setting, [lo, hi]: one definition that validate(), the TOML
+// reader and hf-train's flags all check.
+struct RdfIntRange {
+  int lo, hi;
+};
+namespace rdf_range {
+inline constexpr RdfIntRange kTrees{1, 1000};
+inline constexpr RdfIntRange kMaxDepth{0, 40};
+// Features drawn per node: each is scored on every sample of the node; 100000 is 50 times the paper's.
+inline constexpr RdfIntRange kCandidateFeatures{1, 100'000};
+inline constexpr RdfIntRange kCandidateThresholds{1, 1000};
+inline constexpr RdfIntRange kMinSamplesToSplit{2, 1 << 30};
+inline constexpr RdfIntRange kMinSamplesPerChild{1, 1 << 30};
+inline constexpr RdfIntRange kMaxScoringSamples{0, 1 << 30};  // 0: all samples
+inline constexpr RdfIntRange kBackgroundDepthMm{1000, 65535};
+// Pixels sampled per frame: more than a VGA frame's 307200 pixels cannot be drawn.
+inline constexpr RdfIntRange kPixelsPerImage{1, 1 << 20};
+}  // namespace rdf_range
+
 struct RdfSettings {
   int trees = 3;
   int max_depth = 20;

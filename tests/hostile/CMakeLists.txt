@@ -7,6 +7,10 @@
 # "SETUP :: TEST" makes bad inputs first (they are then checked like the fixtures).
 # Lines starting with # and blank lines are skipped; a "|" inside a field is written "\|"; a case
 # cannot hold a ";" (CMake lists): chain commands with &&.
+# make_bad_file: corrupt copies of HDF5 inputs for the value cases (values.cases), in bin/ as $BIN/make_bad_file.
+handforge_executable(make_bad_file make_bad_file.cpp)
+target_link_libraries(make_bad_file PRIVATE hf_hdf5 opencv_core opencv_imgcodecs)
+
 set(HOSTILE_FIXTURES "${CMAKE_CURRENT_BINARY_DIR}/fixtures")
 add_test(NAME hostile.fixtures
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/make_fixtures.sh ${CMAKE_BINARY_DIR}/bin ${HOSTILE_FIXTURES})

@@ -59,10 +59,28 @@ TEST(RdfSettings, PosteriorFilterIsReadCheckedAndOffInOldFiles) {
   const RdfSettings o = RdfSettings::from_json(old, "old");
   EXPECT_FALSE(o.posterior_filter().enabled());
   EXPECT_NE(error_of("[inference]\nposterior_filter_radius_mm = -1\n")
-                .find("'inference.posterior_filter_radius_mm' must be in [0, 200] (0: off)"),
+                .find(":2: setting 'inference.posterior_filter_radius_mm' must be in [0, 200], not -1"),
             std::string::npos);
-  EXPECT_NE(error_of("[inference]\nposterior_filter_depth_gate_mm = 0\n").find("'inference.posterior_filter_depth_gate_mm' must be > 0"),
+  EXPECT_NE(error_of("[inference]\nposterior_filter_depth_gate_mm = 0\n").find(":2: setting 'inference.posterior_filter_depth_gate_mm' must be in (0, 1000], not 0"),
             std::string::npos);
+}
+
+TEST(RdfSettings, NanAndOutOfRangeNumbersNameTheLineKeyAndRange) {
+  EXPECT_NE(error_of("[forest]\nbag_fraction = nan\n").find(":2: setting 'forest.bag_fraction' must be in (0, 10], not nan"),
+            std::string::npos);
+  EXPECT_NE(error_of("[forest]\ncandidate_features = 100000000\n")
+                .find(":2: setting 'forest.candidate_features' must be in [1, 100000], not 100000000"),
+            std::string::npos);
+  EXPECT_NE(error_of("seed = -1\n").find(":1: setting 'seed' must be in [0, 9223372036854775807], not -1"), std::string::npos);
+  // A model file's settings JSON passes the same ranges.
+  nlohmann::json j = RdfSettings{}.to_json();
+  j["pixels"]["pixels_per_image"] = 2'000'000;
+  try {
+    RdfSettings::from_json(j, "m.h5");
+    FAIL() << "2000000 pixels per image were accepted";
+  } catch (const core::Error& e) {
+    EXPECT_STREQ(e.what(), "m.h5: setting 'pixels.pixels_per_image' must be in [1, 1048576]");
+  }
 }
 
 TEST(RdfSettings, BadFilesNameTheLineAndKey) {

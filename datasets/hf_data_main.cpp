@@ -2,10 +2,9 @@
 #include "datasets/core/atomic_write.hpp"
 
 #include "datasets/core/cli_checks.hpp"
-#include "datasets/core/setting_limits.hpp"
-
 #include "datasets/core/error.hpp"
 #include "datasets/core/progress.hpp"
+#include "datasets/core/setting_limits.hpp"
 #include "datasets/dataset_check.hpp"
 #include "datasets/dataset_config.hpp"
 #include "datasets/dataset_pack.hpp"

@@ -4,10 +4,9 @@
 #include "datasets/core/atomic_write.hpp"
 
 #include "datasets/core/cli_checks.hpp"
-#include "datasets/core/setting_limits.hpp"
-
 #include "datasets/core/error.hpp"
 #include "datasets/core/provenance.hpp"
+#include "datasets/core/setting_limits.hpp"
 #include "eval/bench/eval_bench.hpp"
 #include "eval/eval_config.hpp"
 #include "eval/eval_outputs.hpp"

@@ -1,12 +1,11 @@
 // hf-label: synthetic datasets, relabelling of annotated frames, overlays, ICVL export, benchmark.
 #include "datasets/core/atomic_write.hpp"
 
-#include "datasets/core/cli_checks.hpp"
-#include "datasets/core/setting_limits.hpp"
-
 #include "datasets/benchmark_layouts.hpp"
+#include "datasets/core/cli_checks.hpp"
 #include "datasets/core/error.hpp"
 #include "datasets/core/progress.hpp"
+#include "datasets/core/setting_limits.hpp"
 #include "datasets/dataset_pack.hpp"
 #include "datasets/dataset_registry.hpp"
 #include "labeling/bench/label_bench.hpp"

@@ -4,9 +4,8 @@
 #include "datasets/core/atomic_write.hpp"
 
 #include "datasets/core/cli_checks.hpp"
-#include "datasets/core/setting_limits.hpp"
-
 #include "datasets/core/error.hpp"
+#include "datasets/core/setting_limits.hpp"
 #include "models/forest/hand_parts/rdf_settings.hpp"
 #include "train/bench/rdf_bench.hpp"
 #include "train/rdf_training_run.hpp"

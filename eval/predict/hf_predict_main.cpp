@@ -9,9 +9,8 @@
 #include "datasets/core/atomic_write.hpp"
 
 #include "datasets/core/cli_checks.hpp"
-#include "datasets/core/setting_limits.hpp"
-
 #include "datasets/core/error.hpp"
+#include "datasets/core/setting_limits.hpp"
 #include "eval/predict/bench/fingertip_speed_bench.hpp"
 #include "eval/predict/prediction_run.hpp"
 #include "eval/predict/predictor_registry.hpp"

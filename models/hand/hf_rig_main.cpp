@@ -2,7 +2,6 @@
 #include "datasets/core/atomic_write.hpp"
 
 #include "datasets/core/cli_checks.hpp"
-
 #include "datasets/core/error.hpp"
 #include "datasets/core/provenance.hpp"
 #include "models/hand/capsule_body.hpp"

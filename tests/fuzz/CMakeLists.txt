@@ -52,6 +52,6 @@ function(hf_fuzzer name)
 endfunction()
 
 hf_fuzzer(icvl_labels SOURCES ${src}/icvl_labels.cpp ${src}/label_text.cpp LIBS -lfmt)
-hf_fuzzer(cvar_labels SOURCES ${src}/cvar_labels.cpp ${src}/label_text.cpp LIBS -lfmt)
+hf_fuzzer(cvar_labels SOURCES ${src}/cvar_labels.cpp ${src}/label_text.cpp ${src}/physical_limits.cpp LIBS -lfmt)
 hf_fuzzer(dexter1_labels SOURCES ${src}/dexter1_labels.cpp ${src}/label_text.cpp LIBS -lfmt)
 hf_fuzzer(mat_file SOURCES ${src}/mat_file.cpp ${src}/mat_file_check.cpp ${src}/mat_file_bytes.cpp ${src}/nyu_labels.cpp ${src}/camera.cpp LIBS -lmatio -lz -lfmt)

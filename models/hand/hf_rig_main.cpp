@@ -1,6 +1,7 @@
 // hf-rig: inspect the rigged hand and check its rest pose.
 #include "datasets/core/atomic_write.hpp"
 
+#include "datasets/core/cli_checks.hpp"
 #include "datasets/core/error.hpp"
 #include "datasets/core/output_paths.hpp"
 #include "datasets/core/tool_init.hpp"
@@ -19,6 +20,7 @@ int main(int argc, char** argv) {
   hf::core::init_tool();
   CLI::App app{"hf-rig: load the rigged hand, report its skeleton, parts and capsule bodies, and check that the "
                "rest pose reproduces the asset (forward kinematics and skinning)"};
+  app.failure_message(hf::core::cli::one_line_failure);
   std::string asset, side = "right", json_path;
   app.add_option("--asset", asset, "rigged hand mesh (glTF/GLB, FBX, Collada); default: the bundled WebXR hand");
   app.add_option("--side", side, "which bundled hand, left or right")->check(CLI::IsMember({"left", "right"}));

@@ -8,7 +8,9 @@
 #include "eval/predict/predictor_registry.hpp"
 
 #include "datasets/benchmark_layouts.hpp"
+#include "datasets/core/cli_checks.hpp"
 #include "datasets/core/error.hpp"
+#include "datasets/core/setting_limits.hpp"
 #include "models/forest/hand_parts/frame_labelling.hpp"
 #include "models/forest/hand_parts/hand_part_forest_file.hpp"
 #include "models/forest/hand_parts/part_mean_shift.hpp"
@@ -104,9 +106,10 @@ class HandPartForestPredictor final : public Predictor {
 class HandPartForestFactory final : public PredictorFactory {
  public:
   void add_flags(CLI::App& flags) override {
+    namespace cli = core::cli;
     flags.add_option("--max-pixels", labelling_.max_pixels, "classify a random subset of this many hand pixels per frame (0 = all)")
-        ->check(CLI::Range(0, 100'000'000));
-    flags.add_option("--seed", labelling_.seed, "seed of the pixel subset");
+        ->check(cli::in_range(0, 100'000'000));
+    flags.add_option("--seed", labelling_.seed, "seed of the pixel subset")->check(cli::in_range(std::uint64_t{0}, core::kMaxSeed));
     flags.add_option("--segmentation", segmentation_,
                      "which pixels are the hand (models/segmentation/hand_region.hpp): all-valid, joint-radius (reads the "
                      "ground truth), nearest-component, bottom-edge (egocentric); default: the model's (joint-radius when it "
@@ -116,17 +119,17 @@ class HandPartForestFactory final : public PredictorFactory {
                      "the segmentation's radius: around the joints' centre (joint-radius; 0 = every valid pixel, as "
                      "all-valid), the nearest point (nearest-component) or the far end (bottom-edge); default: the "
                      "model's for joint-radius, 250 for the others")
-        ->check(CLI::Range(0.0, 2000.0));
+        ->check(cli::in_range(0.0, 2000.0));
     flags.add_option("--filter-radius-mm", filter_radius_mm_,
                      "radius of the depth-gated posterior filter before the argmax, 0 = off (default: the model's)")
-        ->check(CLI::Range(0.0, 200.0));
+        ->check(cli::in_range(0.0, 200.0));
     flags.add_option("--filter-depth-gate-mm", filter_depth_gate_mm_, "the filter's depth gate, > 0 (default: the model's)")
-        ->check(CLI::PositiveNumber & CLI::Range(0.0, 2000.0));
+        ->check(cli::in_range(0.0, 2000.0, true));
     flags.add_option("--bandwidth-mm", mean_shift_.bandwidth_mm, "mean-shift kernel bandwidth, > 0 (default 20)")
-        ->check(CLI::PositiveNumber & CLI::Range(0.0, 1000.0));
+        ->check(cli::in_range(0.0, 1000.0, true));
     flags.add_option("--min-probability", mean_shift_.min_probability,
                      "points below this part probability are left out of the mean shift (default 0.2)")
-        ->check(CLI::Range(0.0, 1.0));
+        ->check(cli::in_range(0.0, 1.0));
   }
 
   std::unique_ptr<Predictor> create(const std::filesystem::path& model) const override {

@@ -121,7 +121,8 @@ int main(int argc, char** argv) {
     std::vector<hf::core::PathFlag> inputs = {{"--model", model}, {"--root", root}};
     for (const auto& p : packs) inputs.push_back({"--data", p});
     hf::core::check_outputs_distinct(inputs, {.files = {{"--out", outputs.predictions}, {"--text", outputs.text},
-                                                        {"--labels", outputs.labels}, {"--json", json_path}}});
+                                                        {"--labels", outputs.labels}, {"--json", json_path},
+                                                        {"--text-frame-names", outputs.text_frame_names}}});
     if (model.empty() == method.empty())
       throw hf::core::Error(fmt::format("give either --model FILE (a trained model) or --method NAME (runs untrained; known: {})",
                                   fmt::join(hf::predict::untrained_methods(), ", ")));

@@ -151,14 +151,14 @@ TEST(HandPartForestFile, AHostileTrainingCameraIsAnErrorNamingFileAndField) {
     set_attribute(p, "/training_camera", field, value);
     const std::string e = load_error(p);
     EXPECT_NE(e.find(p.string()), std::string::npos) << e;
-    EXPECT_NE(e.find("'" + field + "'"), std::string::npos) << e;
+    EXPECT_NE(e.find(field), std::string::npos) << e;
   }
   for (const auto& [field, value] : std::vector<std::pair<std::string, std::int64_t>>{{"camera_width_px", 0}, {"camera_height_px", -1}}) {
     save_hand_part_forest(p, f);
     set_attribute(p, "/training_camera", field, value);
     const std::string e = load_error(p);
     EXPECT_NE(e.find(p.string()), std::string::npos) << e;
-    EXPECT_NE(e.find("'" + field + "'"), std::string::npos) << e;
+    EXPECT_NE(e.find(field), std::string::npos) << e;
   }
   save_hand_part_forest(p, f);
   {

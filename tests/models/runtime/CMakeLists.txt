@@ -34,7 +34,7 @@ set_tests_properties(runtime.hf_export_writes PROPERTIES FIXTURES_REQUIRED runti
 add_test(NAME runtime.hf_export_refuses_the_model_as_out
          COMMAND hf-export --model ${HF_RUNTIME_TOY_DIR}/toy_rdf.h5 --out ${HF_RUNTIME_TOY_DIR}/toy_rdf.h5)
 set_tests_properties(runtime.hf_export_refuses_the_model_as_out PROPERTIES FIXTURES_REQUIRED runtime_toy_files
-                     PASS_REGULAR_EXPRESSION "is the model file itself")
+                     PASS_REGULAR_EXPRESSION "--out .*toy_rdf.h5.*--model")
 
 # The example program on the toy frame.
 if(TARGET hfrt_print_parts)

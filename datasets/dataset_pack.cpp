@@ -436,7 +436,11 @@ DatasetPack::DatasetPack(const std::filesystem::path& path) : impl_(std::make_un
     const Camera& c = m.header.camera;
     m.header.joint_layout = core::h5::read_string_attribute(root, "joint_layout", where);
     m.header.provenance = core::h5::read_provenance(root, where);
-    m.joints = &benchmark_joints(m.header.joint_layout);
+    try {
+      m.joints = &benchmark_joints(m.header.joint_layout);
+    } catch (const core::Error& e) {
+      throw core::Error(fmt::format("{}: attribute 'joint_layout': {}", where, e.what()));
+    }
     m.count = static_cast<std::size_t>(core::h5::read_int_attribute(root, "frame_count", where));
     for (const char* name : {"depth_mm", "joints_xyz_mm", "joints_valid", "canonical_xyz_mm", "canonical_valid"})
       if (!root.nameExists(name)) throw core::Error(fmt::format("{}: missing dataset '{}'", where, name));

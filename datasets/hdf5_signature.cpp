@@ -6,6 +6,8 @@
 namespace hf::datasets {
 
 bool is_hdf5_file(const std::filesystem::path& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) return false;  // a folder would throw from the read
   std::ifstream in(path, std::ios::binary);
   char sig[8] = {};
   in.read(sig, 8);

@@ -36,7 +36,12 @@ std::vector<std::string> read_joined(const H5::Group& g, const std::string& name
 }
 
 void check_layout(const datasets::PoseSet& p, const std::string& where) {
-  const int expected = datasets::benchmark_joints(p.joint_set).layout.size();
+  int expected = 0;
+  try {
+    expected = datasets::benchmark_joints(p.joint_set).layout.size();
+  } catch (const core::Error& e) {
+    throw core::Error(fmt::format("{}: attribute 'joint_layout': {}", where, e.what()));
+  }
   if (p.joint_count != expected)
     throw core::Error(fmt::format("{}: joint set '{}' has {} joints, the predictions {}", where, p.joint_set, expected,
                             p.joint_count));

@@ -148,6 +148,12 @@ HandPartForest load_hand_part_forest(const std::filesystem::path& path) {
         const auto left = read_column<std::int32_t>(g, "left", S, tw), right = read_column<std::int32_t>(g, "right", S, tw);
         const auto threshold = read_column<float>(g, "threshold_mm", S, tw);
         const auto off = read_column<float>(g, "offsets_px_m", 4 * S, tw);
+        // A NaN offset or threshold would send every pixel down one branch without a word.
+        for (std::size_t i = 0; i < S; ++i)
+          if (!std::isfinite(threshold[i])) throw core::Error(fmt::format("{}: 'threshold_mm' of node {} is {}", tw, i, threshold[i]));
+        for (std::size_t k = 0; k < 4 * S; ++k)
+          if (!std::isfinite(off[k]) || std::fabs(off[k]) > 1e6f)
+            throw core::Error(fmt::format("{}: 'offsets_px_m' of node {} is {}", tw, k / 4, off[k]));
         tree.nodes.resize(S);
         for (std::size_t i = 0; i < S; ++i)
           tree.nodes[i] = {{off[4 * i], off[4 * i + 1], off[4 * i + 2], off[4 * i + 3]}, threshold[i], {left[i], right[i]}};
@@ -175,6 +181,8 @@ HandPartForest load_hand_part_forest(const std::filesystem::path& path) {
     for (int j = 0; j < 21; ++j) {
       if (a[j] < 0 || a[j] >= datasets::kLabelledPartCount || b[j] < 0 || b[j] >= datasets::kLabelledPartCount)
         throw core::Error(fmt::format("{}: joint {} refers to part {} / {}", jw, j, a[j], b[j]));
+      if (!std::isfinite(tt[j]) || !std::isfinite(z[j]) || std::fabs(z[j]) > 1000)
+        throw core::Error(fmt::format("{}: joint {} has t {} and zeta_mm {} (finite, |zeta| <= 1000 mm)", jw, j, tt[j], z[j]));
       forest.joints.part_a[j] = a[j], forest.joints.part_b[j] = b[j], forest.joints.t[j] = tt[j], forest.joints.zeta_mm[j] = z[j];
     }
     forest.joints.fitted_frames = static_cast<std::uint64_t>(core::h5::read_int_attribute(jr, "fitted_frames", jw));

@@ -2,12 +2,11 @@
 
 #include "datasets/core/atomic_write.hpp"
 #include "datasets/core/error.hpp"
+#include "datasets/label_text.hpp"
 #include "datasets/physical_limits.hpp"
 
 #include <charconv>
 #include <fmt/format.h>
-#include <fstream>
-#include <iterator>
 #include <optional>
 #include <string_view>
 
@@ -36,9 +35,7 @@ bool parse_number(std::string_view tok, double& value) {
 }  // namespace
 
 UvdTable read_uvd_file(const std::filesystem::path& path, int joint_count) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw core::Error(fmt::format("{}: cannot open", path.string()));
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string text = read_text_file(path);  // a folder or an unreadable file is one clear line
   UvdTable table;
   table.source = path.string();
   table.joint_count = joint_count;

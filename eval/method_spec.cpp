@@ -31,8 +31,6 @@ datasets::PoseSet load_method_predictions(const MethodSpec& spec, const datasets
                                 const std::string& target_joint_set) {
   if (!std::filesystem::exists(spec.file))
     throw core::Error(fmt::format("{}: no such prediction file (method '{}')", spec.file.string(), spec.name));
-  if (std::filesystem::is_directory(spec.file))
-    throw core::Error(fmt::format("{}: is a folder, not a prediction file (method '{}')", spec.file.string(), spec.name));
   datasets::PoseSet poses;
   if (datasets::is_hdf5_file(spec.file)) {
     PredictionFile pf = read_predictions(spec.file);

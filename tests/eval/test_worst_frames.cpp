@@ -6,6 +6,7 @@
 #include "eval/gnuplot_plots.hpp"
 #include "eval/worst_frames.hpp"
 
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <fmt/format.h>
@@ -47,31 +48,44 @@ std::string bytes(const fs::path& p) {
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
-TEST(WorstFrames, DrawnIntoTheSummaryAndTheReport) {
-  const fs::path dir = fs::temp_directory_path() / "hf_worst_frames";
+// An ICVL-format ground truth of `frames` frames (joint j of every frame at u = 100 + j,
+// v = 80 + 2 j, d = 400 mm) in DIR/labels.txt and a prediction in DIR/pred.txt, joint j of frame f at
+// predicted(f, j, ground truth uvd); and the configuration that scores the one against the other.
+template <typename Predicted>
+EvalConfig icvl_fixture(const fs::path& dir, int frames, Predicted predicted) {
   fs::remove_all(dir);
   fs::create_directories(dir);
-  // Three ICVL-format frames; the prediction is 2 px off everywhere, and 20 px off at the thumb tip
-  // (joint 3) of frame 1, which must come first.
   datasets::UvdTable g, p;
   g.joint_count = p.joint_count = 16;
-  for (int f = 0; f < 3; ++f) {
+  for (int f = 0; f < frames; ++f) {
     g.frame_names.push_back(fmt::format("test_seq_1/image_000{}.png", f));
     p.frame_names.push_back("");
+    g.source_lines.push_back(f + 1);
     for (int j = 0; j < 16; ++j) {
-      const double u = 100 + j, v = 80 + 2 * j, d = 400;
-      g.uvd.insert(g.uvd.end(), {u, v, d});
-      p.uvd.insert(p.uvd.end(), {u + (f == 1 && j == 3 ? 20 : 2), v, d});
+      const std::array<double, 3> uvd{100.0 + j, 80.0 + 2 * j, 400.0};
+      g.uvd.insert(g.uvd.end(), uvd.begin(), uvd.end());
+      const std::array<double, 3> q = predicted(f, j, uvd);
+      p.uvd.insert(p.uvd.end(), q.begin(), q.end());
     }
   }
-  g.source_lines = p.source_lines = {1, 2, 3};
+  p.source_lines = g.source_lines;
   datasets::write_uvd_file(dir / "labels.txt", g);
   datasets::write_uvd_file(dir / "pred.txt", p);
   EvalConfig c;
   c.dataset = "icvl";
   c.gt = {dir / "labels.txt"};
-  c.methods = {MethodSpec{"mine", dir / "pred.txt", std::nullopt, ""}};
   c.out = dir / "out";
+  return c;
+}
+
+TEST(WorstFrames, DrawnIntoTheSummaryAndTheReport) {
+  // The prediction is 2 px off everywhere, and 20 px off at the thumb tip (joint 3) of frame 1,
+  // which must come first.
+  EvalConfig c = icvl_fixture(fs::temp_directory_path() / "hf_worst_frames", 3, [](int f, int j, std::array<double, 3> q) {
+    q[0] += f == 1 && j == 3 ? 20 : 2;
+    return q;
+  });
+  c.methods = {MethodSpec{"mine", c.gt[0].parent_path() / "pred.txt", std::nullopt, ""}};
   c.plots = false;  // the worst frames need no gnuplot: the report alone asks for them
   c.worst_frames = 2;
   const core::Provenance prov{"hf-eval", "0.1.0", "test", 0, c.to_json()};
@@ -96,27 +110,10 @@ TEST(WorstFrames, DrawnIntoTheSummaryAndTheReport) {
 // a full joint set) still gets its report: the figures gnuplot cannot draw are left out, not fatal.
 TEST(WorstFrames, AMethodWithEveryJointMissingStillGetsItsReport) {
   if (!gnuplot_available()) GTEST_SKIP() << "gnuplot is not installed";
-  const fs::path dir = fs::temp_directory_path() / "hf_all_missing";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  datasets::UvdTable g, p;
-  g.joint_count = p.joint_count = 16;
-  for (int f = 0; f < 2; ++f) {
-    g.frame_names.push_back(fmt::format("test_seq_1/image_000{}.png", f));
-    p.frame_names.push_back("");
-    for (int j = 0; j < 16; ++j) {
-      g.uvd.insert(g.uvd.end(), {100.0 + j, 80.0, 400.0});
-      p.uvd.insert(p.uvd.end(), {std::nan(""), std::nan(""), std::nan("")});
-    }
-  }
-  g.source_lines = p.source_lines = {1, 2};
-  datasets::write_uvd_file(dir / "labels.txt", g);
-  datasets::write_uvd_file(dir / "pred.txt", p);
-  EvalConfig c;
-  c.dataset = "icvl";
-  c.gt = {dir / "labels.txt"};
-  c.methods = {MethodSpec{"none", dir / "pred.txt", std::nullopt, ""}};
-  c.out = dir / "out";
+  const double nan = std::nan("");
+  EvalConfig c = icvl_fixture(fs::temp_directory_path() / "hf_all_missing", 2,
+                              [nan](int, int, const std::array<double, 3>&) { return std::array<double, 3>{nan, nan, nan}; });
+  c.methods = {MethodSpec{"none", c.gt[0].parent_path() / "pred.txt", std::nullopt, ""}};
   const core::Provenance prov{"hf-eval", "0.1.0", "test", 0, c.to_json()};
   const EvalOutputs out = write_evaluation_outputs(run_evaluation(c), prov, c.out);
   EXPECT_TRUE(fs::exists(c.out / "max_error_success.png"));

@@ -18,16 +18,6 @@ namespace hf::forest {
 namespace fs = std::filesystem;
 
 namespace {
-RdfSettings toy_settings() {
-  RdfSettings s;
-  s.trees = 2;
-  s.max_depth = 12;
-  s.candidate_features = 100;
-  s.pixels_per_image = 300;
-  s.offset_radius_px_m = 8;
-  s.seed = 5;
-  return s;
-}
 
 struct ToyPacks {
   fs::path train = fs::temp_directory_path() / "hf_forest_toy_train.h5";
@@ -46,7 +36,7 @@ struct ToyPacks {
 TEST(PixelTrainingSet, ReservoirSamplesLabelledHandPixels) {
   const ToyPacks packs;
   const datasets::DatasetPack pack(packs.train);
-  const RdfSettings s = toy_settings();
+  const RdfSettings s = testing::toy_rdf_settings();
   const PixelTrainingSet a = build_pixel_training_set(pack, s.pixel_sampling(), s.seed);
   ASSERT_EQ(a.images.size(), 12u);
   for (std::size_t i = 0; i < 12; ++i) EXPECT_EQ(a.first_sample[i + 1] - a.first_sample[i], 300u);
@@ -97,7 +87,7 @@ TEST(DepthProbeBlock, VectorProbesEqualTheScalarFeatureBitForBit) {
   // radius including unary ones and offsets that land exactly on pixel boundaries.
   const ToyPacks packs;
   const datasets::DatasetPack train(packs.train);
-  RdfSettings s = toy_settings();
+  RdfSettings s = testing::toy_rdf_settings();
   s.pixels_per_image = 40;
   const PixelTrainingSet set = build_pixel_training_set(train, s.pixel_sampling(), s.seed);
   ASSERT_GT(set.sample_count(), 200u);
@@ -132,7 +122,7 @@ TEST(DepthProbeBlock, VectorProbesEqualTheScalarFeatureBitForBit) {
 TEST(HandPartForest, SubsampledSplitScoringLearnsTheToyPartsOnAnyThreadCount) {
   const ToyPacks packs;
   const datasets::DatasetPack train(packs.train);
-  RdfSettings s = toy_settings();
+  RdfSettings s = testing::toy_rdf_settings();
   s.max_scoring_samples = 500;  // the root has 3,600 samples: the top levels score on subsets
   const PixelTrainingSet set = build_pixel_training_set(train, s.pixel_sampling(), s.seed);
   const int saved = omp_get_max_threads();
@@ -152,7 +142,7 @@ TEST(HandPartForest, SubsampledSplitScoringLearnsTheToyPartsOnAnyThreadCount) {
 TEST(HandPartForest, LearnsToyPartsFromDepthDifferences) {
   const ToyPacks packs;
   const datasets::DatasetPack train(packs.train), test(packs.test);
-  const RdfSettings s = toy_settings();
+  const RdfSettings s = testing::toy_rdf_settings();
   const PixelTrainingSet set = build_pixel_training_set(train, s.pixel_sampling(), s.seed);
   RdfTrainingReport report;
   const HandPartForest forest = train_hand_part_forest(set, s, &report);
@@ -214,7 +204,7 @@ TEST(HandPartForest, LearnsToyPartsFromDepthDifferences) {
 TEST(HandPartForest, ThePosteriorFilterDecidesTheLabelsButLeavesEq4ToTheMeanShift) {
   const ToyPacks packs;
   const datasets::DatasetPack train(packs.train), test(packs.test);
-  RdfSettings s = toy_settings();
+  RdfSettings s = testing::toy_rdf_settings();
   s.max_depth = 6;  // a weak forest, so that the filter has labels to change
   const HandPartForest forest = train_hand_part_forest(build_pixel_training_set(train, s.pixel_sampling(), 3), s);
   LabellingSettings filtered;
@@ -235,7 +225,7 @@ TEST(HandPartForest, ThePosteriorFilterDecidesTheLabelsButLeavesEq4ToTheMeanShif
 TEST(HandPartForest, SameSeedSameForestOnAnyThreadCount) {
   const ToyPacks packs;
   const datasets::DatasetPack train(packs.train);
-  RdfSettings s = toy_settings();
+  RdfSettings s = testing::toy_rdf_settings();
   s.max_depth = 14;
   s.balance_classes = false;
   const int saved = omp_get_max_threads();
@@ -264,7 +254,7 @@ TEST(HandPartForest, FramesWithoutLabelsAreRejected) {
   }
   const datasets::DatasetPack pack(path);
   try {
-    build_pixel_training_set(pack, toy_settings().pixel_sampling(), 1);
+    build_pixel_training_set(pack, testing::toy_rdf_settings().pixel_sampling(), 1);
     ADD_FAILURE() << "no error";
   } catch (const core::Error& e) {
     EXPECT_NE(std::string(e.what()).find("no part labels"), std::string::npos) << e.what();
@@ -275,7 +265,7 @@ TEST(HandPartForest, FramesWithoutLabelsAreRejected) {
 TEST(HandPartForest, BatchedPosteriorsEqualPixelByPixelForEveryBatchSize) {
   const ToyPacks packs;
   const datasets::DatasetPack train(packs.train);
-  RdfSettings s = toy_settings();
+  RdfSettings s = testing::toy_rdf_settings();
   s.trees = 3;
   s.max_depth = 16;
   const PixelTrainingSet set = build_pixel_training_set(train, s.pixel_sampling(), s.seed);

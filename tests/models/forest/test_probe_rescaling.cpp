@@ -17,16 +17,6 @@ namespace hf::forest {
 namespace fs = std::filesystem;
 
 namespace {
-RdfSettings toy_settings() {
-  RdfSettings s;
-  s.trees = 2;
-  s.max_depth = 12;
-  s.candidate_features = 100;
-  s.pixels_per_image = 300;
-  s.offset_radius_px_m = 8;
-  s.seed = 5;
-  return s;
-}
 
 struct ToyPack {
   fs::path path;
@@ -99,7 +89,7 @@ TEST(HandPartForest, EveryWalkAgreesOnAnotherCamera) {
   // the vector probe block gives the scalar feature bit for bit.
   const ToyPack train("hf_rescale_train.h5", 12, 1), test("hf_rescale_test.h5", 2, 2);
   const datasets::DatasetPack train_pack(train.path), test_pack(test.path);
-  RdfSettings s = toy_settings();
+  RdfSettings s = testing::toy_rdf_settings();
   s.trees = 3, s.max_depth = 16;
   const HandPartForest forest = train_hand_part_forest(build_pixel_training_set(train_pack, s.pixel_sampling(), s.seed), s);
   HandPartForest pooled = forest;
@@ -152,7 +142,7 @@ TEST(HandPartForest, EveryWalkAgreesOnAnotherCamera) {
 TEST(HandPartForest, OnTheTrainingCameraRescalingIsBitIdenticalToRatiosForcedToOne) {
   const ToyPack train("hf_rescale_same_train.h5", 12, 1), test("hf_rescale_same_test.h5", 4, 2);
   const datasets::DatasetPack train_pack(train.path), test_pack(test.path);
-  const RdfSettings s = toy_settings();
+  const RdfSettings s = testing::toy_rdf_settings();
   const HandPartForest forest = train_hand_part_forest(build_pixel_training_set(train_pack, s.pixel_sampling(), s.seed), s);
   ASSERT_TRUE(forest.training_camera.has_value());
   EXPECT_EQ(*forest.training_camera, datasets::icvl_camera());
@@ -200,7 +190,7 @@ TEST(PixelTrainingSet, AFrameOnAnotherCameraContributesProbesAtItsRatio) {
   const ToyPack pack_file("hf_rescale_mixed.h5", 4, 3);
   const datasets::DatasetPack pack(pack_file.path);
   const MixedCameraSource mixed(pack, scaled_camera(2, 4));
-  const RdfSettings s = toy_settings();
+  const RdfSettings s = testing::toy_rdf_settings();
   const PixelTrainingSet set = build_pixel_training_set(mixed, s.pixel_sampling(), s.seed);
   EXPECT_EQ(set.training_camera, datasets::icvl_camera());
   ASSERT_EQ(set.images.size(), 4u);

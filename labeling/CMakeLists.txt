@@ -9,6 +9,7 @@ add_library(hf_labeling
   overlay.cpp
   hand_gestures.cpp
   pose_sampler.cpp
+  pose_sequence.cpp
   depth_noise.cpp
   scene_geometry.cpp
   bone_segments.cpp

@@ -50,11 +50,12 @@ std::vector<std::size_t> parse_frame_list(const std::string& text) {
 }
 
 int run_synth(const std::string& config, const std::string& camera, std::optional<std::size_t> frames,
-              std::optional<std::uint64_t> seed, const std::string& out, const std::string& icvl_out,
-              const std::string& json_path) {
+              std::optional<std::size_t> frames_per_sequence, std::optional<std::uint64_t> seed, const std::string& out,
+              const std::string& icvl_out, const std::string& json_path) {
   hf::labeling::SynthSettings s = config.empty() ? hf::labeling::SynthSettings{} : hf::labeling::load_synth_config(config);
   if (!camera.empty()) s.camera = camera;
   if (frames) s.frames = *frames;
+  if (frames_per_sequence) s.sequence.frames_per_sequence = *frames_per_sequence;
   if (seed) s.seed = *seed;
   s.validate();
   const auto t0 = std::chrono::steady_clock::now();
@@ -164,12 +165,15 @@ int main(int argc, char** argv) {
 
   auto* synth = app.add_subcommand("synth", "render a synthetic dataset pack (depth, part labels, joints, pose)");
   std::string s_config, s_camera, s_out, s_icvl, s_json;
-  std::optional<std::size_t> s_frames;
+  std::optional<std::size_t> s_frames, s_frames_per_sequence;
   std::optional<std::uint64_t> s_seed;
   synth->add_option("--config", s_config, "TOML file with every sampler, noise and scene setting (flags override it)");
   synth->add_option("--camera", s_camera, "camera preset: icvl, nyu, cvar, dexter1, kinect2 (default icvl)");
   synth->add_option("--frames", s_frames, "number of frames (default 1000)")
       ->check(hf::core::cli::in_range(std::size_t{1}, hf::core::kMaxFrames));
+  synth->add_option("--frames-per-sequence", s_frames_per_sequence,
+                    "cut the set into smooth sequences of this many frames (0: independent frames; [sequence] in the config)")
+      ->check(hf::core::cli::in_range(std::size_t{0}, hf::core::kMaxFrames));
   synth->add_option("--seed", s_seed, "random seed (default 1); the same seed gives the same bytes")
       ->check(hf::core::cli::in_range(std::uint64_t{0}, hf::core::kMaxSeed));
   synth->add_option("--out", s_out, "output HDF5 pack")->required();
@@ -259,7 +263,7 @@ int main(int argc, char** argv) {
     if (*bench) hf::core::check_outputs_distinct({{"--root", b_cvar}}, {.files = {{"--json", b_json}}});
     rs.ik.fit_bone_scales = !no_bone_scales;
     rs.ik.joint_weight[hf::datasets::canonical::kWrist] = wrist_weight;
-    if (*synth) return run_synth(s_config, s_camera, s_frames, s_seed, s_out, s_icvl, s_json);
+    if (*synth) return run_synth(s_config, s_camera, s_frames, s_frames_per_sequence, s_seed, s_out, s_icvl, s_json);
     if (*relabel) return run_relabel(r_dataset, r_root, r_sequences, r_out, rs, r_overlays, r_every, r_json, false, r_side);
     if (*compare) return run_relabel(r_dataset, r_root, r_sequences, "", rs, "", 0, r_json, true, r_side);
     if (*overlay) {

@@ -36,6 +36,7 @@ SynthSettings parse_synth_config(std::string_view text, const std::string& where
   PoseSamplerSettings& p = s.sampler;
   DepthNoiseSettings& n = s.noise;
   SceneSettings& c = s.scene;
+  SequenceSettings& q = s.sequence;
   using namespace core::toml_into;
   const std::map<std::string, core::TomlSetter> setters = {
       {"camera", string(s.camera)},
@@ -60,6 +61,13 @@ SynthSettings parse_synth_config(std::string_view text, const std::string& where
       {"sampler.distance_min_mm", real(p.distance_min_mm, 0, datasets::kMaxDepthMm)},
       {"sampler.distance_max_mm", real(p.distance_max_mm, 0, datasets::kMaxDepthMm)},
       {"sampler.centre_fraction", real(p.centre_fraction, 0, 1)},
+      {"sequence.frames_per_sequence", integer(q.frames_per_sequence, 0, static_cast<long long>(core::kMaxFrames))},
+      {"sequence.keyframe_interval", integer(q.keyframe_interval, 1, 100000)},
+      {"sequence.keyframe_step", real(q.keyframe_step, 0, 1, true)},
+      {"sequence.exit_probability", real(q.exit_probability, 0, 1)},
+      {"sequence.exit_frames", integer(q.exit_frames, 1, 100000)},
+      {"sequence.exit_transition_frames", integer(q.exit_transition_frames, 1, 100000)},
+      {"sequence.exit_margin_mm", real(q.exit_margin_mm, 0, 10000)},
       {"noise.model", string(n.model)},
       {"noise.sigma_base_mm", real(n.sigma_base_mm, 0, 1000)},
       {"noise.sigma_quadratic_mm", real(n.sigma_quadratic_mm, 0, 1000)},

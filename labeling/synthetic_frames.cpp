@@ -19,9 +19,12 @@ std::uint64_t stream_of(std::size_t index, std::uint64_t part) { return 4 * stat
 }  // namespace
 
 nlohmann::json SynthSettings::to_json() const {
-  return {{"camera", camera},   {"frames", frames},       {"seed", seed},
+  nlohmann::json j = {{"camera", camera},   {"frames", frames},       {"seed", seed},
           {"forearm", forearm}, {"sampler", sampler.to_json()}, {"noise", noise.to_json()},
           {"scene", scene.to_json()}, {"packet_width", static_cast<int>(packet_width)}};
+  // Independent frames record no sequence settings, so their packs stay the bytes they always were.
+  if (sequence.enabled()) j["sequence"] = sequence.to_json();
+  return j;
 }
 
 void SynthSettings::validate() const {
@@ -29,6 +32,7 @@ void SynthSettings::validate() const {
   if (frames == 0) throw core::Error("synth: frames must be > 0");
   if (batch_frames == 0) throw core::Error("synth: batch_frames must be > 0");
   sampler.validate();
+  sequence.validate();
   if (!noise.model.empty()) noise.validate();
   scene.validate();
 }
@@ -49,6 +53,8 @@ SyntheticFrameGenerator::SyntheticFrameGenerator(SynthSettings settings) : setti
   rig_options.add_forearm = settings_.forearm;
   kinematics_ = std::make_shared<hand::HandKinematics>(std::make_shared<hand::HandRig>(hand::load_default_hand_rig(hand::Handedness::kRight, rig_options)));
   sampler_ = std::make_unique<PoseSampler>(kinematics_, hand::JointLimits::anatomical(), settings_.sampler, camera_);
+  if (settings_.sequence.enabled())
+    sequencer_ = std::make_unique<PoseSequencer>(kinematics_, hand::JointLimits::anatomical(), *sampler_, settings_.sequence, camera_);
 }
 
 std::unique_ptr<HandRenderer> SyntheticFrameGenerator::make_renderer() const { return std::make_unique<HandRenderer>(kinematics_); }
@@ -62,7 +68,7 @@ RenderSettings SyntheticFrameGenerator::render_settings() const {
 SyntheticFrame SyntheticFrameGenerator::generate(std::size_t index, HandRenderer& renderer) const {
   core::FrameRandomStream pose_rng(settings_.seed, stream_of(index, kPoseStream));
   SyntheticFrame out;
-  out.pose = sampler_->sample(pose_rng);
+  out.pose = sequencer_ ? sequencer_->pose(settings_.seed, index) : sampler_->sample(pose_rng);
   renderer.set_pose(out.pose);
   RenderedFrame r = renderer.render(camera_, render_settings());
   core::FrameRandomStream scene_rng(settings_.seed, stream_of(index, kSceneStream));
@@ -70,8 +76,14 @@ SyntheticFrame SyntheticFrameGenerator::generate(std::size_t index, HandRenderer
   core::FrameRandomStream noise_rng(settings_.seed, stream_of(index, kNoiseStream));
   noise_model_.apply(noise_rng, r.depth, &r.parts);
   datasets::Frame& f = out.frame;
-  f.id = fmt::format("synth/{:07d}", index);
-  f.sequence = "synth";
+  if (sequencer_) {
+    const SequencePosition at = sequence_position(settings_.sequence, index);
+    f.sequence = sequence_name(at.sequence);
+    f.id = fmt::format("{}/{:05d}", f.sequence, at.frame);
+  } else {
+    f.id = fmt::format("synth/{:07d}", index);
+    f.sequence = "synth";
+  }
   f.depth = std::move(r.depth);
   f.camera = camera_;
   f.layout = &datasets::canonical_layout();

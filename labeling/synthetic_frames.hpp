@@ -8,6 +8,7 @@
 #include "labeling/depth_noise.hpp"
 #include "labeling/hand_renderer.hpp"
 #include "labeling/pose_sampler.hpp"
+#include "labeling/pose_sequence.hpp"
 #include "labeling/scene_geometry.hpp"
 #include "models/hand/joint_limits.hpp"
 
@@ -26,6 +27,7 @@ struct SynthSettings {
   std::uint64_t seed = 1;
   bool forearm = true;          // render the generated forearm
   PoseSamplerSettings sampler;
+  SequenceSettings sequence;   // frames_per_sequence 0: independent frames (pose_sequence.hpp)
   DepthNoiseSettings noise;     // noise.model "" picks the camera's sensor (default_noise_model)
   SceneSettings scene;
   PacketWidth packet_width = PacketWidth::k16;
@@ -65,6 +67,7 @@ class SyntheticFrameGenerator {
   DepthNoiseModel noise_model_;  // noise_ prepared for camera_ (per-pixel unit rays computed once)
   std::shared_ptr<const hand::HandKinematics> kinematics_;
   std::unique_ptr<PoseSampler> sampler_;
+  std::unique_ptr<PoseSequencer> sequencer_;  // set when settings_.sequence is enabled
 };
 
 // Writes the whole synthetic set as a dataset pack (datasets/dataset_pack.hpp): joint_layout

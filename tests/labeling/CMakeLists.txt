@@ -1,3 +1,3 @@
 handforge_test(hf_labeling_tests
-  SOURCES test_renderer.cpp test_labeling.cpp test_synthesis.cpp
+  SOURCES test_renderer.cpp test_labeling.cpp test_synthesis.cpp test_pose_sequence.cpp
   LIBS hf_labeling)

@@ -6,6 +6,7 @@
 #include "datasets/physical_limits.hpp"
 
 #include <charconv>
+#include <cmath>
 #include <fmt/format.h>
 #include <optional>
 #include <string_view>
@@ -34,7 +35,14 @@ bool parse_number(std::string_view tok, double& value) {
 }
 }  // namespace
 
-UvdTable read_uvd_file(const std::filesystem::path& path, int joint_count) {
+TextJointFormat text_joint_format(const std::string& name) {
+  if (name == "uvd") return TextJointFormat::kUvd;
+  if (name == "xyz") return TextJointFormat::kXyz;
+  throw core::Error(fmt::format("joint format '{}': expected uvd (u px, v px, d mm) or xyz (mm)", name));
+}
+
+UvdTable read_uvd_file(const std::filesystem::path& path, int joint_count, TextJointFormat format) {
+  const bool xyz = format == TextJointFormat::kXyz;
   const std::string text = read_text_file(path);  // a folder or an unreadable file is one clear line
   UvdTable table;
   table.source = path.string();
@@ -71,8 +79,8 @@ UvdTable read_uvd_file(const std::filesystem::path& path, int joint_count) {
       first = 1;
     }
     if (tokens.size() - first != values)
-      throw core::Error(fmt::format("{}:{}: expected {} values ({} joints x u, v, d){}, found {}", path.string(), line_no,
-                              values, joint_count, first ? " after the image name" : "", tokens.size() - first));
+      throw core::Error(fmt::format("{}:{}: expected {} values ({} joints x {}){}, found {}", path.string(), line_no,
+                              values, joint_count, xyz ? "x, y, z" : "u, v, d", first ? " after the image name" : "", tokens.size() - first));
     for (std::size_t t = first; t < tokens.size(); ++t) {
       if (!parse_number(tokens[t], v))
         throw core::Error(fmt::format("{}:{}: value {} '{}' is not a number", path.string(), line_no, t - first + 1,
@@ -82,7 +90,11 @@ UvdTable read_uvd_file(const std::filesystem::path& path, int joint_count) {
     const double* uvd = table.uvd.data() + table.uvd.size() - values;
     for (int j = 0; j < joint_count; ++j) {
       const Eigen::Vector3d p(uvd[3 * j], uvd[3 * j + 1], uvd[3 * j + 2]);
-      if (p.allFinite()) check_joint_uvd(p, fmt::format("{}:{}", path.string(), line_no), fmt::format("joint {}", j));
+      if (!p.allFinite()) continue;
+      if (xyz)
+        check_joint_xyz(p, fmt::format("{}:{}", path.string(), line_no), fmt::format("joint {}", j));
+      else
+        check_joint_uvd(p, fmt::format("{}:{}", path.string(), line_no), fmt::format("joint {}", j));
     }
     table.frame_names.push_back(std::move(name));
     table.source_lines.push_back(line_no);
@@ -136,6 +148,38 @@ PoseSet pose_set_from_uvd(const UvdTable& table, const Camera& camera, const std
     out.sequences[f] = sequence_of_frame_name(table.frame_names[f], fallback_sequence);
   }
   return out;
+}
+
+PoseSet pose_set_from_xyz(const UvdTable& table, const std::string& joint_set, const std::string& fallback_sequence) {
+  PoseSet out;
+  out.joint_set = joint_set;
+  out.resize(table.size(), table.joint_count);
+  for (std::size_t f = 0; f < table.size(); ++f) {
+    const double* xyz = table.frame(f);
+    for (int j = 0; j < table.joint_count; ++j) {
+      const Eigen::Vector3d p(xyz[3 * j], xyz[3 * j + 1], xyz[3 * j + 2]);
+      if (!p.allFinite()) continue;
+      if (p.z() <= 0)
+        throw core::Error(fmt::format("{}:{}: joint {} z is {} mm; a predicted joint must lie in front of the camera (nan for no prediction)",
+                                      table.source, f < table.source_lines.size() ? table.source_lines[f] : 0, j, p.z()));
+      Eigen::Map<Eigen::Vector3d>(out.xyz_mm.data() + (f * table.joint_count + j) * 3) = p;
+      out.valid[f * table.joint_count + j] = 1;
+    }
+    out.frame_ids[f] = table.frame_names[f];
+    out.sequences[f] = sequence_of_frame_name(table.frame_names[f], fallback_sequence);
+  }
+  return out;
+}
+
+double fraction_outside_image(const UvdTable& table, const Camera& camera) {
+  std::size_t finite = 0, outside = 0;
+  for (std::size_t k = 0; k + 2 < table.uvd.size(); k += 3) {
+    const double u = table.uvd[k], v = table.uvd[k + 1], d = table.uvd[k + 2];
+    if (!std::isfinite(u) || !std::isfinite(v) || !std::isfinite(d)) continue;
+    ++finite;
+    outside += !(u >= 0 && v >= 0 && u < camera.width_px && v < camera.height_px);
+  }
+  return finite ? static_cast<double>(outside) / static_cast<double>(finite) : 0.0;
 }
 
 }  // namespace hf::datasets

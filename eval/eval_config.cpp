@@ -1,5 +1,6 @@
 #include "eval/eval_config.hpp"
 
+#include "datasets/community_format.hpp"
 #include "datasets/core/error.hpp"
 #include "datasets/core/toml_settings.hpp"
 
@@ -22,6 +23,7 @@ nlohmann::json EvalConfig::to_json() const {
     nlohmann::json mj = {{"name", m.name}, {"file", m.file.string()}};
     if (m.frames) mj["frames"] = m.frames->to_string();
     if (!m.joint_set.empty()) mj["joint_set"] = m.joint_set;
+    if (!m.text_format.empty()) mj["format"] = m.text_format;
     j["method"].push_back(mj);
   }
   j["out"] = out.string();
@@ -94,6 +96,14 @@ EvalConfig read_eval_config(const fs::path& path) {
                {"file", [&](const toml::node& v, const std::string& at2) { string(method_file)(v, at2); has_file = true; }},
                {"frames", string(method_frames)},
                {"joint_set", string(spec.joint_set)},
+               {"format", [&](const toml::node& v, const std::string& at2) {
+                  string(spec.text_format)(v, at2);
+                  try {
+                    datasets::text_joint_format(spec.text_format);
+                  } catch (const core::Error& e) {
+                    throw core::Error(fmt::format("{}: {}", at2, e.what()));
+                  }
+                }},
            };
            core::apply_toml_settings(*m, file, fields);
            if (!has_name || !has_file) throw core::Error(fmt::format("{} needs both 'name' and 'file'", where));

@@ -1,6 +1,7 @@
 // hf-eval: score predictions against ground truth (summary.json, CSV curves, PNG/SVG plots, HTML);
 // `hf-eval report DIR` (re)writes the HTML page, `hf-eval bench` times the evaluation, and
 // `hf-eval fingertips` / `hf-eval tip-stats` evaluate the AR-glasses estimator per CVAR folder.
+#include "datasets/community_format.hpp"
 #include "datasets/core/atomic_write.hpp"
 
 #include "datasets/core/cli_checks.hpp"
@@ -48,7 +49,7 @@ int main(int argc, char** argv) {
   hf::core::cli::add_common_flags(app, {.threads = true});
   namespace cli = hf::core::cli;
   std::string config_path, dataset, split, out, frames, joints, json_path;
-  std::vector<std::string> gt, preds, pred_sets, visibility;
+  std::vector<std::string> gt, preds, pred_sets, pred_formats, visibility;
   std::optional<double> t_min, t_max, t_step, radius;
   bool no_plots = false, no_html = false;
   std::optional<int> worst;
@@ -59,6 +60,8 @@ int main(int argc, char** argv) {
   app.add_option("--split", split, "split for a dataset root (default: the loader's, test for ICVL and NYU)");
   app.add_option("--pred", preds, "NAME=FILE or NAME=FILE@BEGIN:END: community-format text or handforge HDF5 predictions (repeatable)");
   app.add_option("--pred-joint-set", pred_sets, "NAME=SET: joint set of method NAME's text file when it is not the dataset's (e.g. canonical)");
+  app.add_option("--pred-format", pred_formats,
+                 "NAME=uvd|xyz: what method NAME's text file holds (default uvd, refused when most joints fall outside the image)");
   app.add_option("--out", out, "output folder");
   app.add_option("--frame-range", frames, "BEGIN:END ground-truth frames for methods without their own range (0-based, END exclusive)");
   app.add_option("--joints", joints, "comma-separated joint names to evaluate ('fingertips' = the five tips); default all");
@@ -133,6 +136,22 @@ int main(int argc, char** argv) {
           found = true;
         }
       if (!found) throw hf::core::Error(fmt::format("--pred-joint-set '{}': no method named '{}'", ps, ps.substr(0, eq)));
+    }
+    for (const std::string& pf : pred_formats) {
+      const auto eq = pf.find('=');
+      if (eq == std::string::npos) throw hf::core::Error(fmt::format("--pred-format '{}': expected NAME=uvd or NAME=xyz", pf));
+      try {
+        hf::datasets::text_joint_format(pf.substr(eq + 1));
+      } catch (const hf::core::Error& e) {
+        throw hf::core::Error(fmt::format("--pred-format '{}': {}", pf, e.what()));
+      }
+      bool found = false;
+      for (auto& m : c.methods)
+        if (m.name == pf.substr(0, eq)) {
+          m.text_format = pf.substr(eq + 1);
+          found = true;
+        }
+      if (!found) throw hf::core::Error(fmt::format("--pred-format '{}': no method named '{}'", pf, pf.substr(0, eq)));
     }
     if (!out.empty()) c.out = out;
     if (!frames.empty()) c.frames = hf::eval::parse_frame_range(frames, "--frame-range");

@@ -42,7 +42,20 @@ datasets::PoseSet load_method_predictions(const MethodSpec& spec, const datasets
   } else {
     const std::string set = spec.joint_set.empty() ? default_joint_set : spec.joint_set;
     const int joints = datasets::benchmark_joints(set).layout.size();
-    poses = datasets::pose_set_from_uvd(datasets::read_uvd_file(spec.file, joints), camera, set, spec.name, false);
+    const datasets::TextJointFormat format =
+        spec.text_format.empty() ? datasets::TextJointFormat::kUvd : datasets::text_joint_format(spec.text_format);
+    const datasets::UvdTable table = datasets::read_uvd_file(spec.file, joints, format);
+    if (format == datasets::TextJointFormat::kXyz) {
+      poses = datasets::pose_set_from_xyz(table, set, spec.name);
+    } else {
+      const double outside = datasets::fraction_outside_image(table, camera);
+      if (spec.text_format.empty() && outside > kMaxUvdOutsideFraction)
+        throw core::Error(fmt::format(
+            "{}: {:.1f} % of the joints read as uvd fall outside the {} image ({} x {} px), so the values do not look like u, v in "
+            "pixels; if they are camera-frame xyz in mm give --pred-format {}=xyz (or {}=uvd to score them as uvd anyway)",
+            spec.file.string(), 100 * outside, camera.name, camera.width_px, camera.height_px, spec.name, spec.name));
+      poses = datasets::pose_set_from_uvd(table, camera, set, spec.name, false);
+    }
   }
   try {
     return datasets::to_joint_set(poses, target_joint_set);

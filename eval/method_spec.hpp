@@ -20,7 +20,14 @@ struct MethodSpec {
   // Joint set of a community-format file when it differs from the dataset's (e.g. "canonical"
   // for a 21-joint prediction on ICVL); HDF5 predictions name their own.
   std::string joint_set;
+  // What a text file's numbers are: "" (uvd, refused when too many joints fall outside the image, see
+  // kMaxUvdOutsideFraction), "uvd" (taken as given) or "xyz" (camera-frame mm). HDF5 files say it themselves.
+  std::string text_format;
 };
+
+// A text file read as uvd by default is refused when more than this fraction of its joints fall outside
+// the image: the sign of xyz in mm read as pixels (datasets/community_format.hpp).
+inline constexpr double kMaxUvdOutsideFraction = 0.25;
 
 // Throws hf::core::Error quoting `text` when it is not NAME=FILE[@BEGIN:END].
 MethodSpec parse_method_spec(std::string_view text);

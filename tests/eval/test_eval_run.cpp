@@ -66,7 +66,7 @@ struct Fixture {
     EvalConfig c;
     c.dataset = "icvl";
     c.gt = {gt};
-    c.methods = {MethodSpec{"mine", pred, std::nullopt, ""}};
+    c.methods = {MethodSpec{"mine", pred, std::nullopt, "", ""}};
     c.out = dir / "out";
     return c;
   }
@@ -85,7 +85,7 @@ TEST(EvalRun, TwoMillimetresEverywhere) {
 TEST(EvalRun, FrameCountMismatchIsAnErrorUnlessRestricted) {
   const Fixture fx;
   EvalConfig c = fx.config();
-  c.methods = {MethodSpec{"short", fx.short_pred, std::nullopt, ""}};
+  c.methods = {MethodSpec{"short", fx.short_pred, std::nullopt, "", ""}};
   try {
     run_evaluation(c);
     FAIL() << "no error";
@@ -104,11 +104,56 @@ TEST(EvalRun, FrameCountMismatchIsAnErrorUnlessRestricted) {
   EXPECT_THROW(run_evaluation(c), core::Error);
 }
 
+// A published file of camera-frame xyz (an image name and 48 values per line, like the community
+// collection's CVPR18_ICVL_denseReg_ori.txt) is refused as uvd, scored right with format xyz.
+TEST(EvalRun, XyzTextIsRefusedAsUvdAndScoredWithItsFormat) {
+  const Fixture fx;
+  const datasets::Camera cam = datasets::icvl_camera();
+  datasets::UvdTable p = datasets::read_uvd_file(fx.pred, 16);
+  for (std::size_t k = 0; k < p.uvd.size(); k += 3) {
+    const Eigen::Vector3d xyz = cam.uvd_to_xyz(Eigen::Vector3d(p.uvd[k], p.uvd[k + 1], p.uvd[k + 2]));
+    for (int a = 0; a < 3; ++a) p.uvd[k + a] = xyz[a];
+  }
+  for (std::size_t f = 0; f < p.size(); ++f) p.frame_names[f] = Fixture::fmt_name(static_cast<int>(f));
+  const fs::path xyz_file = fx.dir / "xyz.txt";
+  datasets::write_uvd_file(xyz_file, p);
+  EvalConfig c = fx.config();
+  c.methods = {MethodSpec{"dense", xyz_file, std::nullopt, "", ""}};
+  try {
+    run_evaluation(c);
+    FAIL() << "xyz read as uvd was scored";
+  } catch (const core::Error& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find(xyz_file.string()), std::string::npos) << m;
+    EXPECT_NE(m.find("--pred-format dense=xyz"), std::string::npos) << m;
+  }
+  c.methods[0].text_format = "xyz";
+  EXPECT_NEAR(run_evaluation(c).methods[0].frame_mean_error.mean_mm, 2.0, 1e-9);
+  c.methods[0].text_format = "uvd";  // asked for explicitly: scored as given (and far off)
+  EXPECT_GT(run_evaluation(c).methods[0].frame_mean_error.mean_mm, 100.0);
+  c.methods[0].text_format = "xyz";
+  c.methods[0].file = fx.pred;  // u, v, d read as xyz are still numbers; the format is the user's word
+  EXPECT_GT(run_evaluation(c).methods[0].frame_mean_error.mean_mm, 100.0);
+}
+
+TEST(EvalRun, ConfigMethodFormatIsChecked) {
+  const Fixture fx;
+  std::ofstream(fx.dir / "fmt.toml") << "dataset = \"icvl\"\n[[method]]\nname = \"a\"\nfile = \"pred.txt\"\nformat = \"xyz\"\n";
+  EXPECT_EQ(read_eval_config(fx.dir / "fmt.toml").methods.at(0).text_format, "xyz");
+  std::ofstream(fx.dir / "bad.toml") << "dataset = \"icvl\"\n[[method]]\nname = \"a\"\nfile = \"pred.txt\"\nformat = \"xzy\"\n";
+  try {
+    read_eval_config(fx.dir / "bad.toml");
+    FAIL() << "bad format accepted";
+  } catch (const core::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("format"), std::string::npos) << e.what();
+  }
+}
+
 TEST(EvalRun, MalformedPredictionLineNamesFileAndLine) {
   const Fixture fx;
   std::ofstream(fx.dir / "broken.txt") << bytes(fx.pred) << "1 2 3\n";
   EvalConfig c = fx.config();
-  c.methods = {MethodSpec{"broken", fx.dir / "broken.txt", std::nullopt, ""}};
+  c.methods = {MethodSpec{"broken", fx.dir / "broken.txt", std::nullopt, "", ""}};
   try {
     run_evaluation(c);
     FAIL() << "no error";
@@ -211,7 +256,7 @@ TEST(EvalRun, HdfPredictionsInTheirOwnAxisConventionAndJointSet) {
   pf.poses = canon;
   write_predictions(fx.dir / "oracle.h5", pf);
   EvalConfig c = fx.config();
-  c.methods = {MethodSpec{"oracle", fx.dir / "oracle.h5", std::nullopt, ""}};
+  c.methods = {MethodSpec{"oracle", fx.dir / "oracle.h5", std::nullopt, "", ""}};
   const EvalRun run = run_evaluation(c);
   EXPECT_EQ(run.methods[0].joint_error.failed, 0u);
   EXPECT_NEAR(run.methods[0].frame_mean_error.mean_mm, 0.0, 1e-3);  // float32 storage

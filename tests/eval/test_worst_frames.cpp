@@ -85,7 +85,7 @@ TEST(WorstFrames, DrawnIntoTheSummaryAndTheReport) {
     q[0] += f == 1 && j == 3 ? 20 : 2;
     return q;
   });
-  c.methods = {MethodSpec{"mine", c.gt[0].parent_path() / "pred.txt", std::nullopt, ""}};
+  c.methods = {MethodSpec{"mine", c.gt[0].parent_path() / "pred.txt", std::nullopt, "", ""}};
   c.plots = false;  // the worst frames need no gnuplot: the report alone asks for them
   c.worst_frames = 2;
   const core::Provenance prov{"hf-eval", "0.1.0", "test", 0, c.to_json()};
@@ -113,7 +113,7 @@ TEST(WorstFrames, AMethodWithEveryJointMissingStillGetsItsReport) {
   const double nan = std::nan("");
   EvalConfig c = icvl_fixture(fs::temp_directory_path() / "hf_all_missing", 2,
                               [nan](int, int, const std::array<double, 3>&) { return std::array<double, 3>{nan, nan, nan}; });
-  c.methods = {MethodSpec{"none", c.gt[0].parent_path() / "pred.txt", std::nullopt, ""}};
+  c.methods = {MethodSpec{"none", c.gt[0].parent_path() / "pred.txt", std::nullopt, "", ""}};
   const core::Provenance prov{"hf-eval", "0.1.0", "test", 0, c.to_json()};
   const EvalOutputs out = write_evaluation_outputs(run_evaluation(c), prov, c.out);
   EXPECT_TRUE(fs::exists(c.out / "max_error_success.png"));

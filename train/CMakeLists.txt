@@ -1,7 +1,16 @@
 # train/: hf-train (one subcommand per model family) and its default configurations: the hand-part
 # forest (rdf) and the AR estimator's blob classifier (svm). The `bench` subcommand (bench/: our
 # forest against OpenCV's RTrees and XGBoost hist) is compiled into the executable only.
+# The shipped default configurations, compiled in (train/shipped_configs.hpp); reconfigures when they change.
+file(READ "${CMAKE_CURRENT_SOURCE_DIR}/configs/rdf_default.toml" HF_RDF_DEFAULT_TOML)
+if(HF_RDF_DEFAULT_TOML MATCHES "\\)hf_shipped_toml")
+  message(FATAL_ERROR "train/configs/rdf_default.toml contains the raw-string delimiter )hf_shipped_toml")
+endif()
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/configs/rdf_default.toml")
+configure_file(shipped_configs.cpp.in "${CMAKE_CURRENT_BINARY_DIR}/shipped_configs.cpp" @ONLY)
+
 add_library(hf_train
+  "${CMAKE_CURRENT_BINARY_DIR}/shipped_configs.cpp"
   rdf_training_run.cpp
   rdf_checkpoint.cpp
   blob_training_set.cpp

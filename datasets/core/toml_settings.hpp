@@ -8,6 +8,7 @@
 #include <cmath>
 #include <fmt/format.h>
 #include <functional>
+#include <string_view>
 #include <limits>
 #include <map>
 #include <string>
@@ -23,6 +24,15 @@ inline toml::table parse_toml_file(const std::string& path) {
     return toml::parse_file(path);
   } catch (const toml::parse_error& e) {
     throw Error(fmt::format("{}:{}: {}", path, e.source().begin.line, e.description()));
+  }
+}
+
+// The same for TOML text (a built-in configuration); `source_name` stands for the file in errors.
+inline toml::table parse_toml_text(std::string_view text, const std::string& source_name) {
+  try {
+    return toml::parse(text, source_name);
+  } catch (const toml::parse_error& e) {
+    throw Error(fmt::format("{}:{}: {}", source_name, e.source().begin.line, e.description()));
   }
 }
 

@@ -1,7 +1,8 @@
 # hf-train end to end: data-parallel training under mpirun (when built with MPI) and checkpoints.
 handforge_test(hf_train_tests
-  SOURCES test_rdf_ranks_and_checkpoints.cpp ../models/forest/toy_hand_pack.cpp
-  LIBS hf_forest hf_datasets)
+  SOURCES test_rdf_ranks_and_checkpoints.cpp test_shipped_configs.cpp ../models/forest/toy_hand_pack.cpp
+  LIBS hf_train hf_forest hf_datasets)
+target_compile_definitions(hf_train_tests PRIVATE HF_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(hf_train_tests hf-train)
 if(HANDFORGE_MPI)
   target_compile_definitions(hf_train_tests PRIVATE HF_MPI_BUILT=1 HF_MPIEXEC="${MPIEXEC_EXECUTABLE}")

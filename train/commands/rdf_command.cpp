@@ -9,6 +9,7 @@
 #include "train/commands/train_commands.hpp"
 #include "train/rank_session.hpp"
 #include "train/rdf_training_run.hpp"
+#include "train/shipped_configs.hpp"
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
@@ -32,15 +33,17 @@ void train(RdfFlags& f, const forest::RankGroup* group) {
   for (const auto& d : f.job.data) inputs.push_back({"--data", d});
   core::check_outputs_distinct(inputs, {.files = {{"--out", f.job.out}, {"--json", f.json_path}, {"--checkpoint", f.job.checkpoint}}});
   RdfTrainingJob& job = f.job;
-  job.settings = f.config.empty() ? forest::RdfSettings{} : forest::load_rdf_settings(f.config);
-  job.config_file = f.config;
+  // Without --config: the shipped train/configs/rdf_default.toml, compiled in (one source of the defaults).
+  job.settings = f.config.empty() ? forest::parse_rdf_settings(shipped_rdf_default_toml(), kShippedRdfDefaultName)
+                                  : forest::load_rdf_settings(f.config);
+  job.config_file = f.config.empty() ? std::string(kShippedRdfDefaultName) : f.config;
   if (f.seed) job.settings.seed = *f.seed;
   if (f.trees) job.settings.trees = *f.trees;
   if (f.depth) job.settings.max_depth = *f.depth;
   if (f.features) job.settings.candidate_features = *f.features;
   if (f.pixels) job.settings.pixels_per_image = *f.pixels;
   if (f.scoring) job.settings.max_scoring_samples = *f.scoring;
-  job.settings.validate(f.config.empty() ? "command line" : f.config + " with flags");
+  job.settings.validate(f.config.empty() ? std::string(kShippedRdfDefaultName) + " with flags" : f.config + " with flags");
   job.group = group;
   const RdfTrainingSummary s = run_rdf_training(job);
   if (group && group->rank() != 0) return;

@@ -118,7 +118,8 @@ namespace {
 using Setter = core::TomlSetter;
 }  // namespace
 
-RdfSettings load_rdf_settings(const std::filesystem::path& toml_path) {
+namespace {
+RdfSettings rdf_settings_from(const toml::table& root, const std::string& source) {
   RdfSettings s;
   const std::map<std::string, Setter> setters = {
       {"seed", core::toml_into::integer(s.seed, 0, static_cast<long long>(core::kMaxSeed))},
@@ -142,10 +143,18 @@ RdfSettings load_rdf_settings(const std::filesystem::path& toml_path) {
       {"inference.posterior_filter_radius_mm", core::toml_into::real(s.posterior_filter_radius_mm, 0, 200)},
       {"inference.posterior_filter_depth_gate_mm", core::toml_into::real(s.posterior_filter_depth_gate_mm, 0, 1000, true)},
   };
-  const toml::table root = core::parse_toml_file(toml_path.string());
-  core::apply_toml_settings(root, toml_path.string(), setters);
-  s.validate(toml_path.string());
+  core::apply_toml_settings(root, source, setters);
+  s.validate(source);
   return s;
+}
+}  // namespace
+
+RdfSettings load_rdf_settings(const std::filesystem::path& toml_path) {
+  return rdf_settings_from(core::parse_toml_file(toml_path.string()), toml_path.string());
+}
+
+RdfSettings parse_rdf_settings(std::string_view toml_text, const std::string& source_name) {
+  return rdf_settings_from(core::parse_toml_text(toml_text, source_name), source_name);
 }
 
 }  // namespace hf::forest

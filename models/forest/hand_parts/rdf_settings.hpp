@@ -38,6 +38,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <string_view>
 
 namespace hf::forest {
 
@@ -94,5 +95,7 @@ struct RdfSettings {
 // Reads a TOML file over the defaults; unknown keys, wrong types and out-of-range values give an
 // hf::core::Error naming the file, the line and the key.
 RdfSettings load_rdf_settings(const std::filesystem::path& toml_path);
+// The same for TOML text (hf-train's built-in train/configs/rdf_default.toml); `source_name` names it in errors.
+RdfSettings parse_rdf_settings(std::string_view toml_text, const std::string& source_name);
 
 }  // namespace hf::forest

@@ -68,6 +68,7 @@ retrieval::RetrievalDatabase build_retrieval_database(const RetrievalBuildSettin
   settings.synth.frames = settings.entries;
   settings.synth.noise.model = "none";
   settings.synth.scene = labeling::SceneSettings{};
+  settings.synth.sequence = labeling::SequenceSettings{};  // independent poses, even from a sequences config
   settings.validate();
   RetrievalBuildSummary sum;
   const int J = datasets::canonical_layout().size();

@@ -1,7 +1,8 @@
 #pragma once
 // Building the retrieval databases (thesis §4.1, Fig. 4.2, on depth), in order:
 //   1. render   N poses of the synthetic-frame generator (labeling/synthetic_frames.hpp, the sampler
-//               of `hf-label synth`'s configuration, no sensor noise, no scene), entry i from the
+//               of `hf-label synth`'s configuration, no sensor noise, no scene, independent poses
+//               even when the configuration asks for sequences), entry i from the
 //               frame stream of (seed, i), in parallel; each normalised like a query (all valid
 //               pixels are the hand) into its tiny image and edges, its joints relative to ρ0;
 //               an entry whose hand leaves the image is left out;
@@ -19,7 +20,7 @@
 namespace hf::train {
 
 struct RetrievalBuildSettings {
-  labeling::SynthSettings synth;   // camera, seed, sampler; frames = entries, noise and scene off
+  labeling::SynthSettings synth;   // camera, seed, sampler; frames = entries, noise, scene and sequences off
   std::size_t entries = 100'000;   // large database
   std::size_t small_entries = 5000;
   int image_dimension = 32;        // image PCA components (the kd-tree's dimension)

@@ -47,7 +47,7 @@ struct SearchSettings {
   int samples_per_cluster = 16;      // S
   double kernel_mm = 10.0;           // h of the kernel prior
   double prior_weight = 1.0;         // ω_prior
-  double smooth_weight = 0.5;        // ω_smooth
+  double smooth_weight = 0.0;        // ω_smooth (0: measured best; the previous poses carry the search's own errors)
   double smooth_sigma_mm = 20.0;     // σ_s
   int lm_iterations = 10;
   double appearance_weight = 0.2;    // α: re-rank by c_i + α · RMS tiny-depth difference (levels; 0 = chamfer alone)

@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """The tables of scripts/experiments/retrieval.sh from its outputs in OUT_DIR: the ablation (mean joint
-error, median, per-joint success at 20 mm, query time and queries/s on one thread) and the recovery
+error, median, share of frames within 20 mm mean error, query time and queries/s on one thread) and the recovery
 after the hand comes back into view.
 
 A frame is in view when its ground-truth part image holds a hand pixel (parts 0..15 of
@@ -32,19 +32,17 @@ print(f"database: {db['kept']} entries ({db['small']} small), built in {db['tota
       f"{db['bytes'] / 1e6:.1f} MB on disk; query set: {len(in_view)} frames, {int(in_view.sum())} with the hand in view\n")
 load = [open(os.path.join(out, n)).read().strip() for n in ("load_before.txt", "load_after.txt")]
 print(f"load average (1, 5, 15 min) before the queries {load[0]}, after {load[1]} (a shared 2-core machine)\n")
-print("| stage | mean error (mm) | median (mm) | frames ≤ 20 mm max error | query time (ms, 1 thread) | queries/s |")
+print("| stage | mean error (mm) | median (mm) | frames with mean error ≤ 20 mm | query time (ms, 1 thread) | queries/s |")
 print("| --- | --- | --- | --- | --- | --- |")
 recovery = {}
 for s in stages:
-    m = summary["methods"][s]
     p = json.load(open(os.path.join(out, f"pred_{s}.json")))
     q_ms = p["retrieval_query_us"] / p["frames"] / 1000
     err = per_frame(s)
     inside = [e for e, v in zip(err, in_view) if v and math.isfinite(e)]
     med = statistics.median(inside)
-    succ = m.get("area_under_curve", {})
     within = sum(1 for e, v in zip(err, in_view) if v and e <= 20) / max(1, int(in_view.sum()))
-    print(f"| {s} | {statistics.mean(inside):.1f} | {med:.1f} | {100 * within:.1f} % (mean ≤ 20 mm) | {q_ms:.2f} | {1000 / q_ms:.0f} |")
+    print(f"| {s} | {statistics.mean(inside):.1f} | {med:.1f} | {100 * within:.1f} % | {q_ms:.2f} | {1000 / q_ms:.0f} |")
     frames = []
     for i in range(1, len(err)):
         if in_view[i] and not in_view[i - 1] and sequences[i] == sequences[i - 1]:

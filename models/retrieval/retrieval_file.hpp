@@ -6,7 +6,7 @@
 //   poses [N, 26] float, joints_mm [N, 3J] float, edges [N, 512] uint8 (bit-packed 64 × 64)
 //   small_entries [S] uint32, small_tiny [S, 4096] uint8
 //   image_pca/{mean [4096], axes [D, 4096], variance [D]}, pose_pca/{mean [3J], axes [P, 3J], variance [P]}
-//   camera      the render camera (datasets::h5::write_camera)
+//   training_camera  the render camera (datasets::h5::write_camera; the group every family names so)
 // Large tables are chunked and deflated. The reader checks every value (RetrievalDatabase::check).
 #include "models/retrieval/retrieval_database.hpp"
 

@@ -72,7 +72,7 @@ TEST_F(RetrievalFile, RefusesAnotherKind) {
 }
 
 TEST_F(RetrievalFile, RefusesAMissingCamera) {
-  expect_refused("camera.h5", [](H5::H5File& f) { f.unlink("camera"); }, "camera");
+  expect_refused("camera.h5", [](H5::H5File& f) { f.unlink("training_camera"); }, "training_camera");
 }
 
 TEST_F(RetrievalFile, RefusesAWrongJointCount) {

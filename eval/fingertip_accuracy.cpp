@@ -4,12 +4,16 @@
 #include "eval/hungarian_assignment.hpp"
 
 #include <fmt/format.h>
+#include <limits>
 
 namespace hf::eval {
 
-FingertipMatch match_fingertips(const std::vector<Eigen::Vector3d>& gt, const std::vector<std::uint8_t>& visible,
-                                const std::vector<Eigen::Vector3d>& pred, double radius_mm,
-                                FingertipMatching matching) {
+namespace {
+
+template <typename Distance>
+FingertipMatch match_with(const std::vector<Eigen::Vector3d>& gt, const std::vector<std::uint8_t>& visible,
+                          const std::vector<Eigen::Vector3d>& pred, double radius_mm, FingertipMatching matching,
+                          Distance&& distance) {
   if (gt.size() != visible.size())
     throw core::Error(fmt::format("fingertip matching: {} annotated tips but {} visibility flags", gt.size(), visible.size()));
   if (!(radius_mm > 0)) throw core::Error(fmt::format("fingertip matching: radius_mm must be positive, got {}", radius_mm));
@@ -27,7 +31,7 @@ FingertipMatch match_fingertips(const std::vector<Eigen::Vector3d>& gt, const st
     if (pred.size() != gt.size())
       throw core::Error(fmt::format("fingertip matching by index: {} annotated tips but {} predicted", gt.size(), pred.size()));
     for (int i : rows)
-      if (pred[i].allFinite() && (pred[i] - gt[i]).norm() <= radius_mm) {
+      if (pred[i].allFinite() && distance(pred[i], gt[i]) <= radius_mm) {
         out.matched_prediction[i] = i;
         ++out.correct;
       }
@@ -41,7 +45,7 @@ FingertipMatch match_fingertips(const std::vector<Eigen::Vector3d>& gt, const st
   Eigen::MatrixXd cost = Eigen::MatrixXd::Constant(n, m, miss);
   for (int r = 0; r < n; ++r)
     for (std::size_t c = 0; c < cols.size(); ++c) {
-      const double d = (pred[cols[c]] - gt[rows[r]]).norm();
+      const double d = distance(pred[cols[c]], gt[rows[r]]);
       if (d <= radius_mm) cost(r, static_cast<int>(c)) = d;
     }
   const std::vector<int> col_of = hungarian_assignment(cost);
@@ -53,6 +57,27 @@ FingertipMatch match_fingertips(const std::vector<Eigen::Vector3d>& gt, const st
     }
   }
   return out;
+}
+
+}  // namespace
+
+FingertipMatch match_fingertips(const std::vector<Eigen::Vector3d>& gt, const std::vector<std::uint8_t>& visible,
+                                const std::vector<Eigen::Vector3d>& pred, double radius_mm,
+                                FingertipMatching matching) {
+  return match_with(gt, visible, pred, radius_mm, matching,
+                    [](const Eigen::Vector3d& p, const Eigen::Vector3d& g) { return (p - g).norm(); });
+}
+
+double image_plane_distance_mm(const Eigen::Vector3d& predicted_mm, const Eigen::Vector3d& truth_mm) {
+  if (!(predicted_mm.z() > 0) || !(truth_mm.z() > 0)) return std::numeric_limits<double>::infinity();
+  // The prediction's viewing ray met at the truth's depth: (x, y, z) * z_truth / z.
+  return (predicted_mm * (truth_mm.z() / predicted_mm.z()) - truth_mm).norm();
+}
+
+FingertipMatch match_fingertips_image_plane(const std::vector<Eigen::Vector3d>& gt, const std::vector<std::uint8_t>& visible,
+                                            const std::vector<Eigen::Vector3d>& pred, double radius_mm,
+                                            FingertipMatching matching) {
+  return match_with(gt, visible, pred, radius_mm, matching, image_plane_distance_mm);
 }
 
 }  // namespace hf::eval

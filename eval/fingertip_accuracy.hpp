@@ -32,6 +32,15 @@ FingertipMatch match_fingertips(const std::vector<Eigen::Vector3d>& gt_tips_mm, 
                                 const std::vector<Eigen::Vector3d>& predicted_tips_mm, double radius_mm,
                                 FingertipMatching matching);
 
+// The same accuracy read in the image plane: the distance between the annotated tip and the point
+// where the prediction's viewing ray reaches the annotation's depth (the prediction projected onto
+// the image, measured in mm at the annotated depth), so a depth error alone does not miss. Infinite
+// when either point is not in front of the camera.
+double image_plane_distance_mm(const Eigen::Vector3d& predicted_mm, const Eigen::Vector3d& truth_mm);
+FingertipMatch match_fingertips_image_plane(const std::vector<Eigen::Vector3d>& gt_tips_mm, const std::vector<std::uint8_t>& visible,
+                                            const std::vector<Eigen::Vector3d>& predicted_tips_mm, double radius_mm,
+                                            FingertipMatching matching);
+
 struct FingertipAccuracy {
   std::size_t visible_tips = 0;
   std::size_t correct_tips = 0;

@@ -74,18 +74,35 @@ void run_eval(const Common& c, const std::string& predictions_path) {
   progress.finish();
   fmt::print("fingertip accuracy: visible tips within 15 mm, Hungarian one-to-one matching of unordered detections\n");
   fmt::print("classifier: {}\n", est.has_classifier() ? c.model_path : "none (every blob in the area window)");
-  fmt::print("{:<7} {:>7} {:>9} {:>8} {:>8} {:>9} {:>8} {:>10} {:>8} {:>8}  {}\n", "folder", "frames", "hand", "visible",
-             "correct", "accuracy", "paper", "precision", "ceiling", "surface", "role");
+  fmt::print("{:<7} {:>7} {:>9} {:>8} {:>8} {:>9} {:>9} {:>8} {:>10} {:>8} {:>8} {:>8}  {}\n", "folder", "frames", "hand",
+             "visible", "correct", "accuracy", "image-pl", "paper", "precision", "no hand", "ceiling", "surface", "role");
   auto row = [&](const FolderFingertipAccuracy& a) {
     const auto paper = paper_fingertip_accuracy(a.folder);
     const char* role = a.folder == "P1" || a.folder == "P3" ? "tuning" : (a.folder == "all" ? "" : "held out");
-    fmt::print("{:<7} {:>7} {:>8.1f}% {:>8} {:>8} {:>8.1f}% {:>8} {:>9.1f}% {:>7.1f}% {:>7.1f}%  {}\n", a.folder, a.frames,
-               a.frames ? 100.0 * a.frames_with_hand / a.frames : 0.0, a.visible_tips, a.correct_tips,
-               100 * a.accuracy(), paper ? fmt::format("{:.1f}%", 100 * *paper) : std::string("-"), 100 * a.precision(),
+    fmt::print("{:<7} {:>7} {:>8.1f}% {:>8} {:>8} {:>8.1f}% {:>8.1f}% {:>8} {:>9.1f}% {:>8} {:>7.1f}% {:>7.1f}%  {}\n", a.folder,
+               a.frames, a.frames ? 100.0 * a.frames_with_hand / a.frames : 0.0, a.visible_tips, a.correct_tips,
+               100 * a.accuracy(), 100 * a.image_plane_accuracy(),
+               paper ? fmt::format("{:.1f}%", 100 * *paper) : std::string("-"), 100 * a.precision(), a.frames_no_hand,
                100 * a.depth_agreement(), 100 * a.surface_agreement(), role);
   };
   for (const auto& a : result.folders) row(a);
   row(result.total);
+  fmt::print("image-pl: the same accuracy with the distance read in the image plane (the detection's viewing ray at "
+             "the annotated depth); no hand: frames where no blob passed the classifier and the cues\n");
+  fmt::print("\nper-finger detection recall (3D, 15 mm) and the blobs against the annotation (hand: the mean "
+             "annotated joint inside the outline):\n");
+  fmt::print("{:<7} {:>7} {:>7} {:>7} {:>7} {:>7}   {:>6} {:>9} {:>9} {:>9} {:>9} {:>12} {:>7}\n", "folder", "thumb", "index",
+             "middle", "ring", "pinky", "hand", "non-hand", "clf prec", "clf rec", "hand kept", "hand chosen", "planes");
+  auto blob_row = [&](const FolderFingertipAccuracy& a) {
+    fmt::print("{:<7}", a.folder);
+    for (int t = 0; t < 5; ++t)
+      fmt::print(" {:>6.1f}%", a.visible_per_finger[t] ? 100.0 * a.correct_per_finger[t] / a.visible_per_finger[t] : 0.0);
+    fmt::print("   {:>6} {:>9} {:>8.1f}% {:>8.1f}% {:>9} {:>6}/{:<5} {:>7}\n", a.hand_blobs, a.non_hand_blobs,
+               100 * a.classifier_precision(), 100 * a.classifier_recall(), a.hand_blobs_passed, a.frames_hand_blob_chosen,
+               a.frames_with_hand_blob, a.frames_with_plane);
+  };
+  for (const auto& a : result.folders) blob_row(a);
+  blob_row(result.total);
   fmt::print("\ndepth error of the detection on each visible tip's viewing ray (detection z - annotated z, mm):\n");
   fmt::print("{:<7} {:>6} {:>7} {:>7} {:>7} {:>7} {:>7}\n", "folder", "tips", "p10", "p25", "median", "p75", "p90");
   for (const auto& a : result.folders) {

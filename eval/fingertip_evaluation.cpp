@@ -32,6 +32,27 @@ nlohmann::json FolderFingertipAccuracy::to_json() const {
                    {"accuracy_ceiling_bare_surface_depth_no_finger_radius", surface_agreement()},
                    {"correct_fingertips", correct_tips},
                    {"accuracy_within_15mm", accuracy()},
+                   {"correct_fingertips_image_plane", correct_tips_image_plane},
+                   {"accuracy_within_15mm_image_plane", image_plane_accuracy()},
+                   {"visible_per_finger_thumb_first", visible_per_finger},
+                   {"correct_per_finger_thumb_first", correct_per_finger},
+                   {"frames_no_hand", frames_no_hand},
+                   {"frames_with_a_plane_removed", frames_with_plane},
+                   {"plane_grid_cells_with_a_normal_fraction", Distribution::of(plane_cells_with_normal_fraction).to_json()},
+                   {"plane_largest_grown_region_m2", Distribution::of(plane_largest_region_m2).to_json()},
+                   {"frames_no_hand_with_visible_tips", frames_no_hand_with_visible_tips},
+                   {"classifier", {{"hand_blobs", hand_blobs},
+                                   {"hand_blobs_passed", hand_blobs_passed},
+                                   {"non_hand_blobs", non_hand_blobs},
+                                   {"non_hand_blobs_passed", non_hand_blobs_passed},
+                                   {"precision", classifier_precision()},
+                                   {"recall", classifier_recall()}}},
+                   {"choice", {{"frames_with_hand_blob", frames_with_hand_blob},
+                               {"frames_hand_blob_chosen", frames_hand_blob_chosen}}},
+                   {"hand_blob_palm_radius_mm", Distribution::of(hand_blob_palm_radius_mm).to_json()},
+                   {"hand_blob_base_width_mm", Distribution::of(hand_blob_base_width_mm).to_json()},
+                   {"non_hand_blob_palm_radius_mm", Distribution::of(non_hand_blob_palm_radius_mm).to_json()},
+                   {"non_hand_blob_base_width_mm", Distribution::of(non_hand_blob_base_width_mm).to_json()},
                    {"detected_fingertips", detected_tips},
                    {"detected_fingertips_matched", detected_tips_matched},
                    {"precision_of_detections", precision()},
@@ -75,14 +96,61 @@ double image_distance_to_outline_px(const std::vector<Eigen::Vector2i>& contour,
   return signed_px >= 0 ? 0.0 : -signed_px;
 }
 
+// The blobs of stage 2 against the annotation: hand when the mean of the annotated joints (its
+// projection) lies inside the blob's outline, as in train/blob_training_set.
+void add_blob_labels(FolderFingertipAccuracy& a, const datasets::Frame& frame, const fingertip::HandModel& model) {
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  int n = 0;
+  for (int j = 0; j < frame.joints.size(); ++j)
+    if (frame.joints.valid[j]) {
+      mean += frame.joints.xyz_mm.col(j);
+      ++n;
+    }
+  if (n == 0) return;
+  const Eigen::Vector2d at = frame.camera.xyz_to_uvd(Eigen::Vector3d(mean / n)).head<2>();
+  bool any_hand = false;
+  for (std::size_t b = 0; b < model.report.blobs.size(); ++b) {
+    const auto& r = model.report.blobs[b];
+    const bool hand = image_distance_to_outline_px(r.contour_px, at) == 0.0;
+    any_hand |= hand;
+    if (hand) {
+      ++a.hand_blobs;
+      a.hand_blobs_passed += r.classifier_passes;
+      a.hand_blob_palm_radius_mm.push_back(r.palm_radius_mm);
+      a.hand_blob_base_width_mm.push_back(r.base_width_mm);
+      if (static_cast<int>(b) == model.report.chosen_blob) ++a.frames_hand_blob_chosen;
+    } else {
+      ++a.non_hand_blobs;
+      a.non_hand_blobs_passed += r.classifier_passes;
+      a.non_hand_blob_palm_radius_mm.push_back(r.palm_radius_mm);
+      a.non_hand_blob_base_width_mm.push_back(r.base_width_mm);
+    }
+  }
+  a.frames_with_hand_blob += any_hand;
+}
+
 void add_frame(FolderFingertipAccuracy& a, const datasets::Frame& frame, const fingertip::HandModel& model,
                const std::vector<Eigen::Vector3d>& gt, const eval::FingertipFlags& visible_flags,
-               const eval::FingertipMatch& match, const std::vector<Eigen::Vector3d>& predicted,
-               const fingertip::FingertipSettings& settings) {
+               const eval::FingertipMatch& match, const eval::FingertipMatch& match_image_plane,
+               const std::vector<Eigen::Vector3d>& predicted, const fingertip::FingertipSettings& settings) {
   ++a.frames;
+  a.frames_with_plane += model.report.planes_removed > 0;
+  a.plane_cells_with_normal_fraction.push_back(model.report.plane_cells_with_normal_fraction);
+  a.plane_largest_region_m2.push_back(model.report.plane_largest_region_m2);
   if (model.found) ++a.frames_with_hand;
+  else {
+    ++a.frames_no_hand;
+    a.frames_no_hand_with_visible_tips += match.visible > 0;
+  }
+  add_blob_labels(a, frame, model);
   a.visible_tips += match.visible;
   a.correct_tips += match.correct;
+  a.correct_tips_image_plane += match_image_plane.correct;
+  for (std::size_t t = 0; t < gt.size() && t < 5; ++t)
+    if (visible_flags[t]) {
+      ++a.visible_per_finger[t];
+      a.correct_per_finger[t] += match.matched_prediction[t] >= 0;
+    }
   a.detected_tips += predicted.size();
   for (std::size_t t = 0; t < gt.size(); ++t) {
     if (!visible_flags[t]) continue;
@@ -156,6 +224,8 @@ FingertipEvaluation evaluate_fingertips(const datasets::FrameSource& source, con
   FingertipEvaluation out;
   out.total.folder = "all";
   std::map<std::string, std::size_t> folder_index;
+  std::optional<Eigen::Vector3d> previous_palm_mm;
+  std::string previous_folder;
   for (std::size_t i = 0; i < source.size(); ++i) {
     const datasets::Frame frame = source.load(i);
     const eval::FingertipFlags* flags = visibility(i, frame);
@@ -171,18 +241,26 @@ FingertipEvaluation evaluate_fingertips(const datasets::FrameSource& source, con
       }
       eval::FingertipFlags vis_flags{};
       for (int t = 0; t < 5; ++t) vis_flags[t] = visible[t];
-      const fingertip::HandModel model = estimator.estimate(frame.depth, frame.camera);
+      const std::string folder = frame.sequence.empty() ? source.name() : frame.sequence;
+      // The previous evaluated frame's hand of the same folder is the choice's prior (frames in order).
+      if (folder != previous_folder) previous_palm_mm.reset();
+      const fingertip::HandModel model = estimator.estimate(frame.depth, frame.camera, previous_palm_mm);
+      previous_folder = folder;
+      previous_palm_mm.reset();
+      if (model.found && model.palm_center.valid) previous_palm_mm = model.palm_center.xyz_mm;
       const std::vector<Eigen::Vector3d> predicted = model.detected_fingertips_mm();
       const eval::FingertipMatch match = eval::match_fingertips(gt, visible, predicted, eval::kFingertipRadiusMm,
                                                                 eval::FingertipMatching::kHungarian);
-      const std::string folder = frame.sequence.empty() ? source.name() : frame.sequence;
+      const eval::FingertipMatch match_image_plane = eval::match_fingertips_image_plane(
+          gt, visible, predicted, eval::kFingertipRadiusMm, eval::FingertipMatching::kHungarian);
       auto [it, fresh] = folder_index.emplace(folder, out.folders.size());
       if (fresh) {
         out.folders.emplace_back();
         out.folders.back().folder = folder;
       }
-      add_frame(out.folders[it->second], frame, model, gt, vis_flags, match, predicted, estimator.settings().fingertips);
-      add_frame(out.total, frame, model, gt, vis_flags, match, predicted, estimator.settings().fingertips);
+      add_frame(out.folders[it->second], frame, model, gt, vis_flags, match, match_image_plane, predicted,
+                estimator.settings().fingertips);
+      add_frame(out.total, frame, model, gt, vis_flags, match, match_image_plane, predicted, estimator.settings().fingertips);
       if (keep_frames) out.frames.push_back({frame.id, folder, model, match.visible, match.correct});
     }
     if (on_frame) on_frame();

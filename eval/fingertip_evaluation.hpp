@@ -8,7 +8,7 @@
 //
 // Each missed visible tip is attributed to the first stage that lost it (the error analysis):
 //   no_hand_blob      no cluster from the bottom edge in the area window (stage 2)
-//   rejected_blob     clusters found, all below the SVR threshold (stage 3)
+//   rejected_blob     clusters found, none passed the classifier and the cues: "no hand" (stage 3)
 //   candidate_rejected a candidate within 15 mm was rejected by a threshold (stage 5; by test name)
 //   candidate_depth_off no candidate within 15 mm in 3D, but one within 15 mm in the image (its
 //                     viewing ray passes within 15 mm of the truth): only its depth is off, while
@@ -27,6 +27,7 @@
 #include "models/fingertip/hand_model.hpp"
 #include "models/fingertip/hand_model_estimator.hpp"
 
+#include <array>
 #include <functional>
 #include <map>
 #include <optional>
@@ -49,6 +50,18 @@ struct FolderFingertipAccuracy {
   // of the annotated 3D tip: the ceiling of any tip read off the depth image with the keypoint model.
   std::size_t visible_tips_depth_agrees = 0;
   std::size_t visible_tips_surface_agrees = 0;  // the same without the finger radius (bare surface)
+  std::size_t correct_tips_image_plane = 0;  // the same matching on image_plane_distance_mm (eval/fingertip_accuracy.hpp)
+  std::array<std::size_t, 5> visible_per_finger{}, correct_per_finger{};  // thumb first, 3D metric
+  std::size_t frames_with_plane = 0;            // stage 1 removed at least one plane
+  std::vector<double> plane_cells_with_normal_fraction, plane_largest_region_m2;  // stage 1 diagnostics per frame
+  std::size_t frames_no_hand = 0;                // the estimator reported "no hand"
+  std::size_t frames_no_hand_with_visible_tips = 0;
+  // Blobs in the area window labelled by the annotation (hand: the mean of the annotated joints
+  // projects inside the blob's outline), and whether the classifier passed them.
+  std::size_t hand_blobs = 0, hand_blobs_passed = 0, non_hand_blobs = 0, non_hand_blobs_passed = 0;
+  std::size_t frames_with_hand_blob = 0, frames_hand_blob_chosen = 0;  // the choice against that label
+  std::vector<double> hand_blob_palm_radius_mm, hand_blob_base_width_mm, non_hand_blob_palm_radius_mm,
+      non_hand_blob_base_width_mm;
   std::size_t detected_tips = 0;          // predictions (all frames)
   std::size_t detected_tips_matched = 0;  // predictions that made a tip correct
   double tip_error_sum_mm = 0;            // over correct tips
@@ -58,6 +71,15 @@ struct FolderFingertipAccuracy {
   // that detection's z minus the annotated z. Negative: the detection is in front of the annotation.
   std::vector<double> on_ray_depth_error_mm;
   double accuracy() const { return visible_tips ? static_cast<double>(correct_tips) / visible_tips : 0.0; }
+  double image_plane_accuracy() const {
+    return visible_tips ? static_cast<double>(correct_tips_image_plane) / visible_tips : 0.0;
+  }
+  // Classifier precision / recall over the labelled blobs (1 when there is nothing to count).
+  double classifier_precision() const {
+    const std::size_t passed = hand_blobs_passed + non_hand_blobs_passed;
+    return passed ? static_cast<double>(hand_blobs_passed) / passed : 1.0;
+  }
+  double classifier_recall() const { return hand_blobs ? static_cast<double>(hand_blobs_passed) / hand_blobs : 1.0; }
   double depth_agreement() const {
     return visible_tips ? static_cast<double>(visible_tips_depth_agrees) / visible_tips : 0.0;
   }

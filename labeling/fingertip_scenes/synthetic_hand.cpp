@@ -106,6 +106,55 @@ DepthScene make_distractor_scene(const datasets::Camera& camera, core::FrameRand
   return scene;
 }
 
+std::vector<std::string> held_object_kinds() { return {"cylinder", "box", "second-hand", "forearm"}; }
+
+HeldObjectScene make_held_object_scene(const datasets::Camera& camera, core::FrameRandomStream& rng, bool with_hand) {
+  HeldObjectScene out{DepthScene(camera), "", false, Eigen::Vector3d::Zero()};
+  // Draws in named locals, in a fixed order (argument evaluation order is unspecified).
+  const int k = rng.integer(0, 3);
+  const double side = rng.uniform(0, 1) < 0.5 ? -1.0 : 1.0;  // the object's side; the hand takes the other
+  const double hand_z = rng.uniform(380, 520);
+  const double object_z = with_hand ? hand_z + rng.uniform(-30, 150) : rng.uniform(380, 600);
+  const double object_x = with_hand ? side * rng.uniform(110, 150) : rng.uniform(-60, 60);
+  out.object_kind = held_object_kinds()[static_cast<std::size_t>(k)];
+  switch (k) {
+    case 0: {  // cylinder: a column of capsules, as the mug of make_distractor_scene
+      const double rad = rng.uniform(30, 45), top = rng.uniform(-30, 20);
+      for (double dx = -rad * 0.5; dx <= rad * 0.5 + 1e-9; dx += rad * 0.25)
+        out.scene.add_capsule({object_x + dx, top, object_z}, {object_x + dx, 400, object_z}, rad * 0.6);
+      break;
+    }
+    case 1: {  // upright box (phone held on edge, a book)
+      const double half_w = rng.uniform(30, 60), depth = rng.uniform(10, 60), top = rng.uniform(-60, 0);
+      out.scene.add_box({object_x - half_w, top, object_z}, {object_x + half_w, 400, object_z + depth});
+      break;
+    }
+    case 2: {  // the other hand from the side edge, cut by it
+      SyntheticHandPose other = random_hand_pose(rng);
+      const double roll = rng.uniform(55, 80);
+      other.roll_deg = -side * roll;  // fingers point inwards, the forearm leaves through the side and bottom
+      other.palm_center_mm = {object_x + side * 60, rng.uniform(-10, 40), object_z};
+      out.scene = add_synthetic_hand(std::move(out.scene), other).scene;
+      break;
+    }
+    default: {  // bare forearm ending in a stump
+      const double top = rng.uniform(-40, 20), dx = rng.uniform(-30, 30), radius = rng.uniform(25, 32);
+      out.scene.add_capsule({object_x, top, object_z}, {object_x + dx, 300, object_z - 90}, radius);
+      break;
+    }
+  }
+  if (with_hand) {
+    SyntheticHandPose pose = random_hand_pose(rng);
+    pose.palm_center_mm = {-side * rng.uniform(40, 70), pose.palm_center_mm.y(), hand_z};
+    pose.roll_deg = side * rng.uniform(0, 20);  // leaning away from the object
+    SyntheticHand hand = add_synthetic_hand(std::move(out.scene), pose);
+    out.scene = std::move(hand.scene);
+    out.has_hand = true;
+    out.hand_palm_center_mm = hand.palm_center_mm;
+  }
+  return out;
+}
+
 std::vector<std::string> benchmark_configurations() { return {"hand", "hand+clutter", "hand+clutter+plane"}; }
 
 datasets::DepthImage make_benchmark_scene(const datasets::Camera& camera, const std::string& configuration, core::FrameRandomStream& rng) {

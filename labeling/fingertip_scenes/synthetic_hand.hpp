@@ -40,6 +40,21 @@ SyntheticHandPose random_hand_pose(core::FrameRandomStream& rng);
 // strip (a remnant of a removed table), 4 mug-like cylinder; kind chosen from `rng`.
 DepthScene make_distractor_scene(const datasets::Camera& camera, core::FrameRandomStream& rng, std::string* kind = nullptr);
 
+// What AR-glasses users hold or meet, reaching the bottom edge as the hand does (the classifier's
+// harder negatives and the hand choice's tests): "cylinder" (mug, bottle: a column of capsules),
+// "box" (phone, book: upright, slightly turned), "second-hand" (the other hand, entering from a
+// side edge and cut by it, farther than the user's), "forearm" (a bare forearm ending in a stump).
+// With `with_hand` the user's hand (random_hand_pose, moved to one side) is added beside the object,
+// both on the bottom edge.
+struct HeldObjectScene {
+  DepthScene scene;
+  std::string object_kind;
+  bool has_hand = false;
+  Eigen::Vector3d hand_palm_center_mm = Eigen::Vector3d::Zero();  // front of the palm, when has_hand
+};
+std::vector<std::string> held_object_kinds();
+HeldObjectScene make_held_object_scene(const datasets::Camera& camera, core::FrameRandomStream& rng, bool with_hand);
+
 // The speed benchmark's configurations (the paper's Table 2): "hand", "hand+clutter",
 // "hand+clutter+plane" (the hand's fingertips resting on a table).
 std::vector<std::string> benchmark_configurations();

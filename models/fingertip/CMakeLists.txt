@@ -12,6 +12,7 @@ add_library(hf_fingertip
   palm_center.cpp
   blob_feature.cpp
   blob_classifier.cpp
+  hand_choice.cpp
   wrist_points.cpp
   fingertip_candidates.cpp
   tip_position.cpp

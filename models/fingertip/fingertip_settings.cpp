@@ -44,6 +44,15 @@ void visit(EstimatorSettings& s, F&& f) {
   f("classifier", "ray_count", c.ray_count);
   f("classifier", "ray_step_deg", c.ray_step_deg);
   f("classifier", "confidence_threshold", c.confidence_threshold);
+  auto& h = s.choice;
+  f("choice", "use_cues", h.use_cues);
+  f("choice", "min_palm_radius_mm", h.min_palm_radius_mm);
+  f("choice", "max_palm_radius_mm", h.max_palm_radius_mm);
+  f("choice", "min_base_width_mm", h.min_base_width_mm);
+  f("choice", "max_base_width_mm", h.max_base_width_mm);
+  f("choice", "nearness_weight", h.nearness_weight);
+  f("choice", "prior_weight", h.prior_weight);
+  f("choice", "prior_gate_mm", h.prior_gate_mm);
   auto& w = s.wrist;
   f("wrist", "wrist_distance_mm", w.wrist_distance_mm);
   f("wrist", "bottom_margin_px", w.bottom_margin_px);
@@ -96,6 +105,7 @@ SettingRange range_of(std::string_view key) {
   if (ends("_m2")) return {0, 100};
   if (ends("_px")) return {0, datasets::kMaxImageSidePx};
   if (ends("_min") || ends("_fraction") || ends("_threshold")) return {0, 1};
+  if (ends("_weight")) return {0, 10};  // score terms beside a confidence in [0, 1]
   if (key == "ray_count") return {1, 360};
   return {0, 1e6};  // ratios and counts
 }
@@ -124,6 +134,10 @@ void validate(const EstimatorSettings& s, const std::string& where) {
   if (s.classifier.ray_count < 1) throw core::Error(fmt::format("{}: classifier.ray_count must be >= 1", where));
   if (s.blobs.far_end_candidates < 1)
     throw core::Error(fmt::format("{}: blobs.far_end_candidates must be >= 1", where));
+  if (s.choice.min_palm_radius_mm > s.choice.max_palm_radius_mm)
+    throw core::Error(fmt::format("{}: choice.min_palm_radius_mm exceeds choice.max_palm_radius_mm", where));
+  if (s.choice.min_base_width_mm > s.choice.max_base_width_mm)
+    throw core::Error(fmt::format("{}: choice.min_base_width_mm exceeds choice.max_base_width_mm", where));
   if (s.blobs.min_area_m2 > s.blobs.max_area_m2)
     throw core::Error(fmt::format("{}: blobs.min_area_m2 exceeds blobs.max_area_m2", where));
 }

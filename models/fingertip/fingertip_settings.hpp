@@ -49,6 +49,26 @@ struct ClassifierSettings {
   double confidence_threshold = 0.5;   // SVR output (hand 1, non-hand 0) above which a blob is a hand
 };
 
+// Stage 3d: choosing the hand among the blobs (hand_choice.hpp). A blob is a hand candidate when
+// the classifier (if any) passes it and the egocentric cues hold: its palm circle's radius lies in
+// the hand's range and the band where it meets the bottom edge or the forearm cut is forearm-wide.
+// Among the candidates the highest score wins: confidence - nearness_weight * (depth behind the
+// nearest candidate) / 100 mm + prior_weight when the palm lies within prior_gate_mm of the
+// previous frame's palm (where the classifier's bar is also lowered by prior_weight); ties go to the
+// larger blob. No candidate: "no hand".
+struct ChoiceSettings {
+  bool use_cues = true;                 // false: every blob the classifier passes is a candidate
+  // Ranges that pass every P1/P3 hand blob (palm radius p10-p90 43-68 mm; the base band at a
+  // forearm cut is often a sliver, width p10 16 mm on P3, so there is no lower width bound).
+  double min_palm_radius_mm = 10;
+  double max_palm_radius_mm = 100;
+  double min_base_width_mm = 0;         // the band's width where the blob meets the edge or the cut
+  double max_base_width_mm = 200;       // wider: a desk's or a table's cut
+  double nearness_weight = 0.1;         // score lost per 100 mm behind the nearest candidate
+  double prior_weight = 0.3;            // score gained near the previous frame's hand
+  double prior_gate_mm = 80;            // palm centre within this of the previous one
+};
+
 struct WristSettings {
   double wrist_distance_mm = 75;  // walk along the contour until this far from the palm centre
   int bottom_margin_px = 2;       // contour points this close to the bottom edge meet the frame
@@ -99,6 +119,7 @@ struct EstimatorSettings {
   PlaneSettings planes;
   BlobSettings blobs;
   ClassifierSettings classifier;
+  ChoiceSettings choice;
   WristSettings wrist;
   FingertipSettings fingertips;
   TrackerSettings tracker;
@@ -106,7 +127,7 @@ struct EstimatorSettings {
   nlohmann::json to_json() const;
   // Unknown keys are errors (a typo must not silently fall back to a default).
   static EstimatorSettings from_json(const nlohmann::json& j, const std::string& where);
-  // TOML file with tables [planes], [blobs], [classifier], [wrist], [fingertips], [tracker].
+  // TOML file with tables [planes], [blobs], [classifier], [choice], [wrist], [fingertips], [tracker].
   static EstimatorSettings from_toml_file(const std::filesystem::path& path);
 };
 

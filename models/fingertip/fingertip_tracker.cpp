@@ -6,6 +6,8 @@
 namespace hf::fingertip {
 
 void FingertipTracker::update(HandModel& model) {
+  previous_palm_mm_.reset();
+  if (model.found && model.palm_center.valid) previous_palm_mm_ = model.palm_center.xyz_mm;
   std::vector<int> detections;
   for (int i = 0; i < model.detected_fingertips; ++i) detections.push_back(i);
   std::vector<bool> claimed(HandModel::kFingertips, false);

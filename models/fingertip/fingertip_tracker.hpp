@@ -5,6 +5,7 @@
 #include "models/fingertip/fingertip_settings.hpp"
 #include "models/fingertip/hand_model.hpp"
 
+#include <optional>
 #include <vector>
 
 namespace hf::fingertip {
@@ -14,7 +15,12 @@ class FingertipTracker {
   explicit FingertipTracker(TrackerSettings settings) : settings_(settings) {}
   // Fills the free fingertip slots of `model` with held tracks; call once per frame, in order.
   void update(HandModel& model);
-  void reset() { tracks_.clear(); }
+  void reset() {
+    tracks_.clear();
+    previous_palm_mm_.reset();
+  }
+  // The last frame's palm centre when it found a hand: the prior of the hand choice.
+  const std::optional<Eigen::Vector3d>& previous_palm_mm() const { return previous_palm_mm_; }
   std::size_t track_count() const { return tracks_.size(); }
 
  private:
@@ -24,6 +30,7 @@ class FingertipTracker {
   };
   TrackerSettings settings_;
   std::vector<Track> tracks_;
+  std::optional<Eigen::Vector3d> previous_palm_mm_;
 };
 
 }  // namespace hf::fingertip

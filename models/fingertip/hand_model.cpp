@@ -9,8 +9,25 @@ nlohmann::json keypoint_json(const Keypoint& k) {
 }
 }  // namespace
 
+nlohmann::json BlobChoiceRecord::to_json() const {
+  return {{"confidence", confidence},
+          {"median_depth_mm", median_depth_mm},
+          {"palm_radius_mm", palm_radius_mm},
+          {"base_width_mm", base_width_mm},
+          {"palm_center_px", {palm_center_px.x(), palm_center_px.y()}},
+          {"pixel_count", pixel_count},
+          {"classifier_passes", classifier_passes},
+          {"palm_radius_in_range", palm_in_range},
+          {"base_forearm_wide", base_forearm_wide},
+          {"near_previous_hand", near_previous_hand},
+          {"score", score}};
+}
+
 nlohmann::json StageReport::to_json() const {
-  return {{"planes_removed", planes_removed},
+  nlohmann::json blob_list = nlohmann::json::array();
+  for (const auto& b : blobs) blob_list.push_back(b.to_json());
+  return {{"blobs", blob_list},
+          {"chosen_blob", chosen_blob},{"planes_removed", planes_removed},
           {"plane_pixels_removed", plane_pixels_removed},
           {"blobs_in_area_window", blobs_in_area_window},
           {"blob_areas_rejected_m2", blob_areas_rejected_m2},

@@ -25,12 +25,33 @@ struct CandidateRecord {
   CandidateFeatures features;
 };
 
+// One stage-2 blob as stage 3 saw it: the classifier's confidence, the egocentric cues and the
+// choice (hand_choice.hpp).
+struct BlobChoiceRecord {
+  double confidence = 1;          // classifier output (1 without a classifier)
+  double median_depth_mm = 0;     // of the blob's pixels
+  double palm_radius_mm = 0;      // the metric inscribed circle of stage 3a
+  double base_width_mm = 0;       // extent of the band where the blob meets the bottom edge or the cut
+  Eigen::Vector3d palm_center_mm = Eigen::Vector3d::Zero();
+  Eigen::Vector2d palm_center_px = Eigen::Vector2d::Zero();
+  int pixel_count = 0;
+  bool classifier_passes = true, palm_in_range = true, base_forearm_wide = true, near_previous_hand = false;
+  double score = 0;               // the choice's score (meaningful for candidates)
+  bool candidate() const { return classifier_passes && palm_in_range && base_forearm_wide; }
+  std::vector<Eigen::Vector2i> contour_px;  // outer contour (for the evaluation's labels); not in to_json()
+  nlohmann::json to_json() const;
+};
+
 struct StageReport {
   int planes_removed = 0;
   std::size_t plane_pixels_removed = 0;
+  double plane_cells_with_normal_fraction = 0;  // stage 1's diagnostics (PlaneRemovalResult)
+  double plane_largest_region_m2 = 0;
   int blobs_in_area_window = 0;
   std::vector<double> blob_areas_rejected_m2;
   std::vector<double> blob_confidences;  // per blob in the area window
+  std::vector<BlobChoiceRecord> blobs;   // per blob in the area window: cues and choice
+  int chosen_blob = -1;                  // index into blobs, -1: no hand
   int candidates = 0;
   int candidates_accepted = 0;
   std::vector<CandidateRecord> candidate_records;
@@ -41,7 +62,7 @@ struct StageReport {
 
 struct HandModel {
   static constexpr int kFingertips = 5;
-  bool found = false;       // a blob passed the area window and the classifier
+  bool found = false;       // a blob passed the area window, the classifier and the cues ("no hand" otherwise)
   double confidence = 0;    // the SVR output for the chosen blob (1 without a classifier)
   // Fingertips carry no finger identity: the detected ones first, then held ones.
   std::array<Keypoint, kFingertips> fingertips{};

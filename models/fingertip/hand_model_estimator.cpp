@@ -4,6 +4,7 @@
 #include "models/fingertip/blob_feature.hpp"
 #include "models/fingertip/contour_points.hpp"
 #include "models/fingertip/fingertip_candidates.hpp"
+#include "models/fingertip/hand_choice.hpp"
 #include "models/fingertip/palm_center.hpp"
 #include "models/fingertip/plane_removal.hpp"
 #include "models/fingertip/tip_position.hpp"
@@ -50,39 +51,46 @@ std::vector<HandModelEstimator::BlobWithFeature> HandModelEstimator::blob_featur
   return out;
 }
 
-HandModel HandModelEstimator::estimate(const datasets::DepthImage& depth, const datasets::Camera& camera) const {
+HandModel HandModelEstimator::estimate(const datasets::DepthImage& depth, const datasets::Camera& camera,
+                                       const std::optional<Eigen::Vector3d>& previous_palm_mm) const {
   HandModel model;
   PixelCloud cloud(depth, camera);
   // Stage 1.
   const PlaneRemovalResult planes = remove_planes(cloud, camera, settings_.planes);
   model.report.planes_removed = static_cast<int>(planes.planes.size());
   model.report.plane_pixels_removed = planes.removed_pixels;
+  model.report.plane_cells_with_normal_fraction = planes.cells_with_normal_fraction;
+  model.report.plane_largest_region_m2 = planes.largest_region_m2;
   // Stage 2.
   BlobSearchResult blobs = find_hand_blobs(cloud, camera, settings_.blobs);
   model.report.blobs_in_area_window = static_cast<int>(blobs.kept.size());
   model.report.blob_areas_rejected_m2 = blobs.rejected_area_m2;
-  // Stage 3: palm centre, ray feature and the classifier's confidence per blob.
-  int chosen = -1;
-  double chosen_score = -1;
+  // Stage 3: palm centre, ray feature and the classifier's confidence per blob, then the choice.
   std::vector<PalmCircle> palms;
   std::vector<ContourPoints> contours;
   for (std::size_t b = 0; b < blobs.kept.size(); ++b) {
     const HandBlob& blob = blobs.kept[b];
     contours.emplace_back(blob.contour, cloud, blob.mask, camera, settings_.fingertips.median_window_px);
     palms.push_back(find_palm_center(blob, cloud, camera));
-    double confidence = 1.0;
+    BlobChoiceRecord r;
     if (classifier_) {
       const int dom = dominant_contour_point(blob, contours.back(), palms.back(), cloud.width_px, cloud.height_px);
-      confidence = classifier_->confidence(ray_distance_feature(contours.back(), palms.back(), dom, settings_.classifier));
+      r.confidence = classifier_->confidence(ray_distance_feature(contours.back(), palms.back(), dom, settings_.classifier));
     }
-    model.report.blob_confidences.push_back(confidence);
-    if (classifier_ && confidence < settings_.classifier.confidence_threshold) continue;
-    const double score = classifier_ ? confidence : static_cast<double>(blob.pixel_count);
-    if (score > chosen_score) {
-      chosen_score = score;
-      chosen = static_cast<int>(b);
-    }
+    r.median_depth_mm = median_blob_depth_mm(blob, cloud);
+    r.palm_radius_mm = palms.back().radius_mm;
+    r.base_width_mm = base_width_mm(blob, cloud);
+    r.palm_center_mm = palms.back().center_mm.cast<double>();
+    r.palm_center_px = {static_cast<double>(palms.back().center_px.x), static_cast<double>(palms.back().center_px.y)};
+    r.pixel_count = blob.pixel_count;
+    r.contour_px.reserve(blob.contour.size());
+    for (const cv::Point& p : blob.contour) r.contour_px.emplace_back(p.x, p.y);
+    model.report.blob_confidences.push_back(r.confidence);
+    model.report.blobs.push_back(std::move(r));
   }
+  const int chosen = choose_hand(model.report.blobs, settings_.choice, settings_.classifier.confidence_threshold,
+                                 classifier_.has_value(), previous_palm_mm);
+  model.report.chosen_blob = chosen;
   if (chosen < 0) return model;
   const HandBlob& blob = blobs.kept[chosen];
   const ContourPoints& contour = contours[chosen];
@@ -119,7 +127,7 @@ HandModel HandModelEstimator::estimate(const datasets::DepthImage& depth, const 
 
 HandModel HandModelEstimator::estimate_tracked(const datasets::DepthImage& depth, const datasets::Camera& camera,
                                                FingertipTracker& tracker) const {
-  HandModel model = estimate(depth, camera);
+  HandModel model = estimate(depth, camera, tracker.previous_palm_mm());
   tracker.update(model);
   return model;
 }

@@ -3,6 +3,7 @@
 #include "models/fingertip/surface_normals.hpp"
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
 
 namespace hf::fingertip {
@@ -45,6 +46,9 @@ PlaneRemovalResult remove_planes(PixelCloud& cloud, const datasets::Camera& came
   const NormalGrid g = compute_normals(cloud, settings);
   const int n = g.width * g.height;
   std::vector<int> region(n, -1);
+  int defined_cells = 0;
+  for (int c = 0; c < n; ++c) defined_cells += g.defined[c] != 0;
+  result.cells_with_normal_fraction = n > 0 ? static_cast<double>(defined_cells) / n : 0.0;
   std::vector<int> stack, cells;
   const float cos_min = static_cast<float>(settings.normal_similarity_min);
   const float max_offset = static_cast<float>(settings.region_max_offset_mm);
@@ -80,6 +84,7 @@ PlaneRemovalResult remove_planes(PixelCloud& cloud, const datasets::Camera& came
       }
     }
     if (cells.size() >= 2) ++result.regions_grown;
+    result.largest_region_m2 = std::max(result.largest_region_m2, area_m2);
     if (area_m2 < settings.min_plane_area_m2) continue;
     FittedPlane plane;
     plane.area_m2 = area_m2;

@@ -23,6 +23,10 @@ struct PlaneRemovalResult {
   std::vector<FittedPlane> planes;
   std::size_t regions_grown = 0;  // regions of >= 2 grid pixels, planes or not
   std::size_t removed_pixels = 0;
+  // Why a frame has no plane (the error analysis): the share of grid cells with a normal, and the
+  // largest grown region's area.
+  double cells_with_normal_fraction = 0;
+  double largest_region_m2 = 0;
 };
 
 // Marks the pixels of every accepted plane invalid in `cloud` (valid = 0).

@@ -45,6 +45,13 @@ void add_svm_command(CLI::App& app) {
       ->check(cli::in_range(std::size_t{0}, core::kMaxFrames));
   svm->add_option("--synthetic-distractors", f->job.synthetic_distractors, "synthetic non-hand scenes (negatives, default 300)")
       ->check(cli::in_range(std::size_t{0}, core::kMaxFrames));
+  svm->add_option("--held-object-scenes", f->job.held_object_scenes,
+                  "synthetic held-object scenes: cylinders, boxes, a second hand, a bare forearm on the bottom edge, half "
+                  "with the user's hand beside them (default 400)")
+      ->check(cli::in_range(std::size_t{0}, core::kMaxFrames));
+  svm->add_flag("!--no-mining", f->job.mine_all_blobs, "take only the blobs the estimator keeps from the CVAR folders, not every bottom-edge cluster");
+  svm->add_flag("!--no-balance", f->job.balance, "do not repeat the smaller class to the larger's count");
+  svm->add_flag("!--no-cross-validation", f->job.cross_validate, "skip the leave-one-folder-out scores");
   // The SVR's own domain: C and gamma positive, the tube no wider than the 0..1 targets.
   svm->add_option("--svr-c", f->job.svr.c, "SVR cost C")->check(cli::in_range(0.0, 1e6, true));
   svm->add_option("--svr-gamma", f->job.svr.gamma, "RBF gamma (features in decimetres)")->check(cli::in_range(0.0, 1e6, true));

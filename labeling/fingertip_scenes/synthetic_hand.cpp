@@ -131,9 +131,9 @@ HeldObjectScene make_held_object_scene(const datasets::Camera& camera, core::Fra
     }
     case 2: {  // the other hand from the side edge, cut by it
       SyntheticHandPose other = random_hand_pose(rng);
-      const double roll = rng.uniform(55, 80);
-      other.roll_deg = -side * roll;  // fingers point inwards, the forearm leaves through the side and bottom
-      other.palm_center_mm = {object_x + side * 60, rng.uniform(-10, 40), object_z};
+      const double roll = rng.uniform(40, 60);
+      other.roll_deg = -side * roll;  // fingers point inwards, the forearm leaves through the bottom corner
+      other.palm_center_mm = {object_x + side * 40, rng.uniform(70, 110), object_z};
       out.scene = add_synthetic_hand(std::move(out.scene), other).scene;
       break;
     }

@@ -42,8 +42,8 @@ DepthScene make_distractor_scene(const datasets::Camera& camera, core::FrameRand
 
 // What AR-glasses users hold or meet, reaching the bottom edge as the hand does (the classifier's
 // harder negatives and the hand choice's tests): "cylinder" (mug, bottle: a column of capsules),
-// "box" (phone, book: upright, slightly turned), "second-hand" (the other hand, entering from a
-// side edge and cut by it, farther than the user's), "forearm" (a bare forearm ending in a stump).
+// "box" (phone, book: upright, slightly turned), "second-hand" (the other hand, low in a bottom
+// corner and cut by the frame, farther than the user's), "forearm" (a bare forearm ending in a stump).
 // With `with_hand` the user's hand (random_hand_pose, moved to one side) is added beside the object,
 // both on the bottom edge.
 struct HeldObjectScene {

@@ -46,7 +46,10 @@ struct BlobSettings {
 struct ClassifierSettings {
   int ray_count = 48;                  // 48 rays ...
   double ray_step_deg = 7.5;           // ... at 7.5 deg from the dominant direction
-  double confidence_threshold = 0.5;   // SVR output (hand 1, non-hand 0) above which a blob is a hand
+  // SVR output (hand 1, non-hand 0) above which a blob is a hand: 0.3 from hf-train svm's
+  // leave-one-folder-out on P1/P3 (recall 99.7 / 97.8 % at 0.3 against 97.2 / 97.8 % at 0.5, the same
+  // 16 of P3's 21 non-hand blobs passed at both).
+  double confidence_threshold = 0.3;
 };
 
 // Stage 3d: choosing the hand among the blobs (hand_choice.hpp). A blob is a hand candidate when

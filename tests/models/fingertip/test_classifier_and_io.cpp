@@ -33,7 +33,9 @@ TEST(BlobClassifier, RejectsUnseenNonHandBlobsAndKeepsUnseenHands) {
   train::add_synthetic_blobs(datasets::cvar_camera(), 15, 40, 12345, est, held_out);  // another seed: unseen scenes
   int hands = 0, hands_kept = 0, others = 0, others_rejected = 0;
   for (const auto& x : held_out) {
-    const bool kept = clf.confidence(x.feature) >= ClassifierSettings{}.confidence_threshold;
+    // The SVR's midpoint between its targets 0 and 1: the separation itself, not the estimator's
+    // CVAR-chosen default threshold (0.3).
+    const bool kept = clf.confidence(x.feature) >= 0.5;
     if (x.is_hand) {
       ++hands;
       hands_kept += kept;

@@ -46,7 +46,30 @@ struct BlobSettings {
 struct ClassifierSettings {
   int ray_count = 48;                  // 48 rays ...
   double ray_step_deg = 7.5;           // ... at 7.5 deg from the dominant direction
-  double confidence_threshold = 0.5;   // SVR output (hand 1, non-hand 0) above which a blob is a hand
+  // SVR output (hand 1, non-hand 0) above which a blob is a hand: 0.3 from hf-train svm's
+  // leave-one-folder-out on P1/P3 (recall 99.7 / 97.8 % at 0.3 against 97.2 / 97.8 % at 0.5, the same
+  // 16 of P3's 21 non-hand blobs passed at both).
+  double confidence_threshold = 0.3;
+};
+
+// Stage 3d: choosing the hand among the blobs (hand_choice.hpp). A blob is a hand candidate when
+// the classifier (if any) passes it and the egocentric cues hold: its palm circle's radius lies in
+// the hand's range and the band where it meets the bottom edge or the forearm cut is forearm-wide.
+// Among the candidates the highest score wins: confidence - nearness_weight * (depth behind the
+// nearest candidate) / 100 mm + prior_weight when the palm lies within prior_gate_mm of the
+// previous frame's palm (where the classifier's bar is also lowered by prior_weight); ties go to the
+// larger blob. No candidate: "no hand".
+struct ChoiceSettings {
+  bool use_cues = true;                 // false: every blob the classifier passes is a candidate
+  // Ranges that pass every P1/P3 hand blob (palm radius p10-p90 43-68 mm; the base band at a
+  // forearm cut is often a sliver, width p10 16 mm on P3, so there is no lower width bound).
+  double min_palm_radius_mm = 10;
+  double max_palm_radius_mm = 100;
+  double min_base_width_mm = 0;         // the band's width where the blob meets the edge or the cut
+  double max_base_width_mm = 200;       // wider: a desk's or a table's cut
+  double nearness_weight = 0.1;         // score lost per 100 mm behind the nearest candidate
+  double prior_weight = 0.3;            // score gained near the previous frame's hand
+  double prior_gate_mm = 80;            // palm centre within this of the previous one
 };
 
 struct WristSettings {
@@ -99,6 +122,7 @@ struct EstimatorSettings {
   PlaneSettings planes;
   BlobSettings blobs;
   ClassifierSettings classifier;
+  ChoiceSettings choice;
   WristSettings wrist;
   FingertipSettings fingertips;
   TrackerSettings tracker;
@@ -106,7 +130,7 @@ struct EstimatorSettings {
   nlohmann::json to_json() const;
   // Unknown keys are errors (a typo must not silently fall back to a default).
   static EstimatorSettings from_json(const nlohmann::json& j, const std::string& where);
-  // TOML file with tables [planes], [blobs], [classifier], [wrist], [fingertips], [tracker].
+  // TOML file with tables [planes], [blobs], [classifier], [choice], [wrist], [fingertips], [tracker].
   static EstimatorSettings from_toml_file(const std::filesystem::path& path);
 };
 

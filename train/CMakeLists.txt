@@ -8,9 +8,10 @@ add_library(hf_train
   svm_training.cpp
   pose_regression_training_run.cpp
   ltm_training_run.cpp
-  cdo_training.cpp)
+  cdo_training.cpp
+  rer_training.cpp)
 handforge_target_options(hf_train)
-target_link_libraries(hf_train PUBLIC hf_forest hf_pose_regression hf_latent_tree hf_cdo hf_fingertip hf_fingertip_scenes hf_loaders)
+target_link_libraries(hf_train PUBLIC hf_forest hf_pose_regression hf_latent_tree hf_cdo hf_rer hf_fingertip hf_fingertip_scenes hf_loaders)
 # The ranks of `mpirun -np N hf-train rdf`: MPI when configured with it, else this process alone.
 if(HANDFORGE_MPI)
   target_sources(hf_train PRIVATE mpi_rank_group.cpp)
@@ -24,5 +25,5 @@ endif()
 handforge_executable(hf-train hf_train_main.cpp commands/rdf_command.cpp commands/svm_command.cpp
                      commands/info_command.cpp commands/holistic_command.cpp commands/patch_command.cpp
                      commands/pose_regression_flags.cpp commands/ltm_command.cpp
-                     commands/cdo_command.cpp bench/bench_command.cpp bench/rdf_bench.cpp bench/xgboost_peer.cpp)
+                     commands/cdo_command.cpp commands/rer_command.cpp bench/bench_command.cpp bench/rdf_bench.cpp bench/xgboost_peer.cpp)
 target_link_libraries(hf-train PRIVATE hf_train hf_eval_models opencv_core opencv_ml PkgConfig::XGBOOST CLI11::CLI11)

@@ -7,6 +7,7 @@
 //   bench: single-thread frames per second of the AR-glasses estimator in the paper's three
 //     configurations (Table 2).
 //   bench-cdo: the CDO tracker against the forest's mean-shift joints (error; speed per stage).
+//   bench-rer: CDO + the residual error regressor against CDO alone (error per tier; speed per tier).
 #include "datasets/benchmark_layouts.hpp"
 #include "datasets/core/atomic_write.hpp"
 
@@ -18,6 +19,7 @@
 #include "datasets/core/tool_init.hpp"
 #include "eval/predict/bench/cdo_bench.hpp"
 #include "eval/predict/bench/fingertip_speed_bench.hpp"
+#include "eval/predict/bench/rer_bench.hpp"
 #include "eval/predict/prediction_run.hpp"
 #include "eval/predict/predictor_registry.hpp"
 
@@ -116,8 +118,28 @@ int main(int argc, char** argv) {
   bench_cdo->add_flag("--pack-labels", cdo_pack_labels, "fit CDO to the pack's own part labels instead of the forest's (diagnostic)");
   bench_cdo->add_flag("--independent-frames", cdo_independent, "reset the tracker before every frame (packs of unrelated poses)");
   bench_cdo->add_option("--json", cdo_json, "also write the figures as JSON to this file");
+  CLI::App* bench_rer =
+      app.add_subcommand("bench-rer", "CDO + the residual error regressor against CDO alone on the same frames: error per tier, speed, single thread");
+  std::string rer_model, rer_json;
+  std::vector<std::string> rer_packs;
+  std::size_t rer_frames = 1000;
+  bool rer_independent = false;
+  bench_rer->add_option("--model", rer_model, "RER model file from hf-train rer (names its tracker)")->required();
+  bench_rer->add_option("--data", rer_packs, "pack(s) with ground truth, frames in sequence order")->required();
+  bench_rer->add_option("--frames", rer_frames, "at most this many frames")->check(hf::core::cli::in_range(std::size_t{1}, std::size_t{10000000}));
+  bench_rer->add_flag("--independent-frames", rer_independent, "reset the tracker before every frame (packs of unrelated poses)");
+  bench_rer->add_option("--json", rer_json, "also write the figures as JSON to this file");
   if (const std::optional<int> code = hf::core::cli::parse_tool(app, argc, argv)) return *code;
   try {
+    if (bench_rer->parsed()) {
+      std::vector<hf::core::PathFlag> inputs = {{"--model", rer_model}};
+      std::vector<std::filesystem::path> paths;
+      for (const auto& p : rer_packs) inputs.push_back({"--data", p}), paths.push_back(p);
+      hf::core::check_outputs_distinct(inputs, {.files = {{"--json", rer_json}}});
+      const nlohmann::json j = hf::predict::run_rer_bench_report(rer_model, paths, rer_frames, rer_independent);
+      if (!rer_json.empty()) hf::core::write_file_atomically(rer_json, j.dump(2) + "\n");
+      return hf::core::cli::kExitSuccess;
+    }
     if (bench_cdo->parsed()) {
       std::vector<hf::core::PathFlag> inputs = {{"--model", cdo_model}};
       std::vector<std::filesystem::path> paths;

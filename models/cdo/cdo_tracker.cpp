@@ -28,7 +28,7 @@ HandBodies CdoTracker::bodies_at(const hand::HandPose& pose) const {
   return build_hand_bodies(*kinematics_, capsules_, limits_, pose, settings_.solver.density_g_per_mm3);
 }
 
-HandBodies CdoTracker::initial_bodies(const std::vector<LabelledPoint>& points) const {
+hand::HandPose CdoTracker::initial_pose(const std::vector<LabelledPoint>& points) const {
   forest::PartCentres centres;
   std::array<int, datasets::kLabelledPartCount> count{};
   for (const LabelledPoint& p : points) {
@@ -49,7 +49,7 @@ HandBodies CdoTracker::initial_bodies(const std::vector<LabelledPoint>& points) 
     const HandBodies rest = bodies_at(pose);
     pose.wrist_position_mm += centre - rest.bodies[0].centre_mm;
   }
-  return bodies_at(pose);
+  return pose;
 }
 
 TrackedFrame CdoTracker::track(const datasets::Frame& frame, std::uint64_t frame_index) {

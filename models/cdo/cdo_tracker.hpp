@@ -43,8 +43,10 @@ class CdoTracker {
   TrackedFrame track(const datasets::Frame& frame, std::uint64_t frame_index);
   // The simulation part of track(), on a cloud already labelled (what a bench times apart).
   TrackedFrame track_points(const std::vector<LabelledPoint>& points);
-  // The pose the forest's labels alone give (the re-initialisation), as bodies at rest.
-  HandBodies initial_bodies(const std::vector<LabelledPoint>& points) const;
+  // The pose the forest's labels alone give (the re-initialisation), and its bodies at rest.
+  hand::HandPose initial_pose(const std::vector<LabelledPoint>& points) const;
+  HandBodies initial_bodies(const std::vector<LabelledPoint>& points) const { return bodies_at(initial_pose(points)); }
+  const hand::JointLimits& limits() const { return limits_; }
   // The tracker's current bodies (after track()); empty before a hand was seen.
   const std::optional<HandBodies>& state() const { return state_; }
   // Replaces the state (a forced failure, for recovery experiments).

@@ -5,9 +5,9 @@
 # by hf-eval on hf-predict's predictions; then error against features per joint and radius (smaller
 # training runs), and the same model bytes from hf-train rer on 1 and 2 threads.
 #   scripts/experiments/rer/run.sh BUILD_BIN OUT_DIR [--no-sweeps]
-# Running time on the shared 2-core machine at load ~12 (other sessions building): about 12 min for the
-# data, forest, tracker and default RER (training 9.5 min wall, 2 min CPU), 1 min for the benches, and
-# about 2 min per sweep point.
+# Running time on the shared 2-core machine at load ~12-17 (other sessions building): about 12 min for
+# the data, forest, tracker and default RER (its training 9.5 min wall, 2 min CPU), 3 min for the
+# benches, hf-predict and hf-eval, and about 2.5 min per sweep point (7 of them with the thread check).
 set -euo pipefail
 bin=$1 out=$2 sweeps=${3:-}
 here=$(cd "$(dirname "$0")/../../.." && pwd)
@@ -24,8 +24,9 @@ mkdir -p "$out" && cd "$out"
 [ -f rer.h5 ] || "$bin/hf-train" rer --tracker cdo.h5 --data train.h5 --config "$cfg/rer_default.toml" --out rer.h5 --json rer_train.json
 OMP_NUM_THREADS=1 "$bin/hf-predict" bench-rer --model rer.h5 --data test.h5 --independent-frames --json bench_rer.json
 
-# hf-eval: CDO alone (--rer-tiers 0), one tier, both tiers. The synthetic pack is unrelated poses, so
-# every frame is its own sequence for the trackers (hf-predict's sequences are the pack's).
+# hf-eval: CDO alone (--rer-tiers 0), one tier, both tiers. hf-predict follows the pack's sequences:
+# hf-label synth's frames are one sequence "synth", so here the tracker carries its state across
+# unrelated poses (bench-rer --independent-frames above resets it every frame).
 for tiers in 0 1 2; do
   "$bin/hf-predict" --model rer.h5 --data test.h5 --out "pred_tiers$tiers.h5" --rer-tiers "$tiers" >/dev/null
 done

@@ -39,6 +39,10 @@ for name, m in s.get("methods", s).items():
         print(f"hf-eval {name:10s} mean {m['mean_error_mm']:.2f} mm")
 PY
 
+# Synthetic sequences (train/configs/synth_sequences.toml, seed 2): the tracker carries its state in a sequence.
+[ -f seq_test.h5 ] || "$bin/hf-label" synth --config "$cfg/synth_sequences.toml" --frames 600 --seed 2 --out seq_test.h5
+OMP_NUM_THREADS=1 "$bin/hf-predict" bench-rer --model rer.h5 --data seq_test.h5 --json bench_rer_seq.json
+
 if [ "$sweeps" != "--no-sweeps" ]; then
   # Sweeps on 500 training frames, 2 perturbations each (cheaper than the default run).
   [ -f train500.h5 ] || "$bin/hf-label" synth --config "$cfg/synth_demo.toml" --frames 500 --seed 1 --out train500.h5

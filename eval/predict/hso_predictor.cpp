@@ -3,8 +3,9 @@
 // samples per partial pose, the silver energy within the layers) ranked by the rendered golden
 // energy (hso_golden_energy.hpp); the chosen pose's 21 canonical joints. Stateless: frames run in
 // parallel, each thread with its own renderer; the draws of frame i come from (seed, i), so the
-// predictions do not depend on the thread count. Figures: the microseconds spent in the whole
-// search and in the golden energy (its share of the time), and frames without a segmented hand.
+// predictions do not depend on the thread count. Figures: the thread CPU microseconds of the whole
+// frame and of the golden energy (its share; CPU time, so that a loaded machine does not inflate
+// them), and frames without a segmented hand.
 #include "eval/predict/hso_golden_energy.hpp"
 #include "eval/predict/predictor_registry.hpp"
 
@@ -15,15 +16,19 @@
 #include "models/hso/hso_search.hpp"
 
 #include <CLI/CLI.hpp>
-#include <chrono>
 #include <omp.h>
+#include <time.h>
 #include <optional>
 
 namespace hf::predict {
 
 namespace {
-using Clock = std::chrono::steady_clock;
-std::uint64_t microseconds(Clock::duration d) { return static_cast<std::uint64_t>(std::chrono::duration_cast<std::chrono::microseconds>(d).count()); }
+// CPU time of the calling thread, microseconds.
+std::uint64_t thread_cpu_us() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<std::uint64_t>(t.tv_sec) * 1'000'000u + static_cast<std::uint64_t>(t.tv_nsec / 1000);
+}
 
 class HsoPredictor final : public Predictor {
  public:
@@ -53,21 +58,21 @@ class HsoPredictor final : public Predictor {
   bool stateful() const override { return false; }
 
   FramePrediction predict(const datasets::Frame& frame, std::size_t frame_index) override {
-    const Clock::time_point t0 = Clock::now();
+    const std::uint64_t t0 = thread_cpu_us();
     const hso::ObservedFrame observed = hso::observe_frame(model_, frame);
     HsoGoldenEnergy& golden = *golden_.at(static_cast<std::size_t>(omp_get_thread_num()));
-    Clock::duration golden_time{};
+    std::uint64_t golden_us = 0;
     const hso::SearchResult r = search_.search(observed, search_settings_, model_.settings.seed, frame_index, [&](const hand::HandPose& pose) {
-      const Clock::time_point g0 = Clock::now();
+      const std::uint64_t g0 = thread_cpu_us();
       const double e = golden(observed, pose);
-      golden_time += Clock::now() - g0;
+      golden_us += thread_cpu_us() - g0;
       return e;
     });
     FramePrediction out;
     out.joints = r.valid ? kinematics_->canonical_joints(r.pose) : datasets::JointPositions(datasets::canonical_layout().size());
     out.figures["frames_without_hand"] = r.valid ? 0 : 1;
-    out.figures["hso_frame_us"] = microseconds(Clock::now() - t0);
-    out.figures["hso_golden_us"] = microseconds(golden_time);
+    out.figures["hso_frame_cpu_us"] = thread_cpu_us() - t0;
+    out.figures["hso_golden_cpu_us"] = golden_us;
     return out;
   }
 

@@ -5,8 +5,11 @@
 #   - accuracy against time, M = 30 against M = 1 over a sweep of N (paper Fig. 5a)
 #   - a small N x M grid (paper Fig. 5b)
 #   - the baselines' mean error and fps
-# All scored by hf-eval (ICVL joint set). Writes OUT/results.csv (method, N, M, mean error mm, ms per
-# frame, golden energy share, load average) and prints it.
+# All scored by hf-eval (ICVL joint set). Writes OUT/results.csv and prints it: method, N, M, mean
+# error mm, process CPU ms per frame (user + system of the whole hf-predict run on one thread, over
+# the frames: reading and model loading included, the same for every method, and not inflated by
+# the machine's load as wall time is), HSO's own thread-CPU ms per frame and the golden energy's share
+# of it, the load average.
 #   scripts/experiments/hso/run.sh [OUT_DIR] [TRAIN_FRAMES] [TEST_FRAMES]
 # Running time: about 25 minutes on the shared 2-core machine (load average ~12) with the defaults
 # (1500 training frames, 200 test frames): HSO trains in ~2 min, the hand-part forest in ~8 min, the
@@ -28,12 +31,13 @@ loadavg() { cut -d' ' -f1 /proc/loadavg; }
 [ -f holistic.h5 ] || "$BIN/hf-train" holistic --data train.h5 --out holistic.h5 --json holistic_train.json >/dev/null
 [ -f rdf.h5 ] || "$BIN/hf-train" rdf --config "$ROOT/train/configs/rdf_default.toml" --data train.h5 --out rdf.h5 >/dev/null
 
-echo "method,N,M,mean_error_mm,ms_per_frame,golden_share,load" > results.csv
+echo "method,N,M,mean_error_mm,cpu_ms_per_frame,hso_cpu_ms_per_frame,golden_share,load" > results.csv
 # One prediction run on one thread, scored by hf-eval; appends a row.
 score() {  # name model [hf-predict flags...]
   local name=$1 model=$2
   shift 2
-  "$BIN/hf-predict" --threads 1 --model "$model" --data test.h5 --out "pred_$name.h5" --json "pred_$name.json" "$@" >/dev/null
+  /usr/bin/time -f "%U %S" -o "cpu_$name.txt" "$BIN/hf-predict" --threads 1 --model "$model" --data test.h5 --out "pred_$name.h5" \
+    --json "pred_$name.json" "$@" >/dev/null
   "$BIN/hf-eval" --dataset icvl --gt test.h5 --pred "$name=pred_$name.h5" --out "eval_$name" --json "eval_$name.json" >/dev/null
   python3 - "$name" "$(loadavg)" <<'PY' >> results.csv
 import json, sys
@@ -41,14 +45,14 @@ name, load = sys.argv[1], sys.argv[2]
 p = json.load(open(f"pred_{name}.json"))
 e = json.load(open(f"eval_{name}.json"))["methods"][name]["frame_mean_error_statistics"]["mean_mm"]
 frames = p["frames"]
-if "hso_frame_us" in p:
-    ms = p["hso_frame_us"] / frames / 1000.0
-    share = p["hso_golden_us"] / max(1, p["hso_frame_us"])
-else:
-    ms = 1000.0 * p["seconds"] / frames
-    share = float("nan")
+user, system = map(float, open(f"cpu_{name}.txt").read().split()[-2:])
+cpu_ms = 1000.0 * (user + system) / frames
+hso_ms, share = float("nan"), float("nan")
+if "hso_frame_cpu_us" in p:
+    hso_ms = p["hso_frame_cpu_us"] / frames / 1000.0
+    share = p["hso_golden_cpu_us"] / max(1, p["hso_frame_cpu_us"])
 n, m = (name.split("_")[1:] + ["", ""])[:2] if name.startswith("hso") else ("", "")
-print(f"{name.split('_')[0]},{n[1:]},{m[1:]},{e:.2f},{ms:.3f},{share:.3f},{load}")
+print(f"{name.split('_')[0]},{n[1:]},{m[1:]},{e:.2f},{cpu_ms:.2f},{hso_ms:.3f},{share:.3f},{load}")
 PY
 }
 

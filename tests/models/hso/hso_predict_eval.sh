@@ -17,7 +17,7 @@ import json, math
 p = json.load(open("pred.json"))
 assert p["method"] == "hso", p["method"]
 assert p["frames"] == 4 and p.get("frames_without_hand", 0) == 0, p
-assert 0 < p["hso_golden_us"] <= p["hso_frame_us"], p
+assert 0 < p["hso_golden_cpu_us"] <= p["hso_frame_cpu_us"], p
 t = json.load(open("train.json"))
 assert t["training_data"]["poses_from_parameters"] == 30, t["training_data"]
 assert len(t["partial_poses"]) == 12

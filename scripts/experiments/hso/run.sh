@@ -11,9 +11,9 @@
 # the machine's load as wall time is), HSO's own thread-CPU ms per frame and the golden energy's share
 # of it, the load average.
 #   scripts/experiments/hso/run.sh [OUT_DIR] [TRAIN_FRAMES] [TEST_FRAMES]
-# Running time: about 25 minutes on the shared 2-core machine (load average ~12) with the defaults
+# Running time: about 25 minutes on the shared 2-core machine (load average 12-18) with the defaults
 # (1500 training frames, 200 test frames): HSO trains in ~2 min, the hand-part forest in ~8 min, the
-# holistic forest in ~3 min, the 21 HSO prediction runs in ~8 min.
+# holistic forest in ~3 min, the 28 prediction runs (2 baselines, 26 HSO) in ~15 min.
 set -euo pipefail
 ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/../../.." && pwd)
 BIN=${HANDFORGE_BUILD_DIR:-$ROOT/build}/bin

@@ -13,7 +13,7 @@
 #   scripts/experiments/hso/run.sh [OUT_DIR] [TRAIN_FRAMES] [TEST_FRAMES]
 # Running time: about 25 minutes on the shared 2-core machine (load average 12-18) with the defaults
 # (1500 training frames, 200 test frames): HSO trains in ~2 min, the hand-part forest in ~8 min, the
-# holistic forest in ~3 min, the 28 prediction runs (2 baselines, 26 HSO) in ~15 min.
+# holistic forest in ~3 min, the 26 prediction runs (2 baselines, 24 HSO) in ~15 min.
 set -euo pipefail
 ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/../../.." && pwd)
 BIN=${HANDFORGE_BUILD_DIR:-$ROOT/build}/bin

@@ -19,5 +19,6 @@ void add_info_command(CLI::App& app);   // what a model file of any family holds
 void add_holistic_command(CLI::App& app);  // the holistic joint-offset regression forest
 void add_patch_command(CLI::App& app);     // the patch-based joint-offset regression forest
 void add_retrieval_command(CLI::App& app); // the databases of hierarchical nearest-neighbour retrieval
+void add_hso_command(CLI::App& app);       // HSO: partial-pose forests, silver and golden energies
 
 }  // namespace hf::train

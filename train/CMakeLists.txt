@@ -10,7 +10,7 @@ add_library(hf_train
   ltm_training_run.cpp
   cdo_training.cpp)
 handforge_target_options(hf_train)
-target_link_libraries(hf_train PUBLIC hf_forest hf_pose_regression hf_latent_tree hf_cdo hf_fingertip hf_fingertip_scenes hf_loaders)
+target_link_libraries(hf_train PUBLIC hf_forest hf_pose_regression hf_latent_tree hf_lrf hf_cdo hf_fingertip hf_fingertip_scenes hf_loaders)
 # The ranks of `mpirun -np N hf-train rdf`: MPI when configured with it, else this process alone.
 if(HANDFORGE_MPI)
   target_sources(hf_train PRIVATE mpi_rank_group.cpp)
@@ -24,5 +24,5 @@ endif()
 handforge_executable(hf-train hf_train_main.cpp commands/rdf_command.cpp commands/svm_command.cpp
                      commands/info_command.cpp commands/holistic_command.cpp commands/patch_command.cpp
                      commands/pose_regression_flags.cpp commands/ltm_command.cpp
-                     commands/cdo_command.cpp bench/bench_command.cpp bench/rdf_bench.cpp bench/xgboost_peer.cpp)
+                     commands/cdo_command.cpp commands/lrf_command.cpp bench/bench_command.cpp bench/rdf_bench.cpp bench/xgboost_peer.cpp)
 target_link_libraries(hf-train PRIVATE hf_train hf_eval_models opencv_core opencv_ml PkgConfig::XGBOOST CLI11::CLI11)

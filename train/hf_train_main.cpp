@@ -28,6 +28,7 @@ int main(int argc, char** argv) {
   hf::train::add_info_command(app);
   hf::train::add_holistic_command(app);
   hf::train::add_patch_command(app);
+  hf::train::add_lrf_command(app);
   try {
     if (const std::optional<int> code = hf::core::cli::parse_tool(app, argc, argv)) return *code;
     return hf::core::cli::kExitSuccess;

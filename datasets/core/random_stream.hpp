@@ -108,6 +108,8 @@ enum class StreamPurpose : std::uint64_t {
   kNodeSubsample = 5,
   kCentroidJitter = 6,  // the holistic regression forest's jittered copies of ρ0 (models/pose_regression)
   kLatentTreeTopology = 20,  // the random latent tree model (models/latent_tree/random_latent_tree.hpp)
+  kLrfSubset = 21,           // the LRF's training subsets S_0 … S_{D-1} (models/lrf, Algorithm 1)
+  kLrfStageJitter = 22,      // the LRF's jittered vertex positions per stage (models/lrf)
 };
 
 // A short stream derived by hashing (seed, group, purpose, id): neighbouring ids are unrelated.

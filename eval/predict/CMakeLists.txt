@@ -12,9 +12,10 @@ add_library(hf_predict OBJECT
   fingertip_predictor.cpp
   holistic_forest_predictor.cpp
   patch_forest_predictor.cpp
+  lrf_predictor.cpp
   cdo_predictor.cpp)
 handforge_target_options(hf_predict)
-target_link_libraries(hf_predict PUBLIC hf_forest hf_pose_regression hf_cdo hf_fingertip hf_model_file hf_eval hf_loaders hf_datasets
+target_link_libraries(hf_predict PUBLIC hf_forest hf_pose_regression hf_lrf hf_cdo hf_fingertip hf_model_file hf_eval hf_loaders hf_datasets
   PRIVATE CLI11::CLI11)
 
 handforge_executable(hf-predict hf_predict_main.cpp bench/fingertip_speed_bench.cpp bench/cdo_bench.cpp)

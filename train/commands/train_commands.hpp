@@ -17,5 +17,6 @@ void add_cdo_command(CLI::App& app);    // the CDO model-fitting tracker file
 void add_info_command(CLI::App& app);   // what a model file of any family holds
 void add_holistic_command(CLI::App& app);  // the holistic joint-offset regression forest
 void add_patch_command(CLI::App& app);     // the patch-based joint-offset regression forest
+void add_lrf_command(CLI::App& app);       // the Latent Regression Forest (LRF §4.2)
 
 }  // namespace hf::train

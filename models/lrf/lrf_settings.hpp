@@ -10,8 +10,9 @@
 //   forest.candidate_thresholds        12   thresholds tried per feature
 //   forest.min_samples_to_split         8   smaller nodes become division nodes
 //   forest.min_samples_per_child        3   splits leaving fewer samples are rejected
-//   forest.division_gain_mm2          100   a node whose best Eq. 6 gain is below this becomes a division
-//                                           node (paper: (10 mm)²)
+//   forest.division_gain_mm2            1   a node whose best Eq. 6 gain is below this becomes a division
+//                                           node (paper: (10 mm)² = 100; measured here: 100 leaves a stage
+//                                           ~20 split nodes and 2.5 mm more error, models/lrf/README.md)
 //   forest.bag_fraction               1.0   frames per tree, drawn with replacement, × frame count
 //   forest.max_scoring_samples          0   larger nodes score on this many random samples (0: all)
 //   feature.offset_radius_px_m         40   Eq. 5 offsets uniform in a disc of this radius (pixel·metres of
@@ -22,8 +23,10 @@
 //   segmentation.radius_mm            200   the segmentation's radius
 //   samples.jitter_copies               4   per frame and stage, extra samples at a jittered vertex position
 //   samples.jitter_mm                  10   the jitter, uniform in a cube of ± this
-//   staging.subsets                     0   D of Algorithm 1 (0: the LTM's stage levels + 1, so that every
-//                                           level d has a validation subset S_{d+1})
+//   staging.subsets                     2   D of Algorithm 1 (0: the LTM's stage levels + 1, so that every
+//                                           level d has a validation subset S_{d+1}: the root then learns
+//                                           from 1/D of the frames; 2: the root from S_0 with its error
+//                                           regressor on S_1, every deeper stage from all frames)
 //   staging.error_regressor          true   grow the error regressor's layers on S_{d+1}
 //   staging.error_layers                3   depth of the error regressor's layers below a division node
 //   staging.error_min_samples          10   validation samples a division node needs to grow them
@@ -68,7 +71,7 @@ struct LrfSettings {
   int candidate_thresholds = 12;
   int min_samples_to_split = 8;
   int min_samples_per_child = 3;
-  double division_gain_mm2 = 100;
+  double division_gain_mm2 = 1;
   double bag_fraction = 1.0;
   int max_scoring_samples = 0;
   double offset_radius_px_m = 40;
@@ -78,7 +81,7 @@ struct LrfSettings {
   double segment_radius_mm = 200;
   int jitter_copies = 4;
   double jitter_mm = 10;
-  int subsets = 0;
+  int subsets = 2;
   bool error_regressor = true;
   int error_layers = 3;
   int error_min_samples = 10;

@@ -61,7 +61,7 @@ TEST(PredictorRegistry, PicksThePredictorByTheModelFilesKind) {
 TEST(PredictorRegistry, FamiliesAreListedByKind) {
   std::vector<std::string> kinds;
   for (const predict::PredictorFamily& f : predict::predictor_families()) kinds.push_back(f.kind);
-  EXPECT_EQ(kinds, (std::vector<std::string>{"cdo-tracker", "fingertip-blob-svr", "hand-part-rdf", "holistic-rf", "patch-rf"}));
+  EXPECT_EQ(kinds, (std::vector<std::string>{"cdo-tracker", "fingertip-blob-svr", "hand-part-rdf", "holistic-rf", "lrf", "patch-rf"}));
   EXPECT_THROW(predict::register_predictor_family({"hand-part-rdf", "", "again", nullptr}), core::Error);
 }
 
@@ -74,7 +74,7 @@ TEST(PredictorRegistry, UnknownKindNamesTheFileItsKindAndTheKnownKinds) {
     file.commit();
   }
   EXPECT_EQ(family_error(p),
-            p.string() + ": no predictor for model kind 'banana-net' (known kinds: cdo-tracker, fingertip-blob-svr, hand-part-rdf, holistic-rf, patch-rf)");
+            p.string() + ": no predictor for model kind 'banana-net' (known kinds: cdo-tracker, fingertip-blob-svr, hand-part-rdf, holistic-rf, lrf, patch-rf)");
 }
 
 TEST(PredictorRegistry, NonModelFilesAreClearErrors) {

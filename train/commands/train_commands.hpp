@@ -20,5 +20,6 @@ void add_holistic_command(CLI::App& app);  // the holistic joint-offset regressi
 void add_patch_command(CLI::App& app);     // the patch-based joint-offset regression forest
 void add_retrieval_command(CLI::App& app); // the databases of hierarchical nearest-neighbour retrieval
 void add_hso_command(CLI::App& app);       // HSO: partial-pose forests, silver and golden energies
+void add_lrf_command(CLI::App& app);       // the Latent Regression Forest (LRF §4.2)
 
 }  // namespace hf::train

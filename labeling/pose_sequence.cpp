@@ -80,13 +80,16 @@ PoseSequencer::PoseSequencer(std::shared_ptr<const hand::HandKinematics> kinemat
   settings_.validate();
 }
 
+hand::HandPose PoseSequencer::next_keyframe(const hand::HandPose& previous, std::uint64_t seed, std::size_t sequence,
+                                            std::size_t k) const {
+  core::FrameRandomStream rng(seed, sequence_stream(sequence, k));
+  return blend_poses(previous, sampler_.sample(rng), settings_.keyframe_step);  // keeps keyframe 0's shape
+}
+
 hand::HandPose PoseSequencer::keyframe(std::uint64_t seed, std::size_t sequence, std::size_t j) const {
   core::FrameRandomStream first(seed, sequence_stream(sequence, 0));
   hand::HandPose pose = sampler_.sample(first);
-  for (std::size_t k = 1; k <= j; ++k) {
-    core::FrameRandomStream rng(seed, sequence_stream(sequence, k));
-    pose = blend_poses(pose, sampler_.sample(rng), settings_.keyframe_step);  // keeps keyframe 0's shape
-  }
+  for (std::size_t k = 1; k <= j; ++k) pose = next_keyframe(pose, seed, sequence, k);
   return pose;
 }
 
@@ -111,7 +114,8 @@ hand::HandPose PoseSequencer::pose(std::uint64_t seed, std::size_t index) const 
   const std::size_t j = at.frame / K;
   const double f = static_cast<double>(at.frame % K) / static_cast<double>(K);
   const hand::HandPose a = keyframe(seed, at.sequence, j);
-  hand::HandPose pose = f > 0 ? blend_poses(a, keyframe(seed, at.sequence, j + 1), eased(f)) : a;
+  // Keyframe j + 1 is one step of the walk from keyframe j, not a second walk from keyframe 0.
+  hand::HandPose pose = f > 0 ? blend_poses(a, next_keyframe(a, seed, at.sequence, j + 1), eased(f)) : a;
   limits_.clamp(pose);
 
   const ExitSegment exit = exit_segment(seed, at.sequence);

@@ -78,6 +78,8 @@ class PoseSequencer {
 
  private:
   hand::HandPose keyframe(std::uint64_t seed, std::size_t sequence, std::size_t j) const;
+  // Keyframe k from keyframe k − 1: a step of keyframe_step towards the sampler's fresh pose k.
+  hand::HandPose next_keyframe(const hand::HandPose& previous, std::uint64_t seed, std::size_t sequence, std::size_t k) const;
   std::shared_ptr<const hand::HandKinematics> kinematics_;
   hand::JointLimits limits_;
   PoseSampler sampler_;  // a copy: it holds only settings and a shared rig

@@ -20,6 +20,7 @@
 #include "eval/html_report.hpp"
 
 #include <CLI/CLI.hpp>
+#include <functional>
 #include <optional>
 #include <fmt/format.h>
 #include <map>
@@ -126,32 +127,28 @@ int main(int argc, char** argv) {
       c.methods.clear();
       for (const std::string& p : preds) c.methods.push_back(hf::eval::parse_method_spec(p));
     }
-    for (const std::string& ps : pred_sets) {
-      const auto eq = ps.find('=');
-      if (eq == std::string::npos) throw hf::core::Error(fmt::format("--pred-joint-set '{}': expected NAME=SET", ps));
+    // NAME=VALUE flags about one method: `set` stores VALUE in every method named NAME.
+    const auto for_named_method = [&](const char* flag, const std::string& text, const char* expected,
+                                      const std::function<void(hf::eval::MethodSpec&, const std::string&)>& set) {
+      const auto eq = text.find('=');
+      if (eq == std::string::npos) throw hf::core::Error(fmt::format("{} '{}': expected {}", flag, text, expected));
       bool found = false;
       for (auto& m : c.methods)
-        if (m.name == ps.substr(0, eq)) {
-          m.joint_set = ps.substr(eq + 1);
+        if (m.name == text.substr(0, eq)) {
+          set(m, text.substr(eq + 1));
           found = true;
         }
-      if (!found) throw hf::core::Error(fmt::format("--pred-joint-set '{}': no method named '{}'", ps, ps.substr(0, eq)));
-    }
+      if (!found) throw hf::core::Error(fmt::format("{} '{}': no method named '{}'", flag, text, text.substr(0, eq)));
+    };
+    for (const std::string& ps : pred_sets)
+      for_named_method("--pred-joint-set", ps, "NAME=SET", [](hf::eval::MethodSpec& m, const std::string& v) { m.joint_set = v; });
     for (const std::string& pf : pred_formats) {
-      const auto eq = pf.find('=');
-      if (eq == std::string::npos) throw hf::core::Error(fmt::format("--pred-format '{}': expected NAME=uvd or NAME=xyz", pf));
-      try {
-        hf::datasets::text_joint_format(pf.substr(eq + 1));
-      } catch (const hf::core::Error& e) {
-        throw hf::core::Error(fmt::format("--pred-format '{}': {}", pf, e.what()));
-      }
-      bool found = false;
-      for (auto& m : c.methods)
-        if (m.name == pf.substr(0, eq)) {
-          m.text_format = pf.substr(eq + 1);
-          found = true;
+      if (const auto eq = pf.find('='); eq != std::string::npos) try {
+          hf::datasets::text_joint_format(pf.substr(eq + 1));
+        } catch (const hf::core::Error& e) {
+          throw hf::core::Error(fmt::format("--pred-format '{}': {}", pf, e.what()));
         }
-      if (!found) throw hf::core::Error(fmt::format("--pred-format '{}': no method named '{}'", pf, pf.substr(0, eq)));
+      for_named_method("--pred-format", pf, "NAME=uvd or NAME=xyz", [](hf::eval::MethodSpec& m, const std::string& v) { m.text_format = v; });
     }
     if (!out.empty()) c.out = out;
     if (!frames.empty()) c.frames = hf::eval::parse_frame_range(frames, "--frame-range");

@@ -97,6 +97,9 @@ void open_image_sequence(std::string_view name, const fs::path& root, const Data
 }
 
 void open_pack(std::string_view, const fs::path& root, const DatasetOptions& o, OpenedDataset& out) {
+  if (fs::is_directory(root))
+    throw core::Error(fmt::format("{}: a folder, where a dataset pack (an .h5 file of hf-data convert or hf-label synth) is read",
+                                  root.string()));
   if (!o.split.empty() || !o.subset.empty() || !o.sequences.empty() || o.camera)
     throw core::Error(fmt::format("{}: a pack is read whole (no split, subset, sequences or camera override)", root.string()));
   out.source = std::make_unique<DatasetPack>(root);
@@ -114,9 +117,13 @@ const std::vector<DatasetRow>& dataset_rows() {
       {{"nyu", NyuOptions{}.camera, "nyu14"}, open_nyu},
       {{"dexter1", Dexter1Options{}.camera, "dexter1"}, open_dexter1},
       {{"cvar", CvarOptions{}.camera, "cvar"}, open_cvar},
-      {{"mshd", mshd_preset().camera, ""}, open_image_sequence},
+      {{"mshd", mshd_preset().camera, "mshd"}, open_image_sequence},
       {{"image-sequence", mshd_preset().camera, ""}, open_image_sequence},
       {{"pack", std::nullopt, ""}, open_pack},
+      // The synthetic protocol: held-out frames of `hf-label synth` (a pack; its camera is in the
+      // file), scored on all 21 canonical joints. For a benchmark's joint set on synthetic frames
+      // give that benchmark instead (--dataset icvl --gt synth_test.h5 scores ICVL's 16).
+      {{"synthetic", std::nullopt, "canonical"}, open_pack},
   };
   return rows;
 }

@@ -48,11 +48,13 @@ struct DatasetEntry {
   std::string name;
   std::optional<Camera> camera;  // the loader's default camera; none for a pack (its camera is in the file)
   // Joint set of the dataset's community-format label and prediction files (NYU's hold the 14
-  // evaluation joints, ICVL's all 16, CVAR's 21 in MSRA order, Dexter1's 6); "" when it has none.
+  // evaluation joints, ICVL's all 16, CVAR's 21 in MSRA order, Dexter1's 6, MSHD's 21 in the
+  // canonical order; the synthetic protocol's packs are scored on the 21 canonical joints); "" when
+  // it has none.
   std::string label_joint_set;
 };
 
-std::vector<std::string> dataset_names();  // icvl, nyu, dexter1, cvar, mshd, image-sequence, pack
+std::vector<std::string> dataset_names();  // icvl, nyu, dexter1, cvar, mshd, image-sequence, pack, synthetic
 // Throws hf::core::Error for an unknown name, naming the known ones.
 const DatasetEntry& dataset_entry(std::string_view name);
 // Throws hf::core::Error for an unknown name or a dataset that cannot be opened.

@@ -61,6 +61,10 @@ const DatasetEntry& labelled_dataset(const std::string& name) {
 }
 
 PoseSet read_label_file(const DatasetEntry& dataset, const fs::path& file) {
+  if (!dataset.camera)
+    throw core::Error(fmt::format("{}: dataset '{}' reads its ground truth from dataset packs (the camera is in the pack), "
+                                  "not from a text label file",
+                                  file.string(), dataset.name));
   const int joints = benchmark_joints(dataset.label_joint_set).layout.size();
   return pose_set_from_uvd(read_uvd_file(file, joints), *dataset.camera, dataset.label_joint_set,
                            file.stem().string(), true);
@@ -72,8 +76,20 @@ GroundTruth load_ground_truth(const GroundTruthSpec& spec) {
   const DatasetEntry& dataset = labelled_dataset(spec.dataset);
   if (spec.paths.empty()) throw core::Error(fmt::format("--gt: no ground truth given for dataset '{}'", spec.dataset));
   GroundTruth gt;
-  gt.camera = *dataset.camera;
+  if (dataset.camera) gt.camera = *dataset.camera;
   std::vector<PoseSet> parts;
+  std::optional<Camera> read_camera;  // the camera of the first path that carries one
+  const auto agree = [&](const Camera& c, const fs::path& path) {
+    if (!read_camera) {
+      read_camera = c;
+    } else if (c.fx_px != read_camera->fx_px || c.fy_px != read_camera->fy_px || c.cx_px != read_camera->cx_px ||
+               c.cy_px != read_camera->cy_px || c.width_px != read_camera->width_px || c.height_px != read_camera->height_px) {
+      throw core::Error(fmt::format("{}: camera {} (fx {} px) differs from the earlier ground truth's {} (fx {} px); "
+                                    "score each camera's frames in their own run",
+                                    path.string(), c.name, c.fx_px, read_camera->name, read_camera->fx_px));
+    }
+    gt.camera = c;
+  };
   for (const fs::path& path : spec.paths) {
     if (!fs::exists(path)) throw core::Error(fmt::format("{}: no such file or folder (--gt)", path.string()));
     if (fs::is_directory(path)) {
@@ -81,17 +97,18 @@ GroundTruth load_ground_truth(const GroundTruthSpec& spec) {
       options.split = spec.split;
       options.labels_only = true;  // evaluation needs the labels, not the depth images
       const OpenedDataset opened = open_dataset(spec.dataset, path, options);
-      gt.camera = opened.source->camera();
+      agree(opened.source->camera(), path);
       parts.push_back(pose_set_from_frames(*opened.source, dataset.label_joint_set));
       gt.sources.push_back(fmt::format("{} loader: {}", spec.dataset, opened.config.dump()));
       gt.notes.insert(gt.notes.end(), opened.notes.begin(), opened.notes.end());
     } else if (is_hdf5_file(path)) {
       const OpenedDataset opened = open_dataset("pack", path);
-      gt.camera = opened.source->camera();
+      agree(opened.source->camera(), path);
       parts.push_back(pose_set_from_frames(*opened.source, dataset.label_joint_set));
       gt.sources.push_back(fmt::format("dataset pack: {}", path.string()));
     } else {
       parts.push_back(read_label_file(dataset, path));
+      agree(*dataset.camera, path);
       gt.sources.push_back(path.string());
     }
   }

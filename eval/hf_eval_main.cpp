@@ -55,7 +55,7 @@ int main(int argc, char** argv) {
   bool no_plots = false, no_html = false;
   std::optional<int> worst;
   app.add_option("--config", config_path, "TOML file with every setting (see eval/eval_example.toml); flags override it");
-  app.add_option("--dataset", dataset, "dataset with community-format labels: icvl, nyu, cvar, dexter1 (its camera and label joint set: datasets/dataset_registry.hpp)");
+  app.add_option("--dataset", dataset, "benchmark preset: icvl, nyu, cvar, dexter1, mshd (camera and label joint set of their community-format files), or synthetic (hf-label synth packs, 21 canonical joints); datasets/dataset_registry.hpp");
   app.add_option("--gt", gt, "ground truth: community-format label file, dataset root or dataset pack (repeatable, joined in order)");
   app.add_option("--root", gt, "dataset root read by its loader (the same as --gt DIR)");
   app.add_option("--split", split, "split for a dataset root (default: the loader's, test for ICVL and NYU)");

@@ -4,6 +4,8 @@
 
 #include "datasets/community_format.hpp"
 #include "datasets/core/error.hpp"
+#include "datasets/dataset_pack.hpp"
+#include "datasets/ground_truth.hpp"
 #include "eval/eval_config.hpp"
 #include "eval/eval_outputs.hpp"
 #include "eval/eval_run.hpp"
@@ -302,6 +304,98 @@ TEST(EvalRun, PublishedIcvlThroughTheWholePipeline) {
   EXPECT_EQ(s["ground_truth"]["frame_count"], 1596);
   c.methods[1].frames.reset();  // DeepPrior over both sequences: a clear mismatch error
   EXPECT_THROW(run_evaluation(c), core::Error);
+}
+
+// A pack of `frames` frames on `camera` with 21 canonical joints spread over the image at 300-400 mm.
+void write_canonical_pack(const fs::path& path, const datasets::Camera& camera, int frames) {
+  datasets::DatasetPackWriter w(path, datasets::PackHeader{camera, "canonical", {}, false, core::Provenance{"test", "0.1.0", "abc", 0, {}}});
+  for (int i = 0; i < frames; ++i) {
+    datasets::Frame f;
+    f.id = fmt::format("synth-0000/{:05d}", i);
+    f.sequence = "synth-0000";
+    f.camera = camera;
+    f.depth = datasets::DepthImage(camera.width_px, camera.height_px);
+    f.layout = &datasets::canonical_layout();
+    f.joints = datasets::JointPositions(21);
+    for (int j = 0; j < 21; ++j) f.joints.set(j, Eigen::Vector3d(-40.0 + 4 * j, 30.0 - 3 * j + i, 300.0 + 5 * j));
+    w.append(f);
+  }
+  w.commit();
+}
+
+TEST(EvalPresets, SyntheticScoresAPackOnTheCanonicalJointsWithItsOwnCamera) {
+  const fs::path dir = fs::temp_directory_path() / "hf_eval_synthetic_preset";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const datasets::Camera cam = datasets::kinect2_camera();
+  write_canonical_pack(dir / "test.h5", cam, 3);
+  const datasets::GroundTruth gt = datasets::load_ground_truth({"synthetic", {dir / "test.h5"}, ""});
+  EXPECT_EQ(gt.poses.joint_set, "canonical");
+  EXPECT_EQ(gt.poses.joint_count, 21);
+  EXPECT_EQ(gt.poses.size(), 3u);
+  EXPECT_DOUBLE_EQ(gt.camera.fx_px, cam.fx_px);
+
+  // Every joint 3 mm off in z: the mean error is 3 mm over all 21 joints.
+  PredictionFile pf;
+  pf.method = "shifted";
+  pf.camera = cam;
+  pf.poses = gt.poses;
+  for (std::size_t k = 2; k < pf.poses.xyz_mm.size(); k += 3) pf.poses.xyz_mm[k] += 3.0;
+  write_predictions(dir / "shifted.h5", pf);
+  EvalConfig c;
+  c.dataset = "synthetic";
+  c.gt = {dir / "test.h5"};
+  c.methods = {MethodSpec{"shifted", dir / "shifted.h5", std::nullopt, "", ""}};
+  c.out = dir / "out";
+  const EvalRun run = run_evaluation(c);
+  ASSERT_EQ(run.methods.size(), 1u);
+  EXPECT_NEAR(run.methods[0].frame_mean_error.mean_mm, 3.0, 1e-9);
+}
+
+TEST(EvalPresets, SyntheticRefusesTextLabelsFoldersAndMixedCameras) {
+  const fs::path dir = fs::temp_directory_path() / "hf_eval_synthetic_refusals";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  write_canonical_pack(dir / "icvl.h5", datasets::icvl_camera(), 2);
+  write_canonical_pack(dir / "kinect2.h5", datasets::kinect2_camera(), 2);
+  std::ofstream(dir / "labels.txt") << "1 2 3\n";
+  const auto message = [](const datasets::GroundTruthSpec& spec) {
+    try {
+      datasets::load_ground_truth(spec);
+    } catch (const core::Error& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(message({"synthetic", {dir / "labels.txt"}, ""}).find("labels.txt: dataset 'synthetic' reads its ground truth from dataset packs"),
+            std::string::npos);
+  EXPECT_NE(message({"synthetic", {dir}, ""}).find("a folder, where a dataset pack"), std::string::npos);
+  const std::string mixed = message({"synthetic", {dir / "icvl.h5", dir / "kinect2.h5"}, ""});
+  EXPECT_NE(mixed.find("kinect2.h5: camera"), std::string::npos) << mixed;
+  EXPECT_NE(mixed.find("differs from the earlier ground truth"), std::string::npos) << mixed;
+  // The same check holds for a benchmark preset given packs.
+  EXPECT_NE(message({"icvl", {dir / "icvl.h5", dir / "kinect2.h5"}, ""}).find("differs"), std::string::npos);
+}
+
+TEST(EvalPresets, MshdLabelFilesHoldTwentyOneJointsThroughKinectTwo) {
+  const fs::path dir = fs::temp_directory_path() / "hf_eval_mshd_preset";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  datasets::UvdTable t;
+  t.joint_count = 21;
+  for (int f = 0; f < 2; ++f) {
+    t.frame_names.push_back("");
+    for (int j = 0; j < 21; ++j) t.uvd.insert(t.uvd.end(), {200.0 + j, 150.0 + f, 500.0});
+  }
+  t.source_lines = {1, 2};
+  datasets::write_uvd_file(dir / "mshd_labels.txt", t);
+  const datasets::GroundTruth gt = datasets::load_ground_truth({"mshd", {dir / "mshd_labels.txt"}, ""});
+  EXPECT_EQ(gt.poses.joint_set, "mshd");
+  EXPECT_EQ(gt.poses.joint_count, 21);
+  EXPECT_DOUBLE_EQ(gt.camera.fx_px, datasets::kinect2_camera().fx_px);
+  // u = 200 on Kinect v2 at 500 mm: x = (200 - cx) * 500 / fx.
+  const datasets::Camera k2 = datasets::kinect2_camera();
+  EXPECT_NEAR(gt.poses.joint(0, 0).x(), (200.0 - k2.cx_px) * 500.0 / k2.fx_px, 1e-9);
 }
 
 }  // namespace

@@ -208,28 +208,6 @@ std::vector<std::uint8_t> filter_chunk(const void* data, std::size_t elements, s
   return {compressed.begin(), compressed.begin() + static_cast<std::ptrdiff_t>(len)};
 }
 
-void write_joined(H5::Group& g, const std::string& name, const std::string& joined) {
-  const std::vector<hsize_t> dims = {joined.size()};
-  core::h5::write_dataset(g, name, dims, reinterpret_cast<const std::uint8_t*>(joined.data()),
-                    joined.empty() ? std::vector<hsize_t>{} : std::vector<hsize_t>{std::min<hsize_t>(joined.size(), 1 << 16)});
-}
-
-std::vector<std::string> read_joined(const H5::Group& g, const std::string& name, std::size_t n, const std::string& where) {
-  const std::vector<std::uint8_t> bytes = core::h5::read_dataset<std::uint8_t>(g, name, nullptr, where);
-  std::vector<std::string> out;
-  std::string cur;
-  for (std::uint8_t b : bytes) {
-    if (b == '\n') {
-      out.push_back(cur);
-      cur.clear();
-    } else {
-      cur.push_back(static_cast<char>(b));
-    }
-  }
-  if (n > 0) out.push_back(cur);
-  if (out.size() != n) throw core::Error(fmt::format("{}: '{}' holds {} names for {} frames", where, name, out.size(), n));
-  return out;
-}
 }  // namespace
 
 // ---------------------------------------------------------------------------------------------
@@ -245,7 +223,7 @@ struct DatasetPackWriter::Impl {
   const BenchmarkJoints* joints = nullptr;
   core::h5::AtomicFile file;
   RowAppender depth, parts, xyz, uvd, valid, canon_xyz, canon_valid, pose;
-  std::string ids, sequences;
+  std::vector<std::string> ids, sequences;
   std::size_t count = 0;
   bool failed = false;  // an HDF5 write failed
   Impl(const std::filesystem::path& p, PackHeader h) : header(std::move(h)), file(p) {}
@@ -347,8 +325,8 @@ void DatasetPackWriter::write(EncodedFrame& e) {
   } catch (const H5::Exception& x) {
     write_failed(m.file.path(), x, m.failed);
   }
-  m.ids += (m.count ? "\n" : "") + e.id;
-  m.sequences += (m.count ? "\n" : "") + e.sequence;
+  m.ids.push_back(e.id);
+  m.sequences.push_back(e.sequence);
   ++m.count;
 }
 
@@ -381,8 +359,9 @@ void DatasetPackWriter::commit() {
   try {
   for (RowAppender* rows : {&m.xyz, &m.uvd, &m.valid, &m.canon_xyz, &m.canon_valid, &m.pose}) rows->flush();
   H5::Group root = m.file.file().openGroup("/");
-  write_joined(root, "frame_id", m.ids);
-  write_joined(root, "sequence", m.sequences);
+  core::h5::write_string_array(root, "frame_id", m.ids);
+  core::h5::write_string_array(root, "sequence", m.sequences);
+  core::h5::write_string_array(root, "joint_names", m.joints->layout.joint_names());
   const Camera& c = m.header.camera;
   core::h5::write_attribute(root, "format", std::string(kPackFormat));
   core::h5::write_attribute(root, "format_version", std::int64_t{kPackFormatVersion});
@@ -464,8 +443,8 @@ DatasetPack::DatasetPack(const std::filesystem::path& path) : impl_(std::make_un
     if (!core::h5::has_attribute(root, "format") || core::h5::read_string_attribute(root, "format", where) != kPackFormat)
       throw core::Error(fmt::format("{}: not a handforge dataset pack (attribute 'format' is not '{}')", where, kPackFormat));
     const std::int64_t version = core::h5::read_int_attribute(root, "format_version", where);
-    if (version != kPackFormatVersion)
-      throw core::Error(fmt::format("{}: pack format version {} is not supported (this build reads version {})", where,
+    if (version < 1 || version > kPackFormatVersion)
+      throw core::Error(fmt::format("{}: pack format version {} is not supported (this build reads versions 1 to {})", where,
                               version, kPackFormatVersion));
     m.header.camera = h5::read_camera(root, where);
     const Camera& c = m.header.camera;
@@ -505,8 +484,14 @@ DatasetPack::DatasetPack(const std::filesystem::path& path) : impl_(std::make_un
     if (dims[0] != m.count || dims[1] != static_cast<hsize_t>(c.height_px) || dims[2] != static_cast<hsize_t>(c.width_px))
       throw core::Error(fmt::format("{}: 'depth_mm' is {}x{}x{}, the header says {} frames of {}x{}", where, dims[0], dims[1],
                               dims[2], m.count, c.width_px, c.height_px));
-    m.ids = read_joined(root, "frame_id", m.count, where);
-    m.sequences = read_joined(root, "sequence", m.count, where);
+    m.ids = core::h5::read_string_array(root, "frame_id", m.count, where);
+    m.sequences = core::h5::read_string_array(root, "sequence", m.count, where);
+    if (root.nameExists("joint_names")) {  // format version 2 names the layout's joints
+      const std::vector<std::string>& expected = m.joints->layout.joint_names();
+      if (core::h5::read_string_array(root, "joint_names", expected.size(), where) != expected)
+        throw core::Error(fmt::format("{}: dataset 'joint_names' does not list the joints of layout '{}' in order", where,
+                                      m.header.joint_layout));
+    }
     // Every joint marked valid must be a place a sensor could see (physical_limits.hpp).
     for (std::size_t f = 0; f < m.count; ++f)
       for (std::size_t j = 0; j < nj; ++j)

@@ -1,6 +1,6 @@
 #pragma once
 // The HDF5 dataset pack: the one on-disk format that hf-label synth writes, hf-data convert writes
-// from any loader, and every trainer reads. Schema (format "handforge-pack", version 1):
+// from any loader, and every trainer reads. Schema (format "handforge-pack", version 2):
 //
 //   /                      attributes: format, format_version, joint_layout (benchmark joint-set
 //                          name), camera_name, camera_fx_px, camera_fy_px, camera_cx_px, camera_cy_px,
@@ -15,7 +15,8 @@
 //   /canonical_valid       uint8  [N, 21]      readers without the mappings (handforge maps a
 //                                             loaded frame: canonical_joints, benchmark_layouts.hpp)
 //   /pose                  float32 [N, P] (optional); attribute `names` = JSON list of P names
-//   /frame_id, /sequence   uint8 [bytes]: the N strings joined by '\n'
+//   /frame_id, /sequence   string [N], variable-length UTF-8 (version 1: uint8 bytes joined by '\n')
+//   /joint_names           string [J]: joint_layout's joint names in order (version 2)
 //
 // Writing streams frame by frame (memory bounded by one chunk) into `<out>.tmp`, renamed on commit().
 // Reading is lazy: frames are read on demand; load() may be called from several threads.
@@ -31,7 +32,9 @@
 namespace hf::datasets {
 
 inline constexpr const char* kPackFormat = "handforge-pack";
-inline constexpr int kPackFormatVersion = 1;
+// Version 2: frame_id, sequence and joint_names are HDF5 string arrays (version 1 joined the names
+// by newlines in uint8 datasets and had no joint_names; it is still read).
+inline constexpr int kPackFormatVersion = 2;
 
 struct PackHeader {
   Camera camera;

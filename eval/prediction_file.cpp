@@ -11,30 +11,6 @@
 namespace hf::eval {
 
 namespace {
-void write_joined(H5::Group& g, const std::string& name, const std::vector<std::string>& parts) {
-  std::string joined;
-  for (std::size_t i = 0; i < parts.size(); ++i) {
-    if (i) joined += '\n';
-    joined += parts[i];
-  }
-  const std::vector<hsize_t> dims = {joined.size()};
-  core::h5::write_dataset(g, name, dims, reinterpret_cast<const std::uint8_t*>(joined.data()));
-}
-
-std::vector<std::string> read_joined(const H5::Group& g, const std::string& name, std::size_t n,
-                                     const std::string& where) {
-  const std::vector<std::uint8_t> bytes = core::h5::read_dataset<std::uint8_t>(g, name, nullptr, where);
-  if (n == 0 && bytes.empty()) return {};
-  std::vector<std::string> out(1);
-  for (std::uint8_t b : bytes) {
-    if (b == '\n') out.emplace_back();
-    else out.back() += static_cast<char>(b);
-  }
-  if (out.size() != n)
-    throw core::Error(fmt::format("{}: dataset '{}' holds {} names for {} frames", where, name, out.size(), n));
-  return out;
-}
-
 void check_layout(const datasets::PoseSet& p, const std::string& where) {
   int expected = 0;
   try {
@@ -68,8 +44,9 @@ void write_predictions(const std::filesystem::path& path, const PredictionFile& 
   const std::vector<hsize_t> chunk2 = {chunk3[0], chunk3[1]};
   core::h5::write_dataset(root, "joints_xyz_mm", {n, j, 3}, xyz.data(), n && j ? chunk3 : std::vector<hsize_t>{});
   core::h5::write_dataset(root, "joints_valid", {n, j}, p.valid.data(), n && j ? chunk2 : std::vector<hsize_t>{});
-  write_joined(root, "frame_id", p.frame_ids);
-  write_joined(root, "sequence", p.sequences);
+  core::h5::write_string_array(root, "frame_id", p.frame_ids);
+  core::h5::write_string_array(root, "sequence", p.sequences);
+  core::h5::write_string_array(root, "joint_names", datasets::benchmark_joints(p.joint_set).layout.joint_names());
   } catch (const H5::Exception& e) {
     throw core::Error(fmt::format("{}: cannot write the predictions ({})", path.string(), core::h5::failure_cause(e)));
   }
@@ -85,9 +62,9 @@ PredictionFile read_predictions(const std::filesystem::path& path) {
     throw core::Error(fmt::format("{}: not a handforge predictions file (attribute format is '{}', expected '{}')", where,
                             format, kPredictionsFormat));
   const std::int64_t version = core::h5::read_int_attribute(root, "format_version", where);
-  if (version != kPredictionsFormatVersion)
-    throw core::Error(fmt::format("{}: predictions format version {} is not supported (this build reads {})", where, version,
-                            kPredictionsFormatVersion));
+  if (version < 1 || version > kPredictionsFormatVersion)
+    throw core::Error(fmt::format("{}: predictions format version {} is not supported (this build reads versions 1 to {})",
+                                  where, version, kPredictionsFormatVersion));
   PredictionFile pf;
   pf.method = core::h5::read_string_attribute(root, "method", where);
   pf.camera = datasets::h5::read_camera(root, where);
@@ -107,9 +84,15 @@ PredictionFile read_predictions(const std::filesystem::path& path) {
   if (vdims != std::vector<hsize_t>{n, dims[1]})
     throw core::Error(fmt::format("{}: dataset 'joints_valid' must be [{}, {}]", where, n, dims[1]));
   p.xyz_mm.assign(xyz.begin(), xyz.end());
-  p.frame_ids = read_joined(root, "frame_id", n, where);
-  p.sequences = read_joined(root, "sequence", n, where);
+  p.frame_ids = core::h5::read_string_array(root, "frame_id", n, where);
+  p.sequences = core::h5::read_string_array(root, "sequence", n, where);
   check_layout(p, where);
+  if (root.nameExists("joint_names")) {  // format version 2 names the joint set's joints
+    const std::vector<std::string>& expected = datasets::benchmark_joints(p.joint_set).layout.joint_names();
+    if (core::h5::read_string_array(root, "joint_names", expected.size(), where) != expected)
+      throw core::Error(fmt::format("{}: dataset 'joint_names' does not list the joints of joint set '{}' in order", where,
+                                    p.joint_set));
+  }
   // A joint marked valid is scored: it must be a place a sensor could see (physical_limits.hpp).
   const auto& names = datasets::benchmark_joints(p.joint_set).layout;
   const std::size_t nj = static_cast<std::size_t>(p.joint_count);

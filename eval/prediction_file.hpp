@@ -20,7 +20,9 @@
 namespace hf::eval {
 
 inline constexpr const char* kPredictionsFormat = "handforge-predictions";
-inline constexpr int kPredictionsFormatVersion = 1;
+// Version 2: frame_id, sequence and joint_names are HDF5 string arrays (version 1 joined the names
+// by newlines in uint8 datasets and had no joint_names; it is still read).
+inline constexpr int kPredictionsFormatVersion = 2;
 
 struct PredictionFile {
   std::string method;  // name of the model or method that made the predictions

@@ -15,7 +15,10 @@ def _text(value):
 
 
 def _names(dataset):
-    """/frame_id and /sequence: uint8 bytes of the N strings joined by '\\n'."""
+    """/frame_id, /sequence, /joint_names: HDF5 string arrays (format version 2), or version 1's
+    uint8 bytes of the strings joined by '\\n'."""
+    if h5py.check_string_dtype(dataset.dtype) is not None:
+        return list(dataset.asstr()[()])
     raw = bytes(np.asarray(dataset, dtype=np.uint8))
     return raw.decode().split("\n") if raw else []
 
@@ -46,6 +49,7 @@ def read_pack(path):
         "joints_valid": f["joints_valid"][...].astype(bool),
         "frame_id": _names(f["frame_id"]),
         "sequence": _names(f["sequence"]),
+        "joint_names": _names(f["joint_names"]) if "joint_names" in f else None,  # version 2
         "provenance": {k: _text(f.attrs[k]) for k in ("tool", "version", "git_revision") if k in f.attrs},
     }
     return pack
@@ -62,6 +66,8 @@ def read_predictions(path):
         "joints_xyz_mm": f["joints_xyz_mm"][...],
         "joints_valid": f["joints_valid"][...].astype(bool),
         "frame_id": _names(f["frame_id"]),
+        "sequence": _names(f["sequence"]),
+        "joint_names": _names(f["joint_names"]) if "joint_names" in f else None,  # version 2
         "config": json.loads(_text(f.attrs["config"])),
     }
 

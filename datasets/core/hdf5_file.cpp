@@ -250,6 +250,91 @@ std::vector<T> read_dataset(const H5::Group& group, const std::string& name, std
   }
 }
 
+H5::Group create_ordered_group(H5::Group& parent, const std::string& name) {
+  const hid_t gcpl = H5Pcreate(H5P_GROUP_CREATE);
+  if (gcpl < 0 || H5Pset_link_creation_order(gcpl, H5P_CRT_ORDER_TRACKED | H5P_CRT_ORDER_INDEXED) < 0) {
+    if (gcpl >= 0) H5Pclose(gcpl);
+    throw Error(fmt::format("cannot make the property list of group '{}'", name));
+  }
+  const hid_t id = H5Gcreate2(parent.getId(), name.c_str(), H5P_DEFAULT, gcpl, H5P_DEFAULT);
+  H5Pclose(gcpl);
+  if (id < 0) throw H5::GroupIException("create_ordered_group", fmt::format("cannot create group '{}'", name));
+  H5Gclose(id);
+  return parent.openGroup(name);
+}
+
+void write_string_array(H5::Group& group, const std::string& name, const std::vector<std::string>& values) {
+  H5::StrType type(H5::PredType::C_S1, H5T_VARIABLE);
+  type.setCset(H5T_CSET_UTF8);
+  const hsize_t n = values.size();
+  H5::DataSet ds = group.createDataSet(name, type, H5::DataSpace(1, &n));
+  if (n == 0) return;
+  std::vector<const char*> pointers;
+  pointers.reserve(values.size());
+  for (const std::string& v : values) pointers.push_back(v.c_str());
+  ds.write(pointers.data(), type);
+}
+
+namespace {
+
+// Format version 1: the strings joined by '\n' as uint8 (an empty dataset is zero strings).
+std::vector<std::string> split_joined(const std::vector<std::uint8_t>& bytes, std::size_t expected) {
+  std::vector<std::string> out;
+  if (bytes.empty() && expected == 0) return out;
+  out.emplace_back();
+  for (std::uint8_t b : bytes) {
+    if (b == '\n') out.emplace_back();
+    else out.back() += static_cast<char>(b);
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<std::string> read_string_array(const H5::Group& group, const std::string& name, std::size_t expected,
+                                           const std::string& where) {
+  if (!group.nameExists(name)) throw Error(fmt::format("{}: missing dataset '{}'", where, name));
+  std::vector<std::string> out;
+  try {
+    H5::DataSet ds = group.openDataSet(name);
+    H5::DataSpace space = ds.getSpace();
+    if (space.getSimpleExtentNdims() != 1) throw Error(fmt::format("{}: dataset '{}' is not one-dimensional", where, name));
+    hsize_t n = 0;
+    space.getSimpleExtentDims(&n);
+    const H5T_class_t type_class = ds.getTypeClass();
+    if (type_class == H5T_INTEGER && ds.getDataType().getSize() == 1) {
+      out = split_joined(read_dataset<std::uint8_t>(group, name, nullptr, where), expected);
+    } else if (type_class != H5T_STRING) {
+      throw Error(fmt::format("{}: dataset '{}' holds neither strings nor joined names", where, name));
+    } else if (n > 0) {
+      const H5::StrType stored = ds.getStrType();
+      if (stored.isVariableStr()) {
+        H5::StrType memory(H5::PredType::C_S1, H5T_VARIABLE);
+        memory.setCset(stored.getCset());
+        std::vector<char*> pointers(n, nullptr);
+        ds.read(pointers.data(), memory);
+        for (char* p : pointers) out.emplace_back(p ? p : "");
+        H5Dvlen_reclaim(memory.getId(), space.getId(), H5P_DEFAULT, pointers.data());
+      } else {
+        const std::size_t width = stored.getSize();
+        std::vector<char> buffer(n * width);
+        ds.read(buffer.data(), stored);
+        for (hsize_t i = 0; i < n; ++i) {
+          const char* p = buffer.data() + i * width;
+          std::size_t len = 0;
+          while (len < width && p[len] != '\0') ++len;
+          out.emplace_back(p, len);
+        }
+      }
+    }
+  } catch (const H5::Exception& e) {
+    throw Error(fmt::format("{}: cannot read dataset '{}' ({})", where, name, e.getDetailMsg()));
+  }
+  if (out.size() != expected)
+    throw Error(fmt::format("{}: dataset '{}' holds {} names, {} expected", where, name, out.size(), expected));
+  return out;
+}
+
 #define HF_H5_INSTANTIATE(T)                                                                                      \
   template void write_dataset<T>(H5::Group&, const std::string&, const std::vector<hsize_t>&, const T*,           \
                                  const std::vector<hsize_t>&, int);                                               \

@@ -75,4 +75,16 @@ template <typename T>
 std::vector<T> read_dataset(const H5::Group& group, const std::string& name, std::vector<hsize_t>* dims,
                             const std::string& where);
 
+// A group whose members list in the order they were created (h5py's keys(), `h5ls`, `h5dump`)
+// rather than by name, so numbered members (trees/0, 1, 2, …, 10) list as numbers.
+H5::Group create_ordered_group(H5::Group& parent, const std::string& name);
+
+// A 1-D dataset of variable-length UTF-8 strings (h5py: `f[name].asstr()[()]`), contiguous.
+void write_string_array(H5::Group& group, const std::string& name, const std::vector<std::string>& values);
+// The strings of a 1-D string dataset (variable or fixed length), or of format version 1's uint8
+// dataset holding them joined by '\n'; exactly `expected` of them. Throws Error naming `where` and
+// the dataset for any other type, shape or count.
+std::vector<std::string> read_string_array(const H5::Group& group, const std::string& name, std::size_t expected,
+                                           const std::string& where);
+
 }  // namespace hf::core::h5

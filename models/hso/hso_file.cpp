@@ -161,7 +161,7 @@ void save_hso_model(const std::filesystem::path& path, const HsoModel& m) {
     core::h5::write_attribute(root, "feature", std::string(kFeature));
     core::h5::write_attribute(root, "rig", std::string(kHsoRig));
     core::h5::write_attribute(root, "partial_pose_count", static_cast<std::int64_t>(kPartialPoseCount));
-    H5::Group partial = root.createGroup("partial_poses");
+    H5::Group partial = core::h5::create_ordered_group(root, "partial_poses");
     for (int p = 0; p < kPartialPoseCount; ++p) {
       const PartialPoseForest& f = m.forests[p];
       if (f.trees.empty() || f.leaf_offset.size() != f.trees.size() || f.zeta_dims != partial_poses()[p].zeta_dims() ||
@@ -172,7 +172,7 @@ void save_hso_model(const std::filesystem::path& path, const HsoModel& m) {
       core::h5::write_attribute(g, "theta_dims", static_cast<std::int64_t>(f.theta_dims));
       core::h5::write_attribute(g, "tree_count", static_cast<std::int64_t>(f.trees.size()));
       core::h5::write_attribute(g, "training_metrics", metrics_json(f).dump());
-      H5::Group trees = g.createGroup("trees");
+      H5::Group trees = core::h5::create_ordered_group(g, "trees");
       for (std::size_t t = 0; t < f.trees.size(); ++t) {
         H5::Group tg = trees.createGroup(std::to_string(t));
         write_tree(tg, f.trees[t], f.leaf_offset[t]);

@@ -174,9 +174,9 @@ void save_lrf(const std::filesystem::path& path, const LrfForest& f) {
     core::h5::write_attribute(root, "ltm_fingerprint", f.ltm_fingerprint);
     H5::Group ltm = root.createGroup("ltm");
     write_ltm(ltm, f.ltm);
-    H5::Group trees = root.createGroup("trees");
+    H5::Group trees = core::h5::create_ordered_group(root, "trees");
     for (std::size_t t = 0; t < f.trees.size(); ++t) {
-      H5::Group tg = trees.createGroup(std::to_string(t));
+      H5::Group tg = core::h5::create_ordered_group(trees, std::to_string(t));
       for (std::size_t s = 0; s < stages.size(); ++s) {
         H5::Group sg = tg.createGroup(std::to_string(s));
         write_stage(sg, f.trees[t].stages[s]);

@@ -111,7 +111,7 @@ void save_pose_regression_forest(const std::filesystem::path& path, const PoseRe
     core::h5::write_attribute(root, "joint_count", static_cast<std::int64_t>(f.joint_count));
     core::h5::write_attribute(root, "training_metrics", training_metrics_json(f).dump());
     core::h5::write_attribute(root, "tree_count", static_cast<std::int64_t>(f.trees.size()));
-    H5::Group trees = root.createGroup("trees");
+    H5::Group trees = core::h5::create_ordered_group(root, "trees");
     for (std::size_t t = 0; t < f.trees.size(); ++t) {
       const auto& tree = f.trees[t];
       H5::Group g = trees.createGroup(std::to_string(t));

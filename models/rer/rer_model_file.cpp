@@ -72,7 +72,7 @@ void save_rer_model(const std::filesystem::path& path, const RerModel& m) {
     core::h5::write_attribute(root, "training_report", m.training_report.dump());
     const auto d = static_cast<hsize_t>(m.offsets_mm.cols());
     core::h5::write_dataset(root, "offsets_mm", {d, 2}, m.offsets_mm.data());
-    H5::Group tiers = root.createGroup("tiers");
+    H5::Group tiers = core::h5::create_ordered_group(root, "tiers");
     for (std::size_t k = 0; k < m.tiers.size(); ++k) {
       const Tier& t = m.tiers[k];
       H5::Group g = tiers.createGroup(std::to_string(k));

@@ -51,6 +51,81 @@ void write_pack(const fs::path& path, int n) {
 }
 }  // namespace
 
+namespace {
+// Rewrites a version-2 pack as version 1 wrote it: frame_id and sequence as uint8 bytes of the
+// names joined by '\n', no joint_names, format_version 1.
+void downgrade_to_version_1(const fs::path& path, const std::vector<std::string>& ids, const std::vector<std::string>& seqs) {
+  H5::H5File file(path.string(), H5F_ACC_RDWR);
+  H5::Group root = file.openGroup("/");
+  for (const char* name : {"frame_id", "sequence", "joint_names"}) root.unlink(name);
+  const auto joined = [](const std::vector<std::string>& v) {
+    std::string s;
+    for (std::size_t i = 0; i < v.size(); ++i) s += (i ? "\n" : "") + v[i];
+    return s;
+  };
+  for (const auto& [name, values] : {std::pair{"frame_id", ids}, std::pair{"sequence", seqs}}) {
+    const std::string s = joined(values);
+    core::h5::write_dataset(root, name, {s.size()}, reinterpret_cast<const std::uint8_t*>(s.data()));
+  }
+  root.removeAttr("format_version");
+  core::h5::write_attribute(root, "format_version", std::int64_t{1});
+}
+}  // namespace
+
+TEST(DatasetPack, NamesAreStringArraysAndVersionOneStillReads) {
+  const fs::path path = fs::temp_directory_path() / "hf_pack_string_names.h5";
+  write_pack(path, 4);
+  {
+    H5::H5File file(path.string(), H5F_ACC_RDONLY);
+    H5::Group root = file.openGroup("/");
+    EXPECT_EQ(core::h5::read_int_attribute(root, "format_version", "pack"), 2);
+    for (const char* name : {"frame_id", "sequence", "joint_names"})
+      EXPECT_EQ(root.openDataSet(name).getTypeClass(), H5T_STRING) << name;
+    EXPECT_EQ(core::h5::read_string_array(root, "joint_names", 16, "pack"), benchmark_joints("icvl").layout.joint_names());
+    EXPECT_EQ(core::h5::read_string_array(root, "frame_id", 4, "pack"),
+              (std::vector<std::string>{"seq/0", "seq/1", "seq/2", "seq/3"}));
+  }
+  downgrade_to_version_1(path, {"seq/0", "seq/1", "seq/2", "seq/3"}, {"a", "a", "b", "b"});
+  const DatasetPack pack(path);
+  ASSERT_EQ(pack.size(), 4u);
+  EXPECT_EQ(pack.load(3).id, "seq/3");
+  EXPECT_EQ(pack.load(1).sequence, "a");
+  EXPECT_EQ(pack.load(2).sequence, "b");
+  fs::remove(path);
+}
+
+TEST(DatasetPack, RefusesJointNamesOtherThanItsLayouts) {
+  const fs::path path = fs::temp_directory_path() / "hf_pack_bad_joint_names.h5";
+  write_pack(path, 2);
+  {
+    H5::H5File file(path.string(), H5F_ACC_RDWR);
+    H5::Group root = file.openGroup("/");
+    root.unlink("joint_names");
+    std::vector<std::string> names = benchmark_joints("icvl").layout.joint_names();
+    std::swap(names[1], names[2]);
+    core::h5::write_string_array(root, "joint_names", names);
+  }
+  try {
+    const DatasetPack pack(path);
+    ADD_FAILURE() << "a pack whose joint_names disagree with its layout was read";
+  } catch (const core::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("'joint_names' does not list the joints of layout 'icvl'"), std::string::npos) << e.what();
+  }
+  {
+    H5::H5File file(path.string(), H5F_ACC_RDWR);
+    H5::Group root = file.openGroup("/");
+    root.unlink("frame_id");
+    core::h5::write_string_array(root, "frame_id", {"only one"});
+  }
+  try {
+    const DatasetPack pack(path);
+    ADD_FAILURE() << "a pack with one frame id for two frames was read";
+  } catch (const core::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("'frame_id' holds 1 names, 2 expected"), std::string::npos) << e.what();
+  }
+  fs::remove(path);
+}
+
 TEST(DatasetPack, RoundTrip) {
   const fs::path path = fs::temp_directory_path() / "hf_pack_roundtrip.h5";
   write_pack(path, 4);

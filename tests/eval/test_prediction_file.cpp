@@ -60,6 +60,37 @@ TEST(PredictionFile, RoundTrip) {
   EXPECT_TRUE(read_predictions(p).poses.fingertips_unordered);
 }
 
+TEST(PredictionFile, NamesAreStringArraysAndVersionOneStillReads) {
+  const fs::path p = fs::temp_directory_path() / "hf_eval_pred_v1.h5";
+  const PredictionFile pf = sample();
+  write_predictions(p, pf);
+  {
+    H5::H5File file(p.string(), H5F_ACC_RDWR);
+    H5::Group root = file.openGroup("/");
+    EXPECT_EQ(core::h5::read_int_attribute(root, "format_version", "pred"), 2);
+    EXPECT_EQ(core::h5::read_string_array(root, "joint_names", 16, "pred"), datasets::benchmark_joints("icvl").layout.joint_names());
+    // Version 1: the names joined by '\n' as uint8 bytes, no joint_names.
+    for (const char* name : {"frame_id", "sequence", "joint_names"}) root.unlink(name);
+    const std::string ids = "test_seq_1/image_0000.png\ntest_seq_1/image_0001.png\ntest_seq_2/image_0000.png";
+    const std::string seqs = "test_seq_1\ntest_seq_1\ntest_seq_2";
+    core::h5::write_dataset(root, "frame_id", {ids.size()}, reinterpret_cast<const std::uint8_t*>(ids.data()));
+    core::h5::write_dataset(root, "sequence", {seqs.size()}, reinterpret_cast<const std::uint8_t*>(seqs.data()));
+    root.removeAttr("format_version");
+    core::h5::write_attribute(root, "format_version", std::int64_t{1});
+  }
+  const PredictionFile r = read_predictions(p);
+  EXPECT_EQ(r.poses.frame_ids, pf.poses.frame_ids);
+  EXPECT_EQ(r.poses.sequences, pf.poses.sequences);
+  {
+    H5::H5File file(p.string(), H5F_ACC_RDWR);
+    H5::Group root = file.openGroup("/");
+    root.removeAttr("format_version");
+    core::h5::write_attribute(root, "format_version", std::int64_t{3});
+  }
+  EXPECT_THROW(read_predictions(p), core::Error);
+  fs::remove(p);
+}
+
 TEST(PredictionFile, SameInputSameBytes) {
   const fs::path a = fs::temp_directory_path() / "hf_eval_pred_a.h5", b = fs::temp_directory_path() / "hf_eval_pred_b.h5";
   write_predictions(a, sample());

@@ -24,6 +24,12 @@ from handforge_files import read_pack, read_predictions
 pack, pred = read_pack("pack.h5"), read_predictions("pred.h5")
 assert len(pack["frame_id"]) == 12 == pred["joints_xyz_mm"].shape[0], (len(pack["frame_id"]), pred["joints_xyz_mm"].shape)
 assert pack["frame_id"] == pred["frame_id"], "predictions name the pack's frames in order"
+assert pack["sequence"] == pred["sequence"] and len(pack["sequence"]) == 12
+assert pack["joint_names"] == pred["joint_names"] and len(pack["joint_names"]) == 21, pack["joint_names"]
+assert all(isinstance(n, str) for n in pack["frame_id"] + pack["joint_names"])
+import h5py
+with h5py.File("model.h5", "r") as m:
+    assert list(m["trees"].keys()) == ["0", "1", "2"], list(m["trees"].keys())
 assert pack["depth_mm"].shape == (12, pack["camera"]["height_px"], pack["camera"]["width_px"])
 assert pack["camera"]["name"] == "icvl" and abs(pack["camera"]["fx_px"] - 240.99) < 1e-9
 assert np.isfinite(pred["joints_xyz_mm"][pred["joints_valid"]]).all()

@@ -61,7 +61,7 @@ void save_hand_part_forest(const std::filesystem::path& path, const HandPartFore
     core::h5::write_attribute(root, "training_metrics", training_metrics_json(forest).dump());
     core::h5::write_attribute(root, "tree_count", static_cast<std::int64_t>(forest.trees.size()));
 
-    H5::Group trees = root.createGroup("trees");
+    H5::Group trees = core::h5::create_ordered_group(root, "trees");
     for (std::size_t t = 0; t < forest.trees.size(); ++t) {
       const auto& tree = forest.trees[t];
       H5::Group g = trees.createGroup(std::to_string(t));

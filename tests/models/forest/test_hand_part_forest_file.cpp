@@ -98,6 +98,16 @@ TEST(HandPartForestFile, RoundTripKeepsEveryTableAndTheTrainingCamera) {
   const fs::path q = fs::temp_directory_path() / "hf_forest_rt2.h5";
   save_hand_part_forest(q, g);
   EXPECT_EQ(read_bytes(p), read_bytes(q));
+  // /trees lists its members in creation order (h5py's keys(), h5ls): 0, 1, … rather than 0, 1, 10.
+  {
+    H5::H5File file(p.string(), H5F_ACC_RDONLY);
+    H5::Group trees = file.openGroup("trees");
+    const hid_t gcpl = H5Gget_create_plist(trees.getId());
+    unsigned flags = 0;
+    H5Pget_link_creation_order(gcpl, &flags);
+    H5Pclose(gcpl);
+    EXPECT_EQ(flags, unsigned{H5P_CRT_ORDER_TRACKED | H5P_CRT_ORDER_INDEXED});
+  }
   fs::remove(p);
   fs::remove(q);
 }

@@ -50,7 +50,7 @@ add_library(hf_loaders
   dataset_check.cpp
   depth_statistics.cpp)
 handforge_target_options(hf_loaders)
-target_link_libraries(hf_loaders PUBLIC hf_datasets PRIVATE opencv_core opencv_imgcodecs PkgConfig::MATIO PkgConfig::TOMLPP ZLIB::ZLIB)
+target_link_libraries(hf_loaders PUBLIC hf_datasets PRIVATE opencv_core opencv_imgcodecs PNG::PNG PkgConfig::MATIO PkgConfig::TOMLPP ZLIB::ZLIB)
 
 handforge_executable(hf-data hf_data_main.cpp)
 target_link_libraries(hf-data PRIVATE hf_loaders CLI11::CLI11)

@@ -52,7 +52,8 @@ UvdTable read_uvd_file(const std::filesystem::path& path, int joint_count, TextJ
   std::optional<std::size_t> header_count;
   int line_no = 0;
   bool first_content_line = true;
-  std::size_t pos = 0;
+  // A UTF-8 byte-order mark (some editors save one) is not part of the first field.
+  std::size_t pos = text.starts_with("\xEF\xBB\xBF") ? 3 : 0;
   while (pos < text.size()) {
     std::size_t nl = text.find('\n', pos);
     if (nl == std::string::npos) nl = text.size();

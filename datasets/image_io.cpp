@@ -5,9 +5,12 @@
 #include "datasets/label_text.hpp"
 
 #include <array>
+#include <bit>
+#include <csetjmp>
 #include <cstring>
 #include <fmt/format.h>
 #include <opencv2/imgcodecs.hpp>
+#include <png.h>
 #include <system_error>
 
 namespace hf::datasets {
@@ -51,16 +54,86 @@ PngHeader png_header(const std::string& bytes, const std::filesystem::path& path
   return h;
 }
 
-cv::Mat decode(const std::string& bytes, const std::filesystem::path& path) {
-  const cv::Mat buffer(1, static_cast<int>(bytes.size()), CV_8UC1, const_cast<char*>(bytes.data()));
-  cv::Mat image;
-  try {
-    image = cv::imdecode(buffer, cv::IMREAD_UNCHANGED);
-  } catch (const cv::Exception& e) {
-    throw core::Error(fmt::format("{}: PNG cannot be decoded ({})", path.string(), e.what()));
+// PNG decoding through libpng with our own error and warning handlers: libpng's default handlers
+// print "libpng error: …" / "libpng warning: …" on stderr, which OpenCV's decoder leaves in place,
+// so a corrupt file showed a library line before the tool's own. Here libpng's message becomes part
+// of the one-line error, and warnings (benign chunks such as a known-incorrect sRGB profile) are
+// dropped unless the decoding fails.
+struct PngSource {
+  const unsigned char* data = nullptr;
+  std::size_t size = 0, pos = 0;
+  std::string error, warning;
+};
+
+extern "C" {
+[[noreturn]] void png_error_to_source(png_structp png, png_const_charp message) {
+  static_cast<PngSource*>(png_get_error_ptr(png))->error = message ? message : "unknown libpng error";
+  png_longjmp(png, 1);
+}
+void png_warning_to_source(png_structp png, png_const_charp message) {
+  auto* source = static_cast<PngSource*>(png_get_error_ptr(png));
+  if (source->warning.empty() && message) source->warning = message;
+}
+void png_read_from_source(png_structp png, png_bytep out, png_size_t n) {
+  auto* source = static_cast<PngSource*>(png_get_io_ptr(png));
+  if (n > source->size - source->pos) png_error(png, "the file ends inside a chunk");
+  std::memcpy(out, source->data + source->pos, n);
+  source->pos += n;
+}
+}
+
+struct DecodedPng {
+  int width = 0, height = 0, channels = 0, bit_depth = 0;
+  std::vector<unsigned char> pixels;  // rows of width * channels samples; 16-bit samples in host order
+  std::vector<png_bytep> rows;
+};
+
+// Only C calls and no C++ object is created between setjmp and a possible longjmp; `out` lives in
+// the caller. Returns false when libpng reported an error (its message is in source.error).
+bool decode_png_rows(png_structp png, png_infop info, PngSource& source, bool want_rgb8, DecodedPng& out) {
+  if (setjmp(png_jmpbuf(png))) return false;
+  png_set_read_fn(png, &source, png_read_from_source);
+  png_read_info(png, info);
+  const int colour = png_get_color_type(png, info);
+  if (want_rgb8) {
+    if (colour == PNG_COLOR_TYPE_PALETTE) png_set_palette_to_rgb(png);
+    if (colour & PNG_COLOR_MASK_ALPHA) png_set_strip_alpha(png);
+  } else {
+    png_set_swap(png);  // PNG stores 16-bit samples big-endian; the host here is little-endian
   }
-  if (image.empty()) throw core::Error(fmt::format("{}: PNG is truncated or corrupt", path.string()));
-  return image;
+  png_set_interlace_handling(png);
+  png_read_update_info(png, info);
+  out.width = static_cast<int>(png_get_image_width(png, info));
+  out.height = static_cast<int>(png_get_image_height(png, info));
+  out.channels = png_get_channels(png, info);
+  out.bit_depth = png_get_bit_depth(png, info);
+  const std::size_t row_bytes = png_get_rowbytes(png, info);
+  out.pixels.resize(row_bytes * static_cast<std::size_t>(out.height));
+  out.rows.resize(static_cast<std::size_t>(out.height));
+  for (int v = 0; v < out.height; ++v) out.rows[static_cast<std::size_t>(v)] = out.pixels.data() + row_bytes * static_cast<std::size_t>(v);
+  png_read_image(png, out.rows.data());
+  png_read_end(png, nullptr);
+  return true;
+}
+
+DecodedPng decode(const std::string& bytes, const std::filesystem::path& path, bool want_rgb8) {
+  static_assert(std::endian::native == std::endian::little, "png_set_swap assumes a little-endian host");
+  PngSource source{reinterpret_cast<const unsigned char*>(bytes.data()), bytes.size(), 0, {}, {}};
+  png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &source, png_error_to_source, png_warning_to_source);
+  if (!png) throw core::Error(fmt::format("{}: PNG cannot be decoded (libpng could not start)", path.string()));
+  png_infop info = png_create_info_struct(png);
+  if (!info) {
+    png_destroy_read_struct(&png, nullptr, nullptr);
+    throw core::Error(fmt::format("{}: PNG cannot be decoded (libpng could not start)", path.string()));
+  }
+  DecodedPng out;
+  const bool ok = decode_png_rows(png, info, source, want_rgb8, out);
+  png_destroy_read_struct(&png, &info, nullptr);
+  if (!ok)
+    throw core::Error(fmt::format("{}: PNG is truncated or corrupt ({}{})", path.string(), source.error,
+                                  source.warning.empty() ? "" : "; warning: " + source.warning));
+  out.rows.clear();
+  return out;
 }
 
 std::string read_bytes(const std::filesystem::path& path) {
@@ -83,11 +156,12 @@ RawImage16 read_png_gray16(const std::filesystem::path& path) {
   if (h.bit_depth != 16 || h.colour_type != 0)
     throw core::Error(fmt::format("{}: PNG is {}-bit {}, expected 16-bit grayscale depth", path.string(), h.bit_depth,
                             colour_type_name(h.colour_type)));
-  const cv::Mat m = decode(bytes, path);
-  if (m.type() != CV_16UC1) throw core::Error(fmt::format("{}: PNG did not decode to 16-bit grayscale", path.string()));
-  RawImage16 out{m.cols, m.rows, {}};
-  out.pixels.resize(static_cast<std::size_t>(m.cols) * m.rows);
-  for (int v = 0; v < m.rows; ++v) std::memcpy(&out.pixels[static_cast<std::size_t>(v) * m.cols], m.ptr<std::uint16_t>(v), m.cols * 2);
+  const DecodedPng m = decode(bytes, path, false);
+  if (m.channels != 1 || m.bit_depth != 16)
+    throw core::Error(fmt::format("{}: PNG did not decode to 16-bit grayscale", path.string()));
+  RawImage16 out{m.width, m.height, {}};
+  out.pixels.resize(static_cast<std::size_t>(m.width) * m.height);
+  std::memcpy(out.pixels.data(), m.pixels.data(), out.pixels.size() * 2);
   return out;
 }
 
@@ -97,22 +171,10 @@ RgbImage8 read_png_rgb8(const std::filesystem::path& path) {
   if (h.bit_depth != 8 || (h.colour_type != 2 && h.colour_type != 6 && h.colour_type != 3))
     throw core::Error(fmt::format("{}: PNG is {}-bit {}, expected 8-bit RGB", path.string(), h.bit_depth,
                             colour_type_name(h.colour_type)));
-  const cv::Mat m = decode(bytes, path);
-  if (m.depth() != CV_8U || (m.channels() != 3 && m.channels() != 4))
+  DecodedPng m = decode(bytes, path, true);
+  if (m.channels != 3 || m.bit_depth != 8)
     throw core::Error(fmt::format("{}: PNG did not decode to 8-bit colour", path.string()));
-  RgbImage8 out{m.cols, m.rows, {}};
-  out.rgb.resize(static_cast<std::size_t>(m.cols) * m.rows * 3);
-  const int c = m.channels();
-  for (int v = 0; v < m.rows; ++v) {
-    const std::uint8_t* row = m.ptr<std::uint8_t>(v);
-    for (int u = 0; u < m.cols; ++u) {
-      std::uint8_t* px = &out.rgb[(static_cast<std::size_t>(v) * m.cols + u) * 3];
-      px[0] = row[u * c + 2];  // OpenCV decodes to BGR(A)
-      px[1] = row[u * c + 1];
-      px[2] = row[u * c + 0];
-    }
-  }
-  return out;
+  return RgbImage8{m.width, m.height, std::move(m.pixels)};
 }
 
 RawImage16 read_png_nyu_depth(const std::filesystem::path& path) {

@@ -49,6 +49,19 @@ TEST(CommunityFormat, PlainNumbersWithoutNames) {
   EXPECT_DOUBLE_EQ(t.frame(1)[0], -4.0);
 }
 
+TEST(CommunityFormat, AByteOrderMarkIsNotPartOfTheFirstNumber) {
+  // Files saved by some Windows editors start with EF BB BF; before, the first field read "\xEF\xBB\xBF1.5",
+  // not a number. The numbers are those of the same file without it.
+  const fs::path p = write_text("bom.txt", "\xEF\xBB\xBF" "1.5 2 3e2\n-4 5 6\n");
+  const UvdTable t = read_uvd_file(p, 1);
+  ASSERT_EQ(t.size(), 2u);
+  EXPECT_DOUBLE_EQ(t.frame(0)[0], 1.5);
+  EXPECT_DOUBLE_EQ(t.frame(1)[2], 6.0);
+  // Named lines too: the mark does not become part of the first image name.
+  const fs::path q = write_text("bom_names.txt", "\xEF\xBB\xBF" "image_0000.png 1 2 3\n");
+  EXPECT_EQ(read_uvd_file(q, 1).frame_names[0], "image_0000.png");
+}
+
 TEST(CommunityFormat, WrongValueCountNamesFileAndLine) {
   const fs::path p = write_text("short.txt", "1 2 3 4 5 6\n1 2 3 4 5\n");
   const std::string msg = error_of(p, 2);

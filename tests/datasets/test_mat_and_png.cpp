@@ -147,7 +147,8 @@ TEST(Png, Gray16RoundTripAndBadFiles) {
   std::ifstream in(dir / "d.png", std::ios::binary);
   std::string bytes((std::istreambuf_iterator<char>(in)), {});
   test::write_text(dir / "cut.png", bytes.substr(0, bytes.size() - 20));
-  EXPECT_EQ(error_of([&] { read_png_gray16(dir / "cut.png"); }), (dir / "cut.png").string() + ": PNG is truncated or corrupt");
+  EXPECT_EQ(error_of([&] { read_png_gray16(dir / "cut.png"); }),
+            (dir / "cut.png").string() + ": PNG is truncated or corrupt (the file ends inside a chunk)");
   test::write_text(dir / "head.png", bytes.substr(0, 20));
   EXPECT_EQ(error_of([&] { read_png_gray16(dir / "head.png"); }),
             (dir / "head.png").string() + ": PNG is truncated or corrupt (no IHDR header)");

@@ -2,6 +2,7 @@
 // wrong size, for the hostile cases (tests/hostile/cases/values.cases) without hdf5-tools:
 //   make_bad_file IN OUT attr NAME VALUE            root attribute NAME (numeric) set to VALUE
 //   make_bad_file IN OUT value DATASET INDEX VALUE  element INDEX (flat) of numeric DATASET set to VALUE
+//   make_bad_file IN OUT text NAME VALUE            root attribute NAME set to the string VALUE
 //   make_bad_file png OUT WIDTH HEIGHT              a 16-bit grey PNG, every pixel 400 (mm)
 // VALUE is parsed by strtod ("nan", "inf", "1e300"); an integer attribute stays an integer.
 #include <H5Cpp.h>
@@ -18,7 +19,8 @@ namespace {
 
 int usage() {
   std::fprintf(stderr,
-               "usage: make_bad_file IN OUT attr NAME VALUE | IN OUT value DATASET INDEX VALUE | png OUT WIDTH HEIGHT\n");
+               "usage: make_bad_file IN OUT attr NAME VALUE | IN OUT value DATASET INDEX VALUE | IN OUT text NAME VALUE | "
+               "png OUT WIDTH HEIGHT\n");
   return 2;
 }
 
@@ -34,6 +36,13 @@ void set_attribute(H5::Group& root, const std::string& name, double value) {
   } else {
     root.createAttribute(name, H5::PredType::NATIVE_DOUBLE, scalar).write(H5::PredType::NATIVE_DOUBLE, &value);
   }
+}
+
+void set_text(H5::Group& root, const std::string& name, const std::string& value) {
+  if (root.attrExists(name)) root.removeAttr(name);
+  H5::StrType type(H5::PredType::C_S1, value.empty() ? 1 : value.size());
+  type.setCset(H5T_CSET_UTF8);
+  root.createAttribute(name, type, H5::DataSpace(H5S_SCALAR)).write(type, value.empty() ? std::string(1, '\0') : value);
 }
 
 void set_value(H5::Group& root, const std::string& name, std::size_t index, double value) {
@@ -61,6 +70,7 @@ int main(int argc, char** argv) {
     H5::H5File file(out, H5F_ACC_RDWR);
     H5::Group root = file.openGroup("/");
     if (what == "attr" && argc == 6) set_attribute(root, argv[4], std::strtod(argv[5], nullptr));
+    else if (what == "text" && argc == 6) set_text(root, argv[4], argv[5]);
     else if (what == "value" && argc == 7) set_value(root, argv[4], std::strtoull(argv[5], nullptr, 10), std::strtod(argv[6], nullptr));
     else return usage();
   } catch (const H5::Exception& e) {

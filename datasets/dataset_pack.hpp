@@ -15,7 +15,8 @@
 //   /canonical_valid       uint8  [N, 21]      readers without the mappings (handforge maps a
 //                                             loaded frame: canonical_joints, benchmark_layouts.hpp)
 //   /pose                  float32 [N, P] (optional); attribute `names` = JSON list of P names
-//   /frame_id, /sequence   string [N], variable-length UTF-8 (version 1: uint8 bytes joined by '\n')
+//   /frame_id, /sequence   string [N], fixed-length UTF-8, null-padded, deflated (version 1: uint8
+//                          bytes joined by '\n')
 //   /joint_names           string [J]: joint_layout's joint names in order (version 2)
 //
 // Writing streams frame by frame (memory bounded by one chunk) into `<out>.tmp`, renamed on commit().

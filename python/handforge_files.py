@@ -14,7 +14,7 @@ def _text(value):
     return value.decode() if isinstance(value, bytes) else str(value)
 
 
-def _names(dataset):
+def read_names(dataset):
     """/frame_id, /sequence, /joint_names: HDF5 string arrays (format version 2), or version 1's
     uint8 bytes of the strings joined by '\\n'."""
     if h5py.check_string_dtype(dataset.dtype) is not None:
@@ -47,9 +47,9 @@ def read_pack(path):
         "parts": f["parts"] if "parts" in f else None,  # uint8 [N, H, W], datasets/hand_parts.hpp
         "joints_xyz_mm": f["joints_xyz_mm"][...],     # float32 [N, J, 3]
         "joints_valid": f["joints_valid"][...].astype(bool),
-        "frame_id": _names(f["frame_id"]),
-        "sequence": _names(f["sequence"]),
-        "joint_names": _names(f["joint_names"]) if "joint_names" in f else None,  # version 2
+        "frame_id": read_names(f["frame_id"]),
+        "sequence": read_names(f["sequence"]),
+        "joint_names": read_names(f["joint_names"]) if "joint_names" in f else None,  # version 2
         "provenance": {k: _text(f.attrs[k]) for k in ("tool", "version", "git_revision") if k in f.attrs},
     }
     return pack
@@ -65,9 +65,9 @@ def read_predictions(path):
         "camera": read_camera(f.attrs),
         "joints_xyz_mm": f["joints_xyz_mm"][...],
         "joints_valid": f["joints_valid"][...].astype(bool),
-        "frame_id": _names(f["frame_id"]),
-        "sequence": _names(f["sequence"]),
-        "joint_names": _names(f["joint_names"]) if "joint_names" in f else None,  # version 2
+        "frame_id": read_names(f["frame_id"]),
+        "sequence": read_names(f["sequence"]),
+        "joint_names": read_names(f["joint_names"]) if "joint_names" in f else None,  # version 2
         "config": json.loads(_text(f.attrs["config"])),
     }
 

@@ -6,6 +6,8 @@
 #include <cctype>
 #include <cstdio>
 #include <cstdlib>
+#include <algorithm>
+#include <cstring>
 #include <fmt/format.h>
 #include <system_error>
 
@@ -264,15 +266,26 @@ H5::Group create_ordered_group(H5::Group& parent, const std::string& name) {
 }
 
 void write_string_array(H5::Group& group, const std::string& name, const std::vector<std::string>& values) {
-  H5::StrType type(H5::PredType::C_S1, H5T_VARIABLE);
+  // Fixed-length strings as wide as the longest (null-padded): variable-length strings live in
+  // HDF5's global heap, whose unused bytes are not cleared, so the same names would not give the
+  // same file bytes. Fixed-length strings chunk and deflate like numbers.
+  std::size_t width = 1;
+  for (const std::string& v : values) width = std::max(width, v.size());
+  H5::StrType type(H5::PredType::C_S1, width);
   type.setCset(H5T_CSET_UTF8);
+  type.setStrpad(H5T_STR_NULLPAD);
   const hsize_t n = values.size();
-  H5::DataSet ds = group.createDataSet(name, type, H5::DataSpace(1, &n));
+  H5::DSetCreatPropList props;
+  if (n > 0) {
+    const hsize_t chunk = std::min<hsize_t>(n, std::max<hsize_t>(1, (1 << 16) / width));
+    props.setChunk(1, &chunk);
+    props.setDeflate(4);
+  }
+  H5::DataSet ds = group.createDataSet(name, type, H5::DataSpace(1, &n), props);
   if (n == 0) return;
-  std::vector<const char*> pointers;
-  pointers.reserve(values.size());
-  for (const std::string& v : values) pointers.push_back(v.c_str());
-  ds.write(pointers.data(), type);
+  std::vector<char> buffer(n * width, '\0');
+  for (std::size_t i = 0; i < values.size(); ++i) std::memcpy(buffer.data() + i * width, values[i].data(), values[i].size());
+  ds.write(buffer.data(), type);
 }
 
 namespace {

@@ -79,7 +79,8 @@ std::vector<T> read_dataset(const H5::Group& group, const std::string& name, std
 // rather than by name, so numbered members (trees/0, 1, 2, …, 10) list as numbers.
 H5::Group create_ordered_group(H5::Group& parent, const std::string& name);
 
-// A 1-D dataset of variable-length UTF-8 strings (h5py: `f[name].asstr()[()]`), contiguous.
+// A 1-D dataset of UTF-8 strings, fixed-length as wide as the longest and null-padded (the same
+// names give the same bytes), chunked and deflated; h5py: `f[name].asstr()[()]`.
 void write_string_array(H5::Group& group, const std::string& name, const std::vector<std::string>& values);
 // The strings of a 1-D string dataset (variable or fixed length), or of format version 1's uint8
 // dataset holding them joined by '\n'; exactly `expected` of them. Throws Error naming `where` and

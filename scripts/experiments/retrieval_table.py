@@ -13,6 +13,9 @@ import csv, json, math, os, statistics, sys
 import h5py
 import numpy as np
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "python"))
+from handforge_files import read_names  # packs of format version 1 (joined bytes) and 2 (string arrays)
+
 out = sys.argv[1]
 stages = ["kdtree", "chamfer", "blend", "refine", "refine_smooth"]
 summary = json.load(open(os.path.join(out, "eval", "summary.json")))
@@ -21,7 +24,7 @@ db = json.load(open(os.path.join(out, "db.json")))
 with h5py.File(os.path.join(out, "seq_test.h5"), "r") as f:
     parts = f["parts"]
     in_view = np.array([bool(np.any(parts[i] < 16)) for i in range(parts.shape[0])])
-    sequences = bytes(f["sequence"][()]).decode().split("\n")
+    sequences = read_names(f["sequence"])
 
 def per_frame(stage):
     rows = list(csv.DictReader(open(os.path.join(out, "eval", f"per_frame_error_{stage}.csv"))))

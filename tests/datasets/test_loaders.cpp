@@ -401,13 +401,13 @@ TEST(ImageSequenceLoader, MshdPresetFixtureWithLabelsAndJoints) {
 
 TEST(DatasetRegistry, UnknownNamesAndOptions) {
   EXPECT_EQ(error_of([] { open_dataset("msra", "/tmp"); }),
-            "unknown dataset 'msra' (known: icvl, nyu, dexter1, cvar, mshd, image-sequence, pack)");
+            "unknown dataset 'msra' (known: icvl, nyu, dexter1, cvar, mshd, image-sequence, pack, synthetic)");
   DatasetOptions o;
   o.split = "val";
   EXPECT_EQ(error_of([&] { open_dataset("icvl", "/tmp", o); }), "ICVL split 'val' is unknown (known: train, test)");
   EXPECT_EQ(error_of([] { open_dataset("cvar", "/nonexistent"); }), "/nonexistent: CVAR root is not a directory");
   EXPECT_EQ(error_of([] { open_dataset("pack", "/nonexistent.h5"); }).rfind("/nonexistent.h5", 0), 0u);
-  EXPECT_EQ(error_of([] { dataset_entry("msra"); }), "unknown dataset 'msra' (known: icvl, nyu, dexter1, cvar, mshd, image-sequence, pack)");
+  EXPECT_EQ(error_of([] { dataset_entry("msra"); }), "unknown dataset 'msra' (known: icvl, nyu, dexter1, cvar, mshd, image-sequence, pack, synthetic)");
 }
 
 TEST(DatasetRegistry, OneRowPerNameWithTheLoadersCameraAndTheLabelJointSet) {
@@ -418,13 +418,16 @@ TEST(DatasetRegistry, OneRowPerNameWithTheLoadersCameraAndTheLabelJointSet) {
   EXPECT_EQ(dataset_entry("nyu").label_joint_set, "nyu14");  // the 14 evaluation joints
   EXPECT_EQ(dataset_entry("cvar").label_joint_set, "cvar");
   EXPECT_EQ(dataset_entry("dexter1").label_joint_set, "dexter1");
-  EXPECT_EQ(dataset_entry("mshd").label_joint_set, "");
+  EXPECT_EQ(dataset_entry("mshd").label_joint_set, "mshd");  // 21 joints in the canonical order
+  EXPECT_EQ(dataset_entry("image-sequence").label_joint_set, "");
+  EXPECT_EQ(dataset_entry("synthetic").label_joint_set, "canonical");
   EXPECT_FALSE(dataset_entry("pack").camera);  // a pack's camera is in the file
+  EXPECT_FALSE(dataset_entry("synthetic").camera);
 }
 
 TEST(GroundTruth, NeedsADatasetWithLabelFilesAndAPath) {
   EXPECT_EQ(error_of([] { load_ground_truth({"pack", {"/tmp"}, ""}); }),
-            "dataset 'pack' has no community-format label joint set (ground truth is read for icvl, nyu, dexter1, cvar)");
+            "dataset 'pack' has no community-format label joint set (ground truth is read for icvl, nyu, dexter1, cvar, mshd, synthetic)");
   EXPECT_EQ(error_of([] { load_ground_truth({"icvl", {}, ""}); }), "--gt: no ground truth given for dataset 'icvl'");
   EXPECT_EQ(error_of([] { load_ground_truth({"icvl", {"/nonexistent/gt.txt"}, ""}); }),
             "/nonexistent/gt.txt: no such file or folder (--gt)");

@@ -22,5 +22,5 @@ handforge_target_options(hf_predict)
 target_link_libraries(hf_predict PUBLIC hf_forest hf_pose_regression hf_lrf hf_cdo hf_retrieval hf_rer hf_hso hf_labeling hf_fingertip hf_model_file hf_eval hf_loaders hf_datasets
   PRIVATE CLI11::CLI11)
 
-handforge_executable(hf-predict hf_predict_main.cpp bench/fingertip_speed_bench.cpp bench/cdo_bench.cpp bench/rer_bench.cpp)
+handforge_executable(hf-predict hf_predict_main.cpp bench/fingertip_speed_bench.cpp bench/cdo_bench.cpp bench/rer_bench.cpp bench/retrieval_bench.cpp)
 target_link_libraries(hf-predict PRIVATE hf_predict hf_fingertip_scenes CLI11::CLI11)

@@ -8,6 +8,7 @@
 //     configurations (Table 2).
 //   bench-cdo: the CDO tracker against the forest's mean-shift joints (error; speed per stage).
 //   bench-rer: CDO + the residual error regressor against CDO alone (error per tier; speed per tier).
+//   bench-retrieval: the hierarchical search's stages (error; queries per second, one thread).
 #include "datasets/benchmark_layouts.hpp"
 #include "datasets/core/atomic_write.hpp"
 
@@ -20,6 +21,7 @@
 #include "eval/predict/bench/cdo_bench.hpp"
 #include "eval/predict/bench/fingertip_speed_bench.hpp"
 #include "eval/predict/bench/rer_bench.hpp"
+#include "eval/predict/bench/retrieval_bench.hpp"
 #include "eval/predict/prediction_run.hpp"
 #include "eval/predict/predictor_registry.hpp"
 
@@ -129,8 +131,27 @@ int main(int argc, char** argv) {
   bench_rer->add_option("--frames", rer_frames, "at most this many frames")->check(hf::core::cli::in_range(std::size_t{1}, std::size_t{10000000}));
   bench_rer->add_flag("--independent-frames", rer_independent, "reset the tracker before every frame (packs of unrelated poses)");
   bench_rer->add_option("--json", rer_json, "also write the figures as JSON to this file");
+  CLI::App* bench_retrieval = app.add_subcommand(
+      "bench-retrieval", "the hierarchical retrieval's stages on the same frames: error, queries per second on one thread, speed over the stage before");
+  std::string retrieval_model, retrieval_json;
+  std::vector<std::string> retrieval_packs;
+  std::size_t retrieval_frames = 1000;
+  bench_retrieval->add_option("--model", retrieval_model, "database file from hf-train retrieval")->required();
+  bench_retrieval->add_option("--data", retrieval_packs, "pack(s) with ground truth, frames in sequence order")->required();
+  bench_retrieval->add_option("--frames", retrieval_frames, "at most this many frames")
+      ->check(hf::core::cli::in_range(std::size_t{1}, std::size_t{10000000}));
+  bench_retrieval->add_option("--json", retrieval_json, "also write the figures as JSON to this file");
   if (const std::optional<int> code = hf::core::cli::parse_tool(app, argc, argv)) return *code;
   try {
+    if (bench_retrieval->parsed()) {
+      std::vector<hf::core::PathFlag> inputs = {{"--model", retrieval_model}};
+      std::vector<std::filesystem::path> paths;
+      for (const auto& p : retrieval_packs) inputs.push_back({"--data", p}), paths.push_back(p);
+      hf::core::check_outputs_distinct(inputs, {.files = {{"--json", retrieval_json}}});
+      const nlohmann::json j = hf::predict::run_retrieval_bench_report(retrieval_model, paths, retrieval_frames, hf::retrieval::SearchSettings{});
+      if (!retrieval_json.empty()) hf::core::write_file_atomically(retrieval_json, j.dump(2) + "\n");
+      return hf::core::cli::kExitSuccess;
+    }
     if (bench_rer->parsed()) {
       std::vector<hf::core::PathFlag> inputs = {{"--model", rer_model}};
       std::vector<std::filesystem::path> paths;

@@ -63,12 +63,13 @@ SearchIndex build_search_index(const RetrievalDatabase& db) {
   x.pose_coordinates.resize(N, db.pose_pca.dimension());
 #pragma omp parallel for schedule(static) if (N > 4096)
   for (Eigen::Index i = 0; i < N; ++i) x.pose_coordinates.row(i) = db.pose_pca.project(db.joints_of(i)).transpose();
-  x.small_edges.resize(static_cast<std::size_t>(S));
+  x.small_edge_pixels.resize(static_cast<std::size_t>(S));
   x.small_distances.resize(static_cast<std::size_t>(S));
 #pragma omp parallel for schedule(static) if (S > 256)
   for (Eigen::Index s = 0; s < S; ++s) {
-    x.small_edges[s] = db.edges_of(db.small_entries[s]);
-    x.small_distances[s] = distance_transform(x.small_edges[s]);
+    const EdgeImage e = db.edges_of(db.small_entries[s]);
+    x.small_edge_pixels[s] = edge_pixels(e);
+    x.small_distances[s] = distance_transform(e);
   }
   x.small_tree = std::make_unique<KdTree>(x.small_coordinates);
   x.pose_tree = std::make_unique<KdTree>(x.pose_coordinates);

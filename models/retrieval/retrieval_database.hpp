@@ -61,8 +61,8 @@ struct SearchIndex {
   Eigen::MatrixXf small_coordinates;  // S × image dimension
   Eigen::MatrixXf pose_coordinates;   // N × pose dimension
   std::unique_ptr<KdTree> small_tree, pose_tree;
-  std::vector<EdgeImage> small_edges;          // S, the small entries' edge images
-  std::vector<DistanceImage> small_distances;  // S, their distance transforms
+  std::vector<std::vector<std::uint16_t>> small_edge_pixels;  // S, the small entries' edge pixels
+  std::vector<DistanceImage> small_distances;                 // S, their distance transforms
 };
 SearchIndex build_search_index(const RetrievalDatabase& db);
 

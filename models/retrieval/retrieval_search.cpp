@@ -75,8 +75,9 @@ double pose_distance_sq(const Eigen::Ref<const Eigen::VectorXf>& a, const Eigen:
   return static_cast<double>((a - b).squaredNorm()) / (static_cast<double>(a.size()) / 3);
 }
 
-RetrievalTracker::RetrievalTracker(const RetrievalDatabase& db, const SearchIndex& index, SearchSettings settings)
-    : db_(db), index_(index), s_(settings) {
+RetrievalTracker::RetrievalTracker(const RetrievalDatabase& db, const SearchIndex& index, SearchSettings settings,
+                                   DistanceTransformFunction transform)
+    : db_(db), index_(index), s_(settings), transform_(transform) {
   s_.check("retrieval search");
 }
 
@@ -98,13 +99,13 @@ SearchResult RetrievalTracker::track(const datasets::Frame& frame) {
   return search(*q);
 }
 
-std::vector<RetrievalTracker::Ranked> RetrievalTracker::rerank(const std::vector<Neighbour>& neighbours, const EdgeImage& edges,
-                                                               const DistanceImage& distance) const {
+std::vector<RetrievalTracker::Ranked> RetrievalTracker::rerank(const std::vector<Neighbour>& neighbours,
+                                                               std::span<const std::uint16_t> pixels, const DistanceImage& distance) const {
   std::vector<Ranked> r;
   r.reserve(neighbours.size());
   for (const Neighbour& n : neighbours) {
     const std::uint32_t entry = db_.small_entries[n.index];
-    const float c = chamfer_distance(edges, distance, index_.small_edges[n.index], index_.small_distances[n.index]);
+    const float c = 0.5f * (directed_chamfer(pixels, index_.small_distances[n.index]) + directed_chamfer(index_.small_edge_pixels[n.index], distance));
     const float rms = std::sqrt(n.distance_sq / kTinyPixels);
     r.push_back({entry, c, c + static_cast<float>(s_.appearance_weight) * rms});
   }
@@ -136,8 +137,9 @@ SearchResult RetrievalTracker::search(const NormalisedQuery& query) {
     return out;
   }
   // Stage 2: chamfer re-ranking (thesis §4.2).
-  const DistanceImage qdt = distance_transform(query.edges);
-  const std::vector<Ranked> ranked = rerank(nn, query.edges, qdt);
+  const DistanceImage qdt = transform_ ? transform_(query.edges) : distance_transform(query.edges);
+  const std::vector<std::uint16_t> qpixels = edge_pixels(query.edges);
+  const std::vector<Ranked> ranked = rerank(nn, qpixels, qdt);
   out.best_chamfer_px = ranked.front().chamfer_px;
   if (s_.stage == SearchStage::kChamfer) {
     out.pose_mm = db_.joints_of(ranked.front().entry);
@@ -216,7 +218,7 @@ SearchResult RetrievalTracker::search(const NormalisedQuery& query) {
     for (const Neighbour& n : index_.pose_tree->nearest(pc.data(), s_.samples_per_cluster)) {
       if (sample_weight.count(n.index)) continue;
       const EdgeImage e = db_.edges_of(n.index);
-      const float ch = chamfer_distance(query.edges, qdt, e, distance_transform(e));
+      const float ch = transform_ ? chamfer_distance(query.edges, qdt, e, transform_(e)) : chamfer_to_candidate(qpixels, qdt, e);
       sample_weight[n.index] = 0;
       sampled.emplace_back(n.index, ch);
     }

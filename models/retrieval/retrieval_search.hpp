@@ -27,6 +27,7 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -69,10 +70,17 @@ struct SearchResult {
 // Mean squared joint distance between two poses (mm² per joint).
 double pose_distance_sq(const Eigen::Ref<const Eigen::VectorXf>& a, const Eigen::Ref<const Eigen::VectorXf>& b);
 
+// How the refinement scores its samples. By default (nullptr) the query's transform is ours and each
+// sample's chamfer distance comes from chamfer_to_candidate, without the sample's transform; given a
+// function, the query's and every sample's full transform are computed by it and compared by
+// chamfer_distance, as the search did before (the bench measures both; the values are the same).
+using DistanceTransformFunction = DistanceImage (*)(const EdgeImage&);
+
 // The search over one database, with the temporal state of one sequence. One thread at a time.
 class RetrievalTracker {
  public:
-  RetrievalTracker(const RetrievalDatabase& db, const SearchIndex& index, SearchSettings settings);
+  RetrievalTracker(const RetrievalDatabase& db, const SearchIndex& index, SearchSettings settings,
+                   DistanceTransformFunction transform = nullptr);
   // A new sequence: forget the previous frames.
   void reset();
   // The pose of `frame` (its hand found by the database's segmentation).
@@ -86,12 +94,13 @@ class RetrievalTracker {
     float chamfer_px;
     float score;  // c_i + α · RMS depth difference
   };
-  std::vector<Ranked> rerank(const std::vector<Neighbour>& neighbours, const EdgeImage& edges, const DistanceImage& distance) const;
+  std::vector<Ranked> rerank(const std::vector<Neighbour>& neighbours, std::span<const std::uint16_t> edge_pixels, const DistanceImage& distance) const;
   double temporal_weight(const Eigen::Ref<const Eigen::VectorXf>& q) const;
   void remember(const Eigen::VectorXf& pose);  // q_t becomes q_{t−1}
   const RetrievalDatabase& db_;
   const SearchIndex& index_;
   SearchSettings s_;
+  DistanceTransformFunction transform_;
   std::optional<Eigen::VectorXf> previous_, before_previous_;
 };
 

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <gtest/gtest.h>
 #include <limits>
+#include <vector>
 
 namespace hf::retrieval {
 namespace {
@@ -39,6 +40,36 @@ TEST(Chamfer, EqualsBruteForceReference) {
     const double reference = 0.5 * (brute_directed(a, b) + brute_directed(b, a));
     EXPECT_NEAR(c, reference, 1e-3 * reference + 1e-4) << "seed " << seed;
   }
+}
+
+// Ours (the lower envelope of parabolas) and OpenCV's precise transform are both exact: the same
+// values on sparse, dense, border-only and single-pixel images.
+TEST(Chamfer, EnvelopeTransformEqualsOpenCv) {
+  std::vector<EdgeImage> images;
+  for (std::uint64_t seed = 1; seed <= 6; ++seed) images.push_back(random_edges(seed, 0.002 * static_cast<double>(seed * seed)));
+  EdgeImage corner{}, border{};
+  corner[kTinyPixels - 1] = 1;
+  for (int k = 0; k < kTinySide; ++k) border[k] = 1;  // the top row only: columns without other edges
+  images.push_back(corner), images.push_back(border);
+  for (std::size_t m = 0; m < images.size(); ++m) {
+    const DistanceImage ours = distance_transform(images[m]), reference = distance_transform_opencv(images[m]);
+    for (int k = 0; k < kTinyPixels; ++k) ASSERT_NEAR(ours[k], reference[k], 1e-4f) << "image " << m << " pixel " << k;
+  }
+}
+
+// The refinement's chamfer without the candidate's transform, and the sums over edge-pixel lists,
+// give exactly the values of the full-transform chamfer (the same float sums in the same order).
+TEST(Chamfer, CandidateWithoutItsTransformEqualsFullChamfer) {
+  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+    const EdgeImage q = random_edges(seed, 0.03), c = random_edges(seed + 50, 0.004 * static_cast<double>(seed));
+    const DistanceImage dq = distance_transform(q), dc = distance_transform(c);
+    const std::vector<std::uint16_t> qp = edge_pixels(q);
+    EXPECT_EQ(chamfer_to_candidate(qp, dq, c), chamfer_distance(q, dq, c, dc)) << "seed " << seed;
+    EXPECT_EQ(directed_chamfer(qp, dc), directed_chamfer(q, dc)) << "seed " << seed;
+  }
+  const EdgeImage none{}, a = random_edges(2, 0.02);
+  EXPECT_EQ(chamfer_to_candidate(edge_pixels(a), distance_transform(a), none), kNoEdgeDistancePx);
+  EXPECT_EQ(chamfer_to_candidate({}, distance_transform(none), a), chamfer_distance(none, distance_transform(none), a, distance_transform(a)));
 }
 
 TEST(Chamfer, DistanceTransformIsExactEuclidean) {

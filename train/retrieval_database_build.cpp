@@ -3,6 +3,8 @@
 #include "datasets/benchmark_layouts.hpp"
 #include "datasets/core/error.hpp"
 #include "datasets/core/parallel_failures.hpp"
+#include "datasets/dataset_pack.hpp"
+#include "labeling/pose_params.hpp"
 #include "models/hand/hand_pose.hpp"
 #include "models/retrieval/farthest_point_sampling.hpp"
 #include "models/retrieval/retrieval_file.hpp"
@@ -18,6 +20,45 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
+// Step 3 for one pack: every frame with a hand (the database's segmentation, no ground truth), all
+// its joints labelled and an IK-fitted /pose, appended to the large and the small database; returns
+// the pack's frame count.
+std::size_t add_real_frames(retrieval::RetrievalDatabase& db, const std::filesystem::path& path, RetrievalBuildSummary* sum) {
+  const datasets::DatasetPack pack(path);
+  const std::string where = path.string();
+  if (pack.header().pose_param_names != labeling::pose_param_names())
+    throw core::Error(fmt::format("{}: the real frames need the IK-fitted /pose of hf-label relabel ({})", where,
+                                  pack.header().pose_param_names.empty() ? "the pack has none" : "its names differ"));
+  if (pack.camera().y_up != db.camera.y_up)
+    throw core::Error(fmt::format("{}: its camera's xyz is {} but the render camera's ({}) is {}", where, pack.camera().y_up ? "y-up" : "y-down",
+                                  db.camera.name, db.camera.y_up ? "y-up" : "y-down"));
+  const int J = db.joint_count;
+  for (std::size_t i = 0; i < pack.size(); ++i) {
+    const datasets::Frame frame = pack.load(i);
+    ++sum->real_frames;
+    const datasets::JointPositions truth = datasets::canonical_joints(frame);
+    bool labelled = truth.size() == J;
+    for (int j = 0; j < truth.size() && labelled; ++j) labelled = truth.valid[static_cast<std::size_t>(j)] && truth.xyz_mm.col(j).allFinite();
+    if (!labelled) continue;
+    const std::vector<std::uint8_t> mask = segmentation::hand_region(frame, db.segmentation);
+    const std::optional<retrieval::NormalisedQuery> q = retrieval::normalise_hand(frame, mask, db.tiny);
+    if (!q) continue;
+    const std::vector<double> params = pack.pose(i);
+    const Eigen::Matrix<double, hand::kPoseDofs, 1> p = labeling::pose_from_params(params).to_vector();
+    if (!p.allFinite()) throw core::Error(fmt::format("{}: frame {} has a non-finite IK-fitted pose", where, i));
+    for (int k = 0; k < hand::kPoseDofs; ++k) db.poses.push_back(static_cast<float>(p(k)));
+    for (int j = 0; j < J; ++j)
+      for (int a = 0; a < 3; ++a) db.joints_mm.push_back(static_cast<float>(truth.xyz_mm(a, j) - q->centre_mm(a)));
+    const std::size_t at = db.edges.size();
+    db.edges.resize(at + retrieval::kPackedEdgeBytes);
+    retrieval::pack_edges(q->edges, db.edges.data() + at);
+    db.small_entries.push_back(static_cast<std::uint32_t>(db.size() - 1));
+    db.small_tiny.insert(db.small_tiny.end(), q->tiny.begin(), q->tiny.end());
+    ++sum->real_kept;
+  }
+  return pack.size();
+}
+
 // Evenly spaced row indices: min(count, n) of [0, n).
 std::vector<std::size_t> spread(std::size_t n, std::size_t count) {
   count = std::min(count, n);
@@ -28,7 +69,7 @@ std::vector<std::size_t> spread(std::size_t n, std::size_t count) {
 }  // namespace
 
 nlohmann::json RetrievalBuildSettings::to_json() const {
-  return {{"synth", synth.to_json()},
+  nlohmann::json j = {{"synth", synth.to_json()},
           {"entries", entries},
           {"small_entries", small_entries},
           {"image_dimension", image_dimension},
@@ -36,6 +77,12 @@ nlohmann::json RetrievalBuildSettings::to_json() const {
           {"pca_rows", pca_rows},
           {"tiny_image", retrieval::tiny_settings_json(tiny)},
           {"segmentation", retrieval::segmentation_json(segmentation)}};
+  if (!real_packs.empty()) {
+    std::vector<std::string> names;
+    for (const auto& p : real_packs) names.push_back(p.string());
+    j["real_packs"] = names;
+  }
+  return j;
 }
 
 void RetrievalBuildSettings::validate() const {
@@ -59,7 +106,8 @@ void RetrievalBuildSettings::validate() const {
 nlohmann::json RetrievalBuildSummary::to_json() const {
   return {{"rendered", rendered},           {"kept", kept},
           {"small", small},                 {"render_seconds", render_seconds},
-          {"select_seconds", select_seconds}, {"pca_seconds", pca_seconds}};
+          {"select_seconds", select_seconds}, {"pca_seconds", pca_seconds},
+          {"real_frames", real_frames},     {"real_kept", real_kept}, {"real_seconds", real_seconds}};
 }
 
 retrieval::RetrievalDatabase build_retrieval_database(const RetrievalBuildSettings& settings_in, const std::string& tool,
@@ -126,7 +174,7 @@ retrieval::RetrievalDatabase build_retrieval_database(const RetrievalBuildSettin
   db.joints_mm = std::move(joints);
   db.edges = std::move(edges);
 
-  // 2. The small database: farthest-point sampling on the joint-angle RMS distance.
+  // 2. The small database: farthest-point sampling on the joint-angle RMS distance (rendered entries).
   t0 = std::chrono::steady_clock::now();
   const Eigen::Map<const Eigen::Matrix<float, Eigen::Dynamic, hand::kPoseDofs, Eigen::RowMajor>> pose_rows(db.poses.data(),
                                                                                                          static_cast<Eigen::Index>(n), hand::kPoseDofs);
@@ -138,14 +186,25 @@ retrieval::RetrievalDatabase build_retrieval_database(const RetrievalBuildSettin
   tiny = {};
   sum.small = db.small_entries.size(), sum.select_seconds = seconds_since(t0);
 
-  // 3. The two PCAs.
+  // 3. The real frames: appended to the large database and to the small one.
+  t0 = std::chrono::steady_clock::now();
+  nlohmann::json real_sources = nlohmann::json::array();
+  for (const std::filesystem::path& path : settings.real_packs) {
+    const std::size_t before = sum.real_kept;
+    const std::size_t frames = add_real_frames(db, path, &sum);
+    real_sources.push_back({{"pack", path.string()}, {"frames", frames}, {"kept", sum.real_kept - before}});
+  }
+  sum.real_seconds = seconds_since(t0);
+  const std::size_t total = db.size();
+
+  // 4. The two PCAs.
   t0 = std::chrono::steady_clock::now();
   const std::vector<std::size_t> image_rows = spread(db.small_entries.size(), settings.pca_rows);
   Eigen::MatrixXf images(static_cast<Eigen::Index>(image_rows.size()), retrieval::kTinyPixels);
   for (std::size_t r = 0; r < image_rows.size(); ++r)
     images.row(static_cast<Eigen::Index>(r)) = retrieval::tiny_vector(db.tiny_of_small(image_rows[r])).transpose();
   db.image_pca = retrieval::fit_pca(images, settings.image_dimension);
-  const std::vector<std::size_t> pose_rows_used = spread(n, settings.pca_rows);
+  const std::vector<std::size_t> pose_rows_used = spread(total, settings.pca_rows);
   Eigen::MatrixXf pose_table(static_cast<Eigen::Index>(pose_rows_used.size()), 3 * J);
   for (std::size_t r = 0; r < pose_rows_used.size(); ++r) pose_table.row(static_cast<Eigen::Index>(r)) = db.joints_of(pose_rows_used[r]).transpose();
   db.pose_pca = retrieval::fit_pca(pose_table, settings.pose_dimension);
@@ -154,7 +213,12 @@ retrieval::RetrievalDatabase build_retrieval_database(const RetrievalBuildSettin
   db.provenance.tool = tool;
   db.provenance.seed = settings.synth.seed;
   db.provenance.config = settings.to_json();
-  db.training_data = {{"source", "rendered"}, {"rendered", N}, {"entries", n}, {"small_entries", db.small_entries.size()}};
+  db.training_data = {{"source", settings.real_packs.empty() ? "rendered" : "rendered and real"},
+                      {"rendered", N},
+                      {"entries", total},
+                      {"small_entries", db.small_entries.size()}};
+  if (!settings.real_packs.empty())
+    db.training_data["real"] = {{"packs", real_sources}, {"first_entry", n}, {"entries", total - n}, {"first_small_entry", sum.small}};
   db.check("retrieval database");
   if (summary) *summary = sum;
   return db;

@@ -33,6 +33,7 @@ struct RetrievalFlags {
 void run(RetrievalFlags& f) {
   std::vector<core::PathFlag> inputs;
   if (!f.synth_config.empty()) inputs.push_back({"--synth-config", f.synth_config});
+  for (const auto& p : f.build.real_packs) inputs.push_back({"--real-pack", p});
   core::check_outputs_distinct(inputs, {.files = {{"--out", f.out}, {"--json", f.json_path}}});
   const auto t0 = std::chrono::steady_clock::now();
   if (!f.synth_config.empty()) f.build.synth = labeling::load_synth_config(f.synth_config);
@@ -45,6 +46,9 @@ void run(RetrievalFlags& f) {
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const auto bytes = std::filesystem::file_size(f.out);
   fmt::print("retrieval database: {} of {} rendered entries kept, {} small entries (farthest-point sampling)\n", s.kept, s.rendered, s.small);
+  if (!f.build.real_packs.empty())
+    fmt::print("  {} of {} real frames added to both databases ({:.1f} s): {} entries, {} small\n", s.real_kept, s.real_frames, s.real_seconds,
+               db.size(), db.small_size());
   fmt::print("  image PCA {} of {} dims, pose PCA {} of {} dims\n", db.image_pca.dimension(), retrieval::kTinyPixels,
              db.pose_pca.dimension(), 3 * db.joint_count);
   fmt::print("  render {:.1f} s, select {:.1f} s, PCA {:.1f} s, total {:.1f} s; {:.1f} MB on disk ({:.0f} bytes per entry)\n",
@@ -81,6 +85,9 @@ void add_retrieval_command(CLI::App& app) {
   c->add_option("--segmentation", f->segmentation, "how a query's hand is found (recorded in the file)")
       ->check(CLI::IsMember({"all-valid", "nearest-component", "bottom-edge"}));
   c->add_option("--segment-radius-mm", f->build.segmentation.radius_mm, "the segmentation's radius")->check(cli::in_range(10.0, 2000.0));
+  c->add_option("--real-pack", f->build.real_packs,
+                "pack(s) of real frames with joints and an IK-fitted /pose (hf-label relabel), added to the small database")
+      ->check(CLI::ExistingFile);
   c->add_option("--out", f->out, "model file to write (HDF5, kind retrieval-db)")->required();
   c->add_option("--json", f->json_path, "also write the build's figures as JSON to this file");
   c->callback([f] { run(*f); });

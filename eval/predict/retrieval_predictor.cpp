@@ -3,7 +3,8 @@
 // the blending and the smoothness) is forgotten at each new sequence (the pack's /sequence name) and
 // whenever the hand leaves the frame. --retrieval-stage picks how far the search goes (the ablation:
 // kdtree, chamfer, blend, refine). A frame without a hand gives no joints (all invalid) and counts in
-// retrieval_no_hand_frames; retrieval_query_us sums the search's own time (segmentation to pose).
+// retrieval_no_hand_frames; retrieval_query_us sums the search's own time (segmentation to pose);
+// retrieval_best_small_real counts the frames whose kd-tree (or chamfer) best is a real small entry.
 #include "eval/predict/predictor_registry.hpp"
 
 #include "datasets/benchmark_layouts.hpp"
@@ -14,6 +15,7 @@
 
 #include <CLI/CLI.hpp>
 #include <chrono>
+#include <cstdint>
 #include <optional>
 
 namespace hf::predict {
@@ -24,7 +26,12 @@ class RetrievalPredictor final : public Predictor {
  public:
   RetrievalPredictor(std::filesystem::path path, std::unique_ptr<retrieval::RetrievalDatabase> db, retrieval::SearchSettings settings)
       : path_(std::move(path)), db_(std::move(db)), index_(retrieval::build_search_index(*db_)), tracker_(*db_, index_, settings),
-        settings_(settings) {}
+        settings_(settings) {
+    // Small entries from this index on are real frames (hf-train retrieval --real-pack).
+    const nlohmann::json& t = db_->training_data;
+    if (t.contains("real") && t["real"].contains("first_small_entry") && t["real"]["first_small_entry"].is_number_unsigned())
+      first_real_small_ = t["real"]["first_small_entry"].get<std::size_t>();
+  }
 
   std::string method() const override { return std::string(retrieval::kRetrievalKind) + "-" + retrieval::to_string(settings_.stage); }
   nlohmann::json config() const override {
@@ -56,6 +63,7 @@ class RetrievalPredictor final : public Predictor {
     p.figures["retrieval_no_hand_frames"] = r.hand ? 0 : 1;
     p.figures["retrieval_query_us"] = static_cast<std::uint64_t>(us);
     p.figures["retrieval_samples"] = r.samples;
+    p.figures["retrieval_best_small_real"] = r.hand && r.best_small >= first_real_small_ ? 1 : 0;  // the kd-tree's best is a real frame
     return p;
   }
 
@@ -65,6 +73,7 @@ class RetrievalPredictor final : public Predictor {
   retrieval::SearchIndex index_;
   retrieval::RetrievalTracker tracker_;
   retrieval::SearchSettings settings_;
+  std::size_t first_real_small_ = SIZE_MAX;
 };
 
 class RetrievalFactory final : public PredictorFactory {

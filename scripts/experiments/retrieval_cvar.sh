@@ -4,7 +4,9 @@
 # state reset between the folders). Two databases over the same 100,000 rendered entries (the CVAR
 # camera, train/configs/synth_cvar_retrieval.toml, seed 1): the small database rendered only, and the
 # same with every P1 + P3 frame added as a real small entry (matched to its IK-fitted pose, hf-label
-# relabel). The four stages of each scored by hf-eval; the per-frame error plot of the ablation.
+# relabel). Queries and real entries segmented by bottom-edge (250 mm): every P1 and P3 frame holds a
+# fixed blob nearer than 200 mm that nearest-component takes for the hand (models/retrieval/README.md).
+# The four stages of each scored by hf-eval; the per-frame error plot of the ablation.
 #   scripts/experiments/retrieval_cvar.sh [BUILD_BIN] [OUT_DIR] [CVAR_ROOT] [ENTRIES] [SYNTH_EVAL_DIR]
 # SYNTH_EVAL_DIR: the eval folder of scripts/experiments/retrieval.sh, for the plot's synthetic panel.
 # Running time on the 2-core machine shared with other sessions (load average 8-11): about 8 min per
@@ -22,7 +24,7 @@ cd "$out"
   --out cvar_p1p3.h5 --json cvar_p1p3.json >/dev/null
 [ -f cvar_p4p5.h5 ] || "$bin/hf-data" convert --dataset cvar --root "$cvar" --sequence P4 P5 --out cvar_p4p5.h5 >/dev/null
 common=(--synth-config "$root/train/configs/synth_cvar_retrieval.toml" --seed 1 --entries "$entries" --small 3000
-        --segmentation nearest-component --segment-radius-mm 250)
+        --segmentation bottom-edge --segment-radius-mm 250)
 [ -f db_rendered.h5 ] || "$bin/hf-train" retrieval "${common[@]}" --out db_rendered.h5 --json db_rendered.json >db_rendered.log
 [ -f db_real.h5 ] || "$bin/hf-train" retrieval "${common[@]}" --real-pack cvar_p1p3.h5 --out db_real.h5 --json db_real.json >db_real.log
 cut -d' ' -f1-3 /proc/loadavg > load_before.txt

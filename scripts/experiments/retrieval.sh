@@ -5,9 +5,9 @@
 # and comes back in half of them), the frames to recover after the hand returns, and the database's
 # build time and size on disk.
 #   scripts/experiments/retrieval.sh [BUILD_BIN] [OUT_DIR] [ENTRIES] [SMALL]
-# Running time on the 2-core machine shared with four other sessions (load average 13-17): 16 min for
-# the 100,000-entry database (render 10 min, farthest-point sampling 3 min, PCA 3 min) and 3 min of
-# queries (5 runs × 1,200 frames on one thread).
+# Running time on the 2-core machine shared with other sessions: 5 min for the 100,000-entry database
+# at load 8-11 (16 min at load 13-17) and 1-3 min of queries (5 runs × 1,200 frames on one thread).
+# Speed per stage in CPU time: hf-predict bench-retrieval --model db.h5 --data seq_test.h5 --frames 1200.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
 bin=$(cd "${1:-$root/build/bin}" && pwd)

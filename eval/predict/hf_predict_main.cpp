@@ -116,6 +116,8 @@ int main(int argc, char** argv) {
   bench_cdo->add_option("--frames", cdo_frames, "at most this many frames")->check(hf::core::cli::in_range(std::size_t{1}, std::size_t{10000000}));
   bool cdo_independent = false, cdo_pack_labels = false;
   bench_cdo->add_flag("--pack-labels", cdo_pack_labels, "fit CDO to the pack's own part labels instead of the forest's (diagnostic)");
+  bool cdo_true_pose = false;
+  bench_cdo->add_flag("--true-pose-check", cdo_true_pose, "also check the body model at the pack's true poses (one pack with /pose; diagnostic)");
   bench_cdo->add_flag("--independent-frames", cdo_independent, "reset the tracker before every frame (packs of unrelated poses)");
   bench_cdo->add_option("--json", cdo_json, "also write the figures as JSON to this file");
   CLI::App* bench_rer =
@@ -145,7 +147,7 @@ int main(int argc, char** argv) {
       std::vector<std::filesystem::path> paths;
       for (const auto& p : cdo_packs) inputs.push_back({"--data", p}), paths.push_back(p);
       hf::core::check_outputs_distinct(inputs, {.files = {{"--json", cdo_json}}});
-      const nlohmann::json j = hf::predict::run_cdo_bench_report(cdo_model, paths, cdo_frames, cdo_independent, cdo_pack_labels);
+      const nlohmann::json j = hf::predict::run_cdo_bench_report(cdo_model, paths, cdo_frames, cdo_independent, cdo_pack_labels, cdo_true_pose);
       if (!cdo_json.empty()) hf::core::write_file_atomically(cdo_json, j.dump(2) + "\n");
       return hf::core::cli::kExitSuccess;
     }

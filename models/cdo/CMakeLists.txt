@@ -14,6 +14,7 @@ add_library(hf_cdo
   projected_gauss_seidel.cpp
   cdo_settings.cpp
   labelled_cloud.cpp
+  forced_failure.cpp
   cdo_tracker.cpp
   cdo_tracker_file.cpp)
 handforge_target_options(hf_cdo)

@@ -68,6 +68,39 @@ Eigen::Vector3d closest_surface_point(const BodyShape& shape, const RigidBody& b
   return closest_surface_point(std::get<BoxShape>(shape), body, p);
 }
 
+Eigen::Vector3d closest_visible_surface_point(const WorldCapsule& c, const Eigen::Vector3d& p) {
+  const Eigen::Vector3d axis = c.b_mm - c.a_mm;
+  const double length = axis.norm();
+  const Eigen::Vector3d u = length > 1e-9 ? Eigen::Vector3d(axis / length) : Eigen::Vector3d::UnitZ();
+  const double t = length > 1e-9 ? std::clamp((p - c.a_mm).dot(u), 0.0, length) : 0.0;
+  const Eigen::Vector3d foot = c.a_mm + t * u;
+  if (foot.norm() < 1e-9) return closest_surface_point(c, p);
+  const Eigen::Vector3d view = foot.normalized();
+  Eigen::Vector3d w = length > 1e-9 ? Eigen::Vector3d(view - view.dot(u) * u) : view;
+  if (w.norm() < 1e-6) return closest_surface_point(c, p);  // the axis along the view ray: every side faces it alike
+  w.normalize();
+  const double behind = (p - c.a_mm).dot(w);
+  return closest_surface_point(c, behind > 0 ? Eigen::Vector3d(p - 2 * behind * w) : p);
+}
+
+Eigen::Vector3d closest_visible_surface_point(const BoxShape& box, const RigidBody& body, const Eigen::Vector3d& p) {
+  const Eigen::Matrix3d frame = body.rotation() * box.axes_local;
+  const Eigen::Vector3d centre = body.to_world(box.centre_local_mm);
+  if (centre.norm() < 1e-9) return closest_surface_point(box, body, p);
+  const Eigen::Vector3d view = frame.transpose() * centre.normalized();
+  int k = 0;
+  for (int i = 1; i < 3; ++i)
+    if (std::abs(view[i]) > std::abs(view[k])) k = i;
+  const Eigen::Vector3d q = frame.transpose() * (p - centre);
+  if (q[k] * view[k] <= 0) return closest_surface_point(box, body, p);  // on the camera side of the mid-plane
+  return closest_surface_point(box, body, Eigen::Vector3d(p - 2 * q[k] * frame.col(k)));
+}
+
+Eigen::Vector3d closest_visible_surface_point(const BodyShape& shape, const RigidBody& body, const Eigen::Vector3d& p) {
+  if (const auto* c = std::get_if<CapsuleShape>(&shape)) return closest_visible_surface_point(place(*c, body), p);
+  return closest_visible_surface_point(std::get<BoxShape>(shape), body, p);
+}
+
 Aabb bounding_box(const WorldCapsule& c) {
   const Eigen::Vector3d ra = Eigen::Vector3d::Constant(c.radius_a_mm), rb = Eigen::Vector3d::Constant(c.radius_b_mm);
   return {(c.a_mm - ra).cwiseMin(c.b_mm - rb), (c.a_mm + ra).cwiseMax(c.b_mm + rb)};

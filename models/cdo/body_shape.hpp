@@ -10,6 +10,16 @@
 //   the side, k = x cos β - y sin β, is below 0 or above L cos β is closest to sphere A or B,
 //   otherwise to the side, at (x, y) - ((x, y)·n - r_a) n. Points inside use the same split.
 // - box: outside, the point clamped into the box; inside, its projection on the nearest face.
+//
+// Camera-facing surface (`visible` below): a depth point is seen, so it lies on the half of its
+// body's surface that faces the camera (the camera at the origin of the points' frame). A point
+// behind that half's boundary is mirrored across it before the closest point is taken, so that its
+// target is on the camera-facing half: for a capsule the boundary is the plane through the axis
+// normal to the view direction's component w across the axis (w from the camera to the axis point
+// nearest p), p' = p - 2((p - a)·w) w when (p - a)·w > 0; for the box, the mid-plane normal to the
+// box axis most aligned with the view ray. Without it, a point inside a capsule and behind its axis
+// is pulled to the far side, which moves the body towards the camera by up to a diameter: front
+// points on a thin segment then hold it in front of the skin it should sit under.
 #include "models/cdo/rigid_body.hpp"
 
 #include <Eigen/Core>
@@ -42,6 +52,14 @@ WorldCapsule place(const CapsuleShape& shape, const RigidBody& body);
 Eigen::Vector3d closest_surface_point(const WorldCapsule& capsule, const Eigen::Vector3d& p_mm);
 Eigen::Vector3d closest_surface_point(const BoxShape& box, const RigidBody& body, const Eigen::Vector3d& p_mm);
 Eigen::Vector3d closest_surface_point(const BodyShape& shape, const RigidBody& body, const Eigen::Vector3d& p_mm);
+// The closest point of the camera-facing half (above), camera at the origin.
+Eigen::Vector3d closest_visible_surface_point(const WorldCapsule& capsule, const Eigen::Vector3d& p_mm);
+Eigen::Vector3d closest_visible_surface_point(const BoxShape& box, const RigidBody& body, const Eigen::Vector3d& p_mm);
+Eigen::Vector3d closest_visible_surface_point(const BodyShape& shape, const RigidBody& body, const Eigen::Vector3d& p_mm);
+// One of the two, by `visible`.
+inline Eigen::Vector3d surface_target(const BodyShape& shape, const RigidBody& body, const Eigen::Vector3d& p_mm, bool visible) {
+  return visible ? closest_visible_surface_point(shape, body, p_mm) : closest_surface_point(shape, body, p_mm);
+}
 
 struct Aabb {
   Eigen::Vector3d lo_mm, hi_mm;

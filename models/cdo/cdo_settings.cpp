@@ -4,6 +4,7 @@
 #include "datasets/core/toml_settings.hpp"
 
 #include <fmt/format.h>
+#include <string_view>
 
 namespace hf::cdo {
 
@@ -21,6 +22,7 @@ void visit(S& s, F&& f) {
   f("solver", "point_stiffness_hz", v.point_stiffness_hz);
   f("solver", "point_damping_ratio", v.point_damping_ratio);
   f("solver", "point_max_delta_velocity_mm_per_s", v.point_max_delta_velocity_mm_per_s);
+  f("solver", "point_visible_surface", v.point_visible_surface);
   f("solver", "joint_baumgarte", v.joint_baumgarte);
   f("solver", "collisions", v.collisions);
   f("solver", "contact_slop_mm", v.contact_slop_mm);
@@ -49,6 +51,12 @@ segmentation::HandRegionSettings CdoSettings::default_segmentation() {
   segmentation::HandRegionSettings s;
   s.strategy = segmentation::HandRegionStrategy::kNearestComponent;
   s.depth_extent_mm = 250;
+  // A finger in front of the palm is often more than 15 mm nearer than the palm beside it: with
+  // the shared default steps (15 mm) and specks (60 px) the nearest component was that finger alone
+  // (~260 px) on a third of the synthetic sequence frames; 30 mm steps join it to the hand, and a
+  // component under 1,000 px (a hand at about 1 m in a 320 x 240 frame) is passed over.
+  s.depth_step_mm = 30;
+  s.min_component_px = 1000;
   return s;
 }
 
@@ -95,7 +103,9 @@ CdoSettings CdoSettings::from_json(const nlohmann::json& j, const std::string& w
   try {
     visit(s, [&](const char* table, const char* key, auto& value) {
       using T = std::decay_t<decltype(value)>;
-      value = j.at(table).at(key).get<T>();
+      // Tracker files written before point_visible_surface existed pulled to the closest point.
+      if (std::string_view(key) == "point_visible_surface" && !j.at(table).contains(key)) value = false;
+      else value = j.at(table).at(key).get<T>();
     });
     s.segmentation.strategy = segmentation::hand_region_strategy(j.at("segmentation").at("strategy").get<std::string>());
   } catch (const nlohmann::json::exception& e) {

@@ -10,7 +10,7 @@ void add_point_rows(const HandBodies& hand, const std::vector<LabelledPoint>& po
   for (const LabelledPoint& p : points) ++per_body[p.body];
   for (const LabelledPoint& p : points) {
     const RigidBody& body = hand.bodies[p.body];
-    const Eigen::Vector3d surface = closest_surface_point(hand.shapes[p.body], body, p.xyz_mm);
+    const Eigen::Vector3d surface = surface_target(hand.shapes[p.body], body, p.xyz_mm, s.visible_surface);
     const Eigen::Vector3d d = p.xyz_mm - surface;
     const double distance = d.norm();
     if (distance < 1e-9) continue;
@@ -29,11 +29,11 @@ void add_point_rows(const HandBodies& hand, const std::vector<LabelledPoint>& po
   }
 }
 
-double mean_surface_distance_mm(const HandBodies& hand, const std::vector<LabelledPoint>& points) {
+double mean_surface_distance_mm(const HandBodies& hand, const std::vector<LabelledPoint>& points, bool visible_surface) {
   if (points.empty()) return 0;
   double sum = 0;
   for (const LabelledPoint& p : points)
-    sum += (p.xyz_mm - closest_surface_point(hand.shapes[p.body], hand.bodies[p.body], p.xyz_mm)).norm();
+    sum += (p.xyz_mm - surface_target(hand.shapes[p.body], hand.bodies[p.body], p.xyz_mm, visible_surface)).norm();
   return sum / static_cast<double>(points.size());
 }
 

@@ -28,13 +28,15 @@ struct PointRowSettings {
   double stiffness_hz = 30;
   double damping_ratio = 1;
   double max_delta_velocity_mm_per_s = 500;
+  bool visible_surface = false;  // targets on the camera-facing half of the body (body_shape.hpp)
 };
 
 // One row per point (none for a point already on its surface).
 void add_point_rows(const HandBodies& hand, const std::vector<LabelledPoint>& points, const PointRowSettings& settings,
                     std::vector<ConstraintRow>& rows);
 
-// Mean distance of the points to their bodies' surfaces (the tracker's fit residual).
-double mean_surface_distance_mm(const HandBodies& hand, const std::vector<LabelledPoint>& points);
+// Mean distance of the points to their bodies' surfaces (the tracker's fit residual), the
+// camera-facing halves when `visible_surface`.
+double mean_surface_distance_mm(const HandBodies& hand, const std::vector<LabelledPoint>& points, bool visible_surface);
 
 }  // namespace hf::cdo

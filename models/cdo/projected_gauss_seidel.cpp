@@ -5,8 +5,6 @@
 
 #include <tuple>
 
-
-
 namespace hf::cdo {
 
 ProjectedGaussSeidel::ProjectedGaussSeidel(SolverSettings settings) : settings_(settings) { settings_.check("CDO solver"); }
@@ -44,7 +42,8 @@ void ProjectedGaussSeidel::project_positions(HandBodies& hand, const std::vector
 FrameSolve ProjectedGaussSeidel::solve_frame(HandBodies& hand, const std::vector<LabelledPoint>& points) {
   const SolverSettings& s = settings_;
   const double h = s.step_s();
-  const PointRowSettings point_settings{h, s.point_stiffness_hz, s.point_damping_ratio, s.point_max_delta_velocity_mm_per_s};
+  const PointRowSettings point_settings{h, s.point_stiffness_hz, s.point_damping_ratio, s.point_max_delta_velocity_mm_per_s,
+                                       s.point_visible_surface};
   const JointRowSettings joint_settings{h, s.joint_baumgarte};
   const ContactRowSettings contact_settings{h, s.joint_baumgarte, s.contact_slop_mm, s.contact_margin_mm};
   const std::vector<std::pair<int, int>> pairs = s.collisions ? collision_pairs(hand) : std::vector<std::pair<int, int>>{};
@@ -69,7 +68,7 @@ FrameSolve ProjectedGaussSeidel::solve_frame(HandBodies& hand, const std::vector
     }
     project_positions(hand, pairs);
   }
-  out.mean_surface_distance_mm = mean_surface_distance_mm(hand, points);
+  out.mean_surface_distance_mm = mean_surface_distance_mm(hand, points, s.point_visible_surface);
   return out;
 }
 

@@ -13,6 +13,7 @@ struct SolverSettings {
   double point_stiffness_hz = 30;
   double point_damping_ratio = 1;
   double point_max_delta_velocity_mm_per_s = 1000;  // cap of all of a body's point impulses together, per step, as its velocity change
+  bool point_visible_surface = false;  // point targets on the camera-facing half of each body (body_shape.hpp)
   double joint_baumgarte = 0.2;
   bool collisions = true;
   double contact_slop_mm = 0.5;

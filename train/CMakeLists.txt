@@ -36,5 +36,5 @@ endif()
 handforge_executable(hf-train hf_train_main.cpp commands/rdf_command.cpp commands/svm_command.cpp
                      commands/info_command.cpp commands/holistic_command.cpp commands/patch_command.cpp
                      commands/pose_regression_flags.cpp commands/ltm_command.cpp
-                     commands/cdo_command.cpp commands/retrieval_command.cpp commands/rer_command.cpp commands/hso_command.cpp commands/lrf_command.cpp bench/bench_command.cpp bench/rdf_bench.cpp bench/xgboost_peer.cpp)
+                     commands/cdo_command.cpp commands/retrieval_command.cpp commands/rer_command.cpp commands/rer_compact_command.cpp commands/hso_command.cpp commands/lrf_command.cpp bench/bench_command.cpp bench/rdf_bench.cpp bench/xgboost_peer.cpp)
 target_link_libraries(hf-train PRIVATE hf_train hf_hso hf_labeling hf_eval_models opencv_core opencv_ml PkgConfig::XGBOOST CLI11::CLI11)

@@ -26,6 +26,7 @@ int main(int argc, char** argv) {
   hf::train::add_ltm_command(app);
   hf::train::add_cdo_command(app);
   hf::train::add_rer_command(app);
+  hf::train::add_rer_compact_command(app);
   hf::train::add_info_command(app);
   hf::train::add_holistic_command(app);
   hf::train::add_patch_command(app);

@@ -62,6 +62,7 @@ RerTrainingSummary run_rer_training(const RerTrainingJob& job) {
   r["frames_without_hand"] = samples.frames_without_hand;
   r["frames_without_truth"] = samples.frames_without_truth;
   r["samples"] = samples.frame.size();
+  r["tracked_samples"] = samples.tracked;
   r["cdo_frames_simulated"] = samples.simulated_frames;
   r["cdo_reinitialisations"] = samples.reinitialisations;
   r["feature_dimension"] = m.offsets_mm.cols();
@@ -80,7 +81,7 @@ RerTrainingSummary run_rer_training(const RerTrainingJob& job) {
   config["tracker_model"] = job.tracker_model.string();
   config["config_file"] = job.config_file;
   m.provenance = core::Provenance{"hf-train rer", core::tool_version(), core::git_revision(), m.settings.perturbation.seed, config};
-  rer::save_rer_model(job.out, m);
+  rer::save_rer_model(job.out, m, job.keep_pca_basis ? rer::RerStorage::kPcaAndRidge : rer::RerStorage::kFolded);
   // Timings go to the summary only: the model's bytes depend on the seed and the data alone.
   RerTrainingSummary summary{r};
   summary.report["sample_seconds"] = sample_seconds;
@@ -91,7 +92,8 @@ RerTrainingSummary run_rer_training(const RerTrainingJob& job) {
 std::string RerTrainingSummary::table() const {
   std::string s = fmt::format("frames                 {} ({} without a hand, {} without all 21 joints)\n", report["frames"].get<std::size_t>(),
                               report["frames_without_hand"].get<std::size_t>(), report["frames_without_truth"].get<std::size_t>());
-  s += fmt::format("samples                {} ({} CDO frames simulated, {} re-initialisations)\n", report["samples"].get<std::size_t>(),
+  s += fmt::format("samples                {} ({} of them tracked; {} CDO frames simulated, {} re-initialisations)\n",
+                   report["samples"].get<std::size_t>(), report["tracked_samples"].get<std::size_t>(),
                    report["cdo_frames_simulated"].get<std::size_t>(), report["cdo_reinitialisations"].get<std::size_t>());
   s += fmt::format("features               {} per sample\n", report["feature_dimension"].get<long>());
   s += fmt::format("CDO mean joint error   {:.2f} mm on the training samples\n", report["mean_joint_error_start_mm"].get<double>());

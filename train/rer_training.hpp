@@ -8,6 +8,7 @@
 //   4. the cascade: per tier, PCA of the features at the current states, ridge regression of the
 //      residual, the fractional step (models/rer/cascade.hpp, Eq. 8–9);
 //   5. the model file (models/rer/rer_model_file.hpp) with the tracker's and forest's fingerprints.
+#include "models/rer/rer_model_file.hpp"
 #include "models/rer/rer_settings.hpp"
 
 #include <filesystem>
@@ -22,6 +23,7 @@ struct RerTrainingJob {
   std::filesystem::path tracker_model, out;
   rer::RerSettings settings;
   std::string config_file;  // the TOML the settings came from ("" = defaults), for provenance
+  bool keep_pca_basis = false;  // write format version 1 (PCA basis and ridge map) instead of the folded tiers
 };
 
 struct RerTrainingSummary {

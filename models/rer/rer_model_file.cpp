@@ -13,6 +13,9 @@ namespace hf::rer {
 
 namespace {
 
+// A tier trained here or read from a version-1 file; one read from version 2 has only w and c.
+bool has_pca_and_ridge(const Tier& t) { return t.pca.basis.size() > 0 || t.ridge.r.size() > 0; }
+
 void check_model(const RerModel& m, const std::string& where) {
   m.settings.check(where);
   if (!std::isfinite(m.depth_range_mm) || m.depth_range_mm <= 0 || m.depth_range_mm > 2000)
@@ -26,16 +29,23 @@ void check_model(const RerModel& m, const std::string& where) {
     throw core::Error(fmt::format("{}: {} tiers, but the settings say {}", where, m.tiers.size(), m.settings.cascade.tiers));
   for (std::size_t k = 0; k < m.tiers.size(); ++k) {
     const Tier& t = m.tiers[k];
-    const Eigen::Index c = t.pca.basis.cols();
+    const Eigen::Index c = t.pca.variance.size();
     const std::string tier = fmt::format("{}: tier {}", where, k);
-    if (c < 1 || t.pca.basis.rows() != d || t.pca.mean.size() != d || t.pca.variance.size() != c)
-      throw core::Error(fmt::format("{}: PCA of {} x {} with mean {} and {} variances (need D = {} rows, c >= 1)", tier, t.pca.basis.rows(), c,
-                                    t.pca.mean.size(), t.pca.variance.size(), d));
-    if (t.ridge.r.rows() != kStateSize || t.ridge.r.cols() != c || t.ridge.b.size() != kStateSize)
-      throw core::Error(fmt::format("{}: ridge_r is {} x {} and ridge_b {}, not {} x {} and {}", tier, t.ridge.r.rows(), t.ridge.r.cols(),
-                                    t.ridge.b.size(), kStateSize, c, kStateSize));
-    if (!t.pca.basis.allFinite() || !t.pca.mean.allFinite() || !t.pca.variance.allFinite() || !t.ridge.r.allFinite() ||
-        !t.ridge.b.allFinite() || !std::isfinite(t.pca.total_variance))
+    if (c < 1) throw core::Error(fmt::format("{}: no PCA variances (need c >= 1 components)", tier));
+    if (has_pca_and_ridge(t)) {
+      if (t.pca.basis.rows() != d || t.pca.basis.cols() != c || t.pca.mean.size() != d)
+        throw core::Error(fmt::format("{}: PCA of {} x {} with mean {} and {} variances (need D = {} rows, c >= 1)", tier, t.pca.basis.rows(),
+                                      t.pca.basis.cols(), t.pca.mean.size(), c, d));
+      if (t.ridge.r.rows() != kStateSize || t.ridge.r.cols() != c || t.ridge.b.size() != kStateSize)
+        throw core::Error(fmt::format("{}: ridge_r is {} x {} and ridge_b {}, not {} x {} and {}", tier, t.ridge.r.rows(), t.ridge.r.cols(),
+                                      t.ridge.b.size(), kStateSize, c, kStateSize));
+      if (!t.pca.basis.allFinite() || !t.pca.mean.allFinite() || !t.ridge.r.allFinite() || !t.ridge.b.allFinite())
+        throw core::Error(fmt::format("{}: non-finite values", tier));
+    }
+    if (t.w.rows() != kStateSize || t.w.cols() != d || t.c.size() != kStateSize)
+      throw core::Error(fmt::format("{}: w is {} x {} and c {}, not {} x {} and {}", tier, t.w.rows(), t.w.cols(), t.c.size(), kStateSize, d,
+                                    kStateSize));
+    if (!t.w.allFinite() || !t.c.allFinite() || !t.pca.variance.allFinite() || !std::isfinite(t.pca.total_variance))
       throw core::Error(fmt::format("{}: non-finite values", tier));
     if (t.pca.variance.minCoeff() < 0 || t.pca.total_variance < t.pca.variance.sum() * (1 - 1e-9))
       throw core::Error(fmt::format("{}: PCA variances must be non-negative and at most total_variance", tier));
@@ -57,13 +67,18 @@ std::vector<T> read_exact(const H5::Group& g, const std::string& name, const std
 
 }  // namespace
 
-void save_rer_model(const std::filesystem::path& path, const RerModel& m) {
+void save_rer_model(const std::filesystem::path& path, const RerModel& m, RerStorage storage) {
   const std::string where = path.string();
   check_model(m, where);
+  const bool folded = storage == RerStorage::kFolded;
+  if (!folded)
+    for (const Tier& t : m.tiers)
+      if (!has_pca_and_ridge(t))
+        throw core::Error(fmt::format("{}: the model's tiers hold no PCA basis (read from a version-2 file): it can only be saved folded", where));
   core::h5::AtomicFile file(path);
   try {
     H5::Group root = file.file().openGroup("/");
-    models::write_model_header(root, {kRerKind, kRerFormatVersion, m.provenance, m.training_data});
+    models::write_model_header(root, {kRerKind, folded ? kRerFormatVersion : kRerPcaFormatVersion, m.provenance, m.training_data});
     core::h5::write_attribute(root, "settings", m.settings.to_json().dump());
     core::h5::write_attribute(root, "depth_range_mm", m.depth_range_mm);
     core::h5::write_attribute(root, "tracker_model", std::filesystem::absolute(m.tracker.tracker_model).lexically_normal().string());
@@ -76,13 +91,20 @@ void save_rer_model(const std::filesystem::path& path, const RerModel& m) {
     for (std::size_t k = 0; k < m.tiers.size(); ++k) {
       const Tier& t = m.tiers[k];
       H5::Group g = tiers.createGroup(std::to_string(k));
-      const auto c = static_cast<hsize_t>(t.pca.components());
+      const auto c = static_cast<hsize_t>(t.pca.variance.size());
+      core::h5::write_dataset(g, "pca_variance", {c}, t.pca.variance.data());
+      core::h5::write_attribute(g, "total_variance", t.pca.total_variance);
+      if (folded) {
+        // Row-major 63 × D on disk: Eigen's column-major D × 63, the transpose.
+        const Eigen::MatrixXf w_t = t.w.transpose();
+        core::h5::write_dataset(g, "w", {static_cast<hsize_t>(kStateSize), d}, w_t.data(), {static_cast<hsize_t>(kStateSize), std::min<hsize_t>(d, 4096)});
+        core::h5::write_dataset(g, "c", {static_cast<hsize_t>(kStateSize)}, t.c.data());
+        continue;
+      }
       core::h5::write_dataset(g, "pca_mean", {d}, t.pca.mean.data());
       // Row-major D × c on disk: the transpose of Eigen's column-major c × D.
       const Eigen::MatrixXf basis_t = t.pca.basis.transpose().cast<float>();
       core::h5::write_dataset(g, "pca_basis", {d, c}, basis_t.data(), {std::min<hsize_t>(d, 4096), c});
-      core::h5::write_dataset(g, "pca_variance", {c}, t.pca.variance.data());
-      core::h5::write_attribute(g, "total_variance", t.pca.total_variance);
       const Eigen::MatrixXd r_t = t.ridge.r.transpose();
       core::h5::write_dataset(g, "ridge_r", {static_cast<hsize_t>(kStateSize), c}, r_t.data());
       core::h5::write_dataset(g, "ridge_b", {static_cast<hsize_t>(kStateSize)}, t.ridge.b.data());
@@ -101,7 +123,8 @@ RerModel load_rer_model(const std::filesystem::path& path) {
   RerModel m;
   try {
     H5::Group root = file.openGroup("/");
-    const models::ModelFileHeader header = models::read_model_header(root, path, kRerKind, {kRerFormatVersion});
+    const models::ModelFileHeader header = models::read_model_header(root, path, kRerKind, {kRerPcaFormatVersion, kRerFormatVersion});
+    const bool folded = header.format_version == kRerFormatVersion;
     m.provenance = header.provenance;
     m.training_data = header.training_data;
     auto json_attribute = [&](const char* name) {
@@ -139,6 +162,14 @@ RerModel load_rer_model(const std::filesystem::path& path) {
       const hsize_t c = dims[0];
       t.pca.variance = Eigen::Map<const Eigen::VectorXd>(variance.data(), static_cast<Eigen::Index>(c));
       t.pca.total_variance = core::h5::read_double_attribute(g, "total_variance", at);
+      if (folded) {
+        const std::vector<float> w = read_exact<float>(g, "w", {static_cast<hsize_t>(kStateSize), d}, at);
+        t.w = Eigen::Map<const Eigen::MatrixXf>(w.data(), static_cast<Eigen::Index>(d), kStateSize).transpose();
+        const std::vector<float> cv = read_exact<float>(g, "c", {static_cast<hsize_t>(kStateSize)}, at);
+        t.c = Eigen::Map<const Eigen::VectorXf>(cv.data(), kStateSize);
+        m.tiers.push_back(std::move(t));
+        continue;
+      }
       const std::vector<double> mean = read_exact<double>(g, "pca_mean", {d}, at);
       t.pca.mean = Eigen::Map<const Eigen::VectorXd>(mean.data(), static_cast<Eigen::Index>(d));
       const std::vector<float> basis = read_exact<float>(g, "pca_basis", {d, c}, at);
@@ -147,6 +178,7 @@ RerModel load_rer_model(const std::filesystem::path& path) {
       t.ridge.r = Eigen::Map<const Eigen::MatrixXd>(r.data(), static_cast<Eigen::Index>(c), kStateSize).transpose();
       const std::vector<double> b = read_exact<double>(g, "ridge_b", {static_cast<hsize_t>(kStateSize)}, at);
       t.ridge.b = Eigen::Map<const Eigen::VectorXd>(b.data(), kStateSize);
+      t.fold();  // sizes read exactly above; check_model below finds non-finite values
       m.tiers.push_back(std::move(t));
     }
     if (!root.nameExists("training_camera")) throw core::Error(fmt::format("{}: no /training_camera group", where));
@@ -155,7 +187,6 @@ RerModel load_rer_model(const std::filesystem::path& path) {
     throw core::Error(fmt::format("{}: cannot read the RER model ({})", where, core::h5::failure_cause(e)));
   }
   check_model(m, where);
-  for (Tier& t : m.tiers) t.fold();
   return m;
 }
 

@@ -40,6 +40,8 @@ void add_rer_command(CLI::App& app) {
   c->add_option("--config", f->config, "TOML settings (see train/configs/rer_default.toml)");
   c->add_option("--out", f->job.out, "RER model file to write (HDF5)")->required();
   c->add_option("--json", f->json_path, "also write the training figures as JSON to this file");
+  c->add_flag("--keep-pca-basis", f->job.keep_pca_basis,
+              "write format version 1 (each tier's PCA basis and ridge map, ~20x larger) instead of the folded tiers (the same predictions)");
   c->callback([f] { run(*f); });
 }
 

@@ -15,6 +15,7 @@ void add_bench_command(CLI::App& app);  // our forest against its peers on the s
 void add_ltm_command(CLI::App& app);    // the latent tree model of the hand (LRF §4.1)
 void add_cdo_command(CLI::App& app);    // the CDO model-fitting tracker file
 void add_rer_command(CLI::App& app);    // the residual error regressor of a CDO tracker
+void add_rer_compact_command(CLI::App& app);  // an RER model file rewritten with folded tiers
 void add_info_command(CLI::App& app);   // what a model file of any family holds
 void add_holistic_command(CLI::App& app);  // the holistic joint-offset regression forest
 void add_patch_command(CLI::App& app);     // the patch-based joint-offset regression forest

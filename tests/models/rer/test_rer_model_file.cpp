@@ -1,10 +1,11 @@
-// The RER model file: a round trip keeps every value, the folded tiers predict the same, and the
-// reader refuses a wrong kind, sizes that disagree, non-finite values, a tier count that differs from
+// The RER model file: a round trip of version 1 keeps every value, version 2 keeps the folded tiers
+// to the bit (the same predictions as version 1, in a file a fraction of its size), and the reader refuses a wrong kind, sizes that disagree, non-finite values, a tier count that differs from
 // the settings, and offsets beyond the radius, each with one line naming the file.
 #include "models/rer/rer_model_file.hpp"
 
 #include "datasets/core/error.hpp"
 #include "datasets/core/hdf5_file.hpp"
+#include "models/model_file.hpp"
 #include "models/rer/file_fingerprint.hpp"
 #include "rer_test_frames.hpp"
 
@@ -27,9 +28,9 @@ std::string load_error(const fs::path& p) {
 
 // Saves `m`, then lets `edit` change the file in place.
 template <typename Edit>
-fs::path edited(const std::string& name, const RerModel& m, Edit&& edit) {
+fs::path edited(const std::string& name, const RerModel& m, Edit&& edit, RerStorage storage = RerStorage::kPcaAndRidge) {
   const fs::path p = fs::temp_directory_path() / ("rer_file_" + name + ".h5");
-  save_rer_model(p, m);
+  save_rer_model(p, m, storage);
   H5::H5File f(p.string(), H5F_ACC_RDWR);
   H5::Group root = f.openGroup("/");
   edit(root);
@@ -39,7 +40,7 @@ fs::path edited(const std::string& name, const RerModel& m, Edit&& edit) {
 TEST(RerModelFile, RoundTripKeepsEveryValue) {
   const RerModel m = testing::random_model(2, 3, 4);
   const fs::path p = fs::temp_directory_path() / "rer_file_round_trip.h5";
-  save_rer_model(p, m);
+  save_rer_model(p, m, RerStorage::kPcaAndRidge);
   const RerModel l = load_rer_model(p);
   EXPECT_EQ(l.settings.to_json(), m.settings.to_json());
   EXPECT_EQ(l.depth_range_mm, m.depth_range_mm);
@@ -61,8 +62,72 @@ TEST(RerModelFile, RoundTripKeepsEveryValue) {
   EXPECT_EQ(l.training_report, m.training_report);
   // Saving what was loaded gives the same bytes.
   const fs::path q = fs::temp_directory_path() / "rer_file_round_trip2.h5";
-  save_rer_model(q, l);
+  save_rer_model(q, l, RerStorage::kPcaAndRidge);
   EXPECT_EQ(file_fingerprint_fnv1a(p), file_fingerprint_fnv1a(q));
+}
+
+TEST(RerModelFile, FoldedVersionPredictsTheSameInAFractionOfTheSize) {
+  // f = 40 features per joint (D = 840), 400 components: the PCA basis (D × c) dominates version 1
+  // as it does a trained model's (c ≈ 1,000 at f = 500), and W is 63 × D.
+  const RerModel m = testing::random_model(2, 40, 400);
+  const fs::path v1 = fs::temp_directory_path() / "rer_file_v1.h5", v2 = fs::temp_directory_path() / "rer_file_v2.h5";
+  save_rer_model(v1, m, RerStorage::kPcaAndRidge);
+  save_rer_model(v2, m);  // the default: folded
+  const auto version = [](const fs::path& p) {
+    const H5::H5File f = core::h5::open_read(p);
+    return models::read_model_header(f.openGroup("/"), p, kRerKind, {kRerPcaFormatVersion, kRerFormatVersion}).format_version;
+  };
+  EXPECT_EQ(version(v1), kRerPcaFormatVersion);
+  EXPECT_EQ(version(v2), kRerFormatVersion);
+  const RerModel a = load_rer_model(v1), b = load_rer_model(v2);
+  ASSERT_EQ(b.tiers.size(), 2u);
+  for (int k = 0; k < 2; ++k) {
+    EXPECT_EQ(b.tiers[k].w, a.tiers[k].w);  // bit for bit: version 2 stores the matrix version 1 folds to
+    EXPECT_EQ(b.tiers[k].c, a.tiers[k].c);
+    EXPECT_EQ(b.tiers[k].w, m.tiers[k].w);
+    EXPECT_EQ(b.tiers[k].pca.variance, m.tiers[k].pca.variance);
+    EXPECT_EQ(b.tiers[k].pca.total_variance, m.tiers[k].pca.total_variance);
+    EXPECT_EQ(b.tiers[k].pca.basis.size(), 0);
+  }
+  // The same refined joints on a frame.
+  const datasets::Frame f = testing::sphere_frames(1)[0];
+  datasets::JointPositions start = f.joints;
+  start.xyz_mm.array() += 4.0;
+  const datasets::JointPositions ra = refine_joints(a, f, start), rb = refine_joints(b, f, start);
+  EXPECT_EQ(ra.xyz_mm, rb.xyz_mm);
+  EXPECT_NE(ra.xyz_mm, start.xyz_mm);
+  // 63 × D floats per tier against D × c floats and D + 63 × (c + 1) doubles: about 63 / c of it.
+  EXPECT_LT(fs::file_size(v2) * 5, fs::file_size(v1));
+  // A folded model saves folded again to the same bytes, and cannot be saved as version 1.
+  const fs::path again = fs::temp_directory_path() / "rer_file_v2_again.h5";
+  save_rer_model(again, b);
+  EXPECT_EQ(file_fingerprint_fnv1a(again), file_fingerprint_fnv1a(v2));
+  EXPECT_THROW(save_rer_model(fs::temp_directory_path() / "rer_file_v1_from_v2.h5", b, RerStorage::kPcaAndRidge), core::Error);
+}
+
+TEST(RerModelFile, FoldedReaderRefusals) {
+  const RerModel m = testing::random_model(2, 3, 4);
+  const fs::path short_w = edited(
+      "short_w", m,
+      [&](H5::Group& root) {
+        H5::Group t = root.openGroup("tiers/0");
+        t.unlink("w");
+        const std::vector<float> w(63 * 62, 0.0f);
+        core::h5::write_dataset(t, "w", {63, 62}, w.data());
+      },
+      RerStorage::kFolded);
+  EXPECT_EQ(load_error(short_w), short_w.string() + " /tiers/0: dataset 'w' is 63 x 62, not 63 x 63");
+  const fs::path nan_c = edited(
+      "nan_c", m,
+      [&](H5::Group& root) {
+        H5::Group t = root.openGroup("tiers/1");
+        t.unlink("c");
+        std::vector<float> c(63, 0.0f);
+        c[7] = std::numeric_limits<float>::infinity();
+        core::h5::write_dataset(t, "c", {63}, c.data());
+      },
+      RerStorage::kFolded);
+  EXPECT_EQ(load_error(nan_c), nan_c.string() + ": tier 1: non-finite values");
 }
 
 TEST(RerModelFile, ReaderRefusals) {
@@ -108,6 +173,24 @@ TEST(RerModelFile, ReaderRefusals) {
     core::h5::write_attribute(root, "kind", std::string("cdo-tracker"));
   });
   EXPECT_NE(load_error(kind).find("cdo-tracker"), std::string::npos);
+}
+
+TEST(RerSettings, TrackedSamplesAbsentFromOlderModelsReadAsZero) {
+  RerSettings s;
+  s.perturbation.tracked_samples = 1;
+  nlohmann::json j = s.to_json();
+  EXPECT_EQ(RerSettings::from_json(j, "m").perturbation.tracked_samples, 1);
+  j["perturbation"].erase("tracked_samples");  // a model written before the setting existed
+  EXPECT_EQ(RerSettings::from_json(j, "m").perturbation.tracked_samples, 0);
+  j["perturbation"]["tracked_samples"] = 2;
+  try {
+    RerSettings::from_json(j, "m");
+    ADD_FAILURE() << "tracked_samples = 2 accepted";
+  } catch (const core::Error& e) {
+    EXPECT_EQ(std::string(e.what()), "m: perturbation.tracked_samples must be in [0, 1], not 2");
+  }
+  j["perturbation"].erase("seed");  // every other key stays required
+  EXPECT_THROW(RerSettings::from_json(j, "m"), core::Error);
 }
 
 TEST(RerModelFile, WriterRefusesSizesThatDisagree) {

@@ -64,6 +64,29 @@ FrameSamples frame_samples(cdo::CdoTracker& tracker, const forest::HandPartFores
   return out;
 }
 
+// The tracked pass: every frame in order through one tracker, as hf-predict runs it over sequences.
+struct TrackedSample {
+  std::size_t frame;
+  Eigen::VectorXd start, truth;
+};
+
+std::vector<TrackedSample> tracked_samples(const datasets::FrameSource& data, const TrackerParts& parts, std::size_t* simulated,
+                                           std::size_t* reinitialised) {
+  cdo::CdoTracker tracker(parts.kinematics, parts.forest, parts.settings);
+  std::vector<TrackedSample> out;
+  std::string sequence;
+  for (std::size_t i = 0; i < data.size(); ++i) {
+    const datasets::Frame f = data.load(i);
+    if (i == 0 || f.sequence != sequence) tracker.reset(), sequence = f.sequence;
+    const cdo::TrackedFrame t = tracker.track(f, i);
+    ++*simulated;
+    *reinitialised += t.reinitialised;
+    const datasets::JointPositions truth = datasets::canonical_joints(f);
+    if (t.hand && complete(truth) && complete(t.joints)) out.push_back({i, joints_to_state(t.joints), joints_to_state(truth)});
+  }
+  return out;
+}
+
 }  // namespace
 
 PerturbedSamples make_perturbed_samples(const datasets::FrameSource& data, const TrackerParts& parts, const PerturbationSettings& s) {
@@ -83,7 +106,10 @@ PerturbedSamples make_perturbed_samples(const datasets::FrameSource& data, const
   failures.rethrow();
   PerturbedSamples out;
   out.frames = n;
-  std::size_t count = 0;
+  std::vector<TrackedSample> tracked;
+  if (s.tracked_samples) tracked = tracked_samples(data, parts, &out.simulated_frames, &out.reinitialisations);
+  out.tracked = tracked.size();
+  std::size_t count = tracked.size();
   for (const FrameSamples& f : per_frame) count += f.start.size();
   if (count == 0) throw core::Error(fmt::format("{}: no frame gives an RER training sample (a hand the tracker sees and all 21 joints)", data.name()));
   out.start.resize(kStateSize, static_cast<Eigen::Index>(count));
@@ -101,6 +127,12 @@ PerturbedSamples make_perturbed_samples(const datasets::FrameSource& data, const
       out.truth.col(c) = f.truth;
       ++c;
     }
+  }
+  for (const TrackedSample& t : tracked) {
+    out.frame.push_back(t.frame);
+    out.start.col(c) = t.start;
+    out.truth.col(c) = t.truth;
+    ++c;
   }
   return out;
 }

@@ -7,6 +7,9 @@
 // convergence_max_frames frames, the tracker's lost-track re-initialisation included). A sample is
 // (frame, the converged 21 joints H⁰, the ground truth H*). OpenMP over frames, one tracker per
 // thread; sample i of frame f is written at its own slot, so the samples do not depend on threads.
+// With settings.tracked_samples, one more sample per frame follows them all: the joints CDO gives
+// when it tracks the frames in order (one tracker, one thread, reset where the sequence name
+// changes), the state hf-predict applies the cascade to on sequences.
 #include "datasets/frame.hpp"
 #include "models/cdo/cdo_tracker.hpp"
 #include "models/rer/rer_settings.hpp"
@@ -26,6 +29,7 @@ struct PerturbedSamples {
   Eigen::MatrixXd truth;           // kStateSize × N
   std::size_t frames = 0, frames_without_hand = 0, frames_without_truth = 0;
   std::size_t simulated_frames = 0, reinitialisations = 0;  // CDO frames run, and its re-initialisations among them
+  std::size_t tracked = 0;  // samples from tracking the sequences (the last columns)
 };
 
 struct TrackerParts {

@@ -39,7 +39,12 @@ void visit(S& s, F&& f) {
   f("perturbation", "convergence_max_frames", p.convergence_max_frames, Range{1, 100});
   f("perturbation", "convergence_tolerance_mm", p.convergence_tolerance_mm, Range{0, 100});
   f("perturbation", "seed", p.seed, Range{0, seed_max});
+  f("perturbation", "tracked_samples", p.tracked_samples, Range{0, 1});
 }
+
+// Keys added after the first model files were written: absent from a stored object, they keep their
+// defaults (what those models were trained with).
+bool added_later(const std::string& table, const std::string& key) { return table == "perturbation" && key == "tracked_samples"; }
 
 bool in(double v, const Range& r) { return std::isfinite(v) && v <= r.hi && (r.lo_open ? v > r.lo : v >= r.lo); }
 
@@ -80,6 +85,7 @@ RerSettings RerSettings::from_json(const nlohmann::json& j, const std::string& w
   try {
     visit(s, [&](const char* table, const char* key, auto& value, const Range&) {
       using T = std::decay_t<decltype(value)>;
+      if (added_later(table, key) && j.contains(table) && !j.at(table).contains(key)) return;
       value = j.at(table).at(key).get<T>();
     });
   } catch (const nlohmann::json::exception& e) {

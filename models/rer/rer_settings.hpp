@@ -7,7 +7,8 @@
 //                   (PCA, 0.95), ridge_lambda, pca_max_samples (samples the PCA basis is fitted on)
 //   [perturbation]  the distribution of the tracker's perturbed initial states and CDO's run to
 //                   convergence: perturbations_per_frame, translation_sd_mm, rotation_sd_deg,
-//                   articulation_sd_deg, convergence_max_frames, convergence_tolerance_mm, seed
+//                   articulation_sd_deg, convergence_max_frames, convergence_tolerance_mm, seed,
+//                   tracked_samples (also the states CDO reaches tracking the packs' sequences)
 //
 // An unknown key, a wrong type or a value out of range is an error naming the file and the setting.
 #include <cstdint>
@@ -42,6 +43,11 @@ struct PerturbationSettings {
   int convergence_max_frames = 5;
   double convergence_tolerance_mm = 0.5;
   std::uint64_t seed = 0;
+  // 1: besides the perturbed samples, one sample per training frame of the state CDO reaches when it
+  // tracks the packs' frames in order, its state carried within a sequence and reset where the
+  // sequence name changes (what hf-predict applies the cascade to). 0: perturbed samples only.
+  // Absent from models written before it (read as 0).
+  int tracked_samples = 0;
 };
 
 struct RerSettings {

@@ -61,10 +61,13 @@ nlohmann::json run_rer_bench_report(const std::filesystem::path& rer_model, cons
   std::vector<std::vector<std::size_t>> joint_count(tiers + 1, std::vector<std::size_t>(datasets::canonical::kCount, 0));
   std::size_t no_hand = 0, worse = 0, scored = 0;
   std::string sequence;
+  std::vector<std::size_t> scored_index;  // the pack index of each scored frame
+  nlohmann::json sequence_starts = nlohmann::json::array();
   Eigen::VectorXf x(model.offsets_mm.cols());
   for (std::size_t i = 0; i < frames; ++i) {
     const datasets::Frame f = data.load(i);
     const datasets::JointPositions truth = datasets::canonical_joints(f);
+    if (i == 0 || f.sequence != sequence) sequence_starts.push_back({{"sequence", f.sequence}, {"frame", i}});
     if (independent_frames || i == 0 || f.sequence != sequence) tracker.reset(), sequence = f.sequence;
     double t = thread_cpu_seconds();
     const cdo::TrackedFrame tracked = tracker.track(f, i);
@@ -88,6 +91,7 @@ nlohmann::json run_rer_bench_report(const std::filesystem::path& rer_model, cons
     }
     if (e[0] < 0) continue;
     ++scored;
+    scored_index.push_back(i);
     worse += e[tiers] > e[0];
     for (std::size_t k = 0; k <= tiers; ++k) frame_error[k].push_back(e[k]);
   }
@@ -123,6 +127,8 @@ nlohmann::json run_rer_bench_report(const std::filesystem::path& rer_model, cons
   r["rer_mean_error_per_joint_mm"] = per_joint(tiers);
   r["per_frame_cdo_error_mm"] = frame_error[0];
   r["per_frame_rer_error_mm"] = frame_error[tiers];
+  r["per_frame_index"] = scored_index;
+  r["sequence_starts"] = sequence_starts;
   r["cdo_ms_per_frame"] = 1000 * cdo_seconds / static_cast<double>(frames);
   for (std::size_t k = 0; k < tiers; ++k) r["rer_tier_ms_per_frame"].push_back(1000 * tier_seconds[k] / static_cast<double>(scored + 0.0));
   r["rer_ms_per_frame"] = 1000 * rer_seconds / static_cast<double>(scored);

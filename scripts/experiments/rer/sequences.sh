@@ -43,3 +43,10 @@ a, b = json.load(open("bench_rer.json")), json.load(open("bench_rer_compact.json
 same = all(a[k] == b[k] for k in ("per_frame_cdo_error_mm", "per_frame_rer_error_mm", "mean_error_after_tier_mm"))
 print(f"compact RER file: {os.path.getsize('rer_compact.h5')} bytes; every frame's error the same as the original's: {same}")
 PY
+
+# Tracked samples keep the model's bytes independent of the thread count.
+printf '[perturbation]\nperturbations_per_frame = 1\ntracked_samples = 1\n[features]\nfeatures_per_joint = 50\n' > threads_tracked.toml
+for t in 1 2; do
+  OMP_NUM_THREADS=$t "$bin/hf-train" rer --tracker "$base/cdo.h5" --data seq_seed1.h5 --config threads_tracked.toml --out "threads_tracked$t.h5" >/dev/null
+done
+cmp threads_tracked1.h5 threads_tracked2.h5 && echo "hf-train rer with tracked samples: the same bytes on 1 and 2 threads"

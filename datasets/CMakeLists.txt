@@ -13,6 +13,7 @@ add_library(hf_datasets
   hand_parts.cpp
   camera_hdf5.cpp
   dataset_pack.cpp
+  run_length_deflate.cpp
   pack_list.cpp
   pose_set.cpp
   hdf5_signature.cpp)

@@ -6,7 +6,9 @@
 #include "datasets/core/hdf5_file.hpp"
 #include "datasets/core/parallel_failures.hpp"
 #include "datasets/physical_limits.hpp"
+#include "datasets/run_length_deflate.hpp"
 
+#include <cmath>
 #include <cstring>
 #include <fmt/format.h>
 #include <mutex>
@@ -182,30 +184,55 @@ class FrameChunks {
 };
 
 // The stored form of an image chunk under the pack's pipeline: byte shuffle, then deflate as a
-// zlib stream (RFC 1950), the bytes HDF5's own deflate filter stores and any reader inflates.
-// libdeflate compresses them in one call on the whole chunk, several times faster than zlib's
-// streaming deflate at the same level (labeling/README.md). A compressor and the shuffled and
-// compressed scratch per thread, reused from frame to frame: a frame's buffers (150 kB and more)
-// would otherwise be fresh pages to fault in and zero each time.
-std::vector<std::uint8_t> filter_chunk(const void* data, std::size_t elements, std::size_t element_size) {
+// zlib stream (RFC 1950), the bytes HDF5's own deflate filter stores and any reader inflates. The
+// run-length encoder (datasets/run_length_deflate.hpp) codes the mostly-empty synthetic frames
+// several times faster than a match search; libdeflate compresses in one call on the whole chunk,
+// several times faster than zlib's streaming deflate at the same level (labeling/README.md). The
+// compressor and the compressed scratch are per thread, reused from frame to frame: a frame's
+// buffers (150 kB and more) would otherwise be fresh pages to fault in and zero each time.
+// `shuffled`: the chunk's bytes in shuffle order (byte 0 of every element, then byte 1, ...).
+std::vector<std::uint8_t> deflate_chunk(std::span<const std::uint8_t> shuffled, ChunkEncoder encoder) {
+  thread_local std::vector<std::uint8_t> compressed;
+  if (encoder == ChunkEncoder::kRunLength) {
+    run_length_zlib(shuffled, compressed);
+    return compressed;
+  }
   struct Free {
     void operator()(libdeflate_compressor* c) const { libdeflate_free_compressor(c); }
   };
   thread_local std::unique_ptr<libdeflate_compressor, Free> compressor(libdeflate_alloc_compressor(kDeflateLevel));
-  thread_local std::vector<std::uint8_t> shuffled, compressed;
   if (!compressor) throw core::Error("pack: libdeflate could not allocate a compressor");
-  const auto* src = static_cast<const std::uint8_t*>(data);
-  const std::size_t n = elements * element_size;
-  if (element_size > 1) {  // one-byte elements shuffle to themselves
-    shuffled.resize(n);
-    for (std::size_t b = 0; b < element_size; ++b)
-      for (std::size_t k = 0; k < elements; ++k) shuffled[b * elements + k] = src[k * element_size + b];
-    src = shuffled.data();
-  }
+  const std::size_t n = shuffled.size();
   compressed.resize(libdeflate_zlib_compress_bound(compressor.get(), n));
-  const std::size_t len = libdeflate_zlib_compress(compressor.get(), src, n, compressed.data(), compressed.size());
+  const std::size_t len = libdeflate_zlib_compress(compressor.get(), shuffled.data(), n, compressed.data(), compressed.size());
   if (len == 0) throw core::Error("pack: libdeflate could not compress a frame");
   return {compressed.begin(), compressed.begin() + static_cast<std::ptrdiff_t>(len)};
+}
+
+// The depth image as the shuffled bytes of DepthImage::to_raw_mm(0) (whole millimetres, 0 where
+// invalid or out of range): the low bytes of all pixels, then the high bytes, written straight
+// into per-thread scratch instead of through a fresh raw image and a second pass.
+std::span<const std::uint8_t> shuffled_raw_depth(const DepthImage& depth) {
+  thread_local std::vector<std::uint8_t> bytes;
+  const std::size_t n = depth.size();
+  bytes.resize(2 * n);
+  const std::span<const float> mm = depth.depth_mm();
+  const std::span<const std::uint8_t> valid = depth.valid_mask();
+  std::uint8_t* low = bytes.data();
+  std::uint8_t* high = bytes.data() + n;
+  for (std::size_t i = 0; i < n; ++i) {
+    // std::round(d) in [1, 65535) without the libm call: d in [0.5, 65534.5) rounds into it
+    // (NaN fails the test), and a non-negative d rounds half away from zero to trunc(d) + (frac >= 0.5).
+    std::uint16_t raw = 0;
+    const float d = mm[i];
+    if (valid[i] && d >= 0.5f && d < 65534.5f) {
+      const auto whole = static_cast<std::uint16_t>(d);
+      raw = static_cast<std::uint16_t>(whole + (d - static_cast<float>(whole) >= 0.5f ? 1 : 0));
+    }
+    low[i] = static_cast<std::uint8_t>(raw);
+    high[i] = static_cast<std::uint8_t>(raw >> 8);
+  }
+  return bytes;
 }
 
 void write_joined(H5::Group& g, const std::string& name, const std::string& joined) {
@@ -232,13 +259,15 @@ std::vector<std::string> read_joined(const H5::Group& g, const std::string& name
 }
 }  // namespace
 
+ChunkEncoder chunk_encoder_from_name(const std::string& name) {
+  if (name == "run-length") return ChunkEncoder::kRunLength;
+  if (name == "libdeflate") return ChunkEncoder::kLibdeflate;
+  throw core::Error(fmt::format("unknown chunk encoder '{}' (run-length or libdeflate)", name));
+}
+
+const char* chunk_encoder_name(ChunkEncoder e) { return e == ChunkEncoder::kRunLength ? "run-length" : "libdeflate"; }
+
 // ---------------------------------------------------------------------------------------------
-// Everything append() stores for one frame, prepared without touching the file.
-struct EncodedFrame {
-  std::vector<std::uint8_t> depth_chunk, parts_chunk, valid, canon_valid;
-  std::vector<float> xyz, uvd, cxyz, pose;
-  std::string id, sequence;
-};
 
 struct DatasetPackWriter::Impl {
   PackHeader header;
@@ -306,9 +335,8 @@ EncodedFrame encode_frame(const PackHeader& header, const BenchmarkJoints& joint
     throw core::Error(fmt::format("{}: frame '{}' has {} pose parameters, expected {}", where, f.id, pose_params.size(),
                             header.pose_param_names.size()));
   EncodedFrame e;
-  const std::vector<std::uint16_t> raw = f.depth.to_raw_mm(0);
-  e.depth_chunk = filter_chunk(raw.data(), raw.size(), sizeof(std::uint16_t));
-  if (header.with_parts) e.parts_chunk = filter_chunk(f.parts->labels.data(), f.parts->labels.size(), 1);
+  e.depth_chunk = deflate_chunk(shuffled_raw_depth(f.depth), header.chunk_encoder);
+  if (header.with_parts) e.parts_chunk = deflate_chunk(f.parts->labels, header.chunk_encoder);  // one-byte elements shuffle to themselves
   e.xyz.resize(3 * nj);
   e.uvd.resize(3 * nj);
   for (int i = 0; i < nj; ++i) {
@@ -353,9 +381,15 @@ void DatasetPackWriter::write(EncodedFrame& e) {
 }
 
 void DatasetPackWriter::append(const Frame& f, std::span<const double> pose_params) {
-  EncodedFrame e = encode_frame(impl_->header, *impl_->joints, impl_->file.path().string(), f, pose_params);
+  EncodedFrame e = encode(f, pose_params);
   write(e);
 }
+
+EncodedFrame DatasetPackWriter::encode(const Frame& f, std::span<const double> pose_params) const {
+  return encode_frame(impl_->header, *impl_->joints, impl_->file.path().string(), f, pose_params);
+}
+
+void DatasetPackWriter::append_encoded(EncodedFrame& encoded) { write(encoded); }
 
 void DatasetPackWriter::append_batch(std::span<const Frame* const> frames,
                                      std::span<const std::vector<double>> pose_params) {

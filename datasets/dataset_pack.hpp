@@ -7,6 +7,7 @@
 //                          camera_width_px, camera_height_px, camera_y_up, frame_count, and the
 //                          provenance (tool, version, git_revision, seed, config as JSON text)
 //   /depth_mm              uint16 [N, H, W]; 0 = invalid; chunk [1, H, W], shuffle + deflate
+//                          (the writer's chunk_encoder chooses how the deflate stream is made)
 //   /parts                 uint8  [N, H, W] (optional); values of datasets/hand_parts.hpp
 //   /joints_xyz_mm         float32 [N, J, 3] in the pack's joint layout, camera frame
 //   /joints_uvd            float32 [N, J, 3] (u px, v px, d mm) through the pack's camera
@@ -33,15 +34,29 @@ namespace hf::datasets {
 inline constexpr const char* kPackFormat = "handforge-pack";
 inline constexpr int kPackFormatVersion = 1;
 
+// How the writer codes the image chunks. Both write stock shuffle + deflate chunks (HDF5's own
+// filters, h5py and every reader of the repo read either); they differ in speed and size
+// (labeling/README.md): run-length codes runs of equal bytes and entropy-codes the rest
+// (datasets/run_length_deflate.hpp), libdeflate searches for matches at level 4.
+enum class ChunkEncoder { kRunLength, kLibdeflate };
+ChunkEncoder chunk_encoder_from_name(const std::string& name);  // "run-length" | "libdeflate"
+const char* chunk_encoder_name(ChunkEncoder e);
+
 struct PackHeader {
   Camera camera;
   std::string joint_layout;                   // name understood by benchmark_joints()
   std::vector<std::string> pose_param_names;  // empty: no /pose dataset
   bool with_parts = false;
   core::Provenance provenance;
+  ChunkEncoder chunk_encoder = ChunkEncoder::kRunLength;  // writing only: not stored in the file
 };
 
-struct EncodedFrame;
+// Everything append() stores for one frame, prepared (checked, compressed) without touching the file.
+struct EncodedFrame {
+  std::vector<std::uint8_t> depth_chunk, parts_chunk, valid, canon_valid;
+  std::vector<float> xyz, uvd, cxyz, pose;
+  std::string id, sequence;
+};
 
 class DatasetPackWriter {
  public:
@@ -57,6 +72,11 @@ class DatasetPackWriter {
   // that makes frames in batches is not held up by a serial writer. pose_params: empty, or one
   // vector per frame.
   void append_batch(std::span<const Frame* const> frames, std::span<const std::vector<double>> pose_params = {});
+  // append() in two steps, for a producer that compresses each frame in the thread that made it
+  // (while its images are still in that core's cache): encode() checks and compresses a frame and
+  // may run on several threads at once; append_encoded() stores encoded frames in order.
+  EncodedFrame encode(const Frame& frame, std::span<const double> pose_params = {}) const;
+  void append_encoded(EncodedFrame& encoded);
   std::size_t size() const;
   void commit();
 

@@ -51,12 +51,13 @@ std::vector<std::size_t> parse_frame_list(const std::string& text) {
 
 int run_synth(const std::string& config, const std::string& camera, std::optional<std::size_t> frames,
               std::optional<std::size_t> frames_per_sequence, std::optional<std::uint64_t> seed, const std::string& out,
-              const std::string& icvl_out, const std::string& json_path) {
+              const std::string& icvl_out, const std::string& json_path, const std::string& encoder) {
   hf::labeling::SynthSettings s = config.empty() ? hf::labeling::SynthSettings{} : hf::labeling::load_synth_config(config);
   if (!camera.empty()) s.camera = camera;
   if (frames) s.frames = *frames;
   if (frames_per_sequence) s.sequence.frames_per_sequence = *frames_per_sequence;
   if (seed) s.seed = *seed;
+  if (!encoder.empty()) s.pack_encoder = hf::datasets::chunk_encoder_from_name(encoder);
   s.validate();
   const auto t0 = std::chrono::steady_clock::now();
   std::size_t rays = 0;
@@ -164,7 +165,7 @@ int main(int argc, char** argv) {
   hf::core::cli::add_common_flags(app, {.threads = true});
 
   auto* synth = app.add_subcommand("synth", "render a synthetic dataset pack (depth, part labels, joints, pose)");
-  std::string s_config, s_camera, s_out, s_icvl, s_json;
+  std::string s_config, s_camera, s_out, s_icvl, s_json, s_encoder;
   std::optional<std::size_t> s_frames, s_frames_per_sequence;
   std::optional<std::uint64_t> s_seed;
   synth->add_option("--config", s_config, "TOML file with every sampler, noise and scene setting (flags override it)");
@@ -176,6 +177,9 @@ int main(int argc, char** argv) {
       ->check(hf::core::cli::in_range(std::size_t{0}, hf::core::kMaxFrames));
   synth->add_option("--seed", s_seed, "random seed (default 1); the same seed gives the same bytes")
       ->check(hf::core::cli::in_range(std::uint64_t{0}, hf::core::kMaxSeed));
+  synth->add_option("--pack-encoder", s_encoder,
+                    "how the image chunks are deflated: run-length (default) or libdeflate; both stock shuffle + deflate (pack_encoder in the config)")
+      ->check(CLI::IsMember({"run-length", "libdeflate"}));
   synth->add_option("--out", s_out, "output HDF5 pack")->required();
   synth->add_option("--icvl-out", s_icvl, "also write the set in ICVL's on-disk format into this folder");
   synth->add_option("--json", s_json, "also write the figures as JSON");
@@ -263,7 +267,7 @@ int main(int argc, char** argv) {
     if (*bench) hf::core::check_outputs_distinct({{"--root", b_cvar}}, {.files = {{"--json", b_json}}});
     rs.ik.fit_bone_scales = !no_bone_scales;
     rs.ik.joint_weight[hf::datasets::canonical::kWrist] = wrist_weight;
-    if (*synth) return run_synth(s_config, s_camera, s_frames, s_frames_per_sequence, s_seed, s_out, s_icvl, s_json);
+    if (*synth) return run_synth(s_config, s_camera, s_frames, s_frames_per_sequence, s_seed, s_out, s_icvl, s_json, s_encoder);
     if (*relabel) return run_relabel(r_dataset, r_root, r_sequences, r_out, rs, r_overlays, r_every, r_json, false, r_side);
     if (*compare) return run_relabel(r_dataset, r_root, r_sequences, "", rs, "", 0, r_json, true, r_side);
     if (*overlay) {
@@ -339,9 +343,15 @@ int main(int argc, char** argv) {
         fmt::print("{:<48} {:>12.1f}\n", "  with the pack written frames/s", w["written_frames_per_second"].get<double>());
         fmt::print("{:<48} {:>11.1f}%  (target {:.0f}%)\n", "  written / alone", 100.0 * w["written_over_alone_rate"].get<double>(),
                    100.0 * w["target_written_over_alone_rate"].get<double>());
-        fmt::print("{:<48} {:>12.3f} / {:.3f}\n", "  CPU ms per frame alone / written", w["synthesis_alone_cpu_ms_per_frame"].get<double>(),
-                   w["written_cpu_ms_per_frame"].get<double>());
+        fmt::print("{:<48} {:>12.3f} / {:.3f}  ({:.1f}% of the CPU rate)\n", "  CPU ms per frame alone / written",
+                   w["synthesis_alone_cpu_ms_per_frame"].get<double>(), w["written_cpu_ms_per_frame"].get<double>(),
+                   100.0 * w["written_over_alone_cpu_rate"].get<double>());
         fmt::print("{:<48} {:>12.0f}\n", "  pack bytes per frame", w["pack_bytes_per_frame"].get<double>());
+        for (const auto& [name, e] : w["encoders"].items())
+          fmt::print("{:<48} {:>11.1f}%  CPU {:.1f}%, {:.3f} CPU ms, {:.0f} bytes per frame\n", fmt::format("  chunk encoder {}: written / alone", name),
+                     100.0 * e["written_over_alone_rate"].get<double>(), 100.0 * e["written_over_alone_cpu_rate"].get<double>(),
+                     e["written_cpu_ms_per_frame"].get<double>(),
+                     e["pack_bytes_per_frame"].get<double>());
       }
       if (j.contains("relabel")) {
         const auto& rl = j["relabel"];

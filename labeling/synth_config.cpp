@@ -43,6 +43,11 @@ SynthSettings parse_synth_config(std::string_view text, const std::string& where
       {"frames", integer(s.frames, 1, static_cast<long long>(core::kMaxFrames))},
       {"seed", integer(s.seed, 0, static_cast<long long>(core::kMaxSeed))},
       {"forearm", boolean(s.forearm)},
+      {"pack_encoder", [&s](const toml::node& node, const std::string& at) {
+         const auto name = node.value<std::string>();
+         if (!name || (*name != "run-length" && *name != "libdeflate")) wrong_type(at, "\"run-length\" or \"libdeflate\"");
+         s.pack_encoder = datasets::chunk_encoder_from_name(*name);
+       }},
       {"sampler.uniform_fraction", real(p.uniform_fraction, 0, 1e6)},
       {"sampler.natural_fraction", real(p.natural_fraction, 0, 1e6)},
       {"sampler.gesture_fraction", real(p.gesture_fraction, 0, 1e6)},

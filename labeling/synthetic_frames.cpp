@@ -21,7 +21,8 @@ std::uint64_t stream_of(std::size_t index, std::uint64_t part) { return 4 * stat
 nlohmann::json SynthSettings::to_json() const {
   nlohmann::json j = {{"camera", camera},   {"frames", frames},       {"seed", seed},
           {"forearm", forearm}, {"sampler", sampler.to_json()}, {"noise", noise.to_json()},
-          {"scene", scene.to_json()}, {"packet_width", static_cast<int>(packet_width)}};
+          {"scene", scene.to_json()}, {"packet_width", static_cast<int>(packet_width)},
+          {"pack_encoder", datasets::chunk_encoder_name(pack_encoder)}};
   // Independent frames record no sequence settings, so their packs stay the bytes they always were.
   if (sequence.enabled()) j["sequence"] = sequence.to_json();
   return j;
@@ -94,6 +95,11 @@ SyntheticFrame SyntheticFrameGenerator::generate(std::size_t index, HandRenderer
 }
 
 void SyntheticFrameGenerator::generate_all(const std::function<void(SyntheticFrame&&)>& sink, core::Progress* progress) const {
+  generate_all(sink, progress, {});
+}
+
+void SyntheticFrameGenerator::generate_all(const std::function<void(SyntheticFrame&&)>& sink, core::Progress* progress,
+                                           const std::function<void(std::size_t, SyntheticFrame&)>& prepare) const {
   const int threads = omp_get_max_threads();
   std::vector<std::unique_ptr<HandRenderer>> renderers(static_cast<std::size_t>(threads));
   for (auto& r : renderers) r = make_renderer();
@@ -105,7 +111,10 @@ void SyntheticFrameGenerator::generate_all(const std::function<void(SyntheticFra
 #pragma omp parallel for schedule(dynamic, 1)
     for (std::size_t i = 0; i < count; ++i) {
       // The thread number picks scratch only (a renderer); the frame's content depends on its index.
-      failures.run(i, [&] { frames[i] = generate(first + i, *renderers[static_cast<std::size_t>(omp_get_thread_num())]); });
+      failures.run(i, [&] {
+        frames[i] = generate(first + i, *renderers[static_cast<std::size_t>(omp_get_thread_num())]);
+        if (prepare) prepare(first + i, frames[i]);
+      });
       if (progress) progress->tick();
     }
     failures.rethrow();
@@ -124,28 +133,20 @@ std::size_t write_synthetic_pack(const SynthSettings& settings, const std::files
   header.provenance.tool = tool;
   header.provenance.seed = settings.seed;
   header.provenance.config = gen.settings().to_json();
+  header.chunk_encoder = settings.pack_encoder;
   datasets::DatasetPackWriter writer(out, header);
   std::size_t rays = 0;
-  // Frames are handed to the writer a batch at a time, so that their compression runs in parallel.
-  std::vector<SyntheticFrame> pending;
-  const auto flush = [&] {
-    std::vector<const datasets::Frame*> frames;
-    std::vector<std::vector<double>> poses;
-    for (const SyntheticFrame& f : pending) {
-      frames.push_back(&f.frame);
-      poses.push_back(pose_params(f.pose));
-    }
-    writer.append_batch(frames, poses);
-    pending.clear();
-  };
+  // Each frame is compressed in the thread that rendered it, while its images are in that core's
+  // cache; the sink stores the compressed frames in order, a batch at a time.
+  const std::size_t batch = std::max<std::size_t>(1, settings.batch_frames);
+  std::vector<datasets::EncodedFrame> encoded(batch);
   gen.generate_all(
       [&](SyntheticFrame&& f) {
         rays += f.rays_cast;
-        pending.push_back(std::move(f));
-        if (pending.size() >= std::max<std::size_t>(1, settings.batch_frames)) flush();
+        writer.append_encoded(encoded[writer.size() % batch]);
       },
-      progress);
-  flush();
+      progress,
+      [&](std::size_t index, SyntheticFrame& f) { encoded[index % batch] = writer.encode(f.frame, pose_params(f.pose)); });
   writer.commit();
   return rays;
 }

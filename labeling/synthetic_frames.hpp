@@ -4,6 +4,7 @@
 // FrameRandomStream(seed, i), so a set is the same whatever the number of threads and whichever frames are
 // generated first.
 #include "datasets/core/progress.hpp"
+#include "datasets/dataset_pack.hpp"
 #include "datasets/frame.hpp"
 #include "labeling/depth_noise.hpp"
 #include "labeling/hand_renderer.hpp"
@@ -32,6 +33,8 @@ struct SynthSettings {
   SceneSettings scene;
   PacketWidth packet_width = PacketWidth::k16;
   std::size_t batch_frames = 64;  // frames generated in parallel before they are written in order
+  // How the pack's image chunks are coded (datasets/dataset_pack.hpp; both stock shuffle + deflate).
+  datasets::ChunkEncoder pack_encoder = datasets::ChunkEncoder::kRunLength;
 
   SynthSettings() { noise.model.clear(); }
   // The effective configuration, as recorded in every output.
@@ -59,6 +62,10 @@ class SyntheticFrameGenerator {
   SyntheticFrame generate(std::size_t index, HandRenderer& renderer) const;
   // Generates frames [0, frames) in parallel batches and hands them to `sink` in index order.
   void generate_all(const std::function<void(SyntheticFrame&&)>& sink, core::Progress* progress = nullptr) const;
+  // The same, with `prepare` run on each frame in the worker thread that made it, before the sink
+  // sees the frame (e.g. compressing it while it is in that core's cache).
+  void generate_all(const std::function<void(SyntheticFrame&&)>& sink, core::Progress* progress,
+                    const std::function<void(std::size_t index, SyntheticFrame& frame)>& prepare) const;
 
  private:
   SynthSettings settings_;

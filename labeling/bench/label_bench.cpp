@@ -116,8 +116,9 @@ nlohmann::json measure_synthetic(const SyntheticFrameGenerator& gen, const Label
 }
 
 // 4. `hf-label synth` end to end: write_synthetic_pack against the same generate_all with the frames
-// discarded (synthesis alone), both from the generator's construction on, on every thread. Wall
-// time and the process's CPU time of each; the ratio is of frames per second.
+// discarded (synthesis alone), both from the generator's construction on, on every thread, then the
+// pack written with each chunk encoder, back to back. Wall time and the process's CPU time of each;
+// the ratio is of frames per second. The top-level figures are the settings' encoder's.
 nlohmann::json measure_writing(const SynthSettings& settings, const LabelBenchSettings& s) {
   SynthSettings st = settings;
   st.frames = s.synth_frames;
@@ -135,22 +136,30 @@ nlohmann::json measure_writing(const SynthSettings& settings, const LabelBenchSe
   }
   const double alone = seconds_since(t0), alone_cpu = cpu_now() - c0;
   const std::filesystem::path out = s.scratch_dir / fmt::format("hf_label_bench_{}.h5", static_cast<long>(getpid()));
-  t0 = std::chrono::steady_clock::now();
-  c0 = cpu_now();
-  const std::size_t rays_written = write_synthetic_pack(st, out, "hf-label bench");
-  const double written = seconds_since(t0), written_cpu = cpu_now() - c0;
-  const std::uintmax_t bytes = std::filesystem::file_size(out);
-  std::filesystem::remove(out);
-  if (rays_written != rays_alone) throw core::Error("bench: the written synthesis cast other rays than the synthesis alone");
-  return {{"frames", st.frames},
-          {"forearm", st.forearm},
-          {"synthesis_alone_frames_per_second", st.frames / alone},
-          {"written_frames_per_second", st.frames / written},
-          {"written_over_alone_rate", alone / written},
-          {"synthesis_alone_cpu_ms_per_frame", 1e3 * alone_cpu / st.frames},
-          {"written_cpu_ms_per_frame", 1e3 * written_cpu / st.frames},
-          {"pack_bytes_per_frame", static_cast<double>(bytes) / st.frames},
-          {"target_written_over_alone_rate", 0.8}};
+  nlohmann::json result = {{"frames", st.frames},
+                           {"forearm", st.forearm},
+                           {"synthesis_alone_frames_per_second", st.frames / alone},
+                           {"synthesis_alone_cpu_ms_per_frame", 1e3 * alone_cpu / st.frames},
+                           {"target_written_over_alone_rate", 0.8},
+                           {"pack_encoder", datasets::chunk_encoder_name(settings.pack_encoder)}};
+  for (const datasets::ChunkEncoder encoder : {datasets::ChunkEncoder::kRunLength, datasets::ChunkEncoder::kLibdeflate}) {
+    st.pack_encoder = encoder;
+    t0 = std::chrono::steady_clock::now();
+    c0 = cpu_now();
+    const std::size_t rays_written = write_synthetic_pack(st, out, "hf-label bench");
+    const double written = seconds_since(t0), written_cpu = cpu_now() - c0;
+    const std::uintmax_t bytes = std::filesystem::file_size(out);
+    std::filesystem::remove(out);
+    if (rays_written != rays_alone) throw core::Error("bench: the written synthesis cast other rays than the synthesis alone");
+    const nlohmann::json figures = {{"written_frames_per_second", st.frames / written},
+                                    {"written_over_alone_rate", alone / written},
+                                    {"written_over_alone_cpu_rate", alone_cpu / written_cpu},
+                                    {"written_cpu_ms_per_frame", 1e3 * written_cpu / st.frames},
+                                    {"pack_bytes_per_frame", static_cast<double>(bytes) / st.frames}};
+    result["encoders"][datasets::chunk_encoder_name(encoder)] = figures;
+    if (encoder == settings.pack_encoder) result.update(figures);
+  }
+  return result;
 }
 
 }  // namespace

@@ -1,7 +1,7 @@
 handforge_test(hf_datasets_tests
-  SOURCES test_camera.cpp test_physical_limits.cpp test_depth_image.cpp test_joint_layouts.cpp test_hdf5_file.cpp test_dataset_pack.cpp
+  SOURCES test_camera.cpp test_physical_limits.cpp test_depth_image.cpp test_joint_layouts.cpp test_hdf5_file.cpp test_dataset_pack.cpp test_run_length_deflate.cpp
           loader_fixtures.cpp test_label_parsers.cpp test_community_format.cpp test_mat_and_png.cpp test_mat_file_check.cpp test_loaders.cpp test_pack_conversion.cpp test_core_guards.cpp
-  LIBS hf_datasets hf_loaders hf_pcl PkgConfig::TOMLPP)
+  LIBS hf_datasets hf_loaders hf_pcl PkgConfig::TOMLPP PkgConfig::LIBDEFLATE ZLIB::ZLIB)
 
 # hf-data's error path: bad input gives one line on stderr naming the culprit and exit status 1.
 add_test(NAME hf_data_bad_root_exits_nonzero

@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 #include <omp.h>
 #include <iterator>
+#include <limits>
 
 namespace hf::datasets {
 
@@ -40,8 +41,8 @@ std::string read_bytes(const fs::path& p) {
   return {std::istreambuf_iterator<char>(in), {}};
 }
 
-void write_pack(const fs::path& path, int n) {
-  PackHeader h{icvl_camera(), "icvl", {"a", "b"}, true, core::Provenance{"test", "1", "rev", 7, {{"k", 1}}}};
+void write_pack(const fs::path& path, int n, ChunkEncoder encoder = ChunkEncoder::kRunLength) {
+  PackHeader h{icvl_camera(), "icvl", {"a", "b"}, true, core::Provenance{"test", "1", "rev", 7, {{"k", 1}}}, encoder};
   DatasetPackWriter w(path, h);
   for (int i = 0; i < n; ++i) {
     const std::vector<double> pose = {0.5 * i, -1.0};
@@ -92,9 +93,11 @@ TEST(DatasetPack, SameInputSameBytes) {
 // pixel and label comes back. 258 frames pass the joints' 256-row chunk, which the writer holds in
 // memory until it is full: rows on both sides of it read back.
 TEST(DatasetPack, StockFiltersReadTheWritersChunks) {
+  for (const ChunkEncoder encoder : {ChunkEncoder::kRunLength, ChunkEncoder::kLibdeflate}) {
+  SCOPED_TRACE(chunk_encoder_name(encoder));
   const fs::path path = fs::temp_directory_path() / "hf_pack_stock.h5";
   constexpr int n = 258;
-  write_pack(path, n);
+  write_pack(path, n, encoder);
   const H5::H5File file(path.string(), H5F_ACC_RDONLY);
   const H5::Group root = file.openGroup("/");
   std::vector<hsize_t> dims;
@@ -114,6 +117,40 @@ TEST(DatasetPack, StockFiltersReadTheWritersChunks) {
     EXPECT_FLOAT_EQ(pose[i * 2], 0.5f * i);
   }
   fs::remove(path);
+  }
+}
+
+// The writer rounds depth to whole millimetres as DepthImage::to_raw_mm(0) does, at the halves,
+// just below them, at the ends of the 16-bit range and for values no sensor gives (negative, NaN,
+// infinite); a pack read back gives those values, whichever encoder wrote it.
+TEST(DatasetPack, DepthRoundsAsToRawMm) {
+  const std::vector<float> values = {0.0f, 0.25f, 0.49999997f, 0.5f, 0.5000001f, 0.99f, 1.0f, 1.49999988f, 1.5f, 2.5f,
+                                     400.5f, 400.49997f, 1234.567f, 65534.0f, 65534.49f, 65534.5f, 65535.0f, 70000.0f,
+                                     -3.0f, std::numeric_limits<float>::quiet_NaN(), std::numeric_limits<float>::infinity()};
+  Frame f = make_frame(0, true);
+  for (std::size_t k = 0; k < values.size(); ++k) f.depth.set(static_cast<int>(k), 10, values[k]);
+  const std::vector<std::uint16_t> expected = f.depth.to_raw_mm(0);
+  for (const ChunkEncoder encoder : {ChunkEncoder::kRunLength, ChunkEncoder::kLibdeflate}) {
+    const fs::path path = fs::temp_directory_path() / "hf_pack_rounding.h5";
+    {
+      DatasetPackWriter w(path, PackHeader{icvl_camera(), "icvl", {}, true, core::Provenance{"test"}, encoder});
+      w.append(f);
+      w.commit();
+    }
+    const Frame back = DatasetPack(path).load(0);
+    EXPECT_EQ(back.depth.to_raw_mm(0), expected) << chunk_encoder_name(encoder);
+    EXPECT_EQ(back.depth.depth_mm(8, 10), 2.0f);   // 1.5 rounds up
+    EXPECT_EQ(back.depth.depth_mm(10, 10), 401.0f);  // 400.5 away from zero
+    EXPECT_FALSE(back.depth.valid(2, 10));           // 0.49999997 rounds to 0: invalid
+    fs::remove(path);
+  }
+}
+
+TEST(DatasetPack, ChunkEncoderNames) {
+  EXPECT_EQ(chunk_encoder_from_name("run-length"), ChunkEncoder::kRunLength);
+  EXPECT_EQ(chunk_encoder_from_name("libdeflate"), ChunkEncoder::kLibdeflate);
+  EXPECT_STREQ(chunk_encoder_name(ChunkEncoder::kLibdeflate), "libdeflate");
+  EXPECT_THROW(chunk_encoder_from_name("lz4"), core::Error);
 }
 
 TEST(DatasetPack, ParallelLoadsAgree) {

@@ -29,6 +29,12 @@ check(abs(r["train_cpu_time_ratio_strongest_peer_over_ours_one_core"] - best / r
       "the one-core ratio is the faster peer's CPU time over ours")
 check([row["max_scoring_samples"] for row in r["ours_scoring_sample_sweep"]] == [0, 50], "the scoring-sample sweep")
 check([row["trees"] for row in r["ours_tree_sweep"]] == [3], "the tree sweep")
+row = r["ours_tree_sweep"][0]
+check(row["train_seconds_all_cores"] > 0 and abs(row["xgboost_over_ours_cpu_one_core"] * row["train_cpu_seconds_one_core"]
+      - r["xgboost_train_cpu_seconds_one_core"]) < 1e-6, "the tree sweep's all-core time and its ratio against XGBoost")
+acc, xacc = row["accuracy"], r["xgboost_accuracy"]
+check(row["at_least_xgboost_accuracy"] == (acc["mean_class_accuracy"] >= xacc["mean_class_accuracy"]
+      and acc["pixel_accuracy"] >= xacc["pixel_accuracy"]), "the sweep row's accuracy against XGBoost's")
 check(r["xgboost_settings"]["subsample"] == 0.8 and r["xgboost_settings"]["colsample_bynode"] == 0.5, "XGBoost's flags reach it")
 PY
 echo "ok: three peers, ratios and sweeps"

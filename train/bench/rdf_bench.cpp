@@ -120,16 +120,24 @@ nlohmann::json run_rdf_benchmark(const RdfBenchmarkSettings& b) {
                           {"accuracy", accuracy_json(eval::score_pixel_samples(f, test))}};
     r["ours_scoring_sample_sweep"].push_back(row);
   }
-  // --- ours with more trees, one core: the forest size at which ours meets the peers' accuracy.
+  // --- ours with more trees, on one core (CPU time) and on all cores (wall time): the forest size
+  // at which ours meets the peers' accuracy (the trees are the same on any thread count).
   r["ours_tree_sweep"] = nlohmann::json::array();
   for (int trees : b.ours_tree_sweep) {
     forest::RdfSettings st = s;
     st.trees = trees;
+    omp_set_num_threads(1);
     c0 = process_cpu_seconds();
     const forest::HandPartForest f = forest::train_hand_part_forest(train, st);
     const double cpu = process_cpu_seconds() - c0;
-    r["ours_tree_sweep"].push_back(
-        {{"trees", trees}, {"train_cpu_seconds_one_core", cpu}, {"accuracy", accuracy_json(eval::score_pixel_samples(f, test))}});
+    omp_set_num_threads(threads);
+    t0 = Clock::now();
+    static_cast<void>(forest::train_hand_part_forest(train, st));
+    const double wall_all = seconds_since(t0);
+    r["ours_tree_sweep"].push_back({{"trees", trees},
+                                    {"train_cpu_seconds_one_core", cpu},
+                                    {"train_seconds_all_cores", wall_all},
+                                    {"accuracy", accuracy_json(eval::score_pixel_samples(f, test))}});
   }
   omp_set_num_threads(threads);
 
@@ -234,6 +242,15 @@ nlohmann::json run_rdf_benchmark(const RdfBenchmarkSettings& b) {
   r["train_cpu_time_ratio_strongest_peer_over_ours_one_core"] = std::min(xgb_one_s, cv_one) / ours_one;
   r["train_time_ratio_strongest_peer_over_ours_all_cores"] = std::min(xgb_all_s, cv_all) / ours_all;
   r["train_cpu_time_ratio_xgboost_over_ours_one_core"] = xgb_one_s / ours_one;
+  // The sweep's rows against XGBoost: the ratios, and whether the row is at least as accurate
+  // (mean per class and pixels both).
+  for (auto& row : r["ours_tree_sweep"]) {
+    row["xgboost_over_ours_cpu_one_core"] = xgb_one_s / row["train_cpu_seconds_one_core"].get<double>();
+    row["xgboost_over_ours_wall_all_cores"] = xgb_all_s / row["train_seconds_all_cores"].get<double>();
+    row["at_least_xgboost_accuracy"] =
+        row["accuracy"]["mean_class_accuracy"].get<double>() >= r["xgboost_accuracy"]["mean_class_accuracy"].get<double>() &&
+        row["accuracy"]["pixel_accuracy"].get<double>() >= r["xgboost_accuracy"]["pixel_accuracy"].get<double>();
+  }
   r["train_time_ratio_xgboost_over_ours_all_cores"] = xgb_all_s / ours_all;
   if (b.opencv) {
     r["train_time_ratio_opencv_over_ours_one_core"] =
@@ -397,11 +414,15 @@ std::string rdf_benchmark_table(const nlohmann::json& r) {
     o += fmt::format("    max_scoring_samples {:>7}: {:7.2f} CPU s, mean per-class {:5.1f}%, pixels {:5.1f}%\n",
                      row["max_scoring_samples"].get<int>(), row["train_cpu_seconds_one_core"].get<double>(),
                      100 * row["accuracy"]["mean_class_accuracy"].get<double>(), 100 * row["accuracy"]["pixel_accuracy"].get<double>());
-  if (!r["ours_tree_sweep"].empty()) o += "  ours with more trees (one core):\n";
+  if (!r["ours_tree_sweep"].empty()) o += "  ours with more trees (one core CPU, all cores wall; XGBoost / ours):\n";
   for (const auto& row : r["ours_tree_sweep"])
-    o += fmt::format("    trees {:>3}: {:7.2f} CPU s, mean per-class {:5.1f}%, pixels {:5.1f}%\n", row["trees"].get<int>(),
-                     row["train_cpu_seconds_one_core"].get<double>(), 100 * row["accuracy"]["mean_class_accuracy"].get<double>(),
-                     100 * row["accuracy"]["pixel_accuracy"].get<double>());
+    o += fmt::format("    trees {:>3}: {:7.2f} CPU s, {:7.2f} s all cores, mean per-class {:5.1f}%, pixels {:5.1f}%; "
+                     "XGBoost / ours {:.2f}x (CPU, one core), {:.2f}x (wall, all cores){}\n",
+                     row["trees"].get<int>(), row["train_cpu_seconds_one_core"].get<double>(),
+                     row["train_seconds_all_cores"].get<double>(), 100 * row["accuracy"]["mean_class_accuracy"].get<double>(),
+                     100 * row["accuracy"]["pixel_accuracy"].get<double>(), row["xgboost_over_ours_cpu_one_core"].get<double>(),
+                     row["xgboost_over_ours_wall_all_cores"].get<double>(),
+                     row["at_least_xgboost_accuracy"].get<bool>() ? ", at least XGBoost's accuracy" : "");
   o += fmt::format("\n  training-time ratio strongest peer / ours: one core {:.2f}x in CPU time ({}), all cores {:.2f}x in wall time ({})\n",
                    d("train_cpu_time_ratio_strongest_peer_over_ours_one_core"), r["strongest_peer_one_core"].get<std::string>(),
                    d("train_time_ratio_strongest_peer_over_ours_all_cores"), r["strongest_peer_all_cores"].get<std::string>());

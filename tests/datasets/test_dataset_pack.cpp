@@ -60,7 +60,10 @@ void downgrade_to_version_1(const fs::path& path, const std::vector<std::string>
   for (const char* name : {"frame_id", "sequence", "joint_names"}) root.unlink(name);
   const auto joined = [](const std::vector<std::string>& v) {
     std::string s;
-    for (std::size_t i = 0; i < v.size(); ++i) s += (i ? "\n" : "") + v[i];
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      if (i) s += '\n';
+      s += v[i];
+    }
     return s;
   };
   for (const auto& [name, values] : {std::pair{"frame_id", ids}, std::pair{"sequence", seqs}}) {

@@ -19,7 +19,7 @@ namespace {
 Frame make_frame(int i, bool parts) {
   Frame f;
   f.id = "seq/" + std::to_string(i);
-  f.sequence = i < 2 ? "a" : "b";
+  f.sequence.assign(1, i < 2 ? 'a' : 'b');  // not operator=(const char*): GCC 12 -Wrestrict false positive when inlined
   f.camera = icvl_camera();
   f.depth = DepthImage(320, 240);
   for (int v = 100; v < 140; ++v)

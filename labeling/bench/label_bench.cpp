@@ -1,5 +1,6 @@
 #include "labeling/bench/label_bench.hpp"
 
+#include "datasets/core/bench_clock.hpp"
 #include "datasets/core/error.hpp"
 #include "datasets/core/parallel_failures.hpp"
 #include "labeling/hand_gestures.hpp"
@@ -17,17 +18,8 @@
 namespace hf::labeling {
 
 namespace {
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
-// CPU time of the calling thread (s): on a machine shared with other jobs, wall time counts the
-// time other processes held the core; thread CPU time counts only this thread's work.
-double thread_cpu_seconds() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
+using core::bench::seconds_since;
+using core::bench::thread_cpu_seconds;
 
 // 2. Synthetic frames, the whole pipeline except file writing, on all threads (one renderer per
 // thread, frames in parallel, as generate_all does).
@@ -255,10 +247,9 @@ nlohmann::json run_label_bench(const LabelBenchSettings& s, const datasets::Fram
   }
 
   if (s.written) {
-    double load[1] = {-1};
-    getloadavg(load, 1);
+    const double load = core::bench::load_average_1min();
     out["synth_written"] = measure_writing(synth, s);
-    out["synth_written"]["load_average_1min_before"] = load[0];
+    out["synth_written"]["load_average_1min_before"] = load;
   }
 
   // 3. Relabelling real frames (decoded beforehand: the figure is IK + labelling, not PNG reading).

@@ -1,6 +1,6 @@
 #include "train/bench/rdf_bench.hpp"
 
-#include "train/bench/bench_clock.hpp"
+#include "datasets/core/bench_clock.hpp"
 #include "train/bench/xgboost_peer.hpp"
 
 #include "datasets/core/error.hpp"
@@ -20,11 +20,11 @@
 namespace hf::train {
 
 namespace {
-using bench::Clock;
-using bench::heap_bytes;
-using bench::load_average_1min;
-using bench::process_cpu_seconds;
-using bench::seconds_since;
+using core::bench::Clock;
+using core::bench::heap_bytes;
+using core::bench::load_average_1min;
+using core::bench::process_cpu_seconds;
+using core::bench::seconds_since;
 
 forest::RdfSettings our_settings(const RdfBenchmarkSettings& b) {
   forest::RdfSettings s;

@@ -1,7 +1,7 @@
 #include "train/bench/xgboost_peer.hpp"
 
 #include "datasets/core/error.hpp"
-#include "train/bench/bench_clock.hpp"
+#include "datasets/core/bench_clock.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -50,8 +50,8 @@ XgbForestRun run_xgboost_forest(const XgbForestSettings& s, std::span<const floa
   check(XGBSetGlobalConfig(R"({"verbosity": 0})"), "XGBSetGlobalConfig");
   XgbForestRun out;
   std::vector<float> labels(y_train.begin(), y_train.end());
-  bench::Clock::time_point t0 = bench::Clock::now();
-  double c0 = bench::process_cpu_seconds();
+  core::bench::Clock::time_point t0 = core::bench::Clock::now();
+  double c0 = core::bench::process_cpu_seconds();
   std::vector<char> model;
   {
     Matrix train(x_train, columns, s.threads);
@@ -71,12 +71,12 @@ XgbForestRun run_xgboost_forest(const XgbForestSettings& s, std::span<const floa
     booster.set("nthread", std::to_string(s.threads));
     booster.set("seed", std::to_string(s.seed % 2147483647u));
     check(XGBoosterUpdateOneIter(booster.h, 0, train.h), "XGBoosterUpdateOneIter");  // the one round
-    out.train_seconds = bench::seconds_since(t0);
-    out.train_cpu_seconds = bench::process_cpu_seconds() - c0;
+    out.train_seconds = core::bench::seconds_since(t0);
+    out.train_cpu_seconds = core::bench::process_cpu_seconds() - c0;
     out.trees_grown = s.trees * classes;
 
     Matrix test(x_test, columns, s.threads);
-    c0 = bench::process_cpu_seconds();
+    c0 = core::bench::process_cpu_seconds();
     bst_ulong const* shape = nullptr;
     bst_ulong dims = 0;
     float const* prob = nullptr;
@@ -84,7 +84,7 @@ XgbForestRun run_xgboost_forest(const XgbForestSettings& s, std::span<const floa
                                       R"({"type": 0, "training": false, "iteration_begin": 0, "iteration_end": 0, "strict_shape": true})",
                                       &shape, &dims, &prob),
           "XGBoosterPredictFromDMatrix");
-    out.predict_cpu_seconds = bench::process_cpu_seconds() - c0;
+    out.predict_cpu_seconds = core::bench::process_cpu_seconds() - c0;
     const std::size_t rows = x_test.size() / columns;
     if (dims != 2 || shape[0] != rows || shape[1] != static_cast<bst_ulong>(classes))
       throw core::Error("bench: XGBoost's predictions have an unexpected shape");
@@ -98,11 +98,11 @@ XgbForestRun run_xgboost_forest(const XgbForestSettings& s, std::span<const floa
     model.assign(bytes, bytes + len);
     out.model_bytes = len;
   }
-  const std::size_t before = bench::heap_bytes();
+  const std::size_t before = core::bench::heap_bytes();
   {
     Booster loaded(nullptr);
     check(XGBoosterLoadModelFromBuffer(loaded.h, model.data(), model.size()), "XGBoosterLoadModelFromBuffer");
-    out.load_heap_bytes = static_cast<std::int64_t>(bench::heap_bytes()) - static_cast<std::int64_t>(before);
+    out.load_heap_bytes = static_cast<std::int64_t>(core::bench::heap_bytes()) - static_cast<std::int64_t>(before);
   }
   return out;
 }

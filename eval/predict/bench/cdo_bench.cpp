@@ -1,6 +1,7 @@
 #include "eval/predict/bench/cdo_bench.hpp"
 
 #include "datasets/benchmark_layouts.hpp"
+#include "datasets/core/bench_clock.hpp"
 #include "datasets/core/error.hpp"
 #include "datasets/core/provenance.hpp"
 #include "datasets/hand_parts.hpp"
@@ -21,17 +22,9 @@
 namespace hf::predict {
 
 namespace {
+using core::bench::thread_cpu_seconds;
+using core::bench::load_average_1min;
 
-double thread_cpu_seconds() {
-  timespec t{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
-}
-
-double load_average_1min() {
-  double load[1];
-  return getloadavg(load, 1) == 1 ? load[0] : -1.0;
-}
 
 // Sum of joint errors over the joints valid in both, and their count.
 struct ErrorSum {

@@ -1,5 +1,6 @@
 #include "eval/predict/bench/fingertip_speed_bench.hpp"
 
+#include "datasets/core/bench_clock.hpp"
 #include "datasets/core/provenance.hpp"
 #include "datasets/core/random_stream.hpp"
 #include "labeling/fingertip_scenes/synthetic_hand.hpp"
@@ -10,17 +11,7 @@
 
 namespace hf::predict {
 
-namespace {
-
-// CPU time of the calling thread: on a shared machine the wall clock also counts the time the
-// thread waited for a core, which is not the estimator's cost.
-double thread_cpu_seconds() {
-  timespec t{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
-}
-
-}  // namespace
+using core::bench::thread_cpu_seconds;
 
 double paper_frames_per_second(const std::string& configuration) {
   if (configuration == "hand") return 45;

@@ -4,8 +4,8 @@
 # pack written against synthesis alone (hf-label bench, both chunk encoders, 12,000 frames).
 #   scripts/experiments/xgb_bench.sh [BUILD_BIN] [OUT_DIR]
 # Running time on the 2-core machine shared with four other sessions (load 8-17): packs 2 min, demo
-# bench 5 min, hf-label bench 5 min; the 10x bench needs ~20 CPU min (at load 13-17 it got 16 % of a
-# core and did not finish in 39 min).
+# bench 5 min, hf-label bench 5 min; the 10x bench needs ~20 CPU min: 9 min at load 4 (at load 13-17 it
+# got 16 % of a core and did not finish in 39 min).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
 bin=$(cd "${1:-$root/build/bin}" && pwd)

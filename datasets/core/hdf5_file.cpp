@@ -254,7 +254,10 @@ std::vector<T> read_dataset(const H5::Group& group, const std::string& name, std
 
 H5::Group create_ordered_group(H5::Group& parent, const std::string& name) {
   const hid_t gcpl = H5Pcreate(H5P_GROUP_CREATE);
-  if (gcpl < 0 || H5Pset_link_creation_order(gcpl, H5P_CRT_ORDER_TRACKED | H5P_CRT_ORDER_INDEXED) < 0) {
+  // Tracking creation order needs a version-2 object header, which would also hold modification
+  // times unless they are switched off: the same model must give the same bytes.
+  if (gcpl < 0 || H5Pset_link_creation_order(gcpl, H5P_CRT_ORDER_TRACKED | H5P_CRT_ORDER_INDEXED) < 0 ||
+      H5Pset_obj_track_times(gcpl, false) < 0) {
     if (gcpl >= 0) H5Pclose(gcpl);
     throw Error(fmt::format("cannot make the property list of group '{}'", name));
   }
@@ -276,6 +279,7 @@ void write_string_array(H5::Group& group, const std::string& name, const std::ve
   type.setStrpad(H5T_STR_NULLPAD);
   const hsize_t n = values.size();
   H5::DSetCreatPropList props;
+  H5Pset_obj_track_times(props.getId(), false);  // no timestamps: the same names give the same bytes
   if (n > 0) {
     const hsize_t chunk = std::min<hsize_t>(n, std::max<hsize_t>(1, (1 << 16) / width));
     props.setChunk(1, &chunk);

@@ -88,6 +88,14 @@ TEST(DatasetPack, NamesAreStringArraysAndVersionOneStillReads) {
     EXPECT_EQ(core::h5::read_string_array(root, "joint_names", 16, "pack"), benchmark_joints("icvl").layout.joint_names());
     EXPECT_EQ(core::h5::read_string_array(root, "frame_id", 4, "pack"),
               (std::vector<std::string>{"seq/0", "seq/1", "seq/2", "seq/3"}));
+    // No timestamps in their object headers: packs written a second apart must be the same bytes
+    // (they were not, 1 run in 15, before the string arrays switched time tracking off).
+    for (const char* name : {"frame_id", "sequence", "joint_names", "depth_mm"}) {
+      H5O_info_t info{};
+      ASSERT_GE(H5Oget_info_by_name2(file.getId(), name, &info, H5O_INFO_TIME, H5P_DEFAULT), 0) << name;
+      EXPECT_EQ(info.mtime, 0) << name;
+      EXPECT_EQ(info.ctime, 0) << name;
+    }
   }
   downgrade_to_version_1(path, {"seq/0", "seq/1", "seq/2", "seq/3"}, {"a", "a", "b", "b"});
   const DatasetPack pack(path);

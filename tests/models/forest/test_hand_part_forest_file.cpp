@@ -107,6 +107,10 @@ TEST(HandPartForestFile, RoundTripKeepsEveryTableAndTheTrainingCamera) {
     H5Pget_link_creation_order(gcpl, &flags);
     H5Pclose(gcpl);
     EXPECT_EQ(flags, unsigned{H5P_CRT_ORDER_TRACKED | H5P_CRT_ORDER_INDEXED});
+    // Its version-2 object header holds no modification time (the same forest, the same bytes).
+    H5O_info_t info{};
+    ASSERT_GE(H5Oget_info_by_name2(file.getId(), "trees", &info, H5O_INFO_TIME, H5P_DEFAULT), 0);
+    EXPECT_EQ(info.mtime, 0);
   }
   fs::remove(p);
   fs::remove(q);

@@ -43,4 +43,14 @@ Camera read_camera(const H5::H5Object& obj, const std::string& where) {
   return c;
 }
 
+void write_training_camera(H5::Group& root, const Camera& camera) {
+  H5::Group group = root.createGroup("training_camera");
+  write_camera(group, camera);
+}
+
+Camera read_training_camera(const H5::Group& root, const std::string& where) {
+  if (!root.nameExists("training_camera")) throw core::Error(fmt::format("{}: missing group 'training_camera'", where));
+  return read_camera(root.openGroup("training_camera"), where + ": training_camera");
+}
+
 }  // namespace hf::datasets::h5

@@ -11,4 +11,10 @@ namespace hf::datasets::h5 {
 void write_camera(H5::H5Object& obj, const Camera& camera);
 Camera read_camera(const H5::H5Object& obj, const std::string& where);
 
+// The group /training_camera of every model file: the camera its training data was seen with.
+void write_training_camera(H5::Group& root, const Camera& camera);
+// Throws hf::core::Error "<where>: missing group 'training_camera'", or read_camera's line naming
+// "<where>: training_camera" and the field.
+Camera read_training_camera(const H5::Group& root, const std::string& where);
+
 }  // namespace hf::datasets::h5

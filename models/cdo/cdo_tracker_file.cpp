@@ -29,8 +29,7 @@ void save_cdo_tracker(const std::filesystem::path& path, const CdoTrackerModel& 
     core::h5::write_attribute(root, "settings", m.settings.to_json().dump());
     core::h5::write_attribute(root, "hand_depth_extent_mm", m.hand_depth_extent_mm);
     core::h5::write_attribute(root, "training_frames", static_cast<std::int64_t>(m.training_frames));
-    H5::Group camera = root.createGroup("training_camera");
-    datasets::h5::write_camera(camera, m.training_camera);
+    datasets::h5::write_training_camera(root, m.training_camera);
   } catch (const H5::Exception& e) {
     throw core::Error(fmt::format("{}: cannot write tracker ({})", where, core::h5::failure_cause(e)));
   }
@@ -63,8 +62,7 @@ CdoTrackerModel load_cdo_tracker(const std::filesystem::path& path) {
     const std::int64_t frames = core::h5::read_int_attribute(root, "training_frames", where);
     if (frames < 1) throw core::Error(fmt::format("{}: training_frames must be at least 1, not {}", where, frames));
     m.training_frames = static_cast<std::uint64_t>(frames);
-    if (!root.nameExists("training_camera")) throw core::Error(fmt::format("{}: no /training_camera group", where));
-    m.training_camera = datasets::h5::read_camera(root.openGroup("training_camera"), where + " /training_camera");
+    m.training_camera = datasets::h5::read_training_camera(root, where);
   } catch (const H5::Exception& e) {
     throw core::Error(fmt::format("{}: cannot read tracker ({})", where, core::h5::failure_cause(e)));
   }

@@ -183,8 +183,7 @@ void save_hso_model(const std::filesystem::path& path, const HsoModel& m) {
       write_column(g, "cluster_theta_mean", f.cluster_theta_mean, static_cast<hsize_t>(f.theta_dims));
       write_column(g, "cluster_theta_std", f.cluster_theta_std, static_cast<hsize_t>(f.theta_dims));
     }
-    H5::Group camera = root.createGroup("training_camera");
-    datasets::h5::write_camera(camera, m.training_camera);
+    datasets::h5::write_training_camera(root, m.training_camera);
   } catch (const H5::Exception& e) {
     throw core::Error(fmt::format("{}: cannot write model ({})", path.string(), core::h5::failure_cause(e)));
   }
@@ -219,8 +218,7 @@ HsoModel load_hso_model(const std::filesystem::path& path) {
       if (!partial.nameExists(name)) throw core::Error(fmt::format("{}: missing group 'partial_poses/{}'", where, name));
       m.forests[p] = read_forest(partial.openGroup(name), p, fmt::format("{}: partial pose {}", where, p));
     }
-    if (!root.nameExists("training_camera")) throw core::Error(fmt::format("{}: missing group 'training_camera'", where));
-    m.training_camera = datasets::h5::read_camera(root.openGroup("training_camera"), where + ": training_camera");
+    m.training_camera = datasets::h5::read_training_camera(root, where);
     forest::check_training_camera(m.training_camera, where);
   } catch (const H5::Exception& e) {
     throw core::Error(fmt::format("{}: cannot read model ({})", where, e.getDetailMsg()));

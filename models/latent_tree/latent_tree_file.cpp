@@ -82,8 +82,7 @@ void save_latent_tree(const std::filesystem::path& path, const LatentTreeFile& m
         for (int j = 0; j <= J; ++j) d[static_cast<std::size_t>(i * (J + 1) + j)] = m.observable_distance(i, j);
       core::h5::write_dataset(root, "observable_distance", {static_cast<hsize_t>(J + 1), static_cast<hsize_t>(J + 1)}, d.data());
     }
-    H5::Group camera = root.createGroup("training_camera");
-    datasets::h5::write_camera(camera, m.training_camera);
+    datasets::h5::write_training_camera(root, m.training_camera);
   } catch (const H5::Exception& e) {
     throw core::Error(fmt::format("{}: cannot write model ({})", where, core::h5::failure_cause(e)));
   }
@@ -170,8 +169,7 @@ LatentTreeFile load_latent_tree(const std::filesystem::path& path) {
     } else if (root.nameExists("observable_distance")) {
       throw core::Error(fmt::format("{}: a random tree has no 'observable_distance'", where));
     }
-    if (!root.nameExists("training_camera")) throw core::Error(fmt::format("{}: missing group 'training_camera'", where));
-    m.training_camera = datasets::h5::read_camera(root.openGroup("training_camera"), where + ": training_camera");
+    m.training_camera = datasets::h5::read_training_camera(root, where);
   } catch (const H5::Exception& e) {
     throw core::Error(fmt::format("{}: cannot read model ({})", where, e.getDetailMsg()));
   }

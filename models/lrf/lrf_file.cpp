@@ -182,8 +182,7 @@ void save_lrf(const std::filesystem::path& path, const LrfForest& f) {
         write_stage(sg, f.trees[t].stages[s]);
       }
     }
-    H5::Group camera = root.createGroup("training_camera");
-    datasets::h5::write_camera(camera, f.training_camera);
+    datasets::h5::write_training_camera(root, f.training_camera);
   } catch (const H5::Exception& e) {
     throw core::Error(fmt::format("{}: cannot write model ({})", path.string(), core::h5::failure_cause(e)));
   }
@@ -239,8 +238,7 @@ LrfForest load_lrf(const std::filesystem::path& path) {
       }
       f.trees.push_back(std::move(tree));
     }
-    if (!root.nameExists("training_camera")) throw core::Error(fmt::format("{}: missing group 'training_camera'", where));
-    f.training_camera = datasets::h5::read_camera(root.openGroup("training_camera"), where + ": training_camera");
+    f.training_camera = datasets::h5::read_training_camera(root, where);
     forest::check_training_camera(f.training_camera, where);
   } catch (const H5::Exception& e) {
     throw core::Error(fmt::format("{}: cannot read model ({})", where, e.getDetailMsg()));

@@ -135,8 +135,7 @@ void save_pose_regression_forest(const std::filesystem::path& path, const PoseRe
     }
     write_column(root, "leaf_mean_mm", f.leaf_mean_mm, f.dimensions());
     write_column(root, "leaf_spread_mm", f.leaf_spread_mm, f.dimensions());
-    H5::Group camera = root.createGroup("training_camera");
-    datasets::h5::write_camera(camera, f.training_camera);
+    datasets::h5::write_training_camera(root, f.training_camera);
   } catch (const H5::Exception& e) {
     throw core::Error(fmt::format("{}: cannot write model ({})", path.string(), core::h5::failure_cause(e)));
   }
@@ -193,8 +192,7 @@ PoseRegressionForest load_pose_regression_forest(const std::filesystem::path& pa
       f.levels[t].push_back({m.at("depth"), m.at("nodes"), m.at("splits"), m.at("leaves"), m.at("samples"), m.at("mean_trace_mm2"),
                              m.at("mean_gain_mm2")});
     }
-    if (!root.nameExists("training_camera")) throw core::Error(fmt::format("{}: missing group 'training_camera'", where));
-    f.training_camera = datasets::h5::read_camera(root.openGroup("training_camera"), where + ": training_camera");
+    f.training_camera = datasets::h5::read_training_camera(root, where);
     forest::check_training_camera(f.training_camera, where);
   } catch (const H5::Exception& e) {
     throw core::Error(fmt::format("{}: cannot read model ({})", where, e.getDetailMsg()));

@@ -109,8 +109,7 @@ void save_rer_model(const std::filesystem::path& path, const RerModel& m, RerSto
       core::h5::write_dataset(g, "ridge_r", {static_cast<hsize_t>(kStateSize), c}, r_t.data());
       core::h5::write_dataset(g, "ridge_b", {static_cast<hsize_t>(kStateSize)}, t.ridge.b.data());
     }
-    H5::Group camera = root.createGroup("training_camera");
-    datasets::h5::write_camera(camera, m.training_camera);
+    datasets::h5::write_training_camera(root, m.training_camera);
   } catch (const H5::Exception& e) {
     throw core::Error(fmt::format("{}: cannot write the RER model ({})", where, core::h5::failure_cause(e)));
   }
@@ -181,8 +180,7 @@ RerModel load_rer_model(const std::filesystem::path& path) {
       t.fold();  // sizes read exactly above; check_model below finds non-finite values
       m.tiers.push_back(std::move(t));
     }
-    if (!root.nameExists("training_camera")) throw core::Error(fmt::format("{}: no /training_camera group", where));
-    m.training_camera = datasets::h5::read_camera(root.openGroup("training_camera"), where + " /training_camera");
+    m.training_camera = datasets::h5::read_training_camera(root, where);
   } catch (const H5::Exception& e) {
     throw core::Error(fmt::format("{}: cannot read the RER model ({})", where, core::h5::failure_cause(e)));
   }

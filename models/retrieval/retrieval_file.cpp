@@ -96,8 +96,7 @@ void save_retrieval_database(const std::filesystem::path& path, const RetrievalD
     write_table(root, "small_tiny", db.small_tiny, kTinyPixels);
     write_pca(root, "image_pca", db.image_pca);
     write_pca(root, "pose_pca", db.pose_pca);
-    H5::Group camera = root.createGroup("training_camera");
-    datasets::h5::write_camera(camera, db.camera);
+    datasets::h5::write_training_camera(root, db.camera);
   } catch (const H5::Exception& e) {
     throw core::Error(fmt::format("{}: cannot write the retrieval database ({})", path.string(), core::h5::failure_cause(e)));
   }
@@ -136,8 +135,7 @@ RetrievalDatabase load_retrieval_database(const std::filesystem::path& path) {
     db.small_tiny = read_table<std::uint8_t>(root, "small_tiny", kTinyPixels, where);
     db.image_pca = read_pca(root, "image_pca", kTinyPixels, where);
     db.pose_pca = read_pca(root, "pose_pca", 3 * static_cast<std::size_t>(J), where);
-    if (!root.nameExists("training_camera")) throw core::Error(fmt::format("{}: missing group 'training_camera'", where));
-    db.camera = datasets::h5::read_camera(root.openGroup("training_camera"), where + ": training_camera");
+    db.camera = datasets::h5::read_training_camera(root, where);
   } catch (const H5::Exception& e) {
     throw core::Error(fmt::format("{}: cannot read the retrieval database ({})", where, e.getDetailMsg()));
   } catch (const nlohmann::json::exception& e) {

@@ -93,8 +93,7 @@ void save_hand_part_forest(const std::filesystem::path& path, const HandPartFore
     write_column(jr, "t", std::vector<double>(r.t.begin(), r.t.end()));
     write_column(jr, "zeta_mm", std::vector<double>(r.zeta_mm.begin(), r.zeta_mm.end()));
     core::h5::write_attribute(jr, "fitted_frames", static_cast<std::int64_t>(r.fitted_frames));
-    H5::Group camera = root.createGroup("training_camera");
-    datasets::h5::write_camera(camera, *forest.training_camera);
+    datasets::h5::write_training_camera(root, *forest.training_camera);
   } catch (const H5::Exception& e) {
     throw core::Error(fmt::format("{}: cannot write model ({})", path.string(), core::h5::failure_cause(e)));
   }
@@ -195,9 +194,7 @@ HandPartForest load_hand_part_forest(const std::filesystem::path& path, const ch
                                   m.at("mean_entropy_bits"), m.at("mean_gain_bits")});
     }
     if (header.format_version >= 2) {
-      if (!root.nameExists("training_camera")) throw core::Error(fmt::format("{}: missing group 'training_camera'", where));
-      const std::string cw = where + ": training_camera";
-      forest.training_camera = datasets::h5::read_camera(root.openGroup("training_camera"), cw);
+      forest.training_camera = datasets::h5::read_training_camera(root, where);
       check_training_camera(*forest.training_camera, where);
     } else {
       fmt::print(stderr, "warning: {} has no training camera (format version 1); probes are not rescaled\n", where);
